@@ -1,0 +1,137 @@
+"""Build frozen, typed config dataclasses from plain YAML data, with errors that name the key.
+
+``build(cls, data, where)`` walks the dataclass fields: unknown keys, wrong types and values
+outside a ``Literal`` are ConfigError messages of the form
+``config.yml: holes.mser.delta: expected int, got 'five'``. Fields may declare bounds with
+``field(metadata={"min": 0, "max": 1})``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from pathlib import Path
+from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
+
+from .errors import ConfigError
+
+
+def _fail(where: str, key: str, msg: str) -> ConfigError:
+    return ConfigError(f"{where}: {key or '<top>'}: {msg}")
+
+
+def _convert(tp: Any, value: Any, where: str, key: str) -> Any:
+    origin = get_origin(tp)
+    if tp is Any:
+        return value
+    if origin in (Union, types.UnionType):
+        args = get_args(tp)
+        if value is None and type(None) in args:
+            return None
+        errors = []
+        for arg in args:
+            if arg is type(None):
+                continue
+            try:
+                return _convert(arg, value, where, key)
+            except ConfigError as err:
+                errors.append(str(err).split(": ", 2)[-1])
+        raise _fail(where, key, " or ".join(errors))
+    if origin is Literal:
+        allowed = get_args(tp)
+        if value not in allowed:
+            raise _fail(where, key, f"{value!r} is not allowed; allowed: {', '.join(map(repr, allowed))}")
+        return value
+    if dataclasses.is_dataclass(tp):
+        return build(tp, value, where, key)
+    if origin in (tuple,):
+        args = get_args(tp)
+        if not isinstance(value, (list, tuple)):
+            raise _fail(where, key, f"expected a list, got {value!r}")
+        if len(args) == 2 and args[1] is Ellipsis:
+            return tuple(_convert(args[0], v, where, f"{key}[{i}]") for i, v in enumerate(value))
+        if len(value) != len(args):
+            raise _fail(where, key, f"expected a list of {len(args)} values, got {len(value)}")
+        return tuple(_convert(a, v, where, f"{key}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
+    if origin in (dict,):
+        kt, vt = get_args(tp) or (str, Any)
+        if not isinstance(value, dict):
+            raise _fail(where, key, f"expected a mapping, got {value!r}")
+        return {_convert(kt, k, where, key): _convert(vt, v, where, f"{key}.{k}") for k, v in value.items()}
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise _fail(where, key, f"expected true or false, got {value!r}")
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise _fail(where, key, f"expected an integer, got {value!r}")
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise _fail(where, key, f"expected a number, got {value!r}")
+        return float(value)
+    if tp is str:
+        if not isinstance(value, str):
+            raise _fail(where, key, f"expected a string, got {value!r}")
+        return value
+    if tp is Path:
+        if not isinstance(value, (str, Path)):
+            raise _fail(where, key, f"expected a path, got {value!r}")
+        return Path(value)
+    raise _fail(where, key, f"unsupported config type {tp!r}")
+
+
+def _check_bounds(f: dataclasses.Field, value: Any, where: str, key: str) -> None:
+    lo, hi = f.metadata.get("min"), f.metadata.get("max")
+    if value is None or isinstance(value, (str, bool, tuple, dict)):
+        return
+    if lo is not None and value < lo:
+        raise _fail(where, key, f"{value!r} is below the minimum {lo}")
+    if hi is not None and value > hi:
+        raise _fail(where, key, f"{value!r} is above the maximum {hi}")
+
+
+def build(cls: type, data: Any, where: str = "config", prefix: str = "") -> Any:
+    """Instantiate dataclass ``cls`` from ``data`` (a mapping or None for all defaults)."""
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise _fail(where, prefix, f"expected a mapping of keys, got {data!r}")
+    hints = get_type_hints(cls)
+    known = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    unknown = sorted(set(data) - set(known))
+    if unknown:
+        name = f"{prefix}.{unknown[0]}" if prefix else str(unknown[0])
+        raise _fail(where, name, f"unknown key; allowed here: {', '.join(sorted(known))}")
+    kwargs = {}
+    for name, f in known.items():
+        key = f"{prefix}.{name}" if prefix else name
+        if name in data:
+            value = _convert(hints[name], data[name], where, key)
+            _check_bounds(f, value, where, key)
+            kwargs[name] = value
+        elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+            raise _fail(where, key, "missing required key")
+    try:
+        return cls(**kwargs)
+    except ConfigError:
+        raise
+    except (ValueError, TypeError) as err:
+        raise _fail(where, prefix, str(err)) from err
+
+
+def to_plain(obj: Any) -> Any:
+    """The inverse of build: plain dicts/lists/str for YAML or JSON."""
+    if dataclasses.is_dataclass(obj):
+        return {f.name: to_plain(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+    if isinstance(obj, (tuple, list)):
+        return [to_plain(v) for v in obj]
+    if isinstance(obj, dict):
+        return {k: to_plain(v) for k, v in obj.items()}
+    if isinstance(obj, Path):
+        return str(obj)
+    return obj
+
+
+__all__ = ["build", "to_plain", "typing"]

@@ -1,0 +1,219 @@
+"""The typed records passed forward between pipeline stages.
+
+    Frame -> TrunkMask -> Holes -> FrameResult -> TreeDiagnosis
+
+All records are frozen dataclasses. Units are part of field names (``_px``, ``_m``, ``_m2``,
+``_s``, ``_ms``). Arrays are numpy arrays whose shapes are checked in ``__post_init__`` with
+messages that say expected vs actual. Stages never mutate a record; they return a new one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+
+TreeState = Literal["infested", "healthy", "unknown"]
+PixelFormat = Literal["RGB8", "BayerRG8", "BayerGR8", "BayerGB8", "BayerBG8", "Mono8"]
+PIXEL_FORMATS: tuple[str, ...] = ("RGB8", "BayerRG8", "BayerGR8", "BayerGB8", "BayerBG8", "Mono8")
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics of the camera, in pixels, for an image of width_px x height_px."""
+
+    fx_px: float
+    fy_px: float
+    cx_px: float
+    cy_px: float
+    width_px: int
+    height_px: int
+
+    def __post_init__(self) -> None:
+        if not (self.fx_px > 0 and self.fy_px > 0):
+            raise ValueError(f"focal lengths must be > 0, got fx={self.fx_px}, fy={self.fy_px}")
+        if self.width_px <= 0 or self.height_px <= 0:
+            raise ValueError(f"image size must be > 0, got {self.width_px}x{self.height_px}")
+
+    def scaled(self, factor: float) -> "Intrinsics":
+        """Intrinsics of the same camera with the image resized by ``factor``."""
+        return Intrinsics(
+            fx_px=self.fx_px * factor,
+            fy_px=self.fy_px * factor,
+            cx_px=self.cx_px * factor,
+            cy_px=self.cy_px * factor,
+            width_px=max(1, round(self.width_px * factor)),
+            height_px=max(1, round(self.height_px * factor)),
+        )
+
+
+@dataclass(frozen=True)
+class Pose:
+    """Vehicle pose at capture: local NED position (m) and attitude (rad); global position optional."""
+
+    north_m: float = 0.0
+    east_m: float = 0.0
+    down_m: float = 0.0
+    roll_rad: float = 0.0
+    pitch_rad: float = 0.0
+    yaw_rad: float = 0.0
+    lat_deg: float | None = None
+    lon_deg: float | None = None
+    alt_m: float | None = None
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One camera image with its provenance.
+
+    ``pixels`` is HxWx3 uint8 RGB for ``RGB8`` or HxW uint8 for Bayer/Mono formats.
+    ``distance_m`` is the camera-trunk distance (LiDAR) valid at capture time, or None when
+    unknown; ``distance_age_s`` how old that reading was when the frame was captured.
+    """
+
+    frame_id: str
+    tree_id: str
+    pixels: np.ndarray
+    pixel_format: str
+    capture_time_s: float
+    distance_m: float | None = None
+    distance_age_s: float | None = None
+    pose: Pose | None = None
+    source: str = ""
+    camera_frame_id: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.pixel_format not in PIXEL_FORMATS:
+            raise ValueError(f"frame {self.frame_id}: pixel_format {self.pixel_format!r} not in {PIXEL_FORMATS}")
+        if self.pixels.dtype != np.uint8:
+            raise ValueError(f"frame {self.frame_id}: pixels must be uint8, got {self.pixels.dtype}")
+        want_ndim = 3 if self.pixel_format == "RGB8" else 2
+        if self.pixels.ndim != want_ndim or (want_ndim == 3 and self.pixels.shape[2] != 3):
+            raise ValueError(
+                f"frame {self.frame_id}: {self.pixel_format} needs shape "
+                f"{'(H, W, 3)' if want_ndim == 3 else '(H, W)'}, got {self.pixels.shape}"
+            )
+
+    @property
+    def height_px(self) -> int:
+        return int(self.pixels.shape[0])
+
+    @property
+    def width_px(self) -> int:
+        return int(self.pixels.shape[1])
+
+    def replace(self, **changes) -> "Frame":
+        return dataclasses.replace(self, **changes)
+
+
+@dataclass(frozen=True)
+class TrunkMask:
+    """The inspected trunk in one frame, at the frame's full resolution.
+
+    ``width_px`` / ``height_px`` are the trunk's extent used by the bark-area formula
+    (median horizontal width across the rows it covers, and the number of rows it covers).
+    """
+
+    mask: np.ndarray  # HxW bool
+    bbox_xyxy: tuple[int, int, int, int]
+    width_px: float
+    height_px: float
+    coverage: float  # fraction of the image covered by the chosen trunk
+
+    def __post_init__(self) -> None:
+        if self.mask.ndim != 2 or self.mask.dtype != np.bool_:
+            raise ValueError(f"TrunkMask.mask must be a 2-D bool array, got {self.mask.dtype} {self.mask.shape}")
+
+    @property
+    def empty(self) -> bool:
+        return self.width_px <= 0 or self.height_px <= 0
+
+
+@dataclass(frozen=True)
+class Holes:
+    """Detected (or true) holes as parallel arrays, in full-frame pixel coordinates.
+
+    ``xy_px`` (N, 2) centres, ``radius_px`` (N,), ``score`` (N,) in [0, 1]; ``source`` names the
+    detector ("mser", "yolov7", "truth", ...).
+    """
+
+    xy_px: np.ndarray
+    radius_px: np.ndarray
+    score: np.ndarray
+    source: str = ""
+
+    def __post_init__(self) -> None:
+        n = self.xy_px.shape[0] if self.xy_px.ndim == 2 else -1
+        if self.xy_px.ndim != 2 or self.xy_px.shape[1] != 2:
+            raise ValueError(f"Holes.xy_px must have shape (N, 2), got {self.xy_px.shape}")
+        for name in ("radius_px", "score"):
+            arr = getattr(self, name)
+            if arr.shape != (n,):
+                raise ValueError(f"Holes.{name} must have shape ({n},), got {arr.shape}")
+
+    @classmethod
+    def empty(cls, source: str = "") -> "Holes":
+        return cls(np.zeros((0, 2), np.float32), np.zeros(0, np.float32), np.zeros(0, np.float32), source)
+
+    @classmethod
+    def from_circles(cls, circles: np.ndarray, source: str = "", score: np.ndarray | None = None) -> "Holes":
+        """From an (N, 3) array of x, y, r (pixels)."""
+        c = np.asarray(circles, np.float32).reshape(-1, 3)
+        s = np.ones(len(c), np.float32) if score is None else np.asarray(score, np.float32)
+        return cls(c[:, :2].copy(), c[:, 2].copy(), s, source)
+
+    def __len__(self) -> int:
+        return int(self.xy_px.shape[0])
+
+    def __getitem__(self, keep) -> "Holes":
+        return Holes(self.xy_px[keep], self.radius_px[keep], self.score[keep], self.source)
+
+    @property
+    def circles(self) -> np.ndarray:
+        """(N, 3) x, y, r."""
+        return np.column_stack([self.xy_px, self.radius_px]).astype(np.float32).reshape(-1, 3)
+
+
+@dataclass(frozen=True)
+class FrameResult:
+    """Everything one frame contributes to its tree's diagnosis.
+
+    ``usable`` False means the frame is kept with ``reason`` but not counted in the tree's hpa.
+    """
+
+    frame_id: str
+    tree_id: str
+    capture_time_s: float
+    usable: bool
+    reason: str | None
+    distance_m: float | None
+    trunk_width_px: float
+    trunk_height_px: float
+    area_m2: float
+    n_holes: int
+    hpa_per_m2: float | None
+    holes: Holes
+    detector: str
+    timings_ms: dict[str, float] = field(default_factory=dict)
+    pose: Pose | None = None
+
+
+@dataclass(frozen=True)
+class TreeDiagnosis:
+    """The per-tree verdict from all its frames (pooled holes over pooled area)."""
+
+    tree_id: str
+    images: int  # usable frames counted
+    frames_total: int
+    holes_total: int
+    area_m2: float
+    hpa_per_m2: float | None
+    p_healthy: float
+    p_infested: float
+    confidence: float  # CM = P(infested | evidence) in [0, 1]
+    state: TreeState
+    classifier: str
+    detector: str
+    position: Pose | None = None

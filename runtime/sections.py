@@ -1,0 +1,52 @@
+"""Config sections of the stages that have no module of their own yet.
+
+PLACEHOLDERS: each section moves next to the stage it configures (segmentation.py, quality.py,
+diagnosis.py, store.py, camera.py, mavlink link, spray, service) as that stage is written;
+``runtime/config.py`` then imports it from there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    intrinsics: Path = Path("calib/blackfly_s_25mm.yaml")
+
+
+@dataclass(frozen=True)
+class SegmentationConfig:
+    model: Path = Path("models/trunk-lraspp-mnv3.onnx")
+    threads: int = 2
+
+
+@dataclass(frozen=True)
+class QualityConfig:
+    max_distance_age_s: float = 0.5
+
+
+@dataclass(frozen=True)
+class ClassifierConfig:
+    kind: str = "poisson"
+
+
+@dataclass(frozen=True)
+class StoreConfig:
+    path: Path = Path("out/barkscan.sqlite")
+
+
+@dataclass(frozen=True)
+class LinkConfig:
+    url: str = "udpout:127.0.0.1:14550"
+
+
+@dataclass(frozen=True)
+class SprayConfig:
+    armed: bool = False
+
+
+@dataclass(frozen=True)
+class ServiceConfig:
+    notify: bool = True
