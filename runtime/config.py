@@ -33,6 +33,7 @@ PROJECT_ROOT = Path(__file__).resolve().parent.parent
 
 @dataclass(frozen=True)
 class Config:
+    intrinsics: Path = Path("calib/blackfly_s_25mm.yaml")
     camera: CameraConfig = field(default_factory=CameraConfig)
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
     holes: HolesConfig = field(default_factory=HolesConfig)

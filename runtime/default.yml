@@ -1,6 +1,5 @@
 # barkscan embedded default config. Paths are relative to the project root.
 # Every key is documented in the dataclass that owns its section (see runtime/config.py).
-camera:
-  intrinsics: calib/blackfly_s_25mm.yaml
+intrinsics: calib/blackfly_s_25mm.yaml
 holes:
   detector: mser

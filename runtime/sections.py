@@ -13,7 +13,7 @@ from pathlib import Path
 
 @dataclass(frozen=True)
 class CameraConfig:
-    intrinsics: Path = Path("calib/blackfly_s_25mm.yaml")
+    device_id: str | None = None
 
 
 @dataclass(frozen=True)

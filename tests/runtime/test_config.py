@@ -9,7 +9,7 @@ from runtime.errors import ConfigError
 def test_default_config_loads_and_resolves_paths(project_root):
     cfg = load_config(None)
     assert isinstance(cfg, Config)
-    assert cfg.camera.intrinsics == project_root / "calib" / "blackfly_s_25mm.yaml"
+    assert cfg.intrinsics == project_root / "calib" / "blackfly_s_25mm.yaml"
 
 
 def test_wrong_key_names_file_and_key(tmp_path):
