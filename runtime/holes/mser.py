@@ -1,11 +1,372 @@
-"""MSER hole detector (thesis ch. 4). PLACEHOLDER: owned by the MSER work."""
+"""MSER hole detector, as in thesis ch. 4, made fast for 5 MP frames.
+
+    RGB -> gray -> (crop to the trunk, resize to the working scale) -> CLAHE -> MSER (dark regions)
+        -> circularity filter -> (a) ring contrast, (b) histogram intersection, (c) dark ratio
+        -> nested duplicates merged -> detections outside the trunk mask dropped -> Holes
+
+Working scale: the expected hole radius in full-frame px comes from physics
+(``0.5 * 2.5 mm * fx / distance``); the crop is downsampled so that it becomes
+``target_radius_px`` (never upsampled), and MSER's area bounds are the areas of the accepted hole
+diameters (``hole_diameter_min_m`` .. ``hole_diameter_max_m``) at that scale.
+
+Speed: filter (c) keeps a region only if its mean is below ``dark_ratio x trunk mean``, so every
+region that can survive contains at least one pixel below that level. MSER therefore runs only in
+small windows around such "seed" pixels (dilated by the largest accepted hole diameter plus a
+margin), not on the whole trunk. Regions are local, so this gives the same regions as a
+whole-image MSER up to regions that would leave their window (far larger than any accepted hole).
+
+The detector touches no global OpenCV state: the entry point pins ``cv2.setNumThreads``.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import logging
+import math
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from ..errors import InputError
+from ..records import Holes, TrunkMask
+from .geometry import (
+    IPS_HOLE_DIAMETER_M,
+    WorkingScale,
+    choose_working_scale,
+    circularity_upper_bound,
+    inscribed_enclosing,
+    merge_nested,
+)
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
 class MserConfig:
-    clahe_clip_limit: float = 0.8
-    clahe_tile: int = 8
+    """Every threshold of the MSER hole detector (thesis ch. 4, ``config_real_data.yml``).
+
+    Pixel quantities are at the working scale unless the name says full-frame.
+    """
+
+    # working scale
+    target_radius_px: float = field(default=3.0, metadata={"min": 1.5, "max": 20.0})
+    nominal_hole_radius_px: float = field(default=3.6, metadata={"min": 0.5, "max": 200.0})  # full-frame, distance unknown
+    hole_diameter_min_m: float = field(default=0.0015, metadata={"min": 0.0001, "max": 0.02})
+    hole_diameter_max_m: float = field(default=0.0045, metadata={"min": 0.0001, "max": 0.05})
+    # CLAHE (thesis: clip limit 0.8, 8x8 tiles)
+    clahe_clip_limit: float = field(default=0.8, metadata={"min": 0.0, "max": 40.0})
+    clahe_tile: int = field(default=8, metadata={"min": 1, "max": 64})  # tiles across the FULL frame, each way
+    # MSER
+    delta: int = field(default=4, metadata={"min": 1, "max": 64})
+    min_area_px: int = field(default=5, metadata={"min": 1, "max": 10000})  # floor under the physics bound
+    max_area_px: int = field(default=2000, metadata={"min": 2, "max": 1000000})  # ceiling over it
+    max_variation: float = field(default=0.5, metadata={"min": 0.0, "max": 10.0})
+    min_diversity: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})
+    # circularity c = r_inscribed / r_enclosing
+    circularity_min: float = field(default=0.5, metadata={"min": 0.0, "max": 1.0})
+    # intensity filters
+    ring_inflation_px: float = field(default=3.0, metadata={"min": 1.0, "max": 100.0})  # thesis: 15 px at its scale
+    ring_contrast_min: float = field(default=30.0, metadata={"min": 0.0, "max": 255.0})  # mean_ring - mean_blob
+    hist_intersection_max: float = field(default=0.3, metadata={"min": 0.0, "max": 1.0})
+    dark_ratio: float = field(default=0.5, metadata={"min": 0.01, "max": 1.0})  # mean_blob < ratio * trunk mean
+    min_score: float = field(default=0.0, metadata={"min": 0.0, "max": 1.0})
+    # speed
+    threads: int = field(default=1, metadata={"min": 1, "max": 16})
+
+    def __post_init__(self) -> None:
+        if self.hole_diameter_min_m >= self.hole_diameter_max_m:
+            raise ValueError(
+                f"hole_diameter_min_m ({self.hole_diameter_min_m}) must be below hole_diameter_max_m "
+                f"({self.hole_diameter_max_m})"
+            )
+        if self.min_area_px >= self.max_area_px:
+            raise ValueError(f"min_area_px ({self.min_area_px}) must be below max_area_px ({self.max_area_px})")
+
+
+@dataclass(frozen=True)
+class _Work:
+    """The trunk crop at the working scale."""
+
+    gray: np.ndarray  # CLAHE'd, uint8
+    mask: np.ndarray  # uint8 0/1
+    origin_xy: tuple[int, int]  # full-frame position of the crop's top-left corner
+    scale: WorkingScale
+    factor_xy: tuple[float, float]  # working px per full-frame px, as resized (close to scale.scale)
+    trunk_mean: float
+
+
+class MserHoleDetector:
+    """``detector(rgb, trunk, hole_radius_px) -> Holes`` (source "mser", full-frame px)."""
+
+    source = "mser"
+
+    def __init__(self, config: MserConfig | None = None) -> None:
+        self.config = config or MserConfig()
+        self._threads = self.config.threads
+        self._pool = ThreadPoolExecutor(self._threads) if self._threads > 1 else None
+
+    def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
+        _check_inputs(rgb, trunk, hole_radius_px)
+        work = self._prepare(rgb, trunk, hole_radius_px)
+        if work is None:
+            return Holes.empty(self.source)
+        regions = self._regions(work)
+        holes = self._filter(work, regions)
+        return holes
+
+    # -- stages ---------------------------------------------------------------------------------
+
+    def _prepare(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None) -> _Work | None:
+        cfg = self.config
+        if trunk.empty or not trunk.mask.any():
+            return None
+        x0, y0, x1, y1 = _bbox(trunk)
+        if x1 <= x0 or y1 <= y0:
+            return None
+        r_full = cfg.nominal_hole_radius_px if hole_radius_px is None else float(hole_radius_px)
+        ws = choose_working_scale(
+            r_full, cfg.target_radius_px, (cfg.hole_diameter_min_m, cfg.hole_diameter_max_m), IPS_HOLE_DIAMETER_M
+        )
+        gray = cv2.cvtColor(np.ascontiguousarray(rgb[y0:y1, x0:x1]), cv2.COLOR_RGB2GRAY)
+        mask = trunk.mask[y0:y1, x0:x1].view(np.uint8)
+        if ws.scale < 1.0:
+            size = (max(1, round((x1 - x0) * ws.scale)), max(1, round((y1 - y0) * ws.scale)))
+            gray = cv2.resize(gray, size, interpolation=cv2.INTER_AREA)
+            mask = cv2.resize(mask, size, interpolation=cv2.INTER_NEAREST)
+        else:
+            mask = np.ascontiguousarray(mask)
+        factor = (gray.shape[1] / (x1 - x0), gray.shape[0] / (y1 - y0))
+        inside = mask.astype(bool)
+        if not inside.any():
+            return None
+        # keep the background out of CLAHE's tile histograms: fill it with the trunk's median
+        hist = cv2.calcHist([gray], [0], mask, [256], [0, 256]).ravel()
+        gray = gray.copy()
+        gray[~inside] = np.uint8(np.searchsorted(np.cumsum(hist), hist.sum() / 2))
+        # CLAHE tiles are 1/clahe_tile of the full frame each way (thesis: an 8x8 grid over the
+        # frame), so the clip limit acts the same whatever the crop size and the working scale
+        fh, fw = rgb.shape[:2]
+        grid = (max(1, round(cfg.clahe_tile * (x1 - x0) / fw)), max(1, round(cfg.clahe_tile * (y1 - y0) / fh)))
+        gray = cv2.createCLAHE(clipLimit=cfg.clahe_clip_limit, tileGridSize=grid).apply(gray)
+        return _Work(gray, mask, (x0, y0), ws, factor, float(cv2.mean(gray, mask)[0]))
+
+    def _mser(self, ws: WorkingScale) -> "cv2.MSER":
+        cfg = self.config
+        a_min = max(cfg.min_area_px, math.floor(ws.area_min_px))
+        a_max = min(cfg.max_area_px, max(a_min + 1, math.ceil(ws.area_max_px)))
+        mser = cv2.MSER_create(
+            delta=cfg.delta,
+            min_area=int(a_min),
+            max_area=int(a_max),
+            max_variation=cfg.max_variation,
+            min_diversity=cfg.min_diversity,
+        )
+        mser.setPass2Only(True)  # one pass over the inverted image: dark regions only
+        return mser
+
+    def _regions(self, work: _Work) -> list[tuple[tuple, int, int]]:
+        """MSER regions in windows around dark seeds: per window, (regions in window coords, x, y
+        of the window in the crop)."""
+        cfg = self.config
+        inv = 255 - work.gray
+        inv[work.mask == 0] = 0  # never part of a dark region before the very last level
+        seeds = ((work.gray < cfg.dark_ratio * work.trunk_mean) & (work.mask > 0)).view(np.uint8)
+        if not seeds.any():
+            return []
+        half = math.ceil(2 * work.scale.radius_max_px) + 2
+        grown = cv2.dilate(seeds, cv2.getStructuringElement(cv2.MORPH_RECT, (2 * half + 1, 2 * half + 1)))
+        n, _, stats, _ = cv2.connectedComponentsWithStats(grown, connectivity=8)
+        boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n)]
+
+        def run(part: list[tuple[int, int, int, int]]) -> list[tuple[tuple, int, int]]:
+            mser = self._mser(work.scale)
+            return [(mser.detectRegions(inv[y : y + h, x : x + w])[0], x, y) for x, y, w, h in part]
+
+        if self._pool is None or len(boxes) < 2 * self._threads:
+            found = run(boxes)
+        else:
+            found = [f for part in self._pool.map(run, [boxes[i :: self._threads] for i in range(self._threads)]) for f in part]
+        return [(regs, x, y) for regs, x, y in found if len(regs)]
+
+    def _filter(self, work: _Work, regions: list[tuple[tuple, int, int]]) -> Holes:
+        cfg = self.config
+        if not regions:
+            return Holes.empty(self.source)
+        t = _RegionTable.of(regions, work.gray)
+        dark_thr = cfg.dark_ratio * work.trunk_mean
+        # cheap, vectorised: (c) the dark ratio, and an upper bound of the circularity (never drops
+        # a region that the exact circularity filter would keep)
+        c_bound = circularity_upper_bound(t.area, t.extent)
+        ok = (t.mean < dark_thr) & (c_bound >= cfg.circularity_min)
+        cand = np.flatnonzero(ok)
+        order = [int(i) for i in cand[np.lexsort((t.mean[cand], -t.area[cand]))]]  # largest first
+        # exact filters, largest region first (of a nest, the largest that passes outlines the hole
+        # best; the smaller ones are its darker cores). One detection per nest: a region whose centre lies within an
+        # accepted detection (or it within the region) is its nested duplicate and is not judged; a
+        # region whose area is within (1 + min_diversity) of a nested region already rejected is
+        # that region's duplicate (MSER min_diversity; OpenCV ignores it for gray images).
+        done_xy = np.empty((len(order), 2))
+        done_r = np.empty(len(order))
+        done_area = np.empty(len(order))
+        done_ok = np.zeros(len(order), bool)
+        n_done = 0
+        found: list[tuple[float, float, float, float]] = []
+        for i in order:
+            if n_done:
+                d = np.hypot(done_xy[:n_done, 0] - t.cx[i], done_xy[:n_done, 1] - t.cy[i])
+                near = d <= np.maximum(done_r[:n_done], t.radius[i])
+                if near.any():
+                    ratio = np.maximum(done_area[:n_done], t.area[i]) / np.minimum(done_area[:n_done], t.area[i])
+                    if np.any(near & (done_ok[:n_done] | (ratio < 1.0 + cfg.min_diversity))):
+                        continue
+            row = self._judge(work, t, i, dark_thr)
+            done_xy[n_done] = t.cx[i], t.cy[i]
+            done_r[n_done], done_area[n_done] = t.radius[i], t.area[i]
+            done_ok[n_done] = row is not None and row[3] >= cfg.min_score
+            n_done += 1
+            if done_ok[n_done - 1]:
+                found.append(row)
+        if not found:
+            return Holes.empty(self.source)
+        arr = np.asarray(found, np.float64)
+        arr = arr[merge_nested(arr[:, :2], arr[:, 2], arr[:, 3])]
+        # back to full-frame pixels; drop what lies outside the trunk mask
+        arr = arr[work.mask[arr[:, 1].round().astype(int), arr[:, 0].round().astype(int)] > 0]
+        fx, fy = work.factor_xy
+        ox, oy = work.origin_xy
+        xy = np.column_stack([(arr[:, 0] + 0.5) / fx - 0.5 + ox, (arr[:, 1] + 0.5) / fy - 0.5 + oy])
+        r = arr[:, 2] * 2 / (fx + fy)
+        return Holes(xy.astype(np.float32), r.astype(np.float32), arr[:, 3].astype(np.float32), self.source)
+
+    def _judge(self, work: _Work, t: "_RegionTable", i: int, dark_thr: float):
+        """Circularity and intensity filters (a), (b) for region ``i``; (x, y, r, score) in working
+        px of the crop, or None when it fails."""
+        cfg = self.config
+        xy = t.points(i)
+        gh, gw = work.gray.shape
+        x0, y0, x1, y1 = (int(v) for v in t.bbox[i])
+        pad = int(math.ceil(cfg.ring_inflation_px + t.semi_axes[i].max())) + 2
+        px0, py0, px1, py1 = max(0, x0 - pad), max(0, y0 - pad), min(gw, x1 + pad + 1), min(gh, y1 + pad + 1)
+        lx, ly = xy[:, 0] - px0, xy[:, 1] - py0
+        blob = np.zeros((py1 - py0 + 2, px1 - px0 + 2), np.uint8)  # +1 px border for the distance map
+        blob[ly + 1, lx + 1] = 1
+        r_in, r_enc = inscribed_enclosing(blob, xy)
+        c = r_in / r_enc
+        if c < cfg.circularity_min:
+            return None
+        # (a) ring: the blob's ellipse inflated by ring_inflation_px, minus the blob, inside the trunk
+        ring = np.zeros((py1 - py0, px1 - px0), np.uint8)
+        f = 16  # 4 bits of sub-pixel precision
+        a, b = t.semi_axes[i] + cfg.ring_inflation_px
+        centre = (round((t.cx[i] - px0) * f), round((t.cy[i] - py0) * f))
+        cv2.ellipse(ring, centre, (round(a * f), round(b * f)), float(t.angle_deg[i]), 0, 360, 1, -1, cv2.LINE_8, 4)
+        ring[ly, lx] = 0
+        ring &= work.mask[py0:py1, px0:px1]
+        ring_vals = work.gray[py0:py1, px0:px1][ring.view(bool)]
+        if ring_vals.size == 0:
+            return None
+        mean_blob = float(t.mean[i])
+        mean_ring = float(ring_vals.mean())
+        contrast = mean_ring - mean_blob
+        if contrast <= cfg.ring_contrast_min:
+            return None
+        # (b) histogram intersection sum min(I, O) / sum O, both histograms normalised to 1
+        blob_vals = t.values(i)
+        h_in = np.bincount(blob_vals, minlength=256) * (1.0 / blob_vals.size)
+        h_out = np.bincount(ring_vals, minlength=256) * (1.0 / ring_vals.size)
+        inter = float(np.minimum(h_in, h_out).sum())
+        if inter >= cfg.hist_intersection_max:
+            return None
+        margins = (
+            (c - cfg.circularity_min) / max(1e-6, 1.0 - cfg.circularity_min),
+            (contrast - cfg.ring_contrast_min) / max(1e-6, mean_ring - cfg.ring_contrast_min),
+            (cfg.hist_intersection_max - inter) / max(1e-6, cfg.hist_intersection_max),
+            (dark_thr - mean_blob) / max(1e-6, dark_thr),
+        )
+        score = min(1.0, max(0.0, sum(min(1.0, max(0.0, m)) for m in margins) / 4))
+        return float(t.cx[i]), float(t.cy[i]), float(t.radius[i]), score
+
+
+@dataclass(frozen=True)
+class _RegionTable:
+    """Per-region statistics of all MSER regions at once (parallel arrays, working px)."""
+
+    pts: np.ndarray  # all regions' (x, y), concatenated
+    vals: np.ndarray  # gray value of each point
+    start: np.ndarray
+    area: np.ndarray
+    mean: np.ndarray
+    cx: np.ndarray
+    cy: np.ndarray
+    bbox: np.ndarray  # (N, 4) x0, y0, x1, y1 inclusive
+    semi_axes: np.ndarray  # (N, 2) of the moment ellipse (a filled ellipse with the same 2nd moments)
+    angle_deg: np.ndarray
+    radius: np.ndarray  # equivalent radius sqrt(area / pi)
+
+    @classmethod
+    def of(cls, windows: list[tuple[tuple, int, int]], gray: np.ndarray) -> "_RegionTable":
+        """From (regions in window coords, x, y of the window) per window."""
+        regions = [r for regs, _, _ in windows for r in regs]
+        area = np.fromiter((len(r) for r in regions), np.int64, len(regions))
+        start = np.concatenate([[0], np.cumsum(area)[:-1]])
+        per_window = np.fromiter((sum(len(r) for r in regs) for regs, _, _ in windows), np.int64, len(windows))
+        offset = np.repeat(np.array([(x, y) for _, x, y in windows], np.int32), per_window, axis=0)
+        pts = np.concatenate(regions).reshape(-1, 2) + offset
+        vals = gray[pts[:, 1], pts[:, 0]]
+        x, y = pts[:, 0].astype(np.float64), pts[:, 1].astype(np.float64)
+        sums = lambda v: np.add.reduceat(v, start)  # noqa: E731
+        cx, cy = sums(x) / area, sums(y) / area
+        sxx = sums(x * x) / area - cx * cx + 1 / 12  # + pixel extent
+        syy = sums(y * y) / area - cy * cy + 1 / 12
+        sxy = sums(x * y) / area - cx * cy
+        half_diff = np.sqrt(((sxx - syy) / 2) ** 2 + sxy**2)
+        lam1, lam2 = (sxx + syy) / 2 + half_diff, np.maximum((sxx + syy) / 2 - half_diff, 1 / 12)
+        bbox = np.column_stack([
+            np.minimum.reduceat(pts[:, 0], start), np.minimum.reduceat(pts[:, 1], start),
+            np.maximum.reduceat(pts[:, 0], start), np.maximum.reduceat(pts[:, 1], start),
+        ])
+        return cls(
+            pts, vals, start, area, sums(vals.astype(np.float64)) / area, cx, cy, bbox,
+            np.column_stack([2 * np.sqrt(lam1), 2 * np.sqrt(lam2)]),
+            np.degrees(0.5 * np.arctan2(2 * sxy, sxx - syy)),
+            np.sqrt(area / math.pi),
+        )
+
+    @property
+    def extent(self) -> np.ndarray:
+        """Largest side of each region's pixel-centre bbox (max - min)."""
+        return np.maximum(self.bbox[:, 2] - self.bbox[:, 0], self.bbox[:, 3] - self.bbox[:, 1])
+
+
+    def points(self, i: int) -> np.ndarray:
+        return self.pts[self.start[i] : self.start[i] + self.area[i]]
+
+    def values(self, i: int) -> np.ndarray:
+        return self.vals[self.start[i] : self.start[i] + self.area[i]]
+
+
+def _bbox(trunk: TrunkMask) -> tuple[int, int, int, int]:
+    """The trunk's bbox (x0, y0, x1, y1 exclusive) grown by 1 px and clipped to the image; from the
+    mask when the record's bbox is unset."""
+    h, w = trunk.mask.shape
+    x0, y0, x1, y1 = (int(v) for v in trunk.bbox_xyxy)
+    if x1 <= x0 or y1 <= y0:
+        ys, xs = np.nonzero(trunk.mask)
+        x0, y0, x1, y1 = int(xs.min()), int(ys.min()), int(xs.max()) + 1, int(ys.max()) + 1
+    return max(0, x0 - 1), max(0, y0 - 1), min(w, x1 + 1), min(h, y1 + 1)  # +-1: either bbox convention
+
+
+def _check_inputs(rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None) -> None:
+    if not isinstance(rgb, np.ndarray) or rgb.ndim != 3 or rgb.shape[2] != 3:
+        shape = getattr(rgb, "shape", type(rgb).__name__)
+        raise InputError(f"MSER hole detector: image must be an HxWx3 RGB array, got shape {shape}")
+    if rgb.dtype != np.uint8:
+        raise InputError(f"MSER hole detector: image must be uint8, got {rgb.dtype}")
+    if trunk.mask.shape != rgb.shape[:2]:
+        raise InputError(
+            f"MSER hole detector: trunk mask is {trunk.mask.shape[1]}x{trunk.mask.shape[0]} px but the "
+            f"image is {rgb.shape[1]}x{rgb.shape[0]} px"
+        )
+    if hole_radius_px is not None and not (math.isfinite(hole_radius_px) and hole_radius_px > 0):
+        raise InputError(f"MSER hole detector: hole_radius_px must be a positive number, got {hole_radius_px}")
