@@ -15,6 +15,7 @@ import yaml
 
 from .configschema import build
 from .errors import ConfigError
+from .frames import FramesConfig
 from .holes.config import HolesConfig
 from .sections import (
     CameraConfig,
@@ -35,6 +36,7 @@ PROJECT_ROOT = Path(__file__).resolve().parent.parent
 class Config:
     intrinsics: Path = Path("calib/blackfly_s_25mm.yaml")
     camera: CameraConfig = field(default_factory=CameraConfig)
+    frames: FramesConfig = field(default_factory=FramesConfig)
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
     holes: HolesConfig = field(default_factory=HolesConfig)
     quality: QualityConfig = field(default_factory=QualityConfig)

@@ -198,6 +198,7 @@ class FrameResult:
     detector: str
     timings_ms: dict[str, float] = field(default_factory=dict)
     pose: Pose | None = None
+    trunk_bbox_xyxy: tuple[int, int, int, int] | None = None  # the trunk's box in the frame (report crops)
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from .diagnosis import ClassifierConfig  # noqa: F401  (moved next to its stage)
+from .quality import QualityConfig  # noqa: F401
+from .store import StoreConfig  # noqa: F401
+
 
 @dataclass(frozen=True)
 class CameraConfig:
@@ -20,21 +24,6 @@ class CameraConfig:
 class SegmentationConfig:
     model: Path = Path("models/trunk-lraspp-mnv3.onnx")
     threads: int = 2
-
-
-@dataclass(frozen=True)
-class QualityConfig:
-    max_distance_age_s: float = 0.5
-
-
-@dataclass(frozen=True)
-class ClassifierConfig:
-    kind: str = "poisson"
-
-
-@dataclass(frozen=True)
-class StoreConfig:
-    path: Path = Path("out/barkscan.sqlite")
 
 
 @dataclass(frozen=True)

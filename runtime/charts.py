@@ -1,0 +1,185 @@
+"""Small charts drawn with OpenCV (matplotlib is not a runtime dependency): the classifier
+calibration plot (thesis Fig. 5.1: hpa histograms of healthy and infested trees with the
+fitted densities) and a reliability diagram. Charts are BGR uint8 images; ``png_bytes`` encodes.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+GREEN = (60, 160, 40)
+RED = (40, 40, 200)
+BLUE = (180, 110, 30)
+GREY = (150, 150, 150)
+BLACK = (20, 20, 20)
+FONT = cv2.FONT_HERSHEY_SIMPLEX
+
+
+@dataclass(frozen=True)
+class Series:
+    label: str
+    x: np.ndarray
+    y: np.ndarray
+    color: tuple[int, int, int]
+    dashed: bool = False
+
+
+@dataclass(frozen=True)
+class Histogram:
+    label: str
+    values: np.ndarray
+    color: tuple[int, int, int]
+
+
+@dataclass(frozen=True)
+class Marks:
+    """Vertical ticks at x (e.g. this run's trees), one colour each."""
+
+    x: np.ndarray
+    colors: Sequence[tuple[int, int, int]]
+
+
+def _nice_ticks(lo: float, hi: float, n: int = 5) -> list[float]:
+    span = max(hi - lo, 1e-9)
+    step = 10 ** math.floor(math.log10(span / n))
+    for m in (1, 2, 5, 10):
+        if span / (step * m) <= n:
+            step *= m
+            break
+    start = math.ceil(lo / step) * step
+    return [start + i * step for i in range(int((hi - start) / step + 1e-9) + 1)]
+
+
+def chart(title: str, xlabel: str, ylabel: str, x_range: tuple[float, float], series: Sequence[Series] = (),
+          hists: Sequence[Histogram] = (), marks: Marks | None = None, bins: int = 20,
+          y_range: tuple[float, float] | None = None, size: tuple[int, int] = (720, 420),
+          diagonal: bool = False) -> np.ndarray:
+    w, h = size
+    left, right, top, bottom = 70, 20, 40, 55
+    img = np.full((h, w, 3), 255, np.uint8)
+    x0, x1 = x_range
+    edges = np.linspace(x0, x1, bins + 1)
+    dens = []
+    for hg in hists:
+        v = np.clip(np.asarray(hg.values, float), x0, x1)
+        cnt, _ = np.histogram(v, edges)
+        dens.append(cnt / max(1, cnt.sum()) / (edges[1] - edges[0]))
+    ymax = max([float(d.max()) for d in dens if d.size] + [float(np.nanmax(s.y)) for s in series if s.y.size] + [1e-9])
+    y0, y1 = y_range if y_range is not None else (0.0, ymax * 1.1)
+
+    def px(x, y):
+        u = left + (np.asarray(x, float) - x0) / max(x1 - x0, 1e-12) * (w - left - right)
+        v = h - bottom - (np.clip(np.asarray(y, float), y0, y1) - y0) / max(y1 - y0, 1e-12) * (h - top - bottom)
+        return u, v
+
+    for k, (hg, d) in enumerate(zip(hists, dens)):
+        overlay = img.copy()
+        for i, val in enumerate(d):
+            if val <= 0:
+                continue
+            ua, va = px(edges[i], val)
+            ub, vb = px(edges[i + 1], y0)
+            cv2.rectangle(overlay, (int(ua) + 1, int(va)), (int(ub) - 1, int(vb)), hg.color, -1)
+        img = cv2.addWeighted(overlay, 0.35, img, 0.65, 0)
+    if diagonal:
+        ua, va = px([x0, x1], [y0, y1])
+        cv2.line(img, (int(ua[0]), int(va[0])), (int(ua[1]), int(va[1])), GREY, 1, cv2.LINE_AA)
+    for s in series:
+        u, v = px(s.x, s.y)
+        pts = np.stack([u, v], 1).astype(np.int32)
+        if s.dashed:
+            for a in range(0, len(pts) - 1, 2):
+                cv2.line(img, tuple(map(int, pts[a])), tuple(map(int, pts[a + 1])), s.color, 2, cv2.LINE_AA)
+            for p in pts:
+                cv2.circle(img, tuple(map(int, p)), 4, s.color, -1, cv2.LINE_AA)
+        else:
+            cv2.polylines(img, [pts], False, s.color, 2, cv2.LINE_AA)
+    if marks is not None:
+        for x, c in zip(marks.x, marks.colors):
+            u, _ = px(min(max(x, x0), x1), y0)
+            cv2.line(img, (int(u), h - bottom), (int(u), h - bottom - 18), c, 2)
+    # axes, ticks, labels
+    cv2.rectangle(img, (left, top), (w - right, h - bottom), BLACK, 1)
+    for t in _nice_ticks(x0, x1):
+        u, _ = px(t, y0)
+        cv2.line(img, (int(u), h - bottom), (int(u), h - bottom + 5), BLACK, 1)
+        cv2.putText(img, f"{t:g}", (int(u) - 12, h - bottom + 20), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
+    for t in _nice_ticks(y0, y1):
+        _, v = px(x0, t)
+        cv2.line(img, (left - 5, int(v)), (left, int(v)), BLACK, 1)
+        cv2.putText(img, f"{t:.3g}", (5, int(v) + 4), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
+    cv2.putText(img, xlabel, (left + 5, h - 12), FONT, 0.45, BLACK, 1, cv2.LINE_AA)
+    cv2.putText(img, ylabel, (5, top - 10), FONT, 0.45, BLACK, 1, cv2.LINE_AA)
+    cv2.putText(img, title, (left + 120, 22), FONT, 0.5, BLACK, 1, cv2.LINE_AA)
+    legend = [(hg.label, hg.color) for hg in hists] + [(s.label, s.color) for s in series]
+    for k, (label, color) in enumerate(legend):
+        y = top + 18 + 18 * k
+        cv2.rectangle(img, (w - right - 230, y - 9), (w - right - 216, y + 1), color, -1)
+        cv2.putText(img, label, (w - right - 210, y), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
+    return img
+
+
+def png_bytes(img: np.ndarray) -> bytes:
+    ok, buf = cv2.imencode(".png", img)
+    if not ok:
+        raise ValueError("PNG encoding failed")
+    return buf.tobytes()
+
+
+def classifier_plot(fits: dict, trees: Sequence[dict], marks: Marks | None = None, title: str = "") -> np.ndarray:
+    """Thesis Fig. 5.1: normalised hpa histograms of the healthy and infested training trees with
+    the fitted folded-normal pdfs (solid) and the poisson-gamma rate densities (dotted).
+
+    ``fits`` is one detector's entry of calib/classifier.yaml; ``trees`` its training trees
+    (dicts with ``state`` and ``hpa_per_m2``)."""
+    from scipy import stats
+
+    hpa_h = np.array([t["hpa_per_m2"] for t in trees if t.get("state") == "healthy" and t.get("hpa_per_m2") is not None])
+    hpa_i = np.array([t["hpa_per_m2"] for t in trees if t.get("state") == "infested" and t.get("hpa_per_m2") is not None])
+    top = max([1.0] + list(hpa_h) + list(hpa_i) + ([float(np.max(marks.x))] if marks is not None and len(marks.x) else []))
+    x1 = float(top) * 1.15
+    x = np.linspace(0.0, x1, 300)
+    series = []
+    fn = fits.get("folded-normal") or {}
+    pg = fits.get("poisson-gamma") or {}
+    for cls, color in (("healthy", GREEN), ("infested", RED)):
+        if cls in fn:
+            p = fn[cls]
+            series.append(Series(f"{cls}: folded normal", x, stats.foldnorm.pdf(x, p["c"], loc=p["loc"], scale=p["scale"]), color))
+        if cls in pg:
+            p = pg[cls]
+            series.append(Series(f"{cls}: gamma rate", x[::6], stats.gamma.pdf(x[::6], p["shape"], scale=1.0 / p["rate_m2"]),
+                                 color, dashed=True))
+    hists = [Histogram(f"healthy trees ({len(hpa_h)})", hpa_h, GREEN), Histogram(f"infested trees ({len(hpa_i)})", hpa_i, RED)]
+    ys = [float(np.max(s.y[np.isfinite(s.y)])) for s in series if np.isfinite(s.y).any()]
+    ymax = min(max(ys + [1e-6]), 50 * (max(ys) if ys else 1.0))
+    edges = np.linspace(0, x1, 21)
+    for v in (hpa_h, hpa_i):
+        if v.size:
+            cnt, _ = np.histogram(np.clip(v, 0, x1), edges)
+            ymax = max(ymax, float((cnt / cnt.sum() / (edges[1] - edges[0])).max()))
+    return chart(title or "holes per area of training trees", "holes per m2 of bark", "density", (0.0, x1),
+                 series, hists, marks, bins=20, y_range=(0.0, ymax * 1.1))
+
+
+def reliability_plot(rows: Sequence[tuple[str, np.ndarray, np.ndarray, tuple[int, int, int]]], bins: int = 5) -> np.ndarray:
+    """Reliability diagram: per model (label, predicted CM, outcome 0/1, colour), observed
+    frequency of infested per CM bin against the bin's mean CM."""
+    series = []
+    for label, p, y, color in rows:
+        p, y = np.asarray(p, float), np.asarray(y, float)
+        idx = np.minimum((p * bins).astype(int), bins - 1)
+        mx, my = [], []
+        for b in range(bins):
+            sel = idx == b
+            if sel.any():
+                mx.append(p[sel].mean())
+                my.append(y[sel].mean())
+        series.append(Series(label, np.array(mx), np.array(my), color, dashed=True))
+    return chart("reliability on held-out trees", "predicted CM", "observed infested", (0.0, 1.0), series,
+                 y_range=(0.0, 1.0), diagonal=True)

@@ -1,0 +1,251 @@
+"""Tree classifiers: the evidence of one tree (holes, bark area) -> P(infested), CM, state.
+
+Two models, both fitted by ``calib/fit_classifier.py`` from labelled trees and stored in one
+YAML (``calib/classifier.yaml``), one fit per hole detector:
+
+* ``folded-normal`` (thesis ch. 5): folded-normal pdfs fitted to the holes-per-area (hpa) of
+  healthy and of infested training trees; p_h, p_i are the pdfs at the tree's hpa and
+  CM = p_i / (p_i + p_h). It ignores how much bark was seen: 0 holes on 0.05 m2 and on 2 m2 give
+  the same hpa (0) and the same CM.
+* ``poisson-gamma`` (default): the tree's pooled hole count N on bark area A is Poisson(lambda*A);
+  the rate lambda (holes/m2, true holes times recall plus the detector's false positives on
+  bark) varies between trees of a class as Gamma(shape, rate). The marginal of N is negative
+  binomial, p_c = P(N | A, class c); CM = P(infested | N, A) by Bayes with ``prior_infested``.
+  Little bark seen gives likelihoods close to each other, so CM stays near the prior: unknown.
+  The healthy class' rate *is* the detector's false-positive rate on healthy bark, so a stray
+  detection on a large healthy trunk is expected and does not flip the verdict.
+
+State: infested if CM >= cm_infested; healthy if CM <= cm_healthy and the tree has at least
+``min_images`` usable frames and ``min_area_m2`` of bark; otherwise unknown.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal, Protocol
+
+import numpy as np
+import yaml
+from scipy import special, stats
+
+from .errors import ConfigError
+from .records import TreeDiagnosis
+from .tree import TreeEvidence
+
+CALIBRATION_FORMAT = "barkscan-classifier"
+KINDS = ("poisson-gamma", "folded-normal")
+
+
+@dataclass(frozen=True)
+class ClassifierConfig:
+    kind: Literal["poisson-gamma", "folded-normal"] = "poisson-gamma"
+    calibration: Path = Path("calib/classifier.yaml")
+    cm_infested: float = field(default=0.8, metadata={"min": 0.5, "max": 1.0})
+    cm_healthy: float = field(default=0.2, metadata={"min": 0.0, "max": 0.5})
+    prior_infested: float = field(default=0.5, metadata={"min": 1e-6, "max": 1 - 1e-6})
+    min_images: int = field(default=1, metadata={"min": 0})  # usable frames needed to call a tree healthy
+    min_area_m2: float = field(default=0.1, metadata={"min": 0.0})  # bark needed to call a tree healthy
+
+
+@dataclass(frozen=True)
+class Verdict:
+    p_healthy: float
+    p_infested: float
+    confidence: float
+
+
+class Classifier(Protocol):
+    name: str
+
+    def __call__(self, ev: TreeEvidence) -> Verdict: ...
+
+
+def _posterior(log_h: float, log_i: float, prior_infested: float) -> float:
+    a = log_i + math.log(prior_infested)
+    b = log_h + math.log(1.0 - prior_infested)
+    if a == -math.inf and b == -math.inf:
+        return prior_infested
+    return float(special.expit(a - b))
+
+
+@dataclass(frozen=True)
+class FoldedNormal:
+    """scipy.stats.foldnorm(c, loc, scale) of a class' hpa."""
+
+    c: float
+    loc: float
+    scale: float
+
+    def logpdf(self, hpa: float) -> float:
+        return float(stats.foldnorm.logpdf(hpa, self.c, loc=self.loc, scale=self.scale))
+
+    @classmethod
+    def fit(cls, hpa: np.ndarray, min_scale: float = 0.05) -> "FoldedNormal":
+        """Maximum-likelihood fit; degenerate samples (all equal, e.g. every healthy tree at 0)
+        get a folded normal at their value with ``min_scale`` spread."""
+        x = np.asarray(hpa, float)
+        if x.size == 0:
+            raise ValueError("no trees to fit")
+        if x.size < 3 or np.ptp(x) < 1e-9:
+            return cls(0.0, float(x.min()) if x.size else 0.0, max(min_scale, float(x.std())))
+        c, loc, scale = stats.foldnorm.fit(x)
+        return cls(float(c), float(loc), max(min_scale, float(scale)))
+
+
+@dataclass(frozen=True)
+class GammaRate:
+    """Gamma(shape, rate) over a class' hole rate lambda in holes/m2 (mean shape/rate)."""
+
+    shape: float
+    rate_m2: float  # Gamma rate parameter, in m2 (1 / (holes/m2))
+
+    @property
+    def mean_per_m2(self) -> float:
+        return self.shape / self.rate_m2
+
+    def logpmf(self, n: int, area_m2: float) -> float:
+        """log P(N=n | area) of the negative-binomial marginal."""
+        a, b = self.shape, self.rate_m2
+        if area_m2 <= 0:
+            return 0.0 if n == 0 else -math.inf
+        return float(special.gammaln(n + a) - special.gammaln(a) - special.gammaln(n + 1)
+                     + a * (math.log(b) - math.log(b + area_m2)) + n * (math.log(area_m2) - math.log(b + area_m2)))
+
+    @classmethod
+    def fit(cls, counts: np.ndarray, areas: np.ndarray, pseudo_holes: float = 0.5) -> "GammaRate":
+        """Maximum likelihood over trees (count, area), with ``pseudo_holes`` spread over the
+        class' total area as a floor, so that a class never seen with a hole (a perfect detector
+        on healthy bark) still allows a small false-positive rate instead of rate 0."""
+        from scipy import optimize
+
+        n = np.asarray(counts, float)
+        a = np.asarray(areas, float)
+        keep = a > 0
+        n, a = n[keep], a[keep]
+        if n.size == 0:
+            raise ValueError("no trees with bark area to fit")
+        n_fit = np.append(n, pseudo_holes)
+        a_fit = np.append(a, a.sum())
+
+        def nll(theta):
+            sh, rt = np.exp(theta)
+            ll = (special.gammaln(n_fit + sh) - special.gammaln(sh) - special.gammaln(n_fit + 1)
+                  + sh * (np.log(rt) - np.log(rt + a_fit)) + n_fit * (np.log(a_fit) - np.log(rt + a_fit)))
+            return -float(ll.sum())
+
+        mean = max(n_fit.sum() / a_fit.sum(), 1e-6)
+        best = None
+        for sh0 in (0.5, 2.0, 10.0):
+            res = optimize.minimize(nll, x0=np.log([sh0, sh0 / mean]), method="L-BFGS-B",
+                                    bounds=[(math.log(0.05), math.log(1e4)), (math.log(1e-8), math.log(1e8))])
+            if best is None or res.fun < best.fun:
+                best = res
+        sh, rt = np.exp(best.x)
+        return cls(float(sh), float(rt))
+
+
+@dataclass(frozen=True)
+class FoldedNormalClassifier:
+    healthy: FoldedNormal
+    infested: FoldedNormal
+    prior_infested: float = 0.5
+    name: str = "folded-normal"
+
+    def __call__(self, ev: TreeEvidence) -> Verdict:
+        if ev.hpa_per_m2 is None:
+            return Verdict(0.0, 0.0, self.prior_infested)
+        lh, li = self.healthy.logpdf(ev.hpa_per_m2), self.infested.logpdf(ev.hpa_per_m2)
+        return Verdict(math.exp(lh), math.exp(li), _posterior(lh, li, self.prior_infested))
+
+
+@dataclass(frozen=True)
+class PoissonGammaClassifier:
+    healthy: GammaRate
+    infested: GammaRate
+    prior_infested: float = 0.5
+    name: str = "poisson-gamma"
+
+    def __call__(self, ev: TreeEvidence) -> Verdict:
+        lh = self.healthy.logpmf(ev.holes_total, ev.area_m2)
+        li = self.infested.logpmf(ev.holes_total, ev.area_m2)
+        return Verdict(math.exp(lh), math.exp(li), _posterior(lh, li, self.prior_infested))
+
+
+def state_of(cm: float, ev: TreeEvidence, cfg: ClassifierConfig) -> str:
+    if cm >= cfg.cm_infested:
+        return "infested"
+    if cm <= cfg.cm_healthy and ev.images >= max(1, cfg.min_images) and ev.area_m2 >= cfg.min_area_m2:
+        return "healthy"
+    return "unknown"
+
+
+def diagnose(ev: TreeEvidence, classifier: Classifier, cfg: ClassifierConfig) -> TreeDiagnosis:
+    v = classifier(ev)
+    return TreeDiagnosis(
+        tree_id=ev.tree_id,
+        images=ev.images,
+        frames_total=ev.frames_total,
+        holes_total=ev.holes_total,
+        area_m2=ev.area_m2,
+        hpa_per_m2=ev.hpa_per_m2,
+        p_healthy=v.p_healthy,
+        p_infested=v.p_infested,
+        confidence=v.confidence,
+        state=state_of(v.confidence, ev, cfg),  # type: ignore[arg-type]
+        classifier=classifier.name,
+        detector=ev.detector,
+        position=ev.position,
+    )
+
+
+# ----------------------------------------------------------------------------- calibration file
+
+
+def fits_to_plain(folded: tuple[FoldedNormal, FoldedNormal], gamma: tuple[GammaRate, GammaRate]) -> dict:
+    h, i = folded
+    gh, gi = gamma
+    return {
+        "folded-normal": {"healthy": {"c": h.c, "loc": h.loc, "scale": h.scale},
+                          "infested": {"c": i.c, "loc": i.loc, "scale": i.scale}},
+        "poisson-gamma": {"healthy": {"shape": gh.shape, "rate_m2": gh.rate_m2, "mean_per_m2": gh.mean_per_m2},
+                          "infested": {"shape": gi.shape, "rate_m2": gi.rate_m2, "mean_per_m2": gi.mean_per_m2}},
+    }
+
+
+def _num(d: dict, key: str, where: str) -> float:
+    v = d.get(key) if isinstance(d, dict) else None
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise ConfigError(f"{where}.{key}: expected a number, got {v!r}")
+    return float(v)
+
+
+def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
+    """The configured classifier with its fit for ``detector`` from ``cfg.calibration``."""
+    path = os.fspath(cfg.calibration)
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError as err:
+        raise ConfigError(f"{path}: classifier calibration not found (fit one: barkscan calib classifier)") from err
+    except (OSError, yaml.YAMLError) as err:
+        raise ConfigError(f"{path}: classifier calibration unreadable ({err})") from err
+    if not isinstance(data, dict) or data.get("format") != CALIBRATION_FORMAT:
+        raise ConfigError(f"{path}: not a classifier calibration (format must be {CALIBRATION_FORMAT!r})")
+    fits = (data.get("detectors") or {}).get(detector)
+    if not isinstance(fits, dict):
+        have = ", ".join(sorted(data.get("detectors") or {})) or "none"
+        raise ConfigError(f"{path}: detectors.{detector}: no fit for this detector (have: {have}); "
+                          f"fit one with barkscan calib classifier --detector {detector}")
+    where = f"{path}: detectors.{detector}.{cfg.kind}"
+    model = fits.get(cfg.kind)
+    if not isinstance(model, dict):
+        raise ConfigError(f"{where}: missing; allowed kinds: {', '.join(KINDS)}")
+    if cfg.kind == "folded-normal":
+        h, i = (FoldedNormal(_num(model.get(k), "c", f"{where}.{k}"), _num(model.get(k), "loc", f"{where}.{k}"),
+                             _num(model.get(k), "scale", f"{where}.{k}")) for k in ("healthy", "infested"))
+        return FoldedNormalClassifier(h, i, cfg.prior_infested)
+    h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}"), _num(model.get(k), "rate_m2", f"{where}.{k}"))
+            for k in ("healthy", "infested"))
+    return PoissonGammaClassifier(h, i, cfg.prior_infested)

@@ -1,0 +1,106 @@
+"""Frame quality gates: distance (present, fresh, in range, holes resolvable), trunk present,
+exposure (clipped highlights, too dark) and motion blur.
+
+A frame that fails a gate is kept with the reason and not counted in its tree's holes per
+area; a failed gate is never an exception. The measures are computed on the trunk pixels only
+(the background is irrelevant to whether holes on the bark can be seen).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from .area import expected_hole_radius_px
+from .records import Frame, Intrinsics, TrunkMask
+
+
+@dataclass(frozen=True)
+class QualityConfig:
+    """Gates a frame must pass to count. Fractions are of the trunk's pixels; levels are 0-255."""
+
+    max_distance_age_s: float = field(default=0.5, metadata={"min": 0.0})  # older LiDAR reading = stale
+    min_distance_m: float = field(default=0.3, metadata={"min": 0.0})
+    max_distance_m: float = field(default=8.0, metadata={"min": 0.0})
+    hole_diameter_m: float = field(default=2.5e-3, metadata={"min": 1e-4, "max": 0.05})  # Ips typographus
+    min_hole_radius_px: float = field(default=1.0, metadata={"min": 0.0})  # holes smaller cannot be seen
+    min_trunk_coverage: float = field(default=0.02, metadata={"min": 0.0, "max": 1.0})  # of the frame
+    min_trunk_width_px: float = field(default=16.0, metadata={"min": 0.0})
+    clip_level: int = field(default=250, metadata={"min": 1, "max": 255})
+    max_clipped_fraction: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
+    min_mean_level: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})
+    min_sharpness: float = field(default=0.0, metadata={"min": 0.0})  # 0 disables the blur gate
+    sample_width_px: int = field(default=512, metadata={"min": 32})  # exposure/blur measured at this width
+
+
+@dataclass(frozen=True)
+class ExposureStats:
+    clipped_fraction: float
+    mean_level: float
+    sharpness: float
+
+
+def check_distance(frame: Frame, cfg: QualityConfig, intr: Intrinsics) -> str | None:
+    """The reason the frame's distance cannot be used, or None."""
+    d = frame.distance_m
+    if d is None or not math.isfinite(d):
+        return "no distance for this frame (no LiDAR reading, sidecar row or fixed distance)"
+    if frame.distance_age_s is not None and frame.distance_age_s > cfg.max_distance_age_s:
+        return f"stale distance: {frame.distance_age_s:.2f} s old (max {cfg.max_distance_age_s:g} s)"
+    if not cfg.min_distance_m <= d <= cfg.max_distance_m:
+        return f"distance {d:.2f} m outside {cfg.min_distance_m:g}-{cfg.max_distance_m:g} m"
+    r = expected_hole_radius_px(d, intr, cfg.hole_diameter_m)
+    if r < cfg.min_hole_radius_px:
+        return f"holes unresolvable: expected radius {r:.2f} px < {cfg.min_hole_radius_px:g} px at {d:.2f} m"
+    return None
+
+
+def check_trunk(trunk: TrunkMask, cfg: QualityConfig) -> str | None:
+    if trunk.empty or not trunk.mask.any():
+        return "no trunk found"
+    if trunk.coverage < cfg.min_trunk_coverage:
+        return f"trunk covers {trunk.coverage:.1%} of the frame (min {cfg.min_trunk_coverage:.1%})"
+    if trunk.width_px < cfg.min_trunk_width_px:
+        return f"trunk only {trunk.width_px:.0f} px wide (min {cfg.min_trunk_width_px:g} px)"
+    return None
+
+
+def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> ExposureStats:
+    """Clipped fraction, mean level and sharpness on the trunk, at ``sample_width_px`` width.
+
+    Sharpness is contrast-normalised: mean |Laplacian| over mean |image - its 4-px Gaussian blur|;
+    motion or focus blur removes the finest texture first and lowers it, a darker or flatter
+    exposure of the same sharp bark does not."""
+    h, w = mask.shape
+    scale = min(1.0, cfg.sample_width_px / w)
+    if scale < 1.0:
+        size = (max(8, round(w * scale)), max(8, round(h * scale)))
+        rgb = cv2.resize(rgb, size, interpolation=cv2.INTER_AREA)
+        mask = cv2.resize(mask.astype(np.uint8), size, interpolation=cv2.INTER_NEAREST).astype(bool)
+    if not mask.any():
+        return ExposureStats(0.0, 0.0, 0.0)
+    px = rgb[mask]
+    clipped = float((px.max(axis=1) >= cfg.clip_level).mean())
+    gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.float32)
+    mean_level = float(gray[mask].mean())
+    inner = cv2.erode(mask.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
+    if inner.sum() < 64:
+        inner = mask
+    lap = np.abs(cv2.Laplacian(gray, cv2.CV_32F, ksize=1))
+    detail = np.abs(gray - cv2.GaussianBlur(gray, (0, 0), 4.0))
+    denom = float(detail[inner].mean())
+    sharp = float(lap[inner].mean() / denom) if denom > 1e-6 else 0.0
+    return ExposureStats(clipped, mean_level, sharp)
+
+
+def check_exposure(stats: ExposureStats, cfg: QualityConfig) -> str | None:
+    if stats.clipped_fraction > cfg.max_clipped_fraction:
+        return f"clipped highlights: {stats.clipped_fraction:.0%} of the trunk >= {cfg.clip_level} (max {cfg.max_clipped_fraction:.0%})"
+    if stats.mean_level < cfg.min_mean_level:
+        return f"too dark: trunk mean level {stats.mean_level:.0f} < {cfg.min_mean_level:g}"
+    if cfg.min_sharpness > 0 and stats.sharpness < cfg.min_sharpness:
+        return f"motion blur: sharpness {stats.sharpness:.2f} < {cfg.min_sharpness:g}"
+    return None

@@ -1,0 +1,80 @@
+"""Per-tree aggregation: a tree's frame results pooled into the evidence its diagnosis uses.
+
+The tree's holes per area is pooled, total holes over total usable bark area (thesis ch. 5 uses
+the per-tree hpa); per-frame values are kept for the report. The tree's position is the camera
+position pushed ``distance_m`` along the heading (the gimbal looks forward), averaged over the
+usable frames that carry a pose.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from .records import FrameResult, Pose
+
+EARTH_RADIUS_M = 6_371_000.0
+
+
+@dataclass(frozen=True)
+class TreeEvidence:
+    tree_id: str
+    images: int  # usable frames
+    frames_total: int
+    holes_total: int
+    area_m2: float
+    hpa_per_m2: float | None
+    frame_hpa_per_m2: tuple[float, ...]  # usable frames, in order
+    detector: str
+    position: Pose | None
+
+
+def _target(r: FrameResult) -> Pose | None:
+    p = r.pose
+    if p is None:
+        return None
+    d = r.distance_m or 0.0
+    dn, de = d * math.cos(p.yaw_rad), d * math.sin(p.yaw_rad)
+    lat = lon = None
+    if p.lat_deg is not None and p.lon_deg is not None:
+        lat = p.lat_deg + math.degrees(dn / EARTH_RADIUS_M)
+        lon = p.lon_deg + math.degrees(de / (EARTH_RADIUS_M * max(1e-9, math.cos(math.radians(p.lat_deg)))))
+    return Pose(p.north_m + dn, p.east_m + de, p.down_m, 0.0, 0.0, p.yaw_rad, lat, lon, p.alt_m)
+
+
+def tree_position(results: Sequence[FrameResult]) -> Pose | None:
+    pts = [t for t in (_target(r) for r in results if r.usable) if t is not None]
+    if not pts:
+        pts = [t for t in (_target(r) for r in results) if t is not None]
+    if not pts:
+        return None
+    n = len(pts)
+    mean = lambda xs: sum(xs) / len(xs)  # noqa: E731
+    geo = [p for p in pts if p.lat_deg is not None]
+    return Pose(
+        north_m=mean([p.north_m for p in pts]),
+        east_m=mean([p.east_m for p in pts]),
+        down_m=mean([p.down_m for p in pts]),
+        yaw_rad=math.atan2(sum(math.sin(p.yaw_rad) for p in pts) / n, sum(math.cos(p.yaw_rad) for p in pts) / n),
+        lat_deg=mean([p.lat_deg for p in geo]) if geo else None,
+        lon_deg=mean([p.lon_deg for p in geo]) if geo else None,
+    )
+
+
+def pool(tree_id: str, results: Sequence[FrameResult]) -> TreeEvidence:
+    usable = [r for r in results if r.usable and r.area_m2 > 0]
+    holes = sum(r.n_holes for r in usable)
+    area = sum(r.area_m2 for r in usable)
+    detectors = sorted({r.detector for r in results if r.detector})
+    return TreeEvidence(
+        tree_id=tree_id,
+        images=len(usable),
+        frames_total=len(results),
+        holes_total=holes,
+        area_m2=area,
+        hpa_per_m2=holes / area if area > 0 else None,
+        frame_hpa_per_m2=tuple(r.n_holes / r.area_m2 for r in usable),
+        detector="+".join(detectors),
+        position=tree_position(results),
+    )

@@ -1,0 +1,122 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import yaml
+
+from runtime.diagnosis import (
+    ClassifierConfig,
+    FoldedNormal,
+    FoldedNormalClassifier,
+    GammaRate,
+    PoissonGammaClassifier,
+    diagnose,
+    fits_to_plain,
+    load_classifier,
+)
+from runtime.errors import ConfigError
+from runtime.records import FrameResult, Holes
+from runtime.tree import TreeEvidence, pool
+
+# healthy bark: the detector's false positives, ~1 per m2; infested: ~40 detected holes per m2
+HEALTHY = GammaRate(shape=2.0, rate_m2=2.0)
+INFESTED = GammaRate(shape=3.0, rate_m2=3.0 / 40.0)
+PG = PoissonGammaClassifier(HEALTHY, INFESTED)
+FN = FoldedNormalClassifier(FoldedNormal(0.5, 0.0, 1.5), FoldedNormal(1.0, 10.0, 20.0))
+CFG = ClassifierConfig()
+
+
+def ev(holes: int, area: float, images: int = 4) -> TreeEvidence:
+    return TreeEvidence("t", images, images, holes, area, holes / area if area > 0 else None, (), "mser", None)
+
+
+@pytest.mark.parametrize("holes, area, state", [
+    (0, 0.05, "unknown"),   # a glimpse of bark: no evidence either way
+    (0, 2.0, "healthy"),    # lots of clean bark
+    (1, 2.0, "healthy"),    # one false positive on a big healthy trunk is expected
+    (2, 0.05, "infested"),  # 40 holes/m2 on a small patch
+    (40, 1.0, "infested"),
+    (3, 0.5, "unknown"),    # 6/m2: between the classes
+])
+def test_poisson_gamma_is_area_aware(holes, area, state):
+    assert diagnose(ev(holes, area), PG, CFG).state == state
+
+
+def test_folded_normal_cannot_tell_little_from_much_bark():
+    small, large = diagnose(ev(0, 0.05), FN, CFG), diagnose(ev(0, 2.0), FN, CFG)
+    assert small.confidence == pytest.approx(large.confidence)  # same hpa (0), same CM
+    assert large.state == "healthy"
+    # ... so the "enough evidence" gate must keep the glimpse from reading healthy
+    assert small.state == "unknown"
+
+
+def test_healthy_needs_usable_images_and_area():
+    assert diagnose(ev(0, 2.0, images=0), PG, CFG).state == "unknown"
+    assert diagnose(TreeEvidence("t", 0, 3, 0, 0.0, None, (), "mser", None), FN, CFG).state == "unknown"
+    assert diagnose(ev(0, 2.0), PG, ClassifierConfig(min_area_m2=3.0)).state == "unknown"
+
+
+def test_poisson_gamma_cm_stays_near_the_prior_on_little_bark():
+    assert 0.3 < PG(ev(0, 0.005)).confidence < 0.5
+    assert PG(ev(0, 2.0)).confidence < 0.01
+
+
+def test_cm_monotone_in_holes_and_probabilities_are_likelihoods():
+    cms = [PG(ev(n, 0.5)).confidence for n in range(0, 30)]
+    assert all(b >= a for a, b in zip(cms, cms[1:]))
+    v = PG(ev(0, 1.0))
+    assert v.p_healthy == pytest.approx((2.0 / 3.0) ** 2)  # NB: (rate / (rate + A))^shape
+    assert v.confidence == pytest.approx(v.p_infested / (v.p_infested + v.p_healthy))
+
+
+def test_prior_shifts_the_posterior():
+    lo = PoissonGammaClassifier(HEALTHY, INFESTED, prior_infested=0.1)(ev(3, 0.5)).confidence
+    assert lo < PG(ev(3, 0.5)).confidence
+
+
+def test_gamma_fit_recovers_rates_and_floors_a_perfect_detector():
+    rng = np.random.default_rng(1)
+    areas = rng.uniform(0.3, 1.5, 400)
+    lam = rng.gamma(4.0, 25.0 / 4.0, 400)  # mean 25 holes/m2
+    counts = rng.poisson(lam * areas)
+    fit = GammaRate.fit(counts, areas)
+    assert fit.mean_per_m2 == pytest.approx(25.0, rel=0.1)
+    assert fit.shape == pytest.approx(4.0, rel=0.35)
+    zero = GammaRate.fit(np.zeros(20), np.ones(20))  # never a false positive in training
+    assert 0 < zero.mean_per_m2 < 0.1
+
+
+def test_folded_normal_fit_and_degenerate_sample():
+    rng = np.random.default_rng(2)
+    x = np.abs(rng.normal(5.0, 2.0, 500))
+    f = FoldedNormal.fit(x)
+    assert np.exp(f.logpdf(5.0)) == pytest.approx(0.2, rel=0.2)
+    z = FoldedNormal.fit(np.zeros(8))
+    assert z.scale > 0 and np.isfinite(z.logpdf(0.0))
+
+
+def test_pool_uses_usable_frames_only():
+    def fr(fid, usable, n, a):
+        return FrameResult(fid, "t", 0.0, usable, None if usable else "too dark", 1.0, 10, 10, a, n,
+                           n / a if usable else None, Holes.empty(), "mser")
+    e = pool("t", [fr("a", True, 2, 0.1), fr("b", True, 0, 0.3), fr("c", False, 0, 0.2)])
+    assert (e.images, e.frames_total, e.holes_total) == (2, 3, 2)
+    assert e.area_m2 == pytest.approx(0.4) and e.hpa_per_m2 == pytest.approx(5.0)
+    assert e.frame_hpa_per_m2 == pytest.approx((20.0, 0.0))
+
+
+def test_load_classifier_from_yaml_and_errors(tmp_path):
+    f = tmp_path / "c.yaml"
+    fits = fits_to_plain((FN.healthy, FN.infested), (HEALTHY, INFESTED))
+    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 1, "detectors": {"mser": fits}}))
+    pg = load_classifier(ClassifierConfig(calibration=f), "mser")
+    assert pg.name == "poisson-gamma" and pg(ev(0, 2.0)).confidence == pytest.approx(PG(ev(0, 2.0)).confidence)
+    fn = load_classifier(ClassifierConfig(kind="folded-normal", calibration=f), "mser")
+    assert fn.name == "folded-normal"
+    with pytest.raises(ConfigError, match="detectors.yolov7: no fit for this detector \\(have: mser\\)"):
+        load_classifier(ClassifierConfig(calibration=f), "yolov7")
+    with pytest.raises(ConfigError, match="classifier calibration not found"):
+        load_classifier(ClassifierConfig(calibration=tmp_path / "nope.yaml"), "mser")
+    f.write_text("format: other\n")
+    with pytest.raises(ConfigError, match="not a classifier calibration"):
+        load_classifier(ClassifierConfig(calibration=f), "mser")

@@ -1,0 +1,117 @@
+from __future__ import annotations
+
+import os
+import sqlite3
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from runtime.errors import StoreError
+from runtime.records import FrameResult, Holes, Pose, TreeDiagnosis
+from runtime.store import Store
+
+
+def _result(tree="t0", frame="f0", n=3, usable=True, t=0.0):
+    holes = Holes.from_circles(np.array([[10.0 + i, 20.0, 2.5] for i in range(n)]), "mser")
+    return FrameResult(frame, tree, t, usable, None if usable else "too dark", 1.2, 300.0, 600.0, 0.05,
+                       n if usable else 0, n / 0.05 if usable else None, holes if usable else Holes.empty("mser"),
+                       "mser", {"segment": 12.5, "total": 20.0}, Pose(1.0, 2.0, -1.5, 0, 0, 0.3, 49.0, 14.0),
+                       (10, 0, 310, 600))
+
+
+def _diag(tree="t0", cm=0.9, state="infested"):
+    return TreeDiagnosis(tree, 4, 5, 30, 0.4, 75.0, 1e-5, 0.01, cm, state, "poisson-gamma", "mser",
+                         Pose(1.0, 2.0, 0.0, lat_deg=49.0, lon_deg=14.0))
+
+
+def test_roundtrip_wal_and_persistence(tmp_path):
+    path = tmp_path / "sub" / "s.sqlite"
+    with Store.open(path) as s:
+        assert s.connection.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+        s.record_frame("run", _result())
+        s.record_frame("run", _result(frame="f1", usable=False, t=1.0))
+        s.record_diagnosis(_diag(), "run")
+    with Store.open(path) as s:  # a fresh connection sees what was committed
+        frames = s.frames("t0")
+        assert [f.frame_id for f in frames] == ["f0", "f1"]
+        f0 = frames[0]
+        assert (f0.n_holes, f0.area_m2, f0.pose, f0.trunk_bbox_xyxy) == (3, 0.05, _result().pose, (10, 0, 310, 600))
+        assert (f0.timings_ms, f0.hpa_per_m2, f0.distance_m) == (_result().timings_ms, 60.0, 1.2)
+        np.testing.assert_allclose(f0.holes.circles, _result().holes.circles)
+        assert frames[1].reason == "too dark" and not frames[1].usable
+        assert s.diagnoses() == [_diag()]
+        assert s.frame_keys("run") == {("t0", "f0"), ("t0", "f1")}
+
+
+def test_recording_twice_duplicates_nothing(tmp_path):
+    with Store.open(tmp_path / "s.sqlite") as s:
+        for _ in range(3):
+            s.record_frame("run", _result())
+            s.record_diagnosis(_diag(), "run")
+        s.record_diagnosis(_diag(cm=0.1, state="healthy"), "run")  # a re-run replaces
+        assert s.connection.execute("SELECT COUNT(*) FROM frames").fetchone()[0] == 1
+        assert [d.state for d in s.diagnoses()] == ["healthy"]
+        s.record_frame("other-run", _result())  # another campaign is another row
+        assert len(s.frames("t0")) == 2 and len(s.frames("t0", run_key="run")) == 1
+
+
+def test_committed_before_return_is_visible_to_another_connection(tmp_path):
+    path = tmp_path / "s.sqlite"
+    with Store.open(path) as s:
+        s.record_frame("run", _result())
+        other = sqlite3.connect(path)
+        assert other.execute("SELECT n_holes FROM frames").fetchall() == [(3,)]
+        other.close()
+
+
+def test_corrupt_and_unwritable_store_are_store_errors(tmp_path):
+    bad = tmp_path / "bad.sqlite"
+    bad.write_bytes(b"this is not a database" * 100)
+    with pytest.raises(StoreError, match="bad.sqlite.*not a usable SQLite"):
+        Store.open(bad)
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(StoreError, match="cannot open"):
+        Store.open(blocker / "s.sqlite")  # parent is a file
+
+
+def test_ensure_table_for_other_components(tmp_path):
+    with Store.open(tmp_path / "s.sqlite") as s:
+        sql = "CREATE TABLE spray (tree_id TEXT PRIMARY KEY, sent_at REAL)"
+        s.ensure_table(sql)
+        s.ensure_table(sql)  # idempotent
+        s.ensure_table("CREATE INDEX spray_sent ON spray(sent_at)")
+        with s.transaction() as c:
+            c.execute("INSERT INTO spray VALUES ('t0', 1.0)")
+        assert s.connection.execute("SELECT * FROM spray").fetchall() == [("t0", 1.0)]
+        with pytest.raises(StoreError, match="CREATE TABLE/INDEX"):
+            s.ensure_table("DROP TABLE frames")
+        with pytest.raises(StoreError, match="CREATE TABLE/INDEX"):
+            s.ensure_table("CREATE TABLE a (x); DROP TABLE frames")
+
+
+def test_killed_writer_loses_nothing_committed(tmp_path, project_root):
+    """A process killed in the middle of writing: every record it finished is there, the file opens."""
+    path = tmp_path / "s.sqlite"
+    code = textwrap.dedent(f"""
+        import sys, os, signal
+        sys.path.insert(0, {str(project_root)!r})
+        sys.path.insert(0, {os.path.dirname(__file__)!r})
+        from test_store import _result
+        from runtime.store import Store
+        s = Store.open({str(path)!r})
+        for i in range(200):
+            s.record_frame("run", _result(frame=f"f{{i:03d}}", t=float(i)))
+            print(i, flush=True)
+            if i == 57:
+                os.kill(os.getpid(), signal.SIGKILL)
+    """)
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == -9
+    last = int(proc.stdout.split()[-1])
+    with Store.open(path) as s:
+        ids = [f.frame_id for f in s.frames("t0")]
+    assert last == 57 and ids == [f"f{i:03d}" for i in range(58)]
