@@ -1,0 +1,166 @@
+"""Campaign layout: what the drone would bring home from one flight along a forest path.
+
+    OUT/campaign.json                 format, version, seed, pixel_format, camera, trees
+    OUT/tree_00/frame_000.png ...     BayerRG8 (1-channel mosaic) or RGB8 frames
+    OUT/tree_00/frames.csv            file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,yaw_rad,lat_deg,lon_deg
+    OUT/truth/trees.json              per tree: state, density, diameter, lighting per frame
+    OUT/truth/tree_00/frame_000.json  holes [[x, y, r]], distance_m, lighting, trunk_width_px, trunk_height_px
+    OUT/truth/tree_00/frame_000_mask.png
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import math
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .camera import LIGHTINGS, SimCamera
+from .render import SimFrame, render_frame
+from .specs import TreeSpec, sample_frame, sample_tree
+
+log = logging.getLogger(__name__)
+
+PIXEL_FORMATS = ("BayerRG8", "RGB8")
+SIDECAR_FIELDS = ("file", "timestamp_s", "distance_m", "north_m", "east_m", "down_m",
+                  "roll_rad", "pitch_rad", "yaw_rad", "lat_deg", "lon_deg")
+ORIGIN_LAT_DEG, ORIGIN_LON_DEG = 49.05, 13.78  # Sumava, near Vimperk
+PNG_FAST = [cv2.IMWRITE_PNG_COMPRESSION, 1]
+# per-tree lighting mix (the frames of a tree mostly share its light; auto exposure sometimes misses)
+TREE_LIGHTING_WEIGHTS = {"overcast": 0.3, "direct_sun": 0.3, "dappled": 0.2, "underexposed": 0.1, "overexposed": 0.1}
+
+
+def _json(path: Path, obj) -> None:
+    path.write_text(json.dumps(obj, indent=1) + "\n")
+
+
+def write_png(path: Path, image: np.ndarray, rgb: bool) -> None:
+    ok = cv2.imwrite(str(path), cv2.cvtColor(image, cv2.COLOR_RGB2BGR) if rgb else image, PNG_FAST)
+    if not ok:
+        raise OSError(f"could not write image {path}")
+
+
+def frame_truth(f: SimFrame) -> dict:
+    return {
+        "tree_id": f.tree.tree_id,
+        "state": f.tree.state,
+        "holes": [[round(float(x), 2), round(float(y), 2), round(float(r), 3)] for x, y, r in f.holes],
+        "distance_m": f.distance_m,
+        "lighting": f.lighting,
+        "trunk_width_px": round(f.trunk_width_px, 2),
+        "trunk_height_px": round(f.trunk_height_px, 2),
+        "camera": f.camera.as_dict(),
+        "distractors": [[round(float(x), 2), round(float(y), 2), round(float(r), 3), int(k)] for x, y, r, k in f.distractors],
+    }
+
+
+def _tree_states(rng: np.random.Generator, trees: int, infested_fraction: float) -> list[str]:
+    n_inf = int(round(trees * infested_fraction))
+    if trees >= 2 and 0 < infested_fraction < 1:
+        n_inf = min(max(n_inf, 1), trees - 1)
+    states = ["infested"] * n_inf + ["healthy"] * (trees - n_inf)
+    return [states[i] for i in rng.permutation(trees)]
+
+
+def _tree_lightings(rng: np.random.Generator, states: list[str]) -> list[str]:
+    names = list(TREE_LIGHTING_WEIGHTS)
+    p = np.array([TREE_LIGHTING_WEIGHTS[n] for n in names])
+    lights = [names[int(rng.choice(len(names), p=p / p.sum()))] for _ in states]
+    if len(states) >= 6:  # the thesis' hard case must be present for both states
+        for state in ("healthy", "infested"):
+            idx = [i for i, s in enumerate(states) if s == state]
+            if idx and not any(lights[i] == "direct_sun" for i in idx):
+                lights[idx[int(rng.integers(len(idx)))]] = "direct_sun"
+    return lights
+
+
+def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: str = "BayerRG8",
+                   scale: float = 1.0, infested_fraction: float = 0.4) -> Path:
+    """Render ``trees`` x ``frames`` frames along a forest path into ``out`` (see module doc)."""
+    out = Path(out)
+    if trees < 0 or frames < 0:
+        raise ValueError(f"trees and frames must be >= 0, got trees={trees}, frames={frames}")
+    if pixel_format not in PIXEL_FORMATS:
+        raise ValueError(f"pixel_format must be one of {PIXEL_FORMATS}, got {pixel_format!r}")
+    if not 0.0 <= infested_fraction <= 1.0:
+        raise ValueError(f"infested_fraction must be within 0..1, got {infested_fraction}")
+    rng = np.random.default_rng([seed, 0xCA])
+    camera = SimCamera().scaled(scale) if scale != 1.0 else SimCamera()
+    states = _tree_states(rng, trees, infested_fraction)
+    lights = _tree_lightings(rng, states)
+    (out / "truth").mkdir(parents=True, exist_ok=True)
+    tree_ids = [f"tree_{i:02d}" for i in range(trees)]
+    _json(out / "campaign.json", {
+        "format": "barkscan-campaign", "version": 1, "seed": seed, "pixel_format": pixel_format,
+        "camera": camera.as_dict(), "trees": tree_ids,
+    })
+    # a path heading roughly north-east; trees every 4-9 m, alternating sides
+    heading = float(rng.uniform(0.3, 1.2))
+    along = 0.0
+    clock = 0.0
+    truth_trees = []
+    for t_idx, tree_id in enumerate(tree_ids):
+        tree = sample_tree(rng, tree_id, states[t_idx])
+        along += float(rng.uniform(4.0, 9.0))
+        side = 1.0 if t_idx % 2 == 0 else -1.0
+        lateral = side * float(rng.uniform(1.5, 4.0))
+        tree_n = along * math.cos(heading) - lateral * math.sin(heading)
+        tree_e = along * math.sin(heading) + lateral * math.cos(heading)
+        tdir, tdir_truth = out / tree_id, out / "truth" / tree_id
+        tdir.mkdir(exist_ok=True)
+        tdir_truth.mkdir(exist_ok=True)
+        rows, frame_lights = [], []
+        clock += float(rng.uniform(8.0, 20.0))
+        bearing = float(rng.uniform(-math.pi, math.pi))  # from the tree towards the drone
+        for f_idx in range(frames):
+            light = lights[t_idx]
+            if light in ("overcast", "direct_sun", "dappled") and rng.random() < 0.1:
+                light = str(rng.choice(["underexposed", "overexposed"]))
+            frame = sample_frame(rng, tree, light)
+            sim = render_frame(tree, frame, SimCamera(), scale=scale)
+            name = f"frame_{f_idx:03d}.png"
+            if pixel_format == "BayerRG8":
+                write_png(tdir / name, sim.bayer, rgb=False)
+            else:
+                write_png(tdir / name, sim.rgb, rgb=True)
+            _json(tdir_truth / f"frame_{f_idx:03d}.json", frame_truth(sim))
+            write_png(tdir_truth / f"frame_{f_idx:03d}_mask.png", sim.trunk_mask.astype(np.uint8) * 255, rgb=False)
+            frame_lights.append(frame.lighting)
+            # drone pose: facing the trunk from distance + radius, at the frame's height
+            b = bearing + 0.15 * f_idx
+            rng_c = frame.distance_m + tree.diameter_m / 2
+            north = tree_n + rng_c * math.cos(b)
+            east = tree_e + rng_c * math.sin(b)
+            yaw = math.atan2(-math.sin(b), -math.cos(b))
+            lat = ORIGIN_LAT_DEG + north / 111_320.0
+            lon = ORIGIN_LON_DEG + east / (111_320.0 * math.cos(math.radians(ORIGIN_LAT_DEG)))
+            rows.append({
+                "file": name, "timestamp_s": f"{clock:.3f}", "distance_m": f"{frame.distance_m:.4f}",
+                "north_m": f"{north:.3f}", "east_m": f"{east:.3f}", "down_m": f"{-frame.height_m:.3f}",
+                "roll_rad": f"{frame.roll_rad:.5f}", "pitch_rad": f"{frame.pitch_rad:.5f}", "yaw_rad": f"{yaw:.5f}",
+                "lat_deg": f"{lat:.8f}", "lon_deg": f"{lon:.8f}",
+            })
+            clock += float(rng.uniform(0.4, 1.2))
+        with open(tdir / "frames.csv", "w", newline="") as fh:
+            writer = csv.DictWriter(fh, fieldnames=SIDECAR_FIELDS)
+            writer.writeheader()
+            writer.writerows(rows)
+        truth_trees.append(_tree_truth(tree, frame_lights))
+        log.info("tree %s (%s, %s): %d frames", tree_id, tree.state, lights[t_idx], frames)
+    _json(out / "truth" / "trees.json", {"seed": seed, "trees": truth_trees})
+    return out
+
+
+def _tree_truth(tree: TreeSpec, lightings: list[str]) -> dict:
+    return {
+        "tree_id": tree.tree_id,
+        "state": tree.state,
+        "density_per_m2": tree.density_per_m2,
+        "diameter_m": tree.diameter_m,
+        "lighting": lightings,
+        "seed": tree.seed,
+    }

@@ -1,0 +1,168 @@
+"""Training datasets: trunk segmentation (COCO) and entrance holes (YOLO txt).
+
+Segmentation: OUT/images/000000.jpg..., OUT/annotations.json (COCO as annotation tools export
+it: only the foreground trunk, category 1 "trunk", polygons), OUT/truth.json (lighting per image).
+Holes: OUT/images/{train,val,test}/*.png, OUT/labels/{train,val,test}/*.txt ("0 cx cy w h",
+normalised, one line per hole), OUT/data.yaml, OUT/truth.json; tiles cut from full-resolution
+renders on and around the trunk, split 80/10/10.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import logging
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .camera import LIGHTINGS, SimCamera
+from .render import SimFrame, render_frame
+from .specs import sample_frame, sample_tree
+
+log = logging.getLogger(__name__)
+
+SPLITS = ("train", "val", "test")
+
+
+def _lighting_cycle(rng: np.random.Generator, count: int) -> list[str]:
+    """Every lighting equally often, in random order."""
+    reps = -(-count // len(LIGHTINGS))
+    lights = list(LIGHTINGS) * reps
+    order = rng.permutation(len(lights))
+    return [lights[i] for i in order[:count]]
+
+
+def mask_polygons(mask: np.ndarray, min_area_px: float = 16.0) -> list[list[float]]:
+    """Outer contours of a binary mask as COCO polygons [x0, y0, x1, y1, ...]."""
+    contours, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    polys = []
+    for c in contours:
+        if cv2.contourArea(c) < min_area_px or len(c) < 3:
+            continue
+        polys.append([round(float(v), 1) for v in c.reshape(-1, 2).ravel()])
+    return polys
+
+
+def write_segmentation_dataset(out: Path, count: int, seed: int, scale: float = 0.25) -> Path:
+    """``count`` trunk images (JPEG) with their foreground-trunk polygons in COCO format."""
+    out = Path(out)
+    if count < 0:
+        raise ValueError(f"count must be >= 0, got {count}")
+    (out / "images").mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng([seed, 0x5E6])
+    lights = _lighting_cycle(rng, count)
+    images, annotations, truth = [], [], []
+    for i in range(count):
+        tree = sample_tree(rng, f"seg_{i:06d}")
+        frame = sample_frame(rng, tree, lights[i])
+        f = render_frame(tree, frame, SimCamera(), scale=scale)
+        name = f"{i:06d}.jpg"
+        if not cv2.imwrite(str(out / "images" / name), cv2.cvtColor(f.rgb, cv2.COLOR_RGB2BGR),
+                           [cv2.IMWRITE_JPEG_QUALITY, 92]):
+            raise OSError(f"could not write image {out / 'images' / name}")
+        h, w = f.trunk_mask.shape
+        images.append({"id": i + 1, "file_name": name, "width": w, "height": h})
+        polys = mask_polygons(f.trunk_mask)
+        if polys:
+            ys, xs = np.nonzero(f.trunk_mask)
+            x0, y0 = int(xs.min()), int(ys.min())
+            annotations.append({
+                "id": len(annotations) + 1, "image_id": i + 1, "category_id": 1, "segmentation": polys,
+                "area": float(f.trunk_mask.sum()),
+                "bbox": [x0, y0, int(xs.max()) - x0 + 1, int(ys.max()) - y0 + 1], "iscrowd": 0,
+            })
+        truth.append({"image_id": i + 1, "file_name": name, "lighting": f.lighting, "state": tree.state,
+                      "distance_m": f.distance_m, "tree_seed": tree.seed, "frame_seed": frame.seed})
+    coco = {
+        "info": {"description": "barkscan synthetic spruce trunks", "version": "1.0", "year": 2026,
+                 "contributor": "barkscan sim", "date_created": _dt.date(2026, 1, 1).isoformat()},
+        "licenses": [],
+        "images": images,
+        "annotations": annotations,
+        "categories": [{"id": 1, "name": "trunk", "supercategory": "tree"}],
+    }
+    (out / "annotations.json").write_text(json.dumps(coco))
+    (out / "truth.json").write_text(json.dumps({"seed": seed, "scale": scale, "images": truth}, indent=1))
+    return out
+
+
+def _split_names(count: int, rng: np.random.Generator) -> list[str]:
+    n_val = int(round(0.1 * count))
+    n_test = int(round(0.1 * count))
+    splits = ["val"] * n_val + ["test"] * n_test + ["train"] * (count - n_val - n_test)
+    return [splits[i] for i in rng.permutation(count)]
+
+
+def _tile_origins(f: SimFrame, rng: np.random.Generator, n: int, tile: int) -> list[tuple[int, int]]:
+    """Tile corners on and around the trunk: some centred on holes, some on distractors, the rest anywhere on the bark."""
+    h, w = f.trunk_mask.shape
+    ys, xs = np.nonzero(f.trunk_mask[::8, ::8])
+    origins = []
+    for _ in range(n):
+        u = rng.random()
+        if u < 0.4 and len(f.holes):
+            cx, cy = f.holes[int(rng.integers(len(f.holes)))][:2]
+        elif u < 0.6 and len(f.distractors):
+            cx, cy = f.distractors[int(rng.integers(len(f.distractors)))][:2]
+        elif len(xs):
+            k = int(rng.integers(len(xs)))
+            cx, cy = xs[k] * 8.0, ys[k] * 8.0
+        else:
+            cx, cy = w / 2, h / 2
+        cx += rng.uniform(-0.4, 0.4) * tile
+        cy += rng.uniform(-0.4, 0.4) * tile
+        x0 = int(np.clip(round(cx - tile / 2), 0, max(0, w - tile)))
+        y0 = int(np.clip(round(cy - tile / 2), 0, max(0, h - tile)))
+        origins.append((x0, y0))
+    return origins
+
+
+def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640) -> Path:
+    """``count`` tiles of ``tile_px`` from full-resolution renders, with YOLO hole labels."""
+    out = Path(out)
+    if count < 0:
+        raise ValueError(f"count must be >= 0, got {count}")
+    cam = SimCamera()
+    if not 32 <= tile_px <= min(cam.width_px, cam.height_px):
+        raise ValueError(f"tile_px must be within 32..{min(cam.width_px, cam.height_px)}, got {tile_px}")
+    for split in SPLITS:
+        (out / "images" / split).mkdir(parents=True, exist_ok=True)
+        (out / "labels" / split).mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng([seed, 0x401E])
+    splits = _split_names(count, rng)
+    tiles_per_frame = 4
+    truth = []
+    i = 0
+    frame_no = 0
+    while i < count:
+        state = "healthy" if rng.random() < 0.3 else "infested"
+        tree = sample_tree(rng, f"holes_{frame_no:05d}", state)
+        frame = sample_frame(rng, tree, LIGHTINGS[frame_no % len(LIGHTINGS)])
+        f = render_frame(tree, frame, cam, scale=1.0)
+        frame_no += 1
+        for x0, y0 in _tile_origins(f, rng, min(tiles_per_frame, count - i), tile_px):
+            split, name = splits[i], f"{i:06d}"
+            crop = f.rgb[y0:y0 + tile_px, x0:x0 + tile_px]
+            if not cv2.imwrite(str(out / "images" / split / f"{name}.png"), cv2.cvtColor(crop, cv2.COLOR_RGB2BGR),
+                               [cv2.IMWRITE_PNG_COMPRESSION, 1]):
+                raise OSError(f"could not write image {out / 'images' / split / name}.png")
+            lines = []
+            for x, y, r in f.holes:
+                lx, ly = x - x0, y - y0
+                if 0 <= lx < tile_px and 0 <= ly < tile_px:
+                    bx0, by0 = max(lx - r, 0.0), max(ly - r, 0.0)
+                    bx1, by1 = min(lx + r, tile_px), min(ly + r, tile_px)
+                    lines.append(f"0 {(bx0 + bx1) / 2 / tile_px:.6f} {(by0 + by1) / 2 / tile_px:.6f} "
+                                 f"{(bx1 - bx0) / tile_px:.6f} {(by1 - by0) / tile_px:.6f}")
+            (out / "labels" / split / f"{name}.txt").write_text("".join(line + "\n" for line in lines))
+            truth.append({"file": f"images/{split}/{name}.png", "split": split, "lighting": f.lighting,
+                          "state": tree.state, "holes": len(lines), "distance_m": f.distance_m,
+                          "origin_px": [x0, y0], "tree_seed": tree.seed, "frame_seed": frame.seed})
+            i += 1
+    (out / "data.yaml").write_text(
+        f"path: {out.resolve()}\ntrain: images/train\nval: images/val\ntest: images/test\nnc: 1\nnames: ['hole']\n"
+    )
+    (out / "truth.json").write_text(json.dumps({"seed": seed, "tile_px": tile_px, "tiles": truth}, indent=1))
+    return out

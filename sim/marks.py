@@ -1,0 +1,219 @@
+"""Small things on the bark: beetle entrance holes and the distractors that look like them.
+
+Marks are placed on the cylinder surface in metres (arc ``s`` = R*theta, axial ``h``), projected
+with the pinhole model (so size in pixels follows distance and fx, and holes near the trunk's
+sides are foreshortened into ellipses), then stamped into the full-resolution albedo, height
+and hue maps before shading. Holes: 2-3 mm across, clustered (Thomas process).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .camera import SimCamera
+from .geometry import Trunk, project
+from .specs import TreeSpec
+
+MIN_COS_VIEW = 0.25  # holes seen more obliquely than ~75 deg are slivers: not drawn, not reported
+HOLE_DIAMETER_M = (0.002, 0.003)
+DISTRACTOR_KINDS = ("knot", "resin", "lichen_dot", "crack")
+
+
+@dataclass(frozen=True)
+class Marks:
+    """Parallel arrays, one row per mark, in image coordinates (full-res pixels of ``camera``)."""
+
+    kind: np.ndarray  # str: "hole" or a distractor kind
+    x: np.ndarray
+    y: np.ndarray
+    size_m: np.ndarray  # radius along the axis direction (m)
+    aspect: np.ndarray  # circumferential / axial size on the bark
+    r_px: np.ndarray  # radius in pixels along the axis direction (r_m * fx / depth)
+    squash: np.ndarray  # foreshortening of the circumferential axis (cos of view angle)
+    phi: np.ndarray  # image angle of the circumferential direction (rad)
+    seed: np.ndarray  # per-mark seed for its own details
+    cos_view: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.x)
+
+    def select(self, keep: np.ndarray) -> "Marks":
+        return Marks(**{k: getattr(self, k)[keep] for k in self.__dataclass_fields__})
+
+
+def _cluster_positions(rng: np.random.Generator, density: float, per_cluster: float, spread: float,
+                       s_range: tuple[float, float], h_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """Thomas cluster process with mean intensity ``density`` per m2 over the window (+ 20 % scattered)."""
+    s0, s1 = s_range
+    h0, h1 = h_range
+    m = 3.0 * spread
+    area_ext = (s1 - s0 + 2 * m) * (h1 - h0 + 2 * m)
+    n_clusters = rng.poisson(0.8 * density / per_cluster * area_ext)
+    cs = rng.uniform(s0 - m, s1 + m, n_clusters)
+    ch = rng.uniform(h0 - m, h1 + m, n_clusters)
+    kids = rng.poisson(per_cluster, n_clusters)
+    s = np.repeat(cs, kids) + rng.normal(0.0, spread, kids.sum())
+    h = np.repeat(ch, kids) + rng.normal(0.0, spread * 1.3, kids.sum())  # galleries run along the trunk
+    n_scatter = rng.poisson(0.2 * density * (s1 - s0) * (h1 - h0))
+    s = np.concatenate([s, rng.uniform(s0, s1, n_scatter)])
+    h = np.concatenate([h, rng.uniform(h0, h1, n_scatter)])
+    keep = (s >= s0) & (s <= s1) & (h >= h0) & (h <= h1)
+    return s[keep], h[keep]
+
+
+def _uniform_positions(rng, per_m2, s_range, h_range):
+    area = (s_range[1] - s_range[0]) * (h_range[1] - h_range[0])
+    n = rng.poisson(per_m2 * area)
+    return rng.uniform(*s_range, n), rng.uniform(*h_range, n)
+
+
+def place_marks(rng: np.random.Generator, tree: TreeSpec, trunk: Trunk, camera: SimCamera,
+                h_range: tuple[float, float]) -> Marks:
+    """All marks on the camera-facing half of the trunk between axial positions ``h_range``."""
+    radius = trunk.radius_m
+    s_range = (-0.5 * math.pi * radius, 0.5 * math.pi * radius)
+    kinds, ss, hs, sizes, aspects = [], [], [], [], []
+
+    def add(kind, s, h, size, aspect):
+        kinds.append(np.full(len(s), kind, dtype=object))
+        ss.append(s)
+        hs.append(h)
+        sizes.append(np.broadcast_to(size, len(s)).astype(float))
+        aspects.append(np.broadcast_to(aspect, len(s)).astype(float))
+
+    if tree.density_per_m2 > 0:
+        s, h = _cluster_positions(rng, tree.density_per_m2, tree.holes_per_cluster, tree.cluster_spread_m,
+                                  s_range, h_range)
+        add("hole", s, h, 0.5 * rng.uniform(*HOLE_DIAMETER_M, len(s)), rng.uniform(0.85, 1.15, len(s)))
+    s, h = _uniform_positions(rng, tree.knots_per_m2, s_range, h_range)
+    add("knot", s, h, rng.uniform(0.003, 0.014, len(s)), rng.uniform(1.0, 1.8, len(s)))
+    s, h = _uniform_positions(rng, tree.resin_per_m2, s_range, h_range)
+    add("resin", s, h, rng.uniform(0.0008, 0.004, len(s)), rng.uniform(0.7, 1.3, len(s)))
+    s, h = _uniform_positions(rng, tree.lichen_dots_per_m2, s_range, h_range)
+    add("lichen_dot", s, h, rng.uniform(0.0006, 0.002, len(s)), rng.uniform(0.6, 1.6, len(s)))
+    s, h = _uniform_positions(rng, tree.crack_marks_per_m2, s_range, h_range)
+    add("crack", s, h, rng.uniform(0.003, 0.013, len(s)), rng.uniform(0.06, 0.2, len(s)))
+
+    kind = np.concatenate(kinds) if kinds else np.zeros(0, object)
+    s = np.concatenate(ss)
+    h = np.concatenate(hs)
+    size = np.concatenate(sizes)
+    aspect = np.concatenate(aspects)
+    theta = s / radius
+    pts = trunk.surface_point(theta, h)
+    x, y, z = project(camera, pts)
+    n = trunk.normal(theta)
+    view = -pts / np.linalg.norm(pts, axis=-1, keepdims=True)
+    cos_view = np.einsum("ij,ij->i", n, view) if len(s) else np.zeros(0)
+    # image direction of the circumferential tangent
+    eps = 1e-3
+    x2, y2, _ = project(camera, pts + eps * trunk.tangent(theta))
+    phi = np.arctan2(y2 - y, x2 - x)
+    r_px = size * camera.fx_px / np.maximum(z, 1e-6)
+    marks = Marks(
+        kind=kind, x=x, y=y, size_m=size, aspect=aspect, r_px=r_px, squash=np.clip(cos_view, 0.0, 1.0), phi=phi,
+        seed=rng.integers(0, 2**31 - 1, len(s)), cos_view=cos_view,
+    )
+    margin = 4.0 * np.maximum(r_px, 1.0) * np.maximum(aspect, 1.0)
+    inside = (x > -margin) & (y > -margin) & (x < camera.width_px + margin) & (y < camera.height_px + margin)
+    visible = cos_view > np.where(kind == "hole", MIN_COS_VIEW, 0.08)
+    return marks.select(inside & visible)
+
+
+# ---------------------------------------------------------------- stamping into full-res maps
+
+
+def _patch(cx: float, cy: float, reach: float, shape: tuple[int, int]):
+    r = int(math.ceil(reach)) + 1
+    x0, x1 = max(0, int(cx) - r), min(shape[1], int(cx) + r + 2)
+    y0, y1 = max(0, int(cy) - r), min(shape[0], int(cy) + r + 2)
+    if x0 >= x1 or y0 >= y1:
+        return None
+    ys, xs = np.mgrid[y0:y1, x0:x1].astype(np.float32)
+    return (slice(y0, y1), slice(x0, x1)), xs - cx, ys - cy
+
+
+def _ellipse_rho(dx, dy, phi, semi_t, semi_a):
+    c, s = math.cos(phi), math.sin(phi)
+    u = dx * c + dy * s  # along the circumferential direction
+    v = -dx * s + dy * c  # along the axis
+    return np.sqrt((u / semi_t) ** 2 + (v / semi_a) ** 2), u, v
+
+
+def _alpha(rho, semi_min):
+    """Coverage of an ellipse with a ~1 px soft edge (sub-pixel marks stay faint but present)."""
+    return np.clip((1.0 - rho) * max(semi_min, 0.5) + 0.5, 0.0, 1.0)
+
+
+def stamp_marks(marks: Marks, albedo: np.ndarray, height: np.ndarray, hue: np.ndarray,
+                tree: TreeSpec, hidden_out: dict[int, bool]) -> None:
+    """Draw every mark in place. Records, per hole index, whether it is half hidden under a plate."""
+    shape = albedo.shape
+    order = np.argsort(marks.kind != "hole", kind="stable")[::-1]  # distractors first, holes on top
+    for i in order:
+        kind = marks.kind[i]
+        rng = np.random.default_rng(int(marks.seed[i]))
+        r = float(marks.r_px[i])
+        semi_a = r
+        semi_t = max(r * float(marks.aspect[i]) * float(marks.squash[i]), 0.35)
+        reach = 4.0 * max(semi_a, semi_t) + 2
+        got = _patch(float(marks.x[i]), float(marks.y[i]), reach, shape)
+        if got is None:
+            continue
+        sl, dx, dy = got
+        phi = float(marks.phi[i])
+        rho, u, v = _ellipse_rho(dx, dy, phi, semi_t, semi_a)
+        a = _alpha(rho, min(semi_t, semi_a))
+        alb, hgt, hu = albedo[sl], height[sl], hue[sl]
+        if kind == "hole":
+            hidden = bool(rng.random() < tree.hidden_fraction)
+            hidden_out[int(i)] = hidden
+            if rng.random() < tree.dust_fraction:  # reddish-brown boring dust, mostly below the hole
+                rho_d, _, _ = _ellipse_rho(dx, dy - 1.2 * r, phi, semi_t * rng.uniform(1.8, 3.0), semi_a * rng.uniform(2.0, 3.5))
+                grain = rng.uniform(0.6, 1.0, rho_d.shape).astype(np.float32)
+                ad = np.clip(1.0 - rho_d, 0.0, 1.0) ** 0.7 * grain
+                alb *= 1.0 + 0.35 * ad
+                hu += (1.0 - hu) * ad
+            dark = rng.uniform(0.04, 0.10)
+            inner = dark * (0.55 + 0.45 * np.clip(rho, 0.0, 1.0))
+            if hidden:  # a bark plate lies over part of the hole: cut by a line 0.15-0.6 r from the centre
+                ang = phi + math.pi / 2 + rng.normal(0.0, 0.5)  # plates overlap from above (axis direction)
+                off = rng.uniform(0.15, 0.6) * r
+                w = -(dx * math.cos(ang) + dy * math.sin(ang))  # > 0 towards the plate above
+                plate = np.clip(w - off + 0.5, 0.0, 1.0)
+                a = a * (1.0 - plate)
+                rim = np.clip(1.0 - np.abs(w - off) / 1.2, 0.0, 1.0) * (rho < 1.6)
+                alb *= 1.0 + 0.25 * rim
+                hgt += (1.0 - hgt) * rim * 0.8
+            alb *= 1.0 - a * (1.0 - inner)
+            hgt *= 1.0 - a
+        elif kind == "knot":
+            dark = rng.uniform(0.3, 0.55)
+            ring = np.clip(1.0 - np.abs(rho - 1.25) / 0.3, 0.0, 1.0)
+            alb *= (1.0 - a * (1.0 - dark * (0.7 + 0.3 * rho))) * (1.0 + 0.2 * ring)
+            hgt[:] = hgt * (1 - a) + a * 0.6 + 0.3 * ring
+            hu *= 1.0 - 0.5 * a
+        elif kind == "resin":
+            if rng.random() < 0.6:  # fresh or crystallised resin: bright, glossy
+                alb *= 1.0 + a * rng.uniform(0.5, 1.2)
+                hgt += (1.0 - hgt) * a
+            else:  # old dark amber drop: round and fairly dark, a classic false positive
+                alb *= 1.0 - a * rng.uniform(0.35, 0.55)
+                hgt += (0.9 - hgt) * a
+                hu += (0.8 - hu) * a
+        elif kind == "lichen_dot":
+            total = a * rng.uniform(0.5, 0.8)
+            for _ in range(int(rng.integers(1, 4))):
+                ox, oy = rng.normal(0.0, 1.0, 2) * semi_a
+                rho2, _, _ = _ellipse_rho(dx - ox, dy - oy, phi, semi_t * 0.6, semi_a * 0.6)
+                total = np.maximum(total, _alpha(rho2, 0.6 * min(semi_t, semi_a)) * rng.uniform(0.4, 0.75))
+            alb *= 1.0 - total
+            hu *= 1.0 - total
+        elif kind == "crack":  # a deep short crack in shadow: long, thin, dark
+            c_rho, _, _ = _ellipse_rho(dx, dy, phi, max(r * float(marks.aspect[i]) * float(marks.squash[i]), 0.6), r)
+            ac = _alpha(c_rho, 0.6)
+            alb *= 1.0 - ac * rng.uniform(0.55, 0.8)
+            hgt *= 1.0 - ac
