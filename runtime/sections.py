@@ -10,30 +10,18 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from .camera import CameraConfig  # noqa: F401  (re-exported for runtime/config.py)
 from .diagnosis import ClassifierConfig  # noqa: F401  (moved next to its stage)
 from .quality import QualityConfig  # noqa: F401
+from .link.connection import LinkConfig  # noqa: F401
+from .spray import SprayConfig  # noqa: F401
 from .store import StoreConfig  # noqa: F401
-
-
-@dataclass(frozen=True)
-class CameraConfig:
-    device_id: str | None = None
 
 
 @dataclass(frozen=True)
 class SegmentationConfig:
     model: Path = Path("models/trunk-lraspp-mnv3.onnx")
     threads: int = 2
-
-
-@dataclass(frozen=True)
-class LinkConfig:
-    url: str = "udpout:127.0.0.1:14550"
-
-
-@dataclass(frozen=True)
-class SprayConfig:
-    armed: bool = False
 
 
 @dataclass(frozen=True)
