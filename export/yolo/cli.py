@@ -1,0 +1,89 @@
+"""`barkscan train holes` and `barkscan export holes`: argument parsing only; torch is imported in run."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+from pathlib import Path
+
+from runtime.errors import BarkscanError, InputError
+
+log = logging.getLogger(__name__)
+
+
+def add_train_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--data", required=True, help="YOLO dataset: data.yaml or the folder holding it")
+    p.add_argument("--out", default="out/train-holes", help="folder for last.pt, best.pt, history.json")
+    p.add_argument("--arch", default="yolov7-tiny", choices=("yolov7-tiny", "yolov7"))
+    p.add_argument("--img", type=int, default=256, help="training crop size in px (multiple of 32)")
+    p.add_argument("--batch", type=int, default=16)
+    p.add_argument("--epochs", type=int, default=30)
+    p.add_argument("--iters-per-epoch", type=int, default=0, help="0 = one pass over the training images")
+    p.add_argument("--lr0", type=float, default=0.01)
+    p.add_argument("--threads", type=int, default=2, help="torch threads (at most 2)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--anchors", choices=("kmeans", "official"), default="kmeans")
+    p.add_argument("--mosaic", type=float, default=0.5, help="probability of a mosaic sample")
+    p.add_argument("--max-minutes", type=float, default=0.0, help="stop after the epoch that reaches this time")
+    p.add_argument("--val-limit", type=int, default=0, help="validate on the first N val images (0 = all)")
+    p.add_argument("--resume", default=None, help="checkpoint (last.pt) to continue from")
+
+
+def run_train(args) -> int:
+    from .dataset import Augment
+    from .train import TrainSettings, train
+
+    if args.img % 32:
+        raise InputError(f"--img {args.img} must be a multiple of 32")
+    s = TrainSettings(data=args.data, out=args.out, arch=args.arch, image_px=args.img, batch=args.batch,
+                      epochs=args.epochs, iters_per_epoch=args.iters_per_epoch, lr0=args.lr0, threads=args.threads,
+                      seed=args.seed, anchors=args.anchors, max_minutes=args.max_minutes, val_limit=args.val_limit,
+                      augment=Augment(mosaic=args.mosaic))
+    result = train(s, resume=args.resume)
+    print(json.dumps({"out": result["out"], "best_map50": round(result["best_map50"], 4),
+                      "epochs": len(result["history"]), "stopped_early": result["stopped_early"]}))
+    return 0
+
+
+def add_export_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--weights", required=True, help="training checkpoint (best.pt / last.pt)")
+    p.add_argument("--out", required=True, help="ONNX file to write")
+    p.add_argument("--img-size", type=int, nargs="+", default=[320], help="input H [W], multiples of 32")
+    p.add_argument("--batch-size", type=int, default=1)
+    p.add_argument("--dynamic-batch", action="store_true", help="dynamic batch dimension (batched tiles)")
+    p.add_argument("--grid", action="store_true", help="decoded [B,N,5+nc] output, as the official --grid")
+    p.add_argument("--end2end", action="store_true", help="with --grid and --max-wh: ONNX NMS, [num_det,7]")
+    p.add_argument("--max-wh", type=int, default=None, help="class offset for NMS (end2end), e.g. 640")
+    p.add_argument("--topk-all", type=int, default=100)
+    p.add_argument("--iou-thres", type=float, default=0.45)
+    p.add_argument("--conf-thres", type=float, default=0.25)
+    p.add_argument("--no-metadata", action="store_true", help="write no barkscan contract (as official files)")
+    p.add_argument("--int8", default=None, help="also write a static int8 copy to this path")
+    p.add_argument("--calib-data", default=None, help="dataset for int8 calibration (default: the training data)")
+    p.add_argument("--calib-count", type=int, default=64)
+    p.add_argument("--training-data", default="", help="what the model was trained on, for the contract")
+
+
+def layout_from_flags(grid: bool, end2end: bool, max_wh: int | None) -> str:
+    if end2end and not grid:
+        raise BarkscanError("--end2end needs --grid (the official export.py silently ignores it otherwise)")
+    if end2end and max_wh is None:
+        raise BarkscanError("--end2end without --max-wh is the TensorRT EfficientNMS_TRT layout, which ONNX Runtime "
+                            "cannot run; add --max-wh 640")
+    return "end2end" if end2end else ("grid" if grid else "raw")
+
+
+def run_export(args) -> int:
+    layout = layout_from_flags(args.grid, args.end2end, args.max_wh)
+    from .export_tools import export_checkpoint
+
+    hw = tuple(args.img_size * 2)[:2] if len(args.img_size) == 1 else tuple(args.img_size[:2])
+    written = export_checkpoint(Path(args.weights), Path(args.out), layout, hw,
+                                batch=None if args.dynamic_batch else args.batch_size, max_wh=args.max_wh or 640,
+                                conf=args.conf_thres, iou=args.iou_thres, max_det=args.topk_all,
+                                metadata=not args.no_metadata, int8=Path(args.int8) if args.int8 else None,
+                                calib_data=args.calib_data, calib_count=args.calib_count,
+                                training_data=args.training_data)
+    print(json.dumps({k: str(v) for k, v in written.items()}))
+    return 0

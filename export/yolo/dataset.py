@@ -1,0 +1,245 @@
+"""YOLO-format datasets: ``data.yaml`` + ``images/<split>/*`` + ``labels/<split>/*.txt``.
+
+Label lines are ``class cx cy w h`` normalised to [0, 1] (the official format). Bad input is an
+InputError that names the file and the line. Images are kept in memory (tiles are small); the
+training view applies mosaic, flips and HSV jitter at native resolution (hole size in pixels is
+what the model must learn, so there is no random rescaling beyond ``scale``).
+"""
+
+from __future__ import annotations
+
+import logging
+import random
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+import yaml
+
+from runtime.errors import InputError
+
+log = logging.getLogger(__name__)
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+PAD = 114
+
+
+@dataclass(frozen=True)
+class DataSpec:
+    root: Path
+    splits: dict[str, Path]  # split -> images folder
+    names: tuple[str, ...]
+
+    @property
+    def nc(self) -> int:
+        return len(self.names)
+
+
+def load_data_yaml(path: str | Path) -> DataSpec:
+    path = Path(path)
+    if path.is_dir():
+        path = path / "data.yaml"
+    if not path.is_file():
+        raise InputError(f"{path}: dataset description not found (want data.yaml with train/val and names)")
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as err:
+        raise InputError(f"{path}: not valid YAML") from err
+    if not isinstance(data, dict):
+        raise InputError(f"{path}: top level must be a mapping")
+    root = Path(data.get("path") or path.parent)
+    if not root.is_absolute():
+        root = (path.parent / root).resolve()
+    names = data.get("names")
+    if isinstance(names, dict):
+        names = [names[k] for k in sorted(names)]
+    if not names:
+        nc = int(data.get("nc", 0))
+        if nc < 1:
+            raise InputError(f"{path}: needs 'names' (list) or 'nc'")
+        names = [str(i) for i in range(nc)]
+    if "nc" in data and int(data["nc"]) != len(names):
+        raise InputError(f"{path}: nc={data['nc']} but {len(names)} names")
+    splits = {}
+    for split in ("train", "val", "test"):
+        if data.get(split):
+            p = Path(data[split])
+            splits[split] = p if p.is_absolute() else root / p
+    for split in ("train", "val"):
+        if split not in splits:
+            raise InputError(f"{path}: missing key {split!r}")
+    return DataSpec(root=root, splits=splits, names=tuple(str(n) for n in names))
+
+
+def label_path(image: Path) -> Path:
+    parts = list(image.parts)
+    for i in range(len(parts) - 1, -1, -1):
+        if parts[i] == "images":
+            parts[i] = "labels"
+            return Path(*parts).with_suffix(".txt")
+    return image.with_suffix(".txt")
+
+
+def read_labels(path: Path, nc: int) -> np.ndarray:
+    """[n, 5] float32 class, cx, cy, w, h (normalised). A missing file means no objects."""
+    if not path.is_file():
+        return np.zeros((0, 5), np.float32)
+    rows = []
+    for lineno, line in enumerate(path.read_text().splitlines(), 1):
+        if not line.strip():
+            continue
+        fields = line.split()
+        if len(fields) != 5:
+            raise InputError(f"{path}:{lineno}: expected 5 values 'class cx cy w h', got {len(fields)}: {line.strip()!r}")
+        try:
+            values = [float(v) for v in fields]
+        except ValueError as err:
+            raise InputError(f"{path}:{lineno}: not a number in {line.strip()!r}") from err
+        cls = values[0]
+        if cls != int(cls) or not 0 <= cls < nc:
+            raise InputError(f"{path}:{lineno}: class {fields[0]!r} is not an integer in [0, {nc - 1}]")
+        cx, cy, w, h = values[1:]
+        if not (w > 0 and h > 0 and 0 <= cx <= 1 and 0 <= cy <= 1 and w <= 1 and h <= 1):
+            raise InputError(f"{path}:{lineno}: box {cx} {cy} {w} {h} must be normalised to [0, 1] with w, h > 0")
+        rows.append(values)
+    return np.asarray(rows, np.float32).reshape(-1, 5)
+
+
+def list_images(folder: Path) -> list[Path]:
+    if not folder.is_dir():
+        raise InputError(f"{folder}: image folder not found")
+    files = sorted(p for p in folder.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
+    if not files:
+        raise InputError(f"{folder}: no images ({', '.join(IMAGE_SUFFIXES)})")
+    return files
+
+
+def load_split(spec: DataSpec, split: str, limit: int | None = None) -> tuple[list[np.ndarray], list[np.ndarray], list[Path]]:
+    """RGB images and their labels as [n, 5] class, cx, cy, w, h in pixels."""
+    if split not in spec.splits:
+        raise InputError(f"{spec.root}: dataset has no {split!r} split")
+    files = list_images(spec.splits[split])[:limit]
+    images, labels = [], []
+    for f in files:
+        bgr = cv2.imread(str(f), cv2.IMREAD_COLOR)
+        if bgr is None:
+            raise InputError(f"{f}: not a readable image")
+        h, w = bgr.shape[:2]
+        lab = read_labels(label_path(f), spec.nc)
+        lab[:, [1, 3]] *= w
+        lab[:, [2, 4]] *= h
+        images.append(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+        labels.append(lab)
+    return images, labels, files
+
+
+def all_box_wh(labels: list[np.ndarray]) -> np.ndarray:
+    return np.concatenate([lab[:, 3:5] for lab in labels] or [np.zeros((0, 2))]).astype(np.float32)
+
+
+@dataclass(frozen=True)
+class Augment:
+    mosaic: float = 0.5
+    flip_lr: float = 0.5
+    flip_ud: float = 0.5
+    hsv_h: float = 0.015
+    hsv_s: float = 0.7
+    hsv_v: float = 0.4
+    scale: float = 0.1
+
+
+def _crop(img: np.ndarray, lab: np.ndarray, x0: int, y0: int, w: int, h: int) -> tuple[np.ndarray, np.ndarray]:
+    """Crop (padding with 114 outside the image); keep boxes whose centre lies inside and >= 60 % area."""
+    out = np.full((h, w, 3), PAD, np.uint8)
+    ih, iw = img.shape[:2]
+    sx0, sy0, sx1, sy1 = max(x0, 0), max(y0, 0), min(x0 + w, iw), min(y0 + h, ih)
+    if sx1 > sx0 and sy1 > sy0:
+        out[sy0 - y0:sy1 - y0, sx0 - x0:sx1 - x0] = img[sy0:sy1, sx0:sx1]
+    if not len(lab):
+        return out, lab
+    xyxy = np.column_stack([lab[:, 1] - lab[:, 3] / 2, lab[:, 2] - lab[:, 4] / 2,
+                            lab[:, 1] + lab[:, 3] / 2, lab[:, 2] + lab[:, 4] / 2]) - [x0, y0, x0, y0]
+    clipped = np.column_stack([xyxy[:, 0].clip(0, w), xyxy[:, 1].clip(0, h), xyxy[:, 2].clip(0, w), xyxy[:, 3].clip(0, h)])
+    area0 = (xyxy[:, 2] - xyxy[:, 0]) * (xyxy[:, 3] - xyxy[:, 1])
+    area1 = (clipped[:, 2] - clipped[:, 0]).clip(0) * (clipped[:, 3] - clipped[:, 1]).clip(0)
+    keep = area1 >= 0.6 * area0
+    c = clipped[keep]
+    new = np.column_stack([lab[keep, 0], (c[:, 0] + c[:, 2]) / 2, (c[:, 1] + c[:, 3]) / 2, c[:, 2] - c[:, 0], c[:, 3] - c[:, 1]])
+    return out, new.astype(np.float32).reshape(-1, 5)
+
+
+def augment_hsv(img: np.ndarray, rng: random.Random, aug: Augment) -> np.ndarray:
+    gains = [rng.uniform(-1, 1) * g + 1 for g in (aug.hsv_h, aug.hsv_s, aug.hsv_v)]
+    hue, sat, val = cv2.split(cv2.cvtColor(img, cv2.COLOR_RGB2HSV))
+    x = np.arange(256, dtype=np.float32)
+    lut_h = ((x * gains[0]) % 180).astype(np.uint8)
+    lut_s = np.clip(x * gains[1], 0, 255).astype(np.uint8)
+    lut_v = np.clip(x * gains[2], 0, 255).astype(np.uint8)
+    hsv = cv2.merge((cv2.LUT(hue, lut_h), cv2.LUT(sat, lut_s), cv2.LUT(val, lut_v)))
+    return cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)
+
+
+class TrainView:
+    """Random training samples of ``size`` x ``size`` px from in-memory images."""
+
+    def __init__(self, images: list[np.ndarray], labels: list[np.ndarray], size: int, aug: Augment, seed: int = 0):
+        self.images, self.labels, self.size, self.aug = images, labels, size, aug
+        self.rng = random.Random(seed)
+
+    def _random_crop(self, i: int, w: int, h: int) -> tuple[np.ndarray, np.ndarray]:
+        img, lab = self.images[i], self.labels[i]
+        if self.aug.scale > 0:
+            s = 1.0 + self.rng.uniform(-self.aug.scale, self.aug.scale)
+            img = cv2.resize(img, None, fx=s, fy=s, interpolation=cv2.INTER_LINEAR)
+            lab = lab.copy()
+            lab[:, 1:] *= s
+        ih, iw = img.shape[:2]
+        x0 = self.rng.randint(min(0, iw - w), max(0, iw - w))
+        y0 = self.rng.randint(min(0, ih - h), max(0, ih - h))
+        return _crop(img, lab, x0, y0, w, h)
+
+    def sample(self) -> tuple[np.ndarray, np.ndarray]:
+        s, n = self.size, len(self.images)
+        if self.rng.random() < self.aug.mosaic:
+            xc, yc = self.rng.randint(s // 4, 3 * s // 4), self.rng.randint(s // 4, 3 * s // 4)
+            img = np.full((s, s, 3), PAD, np.uint8)
+            labs = []
+            for (x0, y0, x1, y1) in ((0, 0, xc, yc), (xc, 0, s, yc), (0, yc, xc, s), (xc, yc, s, s)):
+                part, lab = self._random_crop(self.rng.randrange(n), x1 - x0, y1 - y0)
+                img[y0:y1, x0:x1] = part
+                lab = lab.copy()
+                lab[:, 1] += x0
+                lab[:, 2] += y0
+                labs.append(lab)
+            lab = np.concatenate(labs)
+        else:
+            img, lab = self._random_crop(self.rng.randrange(n), s, s)
+            lab = lab.copy()
+        if self.rng.random() < self.aug.flip_lr:
+            img = img[:, ::-1]
+            lab[:, 1] = s - lab[:, 1]
+        if self.rng.random() < self.aug.flip_ud:
+            img = img[::-1]
+            lab[:, 2] = s - lab[:, 2]
+        img = augment_hsv(np.ascontiguousarray(img), self.rng, self.aug)
+        return img, lab
+
+    def batch(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """(n, 3, s, s) uint8 and targets [m, 6]: image index, class, cx, cy, w, h (px)."""
+        imgs, targets = [], []
+        for k in range(n):
+            img, lab = self.sample()
+            imgs.append(img.transpose(2, 0, 1))
+            targets.append(np.column_stack([np.full(len(lab), k, np.float32), lab]))
+        return np.stack(imgs), np.concatenate(targets).astype(np.float32).reshape(-1, 6)
+
+
+def pad_to_stride(img: np.ndarray, stride: int = 32) -> np.ndarray:
+    """Pad bottom/right with 114 to a multiple of ``stride`` (validation; labels unchanged)."""
+    h, w = img.shape[:2]
+    H, W = -(-h // stride) * stride, -(-w // stride) * stride
+    if (H, W) == (h, w):
+        return img
+    out = np.full((H, W, 3), PAD, np.uint8)
+    out[:h, :w] = img
+    return out

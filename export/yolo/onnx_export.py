@@ -1,0 +1,149 @@
+"""ONNX export of a trained YOLOv7(-tiny) in the official layouts, with barkscan's contract.
+
+Layouts (interop.md section 1; the same files the official ``export.py`` writes):
+
+========== =========================== ==============================================
+layout     official flags              outputs
+========== =========================== ==============================================
+raw        (none)                      ``output`` [B,3,H/8,W/8,5+nc], ``output_p4``, ``output_p5``
+grid       ``--grid``                  ``output`` [B,N,5+nc]  cx,cy,w,h px, obj, cls (sigmoid)
+end2end    ``--grid --end2end --max-wh`` ``output`` [num_det,7] batch,x0,y0,x1,y1,cls,score
+========== =========================== ==============================================
+
+TorchScript exporter (``dynamo=False``), opset 12, input ``images`` float32 RGB / 255.
+``quantize_int8`` writes a static QDQ int8 copy calibrated on real tiles.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import logging
+import subprocess
+import warnings
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from runtime.model_contract import ModelContract
+
+from .decode import End2EndExport, GridExport, RawExport
+
+log = logging.getLogger(__name__)
+LAYOUTS = {"raw": "yolov7_raw", "grid": "yolov7_grid", "end2end": "yolov7_end2end"}
+OPSET = 12
+
+
+def git_revision(root: Path | None = None) -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True,
+                              cwd=root or Path(__file__).resolve().parents[2]).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return ""
+
+
+def contract_for(model, layout: str, image_hw: tuple[int, int], hole_px: float | None, training_data: str,
+                 end2end: dict | None = None) -> ModelContract:
+    anchors = model.head.anchors.reshape(3, -1).tolist()
+    extra = {"anchors": json.dumps([[round(v, 3) for v in row] for row in anchors]), "letterbox_pad": "114",
+             "strides": "[8, 16, 32]"}
+    if hole_px:
+        extra["hole_px"] = f"{hole_px:.2f}"
+    for k, v in (end2end or {}).items():
+        extra[f"end2end_{k}"] = str(v)
+    return ModelContract(task="holes", output_kind=LAYOUTS[layout], input_name="images", output_name="output",
+                         input_hw=tuple(image_hw), stride=32, color="RGB", scale=1.0 / 255.0,
+                         class_names=tuple(model.names), architecture=model.arch, training_data=training_data,
+                         git_revision=git_revision(), date=_dt.date.today().isoformat(), extra=extra)
+
+
+def write_metadata(path: Path, meta: dict[str, str]) -> None:
+    import onnx
+
+    m = onnx.load(str(path))
+    del m.metadata_props[:]
+    for k, v in meta.items():
+        m.metadata_props.add(key=k, value=v)
+    onnx.save(m, str(path))
+
+
+def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[int, int] = (256, 256),
+                batch: int | None = 1, hole_px: float | None = None, training_data: str = "",
+                max_wh: int = 640, conf: float = 0.25, iou: float = 0.45, max_det: int = 100,
+                metadata: bool = True) -> Path:
+    """Export ``model`` to ``path``; ``batch`` None gives a dynamic batch dimension."""
+    if layout not in LAYOUTS:
+        raise ValueError(f"unknown layout {layout!r}; choose from {', '.join(LAYOUTS)}")
+    h, w = image_hw
+    if h % 32 or w % 32:
+        raise ValueError(f"input {h}x{w} must be a multiple of 32")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    model = model.eval()
+    e2e = None
+    if layout == "raw":
+        wrapper, outputs = RawExport(model), ["output", "output_p4", "output_p5"]
+    elif layout == "grid":
+        wrapper, outputs = GridExport(model), ["output"]
+    else:
+        wrapper, outputs = End2EndExport(model, max_det=max_det, iou=iou, conf=conf, max_wh=max_wh), ["output"]
+        e2e = {"conf": conf, "iou": iou, "max_det": max_det, "max_wh": max_wh}
+    dynamic = None
+    if batch is None:
+        dynamic = {"images": {0: "batch"}}
+        if layout != "end2end":
+            dynamic.update({o: {0: "batch"} for o in outputs})
+    if layout == "end2end":
+        dynamic = dict(dynamic or {}, output={0: "num_det"})
+    dummy = torch.zeros(batch or 1, 3, h, w)
+    # the TorchScript exporter (as the official export.py) warns that it is legacy and about traced
+    # shapes; both are expected here
+    with torch.no_grad(), warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        torch.onnx.export(wrapper, (dummy,), str(path), opset_version=OPSET, input_names=["images"],
+                          output_names=outputs, dynamic_axes=dynamic, do_constant_folding=True, dynamo=False)
+    if metadata:
+        write_metadata(path, contract_for(model, layout, image_hw, hole_px, training_data, e2e).to_metadata())
+    log.info("wrote %s (%s layout, input %s)", path, layout, list(dummy.shape) if batch else ["batch", 3, h, w])
+    return path
+
+
+class _TileReader:
+    def __init__(self, name: str, tiles: list[np.ndarray]):
+        self.name, self.tiles = name, list(tiles)
+
+    def get_next(self):
+        if not self.tiles:
+            return None
+        t = self.tiles.pop(0)
+        return {self.name: (t.transpose(2, 0, 1)[None].astype(np.float32) / 255.0)}
+
+    def rewind(self):  # pragma: no cover - ORT may call it
+        pass
+
+
+def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.ndarray]) -> Path:
+    """Static QDQ int8 (per-channel weights, uint8 activations) of the backbone and neck convs;
+    the decode / NMS tail stays float. ``calibration_tiles`` are RGB uint8 at the model input size."""
+    import onnx
+    from onnxruntime.quantization import CalibrationMethod, QuantFormat, QuantType, quantize_static
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+
+    src, dst = Path(src), Path(dst)
+    pre = dst.with_suffix(".pre.onnx")
+    quant_pre_process(str(src), str(pre), skip_symbolic_shape=True)
+    m = onnx.load(str(pre))
+    meta = {p.key: p.value for p in onnx.load(str(src)).metadata_props}
+    # keep the three 1x1 detection convs float: their outputs are logits with a wide range
+    head = [n.name for n in m.graph.node if n.op_type == "Conv" and any(
+        o for o in n.output if any(c.op_type in ("Mul", "Add") and o in c.input for c in m.graph.node))]
+    quantize_static(str(pre), str(dst), _TileReader(m.graph.input[0].name, calibration_tiles),
+                    quant_format=QuantFormat.QDQ, per_channel=True, activation_type=QuantType.QUInt8,
+                    weight_type=QuantType.QInt8, op_types_to_quantize=["Conv", "MaxPool", "Concat", "LeakyRelu"],
+                    nodes_to_exclude=head, calibrate_method=CalibrationMethod.MinMax)
+    pre.unlink(missing_ok=True)
+    if meta:
+        meta["barkscan.extra.quantization"] = "int8 static QDQ, per-channel"
+        write_metadata(dst, meta)
+    return dst

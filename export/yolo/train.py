@@ -1,0 +1,211 @@
+"""Training loop: SGD with warm-up and cosine decay, EMA weights, per-epoch validation
+(mAP@0.5, P/R/F1), checkpoints (``last.pt`` every epoch, ``best.pt`` on the best mAP) and resume.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import logging
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from runtime.errors import InputError
+
+from .anchors import anchor_fitness, as_rows, kmeans_anchors
+from .dataset import Augment, TrainView, all_box_wh, load_data_yaml, load_split, pad_to_stride
+from .decode import decode_maps
+from .loss import YoloLoss
+from .metrics import Evaluator, cxcywh_to_xyxy, nms
+from .model import OFFICIAL_ANCHORS, build
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class TrainSettings:
+    data: str
+    out: str = "out/train-holes"
+    arch: str = "yolov7-tiny"
+    image_px: int = 256
+    batch: int = 16
+    epochs: int = 30
+    iters_per_epoch: int = 0  # 0 = one pass over the training images
+    lr0: float = 0.01
+    lrf: float = 0.01
+    momentum: float = 0.937
+    weight_decay: float = 5e-4
+    warmup_iters: int = 100
+    threads: int = 2
+    seed: int = 0
+    anchors: str = "kmeans"  # kmeans | official
+    max_minutes: float = 0.0  # 0 = no limit; else stop after the epoch in which it is reached
+    val_limit: int = 0  # 0 = all validation images
+    log_every: int = 20
+    augment: Augment = field(default_factory=Augment)
+
+
+class Ema:
+    """Exponential moving average of the weights (decay ramps up with the number of updates)."""
+
+    def __init__(self, model: torch.nn.Module, decay: float = 0.9999, tau: float = 2000.0, updates: int = 0):
+        self.model = copy.deepcopy(model).eval()
+        self.decay, self.tau, self.updates = decay, tau, updates
+        for p in self.model.parameters():
+            p.requires_grad_(False)
+
+    def update(self, model: torch.nn.Module) -> None:
+        self.updates += 1
+        d = self.decay * (1 - math.exp(-self.updates / self.tau))
+        with torch.no_grad():
+            msd = model.state_dict()
+            for k, v in self.model.state_dict().items():
+                if v.dtype.is_floating_point:
+                    v.mul_(d).add_(msd[k].detach(), alpha=1 - d)
+
+
+def param_groups(model: torch.nn.Module, weight_decay: float) -> list[dict]:
+    decay, no_decay = [], []
+    for name, p in model.named_parameters():
+        (decay if p.ndim == 4 and name.endswith("weight") else no_decay).append(p)
+    return [{"params": decay, "weight_decay": weight_decay}, {"params": no_decay, "weight_decay": 0.0}]
+
+
+@torch.no_grad()
+def predict(model: torch.nn.Module, image: np.ndarray, conf: float = 0.001, iou: float = 0.6,
+            max_candidates: int = 3000) -> tuple[np.ndarray, np.ndarray]:
+    """xyxy boxes (px) and scores of one RGB image (padded to /32 at native scale)."""
+    was_training = model.training
+    model.eval()
+    x = torch.from_numpy(pad_to_stride(image).transpose(2, 0, 1).copy()).float().unsqueeze(0) / 255.0
+    det = decode_maps(model(x), model.head.anchors)[0].numpy()
+    model.train(was_training)
+    score = det[:, 4] * (det[:, 5:].max(1) if det.shape[1] > 6 else 1.0)
+    sel = np.where(score >= conf)[0]
+    sel = sel[np.argsort(-score[sel])][:max_candidates]
+    boxes = cxcywh_to_xyxy(det[sel, :4])
+    keep = nms(boxes, score[sel], iou)
+    return boxes[keep], score[sel][keep]
+
+
+def evaluate(model: torch.nn.Module, images: list[np.ndarray], labels: list[np.ndarray]) -> Evaluator:
+    ev = Evaluator(0.5)
+    for img, lab in zip(images, labels):
+        boxes, scores = predict(model, img)
+        ev.add(boxes, scores, cxcywh_to_xyxy(lab[:, 1:5]))
+    return ev
+
+
+def _save(path: Path, state: dict) -> None:
+    tmp = path.with_suffix(".tmp")
+    torch.save(state, tmp)
+    tmp.replace(path)
+
+
+def load_checkpoint(path: str | Path) -> dict:
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: checkpoint not found")
+    ckpt = torch.load(path, map_location="cpu", weights_only=False)
+    if not isinstance(ckpt, dict) or "model_kwargs" not in ckpt:
+        raise InputError(f"{path}: not a barkscan YOLO checkpoint")
+    return ckpt
+
+
+def model_from_checkpoint(ckpt: dict, weights: str = "ema") -> torch.nn.Module:
+    model = build(**ckpt["model_kwargs"])
+    model.load_state_dict(ckpt[weights])
+    return model.eval()
+
+
+def train(s: TrainSettings, resume: str | None = None) -> dict:
+    torch.set_num_threads(max(1, min(s.threads, 2)))
+    torch.manual_seed(s.seed)
+    out = Path(s.out)
+    out.mkdir(parents=True, exist_ok=True)
+    spec = load_data_yaml(s.data)
+    train_imgs, train_labs, _ = load_split(spec, "train")
+    val_imgs, val_labs, _ = load_split(spec, "val", s.val_limit or None)
+    wh = all_box_wh(train_labs)
+    if not len(wh):
+        raise InputError(f"{spec.splits['train']}: no labelled boxes in the training split")
+    hole_px = float(np.median(wh.mean(1)))
+    ckpt = load_checkpoint(resume) if resume else None
+    if ckpt:
+        model_kwargs = ckpt["model_kwargs"]
+    else:
+        anchors = as_rows(kmeans_anchors(wh, 9, s.seed)) if s.anchors == "kmeans" else OFFICIAL_ANCHORS[s.arch]
+        model_kwargs = dict(arch=s.arch, nc=spec.nc, anchors=anchors, names=spec.names, image_px=s.image_px)
+    model = build(**model_kwargs).train()
+    anchors_px = np.asarray(model_kwargs["anchors"], np.float64).reshape(-1, 2)
+    log.info("data %s: %d train / %d val images, %d boxes, median hole %.1f px; anchors %s (fit %.3f)",
+             spec.root, len(train_imgs), len(val_imgs), len(wh), hole_px, model_kwargs["anchors"],
+             anchor_fitness(wh, anchors_px))
+    opt = torch.optim.SGD(param_groups(model, s.weight_decay), lr=s.lr0, momentum=s.momentum, nesterov=True)
+    ema = Ema(model)
+    start_epoch, best, history = 0, -1.0, []
+    if ckpt:
+        model.load_state_dict(ckpt["model"])
+        ema = Ema(model, updates=ckpt["ema_updates"])
+        ema.model.load_state_dict(ckpt["ema"])
+        opt.load_state_dict(ckpt["optimizer"])
+        start_epoch, best, history = ckpt["epoch"] + 1, ckpt["best_map50"], ckpt["history"]
+        log.info("resuming from %s at epoch %d", resume, start_epoch + 1)
+    loss_fn = YoloLoss(model, s.image_px)
+    ipe = s.iters_per_epoch or max(1, math.ceil(len(train_imgs) / s.batch))
+    total = s.epochs * ipe
+    t_start = time.time()
+    stopped_early = False
+    for epoch in range(start_epoch, s.epochs):
+        view = TrainView(train_imgs, train_labs, s.image_px, s.augment, seed=s.seed * 1000 + epoch)
+        t_epoch, mean = time.time(), np.zeros(3)
+        for it in range(ipe):
+            step = epoch * ipe + it
+            warm = min(1.0, (step + 1) / max(s.warmup_iters, 1))
+            lr = s.lr0 * warm * (((1 - math.cos(step * math.pi / total)) / 2) * (s.lrf - 1) + 1)
+            for g in opt.param_groups:
+                g["lr"] = lr
+            imgs, targets = view.batch(s.batch)
+            x = torch.from_numpy(imgs).float() / 255.0
+            loss, parts = loss_fn(model(x), torch.from_numpy(targets))
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 10.0)
+            opt.step()
+            ema.update(model)
+            mean = (mean * it + parts.numpy()) / (it + 1)
+            if (it + 1) % s.log_every == 0 or it + 1 == ipe:
+                spi = (time.time() - t_epoch) / (it + 1)
+                left = ((s.epochs - epoch - 1) * ipe + ipe - it - 1) * spi
+                log.info("epoch %d/%d iter %d/%d loss box %.4f obj %.4f cls %.4f lr %.5f  %.2f s/iter, ETA %.1f min",
+                         epoch + 1, s.epochs, it + 1, ipe, *mean, lr, spi, left / 60)
+            if s.max_minutes and (time.time() - t_start) / 60 >= s.max_minutes:
+                stopped_early = True
+                break
+        ev = evaluate(ema.model, val_imgs, val_labs)
+        res = ev.result(0.25)
+        best_conf = ev.best_f1_conf()
+        res_best = ev.result(best_conf)
+        row = {"epoch": epoch + 1, "loss": [round(float(v), 5) for v in mean], "val": res.as_dict(),
+               "val_best_f1": res_best.as_dict(), "seconds": round(time.time() - t_epoch, 1)}
+        history.append(row)
+        log.info("epoch %d val mAP@0.5 %.4f  P %.3f R %.3f F1 %.3f @0.25  (best F1 %.3f @%.2f)",
+                 epoch + 1, res.ap50, res.precision, res.recall, res.f1, res_best.f1, best_conf)
+        state = {"model_kwargs": model_kwargs, "model": model.state_dict(), "ema": ema.model.state_dict(),
+                 "ema_updates": ema.updates, "optimizer": opt.state_dict(), "epoch": epoch,
+                 "best_map50": max(best, res.ap50), "history": history, "hole_px": hole_px,
+                 "settings": asdict(s), "data": str(spec.root)}
+        _save(out / "last.pt", state)
+        if res.ap50 > best:
+            best = res.ap50
+            _save(out / "best.pt", state)
+        (out / "history.json").write_text(json.dumps(history, indent=1))
+        if stopped_early:
+            log.info("time budget of %.1f min reached; stopped after epoch %d", s.max_minutes, epoch + 1)
+            break
+    return {"out": str(out), "best_map50": best, "history": history, "stopped_early": stopped_early}

@@ -1,0 +1,142 @@
+"""Tile geometry for small-object detection on large frames, as pure functions.
+
+* :func:`axis_starts` / :func:`tile_grid`: tiles of a fixed size that cover a box (the trunk's
+  bounding box) inside the image, consecutive tiles overlapping by at least ``overlap_px``.
+* Each tile *owns* the part of the plane up to the middle of its overlaps with its neighbours
+  (:attr:`Tile.owned_xyxy`); a detection is kept only by the tile that owns its centre, so an
+  object no larger than the overlap is reported exactly once even when it sits on a tile border.
+* :func:`letterbox_geometry` / :func:`letterbox`: the official YOLOv7 ``detect.py`` letterbox
+  (``r = min(H/h, W/w)``, INTER_LINEAR, pad 114, pads ``round(d - 0.1)`` top/left and
+  ``round(d + 0.1)`` bottom/right) and its undo (``box -= [dw, dh, dw, dh]; box /= r``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+PAD_VALUE = 114
+
+
+def axis_starts(lo: float, hi: float, tile: int, overlap: int, limit: int) -> tuple[int, ...]:
+    """Start offsets of tiles of length ``tile`` covering [lo, hi) on an axis of length ``limit``.
+
+    Tiles stay inside [0, limit) (an axis shorter than a tile gets one tile at 0, cut to the
+    axis); consecutive tiles overlap by at least ``overlap``; starts are spread evenly.
+    """
+    if tile <= 0 or limit <= 0:
+        raise ValueError(f"tile ({tile}) and axis length ({limit}) must be > 0")
+    if not 0 <= overlap < tile:
+        raise ValueError(f"overlap {overlap} must be in [0, tile={tile})")
+    if tile >= limit:
+        return (0,)
+    lo, hi = max(0, math.floor(lo)), min(limit, math.ceil(hi))
+    if hi <= lo:
+        raise ValueError(f"empty range [{lo}, {hi}) on an axis of length {limit}")
+    span = hi - lo
+    if span <= tile:
+        start = int(round(lo - (tile - span) / 2))
+        return (min(max(start, 0), limit - tile),)
+    n = math.ceil((span - overlap) / (tile - overlap))
+    first, last = lo, hi - tile
+    first, last = min(max(first, 0), limit - tile), min(max(last, 0), limit - tile)
+    starts = [int(round(first + i * (last - first) / (n - 1))) for i in range(n)]
+    return tuple(starts)
+
+
+def owned_intervals(starts: tuple[int, ...], tile: int) -> tuple[tuple[float, float], ...]:
+    """Per tile, the interval it owns: from the middle of the overlap with the previous tile to the
+    middle of the overlap with the next (the first and last extend to infinity)."""
+    bounds = [(starts[i + 1] + starts[i] + tile) / 2.0 for i in range(len(starts) - 1)]
+    lows = [-math.inf] + bounds
+    highs = bounds + [math.inf]
+    return tuple(zip(lows, highs))
+
+
+@dataclass(frozen=True)
+class Tile:
+    xyxy: tuple[int, int, int, int]  # pixels of the source image, x1/y1 exclusive
+    owned_xyxy: tuple[float, float, float, float]
+
+    @property
+    def width_px(self) -> int:
+        return self.xyxy[2] - self.xyxy[0]
+
+    @property
+    def height_px(self) -> int:
+        return self.xyxy[3] - self.xyxy[1]
+
+    def owns(self, xy: np.ndarray) -> np.ndarray:
+        x0, y0, x1, y1 = self.owned_xyxy
+        xy = np.asarray(xy, np.float64).reshape(-1, 2)
+        return (xy[:, 0] >= x0) & (xy[:, 0] < x1) & (xy[:, 1] >= y0) & (xy[:, 1] < y1)
+
+
+def tile_grid(bbox_xyxy: tuple[float, float, float, float], image_wh: tuple[int, int], tile_px: int,
+              overlap_px: int) -> list[Tile]:
+    """Tiles of ``tile_px`` (cut to the image when it is smaller) covering ``bbox_xyxy``, row-major."""
+    x0, y0, x1, y1 = bbox_xyxy
+    w, h = image_wh
+    xs = axis_starts(x0, x1, tile_px, overlap_px, w)
+    ys = axis_starts(y0, y1, tile_px, overlap_px, h)
+    tw, th = min(tile_px, w), min(tile_px, h)
+    own_x, own_y = owned_intervals(xs, tw), owned_intervals(ys, th)
+    return [Tile((sx, sy, sx + tw, sy + th), (ox[0], oy[0], ox[1], oy[1]))
+            for sy, oy in zip(ys, own_y) for sx, ox in zip(xs, own_x)]
+
+
+@dataclass(frozen=True)
+class Letterbox:
+    ratio: float
+    new_wh: tuple[int, int]  # resized content size
+    pad_ltrb: tuple[int, int, int, int]  # integer pads actually applied
+    dwdh: tuple[float, float]  # half pads (floats) used to undo, as detect.py's scale_coords
+
+
+def letterbox_geometry(src_hw: tuple[int, int], dst_hw: tuple[int, int], max_ratio: float | None = None) -> Letterbox:
+    """detect.py letterbox to a fixed shape (``auto=False``); ``max_ratio`` caps the scale."""
+    h, w = src_hw
+    H, W = dst_hw
+    r = min(H / h, W / w)
+    if max_ratio is not None:
+        r = min(r, max_ratio)
+    new_w, new_h = int(round(w * r)), int(round(h * r))
+    dw, dh = (W - new_w) / 2, (H - new_h) / 2
+    top, bottom = int(round(dh - 0.1)), int(round(dh + 0.1))
+    left, right = int(round(dw - 0.1)), int(round(dw + 0.1))
+    # scale_coords undoes with the pads implied by the gain, (W - w*r)/2, not the rounded ones
+    return Letterbox(r, (new_w, new_h), (left, top, right, bottom), ((W - w * r) / 2, (H - h * r) / 2))
+
+
+def letterbox(img: np.ndarray, dst_hw: tuple[int, int], max_ratio: float | None = None) -> tuple[np.ndarray, Letterbox]:
+    g = letterbox_geometry(img.shape[:2], dst_hw, max_ratio)
+    if (img.shape[1], img.shape[0]) != g.new_wh:
+        img = cv2.resize(img, g.new_wh, interpolation=cv2.INTER_LINEAR)
+    left, top, right, bottom = g.pad_ltrb
+    out = cv2.copyMakeBorder(img, top, bottom, left, right, cv2.BORDER_CONSTANT, value=(PAD_VALUE,) * 3)
+    return out, g
+
+
+def undo_letterbox(xyxy: np.ndarray, g: Letterbox, src_hw: tuple[int, int]) -> np.ndarray:
+    """Letterboxed xyxy -> source-image xyxy, clipped to the source."""
+    dw, dh = g.dwdh
+    b = (np.asarray(xyxy, np.float64).reshape(-1, 4) - [dw, dh, dw, dh]) / g.ratio
+    h, w = src_hw
+    b[:, [0, 2]] = b[:, [0, 2]].clip(0, w)
+    b[:, [1, 3]] = b[:, [1, 3]].clip(0, h)
+    return b
+
+
+def hole_scale(expected_hole_px: float, model_hole_px: float, lo: float = 0.25, hi: float = 4.0) -> float:
+    """Resize factor that brings holes of ``expected_hole_px`` to the size the model was trained at."""
+    if expected_hole_px <= 0 or model_hole_px <= 0:
+        raise ValueError(f"hole sizes must be > 0, got expected {expected_hole_px}, model {model_hole_px}")
+    return float(min(max(model_hole_px / expected_hole_px, lo), hi))
+
+
+def source_tile_px(input_px: int, scale: float) -> int:
+    """Source pixels per tile side so that a tile letterboxes to ``input_px`` at ``scale``."""
+    return max(1, int(round(input_px / scale)))
