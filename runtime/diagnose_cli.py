@@ -67,13 +67,15 @@ class Progress:
 
 
 def run_key_for(campaign_root: Path, cfg, detector: str) -> str:
-    """Campaign folder + detector + a digest of the config and the model files it names."""
+    """Campaign folder + detector + a digest of what frame results depend on: the config's
+    frame, segmentation, holes and quality sections and the model files (size, mtime)."""
     from .configschema import to_plain
 
     plain = to_plain(cfg)
-    plain.pop("source_file", None)
+    for section in ("source_file", "classifier", "store", "link", "spray", "service", "camera"):
+        plain.pop(section, None)  # frame results do not depend on these (diagnoses are recomputed)
     h = hashlib.sha256(json.dumps(plain, sort_keys=True, default=str).encode())
-    for path in (cfg.segmentation.model, cfg.holes.yolov7.model if detector == "yolov7" else None, cfg.classifier.calibration):
+    for path in (cfg.segmentation.model, cfg.holes.yolov7.model if detector == "yolov7" else None):
         if path is not None and Path(path).is_file():
             st = Path(path).stat()
             h.update(f"{path}:{st.st_size}:{st.st_mtime_ns}".encode())
@@ -184,12 +186,15 @@ def run(args) -> int:
     from .report import format_table
     from .store import Store
 
+    from .intrinsics import load_calibration
+
     cfg = load_config(args.config)
-    pipe = Pipeline.from_config(cfg, args.detector)
-    campaign = open_campaign(args.campaign, cfg.frames, default_pixel_format=pipe.calibration.pixel_format)
-    pipe = pipe.with_camera(campaign.calibration)
+    camera = load_calibration(cfg.intrinsics)
+    campaign = open_campaign(args.campaign, cfg.frames, default_pixel_format=camera.pixel_format)
     out = Path(args.out)
     store_path = Path(args.store) if args.store else (cfg.store.path or out / "barkscan.sqlite")
+    Store.open(store_path, cfg.store.busy_timeout_s).close()  # a bad store fails before the models load
+    pipe = Pipeline.from_config(cfg, args.detector).with_camera(campaign.calibration)
     key = run_key_for(campaign.root, cfg, pipe.detector_name)
     total = sum(len(t.files()) for t in campaign.trees)
     show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())

@@ -68,15 +68,16 @@ class Pipeline:
     classifier: Classifier
 
     @classmethod
-    def from_config(cls, cfg: Config, detector: str | None = None) -> "Pipeline":
+    def from_config(cls, cfg: Config, detector: str | None = None, classifier: Classifier | None = None) -> "Pipeline":
         """Load the intrinsics, the trunk model, the hole detector (``detector`` overrides
-        ``holes.detector``) and the classifier with its calibration for that detector.
-        ConfigError / ModelError naming the file on any problem."""
+        ``holes.detector``) and the classifier with its calibration for that detector (unless
+        ``classifier`` is given, e.g. while fitting one). ConfigError / ModelError naming the
+        file on any problem."""
         from .segmentation import SegmentationConfig, TrunkSegmenter
 
         name = detector or cfg.holes.detector
         calibration = load_calibration(cfg.intrinsics)
-        classifier = load_classifier(cfg.classifier, name)
+        classifier = classifier or load_classifier(cfg.classifier, name)
         seg_cfg = cfg.segmentation
         if not isinstance(seg_cfg, SegmentationConfig):  # the config still assembles a placeholder section
             seg_cfg = SegmentationConfig(**{f.name: getattr(seg_cfg, f.name) for f in dataclasses.fields(seg_cfg)})

@@ -54,13 +54,16 @@ def trunk_frame(n_holes: int, seed: int = 0, distance_m: float = 0.6, w: int = W
     fx = FX * w / W
     r = 0.5 * 2.5e-3 * fx / distance_m
     xy = []
-    yy, xx = np.mgrid[0:h, 0:w]
+    k = int(math.ceil(r)) + 1
+    yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
     while len(xy) < n_holes:
         c = (rng.uniform(x0 + 12, x1 - 12), rng.uniform(12, h - 12))
         if all(math.hypot(c[0] - a, c[1] - b) > 6 * r for a, b in xy):
             xy.append(c)
-            d = np.hypot(xx - c[0], yy - c[1])
-            img[d <= r] = (25, 15, 10)
+            cx, cy = int(round(c[0])), int(round(c[1]))
+            inside = np.hypot(xx + cx - c[0], yy + cy - c[1]) <= r
+            patch = img[cy - k:cy + k + 1, cx - k:cx + k + 1]
+            patch[inside] = (25, 15, 10)
     img = np.clip(img * level, 0, 255).astype(np.uint8)
     return img, np.array(xy, np.float32).reshape(-1, 2)
 

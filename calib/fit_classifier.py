@@ -1,0 +1,246 @@
+"""Fit the tree classifiers from labelled (simulated) campaigns, and measure them on held-out ones.
+
+    barkscan calib classifier --campaign out/campaigns/train_* --heldout out/campaigns/test_* \
+        --out calib/classifier.yaml [--detector mser] [--config FILE]
+
+1. Every training campaign goes through the runtime pipeline (the shipped trunk model, the
+   configured hole detector, the quality gates) exactly as ``barkscan diagnose`` runs it; frame
+   results are cached in an SQLite store (``--store``), so a re-run only fits.
+2. Labels come from each campaign's ``truth/trees.json`` (the runtime never reads it).
+3. Both models are fitted per detector: folded normals to the healthy / infested trees' hpa
+   (thesis ch. 5) and Gamma rate distributions to (holes, bark area) per class (poisson-gamma).
+4. On the held-out campaigns both are scored per tree: Brier score, AUC, log loss, reliability
+   bins, states (infested / healthy / unknown vs truth), split by the tree's main lighting.
+5. The YAML keeps other detectors' fits already in the file; a plot like thesis Fig. 5.1 and a
+   reliability diagram are written next to it (``classifier_<detector>.png``, ``_reliability.png``).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import json
+import logging
+import math
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from runtime.diagnosis import (
+    CALIBRATION_FORMAT,
+    FoldedNormal,
+    FoldedNormalClassifier,
+    GammaRate,
+    PoissonGammaClassifier,
+    Verdict,
+    diagnose,
+    fits_to_plain,
+)
+from runtime.errors import InputError
+from runtime.tree import TreeEvidence
+
+log = logging.getLogger(__name__)
+
+
+class _Undecided:
+    """Stand-in classifier while collecting training evidence (no calibration exists yet)."""
+
+    name = "none"
+
+    def __call__(self, ev: TreeEvidence) -> Verdict:
+        return Verdict(0.0, 0.0, 0.5)
+
+
+def read_truth(campaign: Path) -> dict[str, dict]:
+    path = Path(campaign) / "truth" / "trees.json"
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as err:
+        raise InputError(f"{path}: labelled campaign needs truth/trees.json ({err})") from err
+    out = {}
+    for t in data.get("trees", []):
+        lights = t.get("lighting") or []
+        main = Counter(lights).most_common(1)[0][0] if lights else "?"
+        out[t["tree_id"]] = {"state": t["state"], "lighting": main, "density_per_m2": t.get("density_per_m2")}
+    return out
+
+
+def collect(campaigns, pipe, store, progress=None) -> list[dict]:
+    """Per tree of every campaign: evidence from the pipeline + the truth label."""
+    from runtime.diagnose_cli import diagnose_campaign, run_key_for
+    from runtime.frames import open_campaign
+
+    trees = []
+    for root in campaigns:
+        root = Path(root)
+        truth = read_truth(root)
+        campaign = open_campaign(root, pipe.cfg.frames, default_pixel_format=pipe.calibration.pixel_format)
+        p = pipe.with_camera(campaign.calibration)
+        run = diagnose_campaign(p, campaign, store, run_key_for(campaign.root, pipe.cfg, pipe.detector_name),
+                                on_frame=progress, keep_crops=0)
+        for d in run.diagnoses:
+            t = truth.get(d.tree_id)
+            if t is None:
+                log.warning("%s: %s has no truth label, left out", root, d.tree_id)
+                continue
+            trees.append({"campaign": root.name, "tree_id": d.tree_id, "state": t["state"], "lighting": t["lighting"],
+                          "density_per_m2": t["density_per_m2"], "images": d.images, "frames": d.frames_total,
+                          "holes": d.holes_total, "area_m2": round(d.area_m2, 6),
+                          "hpa_per_m2": None if d.hpa_per_m2 is None else round(d.hpa_per_m2, 4)})
+        log.info("%s: %d trees, %d frames processed, %d from the store", root, len(run.diagnoses), run.processed, run.resumed)
+    return trees
+
+
+def fit(trees: list[dict]) -> dict:
+    def cls(state):
+        return [t for t in trees if t["state"] == state and t["area_m2"] > 0]
+
+    h, i = cls("healthy"), cls("infested")
+    if not h or not i:
+        raise InputError(f"need healthy and infested training trees with bark seen; have {len(h)} healthy, {len(i)} infested")
+    fn = (FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in h])), FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in i])))
+    pg = (GammaRate.fit(np.array([t["holes"] for t in h]), np.array([t["area_m2"] for t in h])),
+          GammaRate.fit(np.array([t["holes"] for t in i]), np.array([t["area_m2"] for t in i])))
+    return fits_to_plain(fn, pg)
+
+
+def classifiers(fits: dict, prior: float = 0.5):
+    fn, pg = fits["folded-normal"], fits["poisson-gamma"]
+    return {
+        "folded-normal": FoldedNormalClassifier(FoldedNormal(**fn["healthy"]), FoldedNormal(**fn["infested"]), prior),
+        "poisson-gamma": PoissonGammaClassifier(GammaRate(pg["healthy"]["shape"], pg["healthy"]["rate_m2"]),
+                                                GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]), prior),
+    }
+
+
+def auc(p: np.ndarray, y: np.ndarray) -> float | None:
+    """Mann-Whitney AUC (ties count half); None without both classes."""
+    pos, neg = p[y == 1], p[y == 0]
+    if not len(pos) or not len(neg):
+        return None
+    return float(((pos[:, None] > neg[None, :]).sum() + 0.5 * (pos[:, None] == neg[None, :]).sum()) / (len(pos) * len(neg)))
+
+
+def score(cms: np.ndarray, y: np.ndarray, states: list[str], labels: list[str], bins: int = 5) -> dict:
+    eps = 1e-6
+    c = np.clip(cms, eps, 1 - eps)
+    rel = []
+    idx = np.minimum((cms * bins).astype(int), bins - 1)
+    for b in range(bins):
+        sel = idx == b
+        if sel.any():
+            rel.append({"bin": f"{b / bins:.1f}-{(b + 1) / bins:.1f}", "trees": int(sel.sum()),
+                        "mean_cm": round(float(cms[sel].mean()), 4), "infested_fraction": round(float(y[sel].mean()), 4)})
+    a = auc(cms, y)
+    return {
+        "trees": int(len(y)),
+        "brier": round(float(np.mean((cms - y) ** 2)), 5),
+        "log_loss": round(float(-np.mean(y * np.log(c) + (1 - y) * np.log(1 - c))), 5),
+        "auc": None if a is None else round(a, 4),
+        "states": dict(Counter(f"{lab}->{st}" for lab, st in zip(labels, states))),
+        "wrong": int(sum(st in ("healthy", "infested") and st != lab for lab, st in zip(labels, states))),
+        "unknown": int(sum(st == "unknown" for st in states)),
+        "reliability": rel,
+    }
+
+
+def evaluate(fits: dict, trees: list[dict], cfg) -> dict:
+    """Per model: scores on ``trees``, overall and per main lighting; and each tree's CM."""
+    out = {}
+    for name, clf in classifiers(fits, cfg.prior_infested).items():
+        rows = []
+        for t in trees:
+            ev = TreeEvidence(t["tree_id"], t["images"], t["frames"], t["holes"], t["area_m2"], t["hpa_per_m2"], (), "", None)
+            d = diagnose(ev, clf, cfg)
+            rows.append((t, d))
+        res = {"all": _score_rows(rows)}
+        for light in sorted({t["lighting"] for t in trees}):
+            res[light] = _score_rows([r for r in rows if r[0]["lighting"] == light])
+        res["per_tree"] = [{"campaign": t["campaign"], "tree_id": t["tree_id"], "truth": t["state"], "lighting": t["lighting"],
+                            "images": d.images, "holes": d.holes_total, "area_m2": round(d.area_m2, 4),
+                            "hpa_per_m2": None if d.hpa_per_m2 is None else round(d.hpa_per_m2, 3),
+                            "p_healthy": float(f"{d.p_healthy:.4g}"), "p_infested": float(f"{d.p_infested:.4g}"),
+                            "cm": round(d.confidence, 4), "state": d.state} for t, d in rows]
+        out[name] = res
+    return out
+
+
+def _score_rows(rows) -> dict:
+    cms = np.array([d.confidence for _, d in rows], float)
+    y = np.array([1.0 if t["state"] == "infested" else 0.0 for t, _ in rows])
+    return score(cms, y, [d.state for _, d in rows], [t["state"] for t, _ in rows])
+
+
+def write(out: Path, detector: str, fits: dict, train: list[dict], evaluation: dict | None, meta: dict) -> list[Path]:
+    """Merge this detector's fits into ``out`` (other detectors kept) and draw the plots."""
+    from runtime.charts import BLUE, RED, classifier_plot, reliability_plot
+
+    out = Path(out)
+    data = {}
+    if out.is_file():
+        old = yaml.safe_load(out.read_text(encoding="utf-8")) or {}
+        if isinstance(old, dict) and old.get("format") == CALIBRATION_FORMAT:
+            data = old
+    data.update({"format": CALIBRATION_FORMAT, "version": 1})
+    entry = {**fits, "fitted": meta, "trees": train}
+    if evaluation is not None:
+        entry["evaluation"] = {k: {kk: vv for kk, vv in v.items()} for k, v in evaluation.items()}
+    data.setdefault("detectors", {})[detector] = entry
+    out.parent.mkdir(parents=True, exist_ok=True)
+    header = ("# barkscan tree-classifier calibration, written by `barkscan calib classifier` (calib/fit_classifier.py).\n"
+              "# Per hole detector: folded-normal fits of hpa (thesis ch. 5) and Gamma hole-rate distributions\n"
+              "# (poisson-gamma) for healthy and infested trees, the training trees, and held-out scores.\n")
+    out.write_text(header + yaml.safe_dump(data, sort_keys=False, width=120), encoding="utf-8")
+    import cv2
+
+    written = [out]
+    plot = out.with_name(f"{out.stem}_{detector}.png")
+    cv2.imwrite(str(plot), classifier_plot(fits, train, title=f"{detector}: hpa of training trees, fitted densities"))
+    written.append(plot)
+    if evaluation is not None:
+        rows = []
+        for name, color in (("folded-normal", BLUE), ("poisson-gamma", RED)):
+            per = evaluation[name]["per_tree"]
+            rows.append((name, np.array([r["cm"] for r in per]), np.array([r["truth"] == "infested" for r in per], float), color))
+        rel = out.with_name(f"{out.stem}_{detector}_reliability.png")
+        cv2.imwrite(str(rel), reliability_plot(rows))
+        written.append(rel)
+    return written
+
+
+def summary(evaluation: dict) -> str:
+    lines = [f"{'model':<14} {'subset':<13} {'trees':>5} {'Brier':>7} {'AUC':>6} {'logloss':>8} {'wrong':>5} {'unknown':>7}"]
+    for name, res in evaluation.items():
+        for subset, s in res.items():
+            if subset == "per_tree":
+                continue
+            auc_s = "-" if s["auc"] is None else f"{s['auc']:.3f}"
+            lines.append(f"{name:<14} {subset:<13} {s['trees']:>5} {s['brier']:>7.4f} {auc_s:>6} {s['log_loss']:>8.3f} "
+                         f"{s['wrong']:>5} {s['unknown']:>7}")
+    return "\n".join(lines)
+
+
+def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None, progress=None) -> dict:
+    from runtime.config import load_config
+    from runtime.pipeline import Pipeline
+    from runtime.store import Store
+
+    cfg = load_config(config)
+    pipe = Pipeline.from_config(cfg, detector, classifier=_Undecided())
+    store_path = Path(store_path or "out/calib/frames.sqlite")
+    with Store.open(store_path) as store:
+        train = collect(campaigns, pipe, store, progress)
+        test = collect(heldout, pipe, store, progress) if heldout else []
+    fits = fit(train)
+    evaluation = evaluate(fits, test, cfg.classifier) if test else None
+    meta = {"date": dt.date.today().isoformat(), "detector": pipe.detector_name,
+            "segmentation_model": Path(cfg.segmentation.model).name, "train_campaigns": [Path(c).name for c in campaigns],
+            "heldout_campaigns": [Path(c).name for c in heldout or []],
+            "train_trees": {"healthy": sum(t["state"] == "healthy" for t in train),
+                            "infested": sum(t["state"] == "infested" for t in train)}}
+    files = write(Path(out), pipe.detector_name, fits, train, evaluation, meta)
+    return {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
+
+
+__all__ = ["run_fit", "fit", "evaluate", "score", "auc", "collect", "read_truth", "summary", "math"]

@@ -1,0 +1,170 @@
+"""Process tests: the real `barkscan diagnose` command on folders of frames, a real ONNX model,
+a real SQLite store."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import sqlite3
+import subprocess
+import sys
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+from pipeline_fixtures import write_classifier, write_trunk_model, trunk_frame
+
+TREES = {"tree_00": 14, "tree_01": 0, "tree_02": 10}  # holes per frame
+
+
+def barkscan(*args, cwd=None, timeout=120):
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    return subprocess.run([sys.executable, "-m", "runtime.cli", *map(str, args)], capture_output=True, text=True,
+                          timeout=timeout, cwd=cwd, env=env)
+
+
+@pytest.fixture(scope="module")
+def setup(tmp_path_factory, project_root):
+    d = tmp_path_factory.mktemp("diag")
+    model = write_trunk_model(d / "trunk.onnx")
+    calib = write_classifier(d / "classifier.yaml")
+    cfg = d / "config.yml"
+    cfg.write_text(yaml.safe_dump({
+        "intrinsics": str(project_root / "calib" / "blackfly_s_25mm.yaml"),
+        "segmentation": {"model": str(model)}, "classifier": {"calibration": str(calib)}}))
+    camp = d / "campaign"
+    for t, (tree, n) in enumerate(TREES.items()):
+        (camp / tree).mkdir(parents=True)
+        rows = ["file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,yaw_rad,lat_deg,lon_deg"]
+        for f in range(3):
+            rgb, _ = trunk_frame(n, seed=10 * t + f, distance_m=1.0)
+            cv2.imwrite(str(camp / tree / f"frame_{f:03d}.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+            rows.append(f"frame_{f:03d}.png,{t * 10 + f},1.0,{t * 5},{f},-2,0,0,0,49.05,13.78")
+        (camp / tree / "frames.csv").write_text("\n".join(rows) + "\n")
+    # bad input in tree_02: a non-image file, an image of the wrong size, a frame with no distance
+    (camp / "tree_02" / "notes.txt").write_text("pilot notes")
+    cv2.imwrite(str(camp / "tree_02" / "frame_big.png"), np.zeros((480, 640, 3), np.uint8))
+    cv2.imwrite(str(camp / "tree_02" / "frame_nodist.png"), cv2.cvtColor(trunk_frame(5, seed=99)[0], cv2.COLOR_RGB2BGR))
+    return d, cfg, camp
+
+
+def _csv(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_diagnose_writes_report_and_keeps_bad_frames_with_reasons(setup):
+    d, cfg, camp = setup
+    out = d / "report"
+    p = barkscan("diagnose", camp, "--out", out, "--config", cfg)
+    assert p.returncode == 0, p.stderr
+    assert "\r[" not in p.stderr  # no progress bar when stderr is not a terminal
+    lines = p.stdout.splitlines()
+    assert lines[0].split()[:7] == ["tree", "imgs", "hpa", "p_h", "p_i", "CM", "state"]
+    with open(out / "trees.csv", newline="") as fh:
+        assert fh.readline().strip() == "tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state"
+    trees = {r["tree_id"]: r for r in _csv(out / "trees.csv")}
+    assert trees["tree_00"]["state"] == "infested" and float(trees["tree_00"]["confidence"]) >= 0.8
+    assert trees["tree_01"]["state"] == "healthy" and float(trees["tree_01"]["confidence"]) <= 0.2
+    assert trees["tree_02"]["state"] == "infested" and trees["tree_02"]["images"] == "3"
+    frames = {(r["tree_id"], r["frame_id"]): r for r in _csv(out / "frames.csv")}
+    assert len(frames) == 12
+    assert frames[("tree_02", "notes.txt")]["reason"] == "not an image file (notes.txt)"
+    assert "unexpected image size 640x480" in frames[("tree_02", "frame_big")]["reason"]
+    assert "no distance" in frames[("tree_02", "frame_nodist")]["reason"]
+    assert 11 <= int(frames[("tree_00", "frame_000")]["n_holes"]) <= 14  # 14 drawn, ~2 px radius
+    html = (out / "report.html").read_text()
+    assert html.count("data:image/png;base64,") >= 3 and "tree_02" in html and "unexpected image size" in html
+    geo = json.loads((out / "trees.geojson").read_text())
+    assert {f["properties"]["tree_id"] for f in geo["features"]} == set(TREES)
+
+
+def test_second_run_resumes_and_duplicates_nothing(setup):
+    d, cfg, camp = setup
+    out = d / "report2"
+    assert barkscan("diagnose", camp, "--out", out, "--config", cfg).returncode == 0
+    first = (out / "trees.csv").read_text()
+    p = barkscan("diagnose", camp, "--out", out, "--config", cfg)
+    assert p.returncode == 0 and "0 processed, 12 resumed" in p.stdout
+    assert (out / "trees.csv").read_text() == first
+    p = barkscan("diagnose", camp, "--out", out, "--config", cfg, "--fresh")
+    assert p.returncode == 0 and "12 processed" in p.stdout
+    db = sqlite3.connect(out / "barkscan.sqlite")
+    assert db.execute("SELECT COUNT(*) FROM frames").fetchone()[0] == 12
+    assert db.execute("SELECT COUNT(*) FROM diagnoses").fetchone()[0] == 3
+    db.close()
+
+
+def test_killed_run_loses_nothing_and_rerun_completes(setup):
+    """Kill `diagnose` after its first frames are stored; the rerun keeps them and finishes."""
+    d, cfg, camp = setup
+    out = d / "report3"
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    proc = subprocess.Popen([sys.executable, "-m", "runtime.cli", "diagnose", str(camp), "--out", str(out),
+                             "--config", str(cfg)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    db_path = out / "barkscan.sqlite"
+    stored = 0
+    try:
+        for _ in range(600):
+            try:
+                if db_path.exists():
+                    db = sqlite3.connect(db_path, timeout=5)
+                    stored = db.execute("SELECT COUNT(*) FROM frames").fetchone()[0]
+                    db.close()
+            except sqlite3.OperationalError:
+                stored = 0
+            if stored >= 2 or proc.poll() is not None:
+                break
+            subprocess.run([sys.executable, "-c", "import time; time.sleep(0.05)"])
+        proc.kill()
+    finally:
+        proc.communicate()
+    db = sqlite3.connect(db_path)
+    kept = {r[0] for r in db.execute("SELECT tree_id || '/' || frame_id FROM frames")}
+    db.close()
+    assert len(kept) >= 2
+    p = barkscan("diagnose", camp, "--out", out, "--config", cfg)
+    assert p.returncode == 0, p.stderr
+    db = sqlite3.connect(db_path)
+    after = {r[0] for r in db.execute("SELECT tree_id || '/' || frame_id FROM frames")}
+    assert kept <= after and len(after) == 12
+    assert db.execute("SELECT COUNT(*) FROM frames").fetchone()[0] == 12
+    db.close()
+
+
+@pytest.mark.parametrize("case", ["wrong_key", "missing_model", "corrupt_model", "empty_folder", "bad_store"])
+def test_bad_input_is_one_clear_line(setup, tmp_path, case):
+    d, cfg, camp = setup
+    conf = yaml.safe_load(cfg.read_text())
+    target, expect = camp, None
+    if case == "wrong_key":
+        conf["quality"] = {"max_distanse_m": 3}
+        expect = ["quality.max_distanse_m", "unknown key", "max_distance_m"]
+    elif case == "missing_model":
+        conf["segmentation"]["model"] = str(tmp_path / "gone.onnx")
+        expect = ["model file not found", "gone.onnx"]
+    elif case == "corrupt_model":
+        bad = tmp_path / "bad.onnx"
+        bad.write_bytes(b"\x08\x07garbage" * 10)
+        conf["segmentation"]["model"] = str(bad)
+        expect = ["bad.onnx: not a loadable ONNX model"]
+    elif case == "empty_folder":
+        target = tmp_path / "nothing"
+        target.mkdir()
+        expect = ["nothing: no images found"]
+    elif case == "bad_store":
+        conf["store"] = {"path": str(tmp_path / "store.sqlite")}
+        (tmp_path / "store.sqlite").write_bytes(b"not sqlite at all" * 64)
+        expect = ["store.sqlite: not a usable SQLite result store"]
+    c = tmp_path / "c.yml"
+    c.write_text(yaml.safe_dump(conf))
+    p = barkscan("diagnose", target, "--out", tmp_path / "r", "--config", c)
+    assert p.returncode == 2
+    err = [line for line in p.stderr.splitlines() if " INFO " not in line]
+    assert len(err) == 1 and err[0].startswith("barkscan: error: "), p.stderr
+    for e in expect:
+        assert e in err[0]
+    if case == "wrong_key":
+        assert str(c) in err[0]
