@@ -14,6 +14,7 @@ from .camera import CameraConfig  # noqa: F401  (re-exported for runtime/config.
 from .diagnosis import ClassifierConfig  # noqa: F401  (moved next to its stage)
 from .quality import QualityConfig  # noqa: F401
 from .link.connection import LinkConfig  # noqa: F401
+from .service import ServiceConfig  # noqa: F401
 from .spray import SprayConfig  # noqa: F401
 from .store import StoreConfig  # noqa: F401
 
@@ -22,8 +23,3 @@ from .store import StoreConfig  # noqa: F401
 class SegmentationConfig:
     model: Path = Path("models/trunk-lraspp-mnv3.onnx")
     threads: int = 2
-
-
-@dataclass(frozen=True)
-class ServiceConfig:
-    notify: bool = True

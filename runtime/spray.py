@@ -6,7 +6,7 @@ commanded with COMMAND_LONG (MAV_CMD_DO_SET_SERVO, DO_SET_RELAY or DO_SET_ACTUAT
 the config): on, then off after ``pulse_s``. Each command waits ``ack_timeout_s`` for its
 COMMAND_ACK and is resent up to ``retries`` times with the confirmation field counting 1..n.
 
-The ledger (table ``spray`` in the result store's SQLite file) holds the *intent* before the
+The ledger (table ``spray`` in the result store) holds the *intent* before the
 first byte is sent and the *outcome* after: a tree with an intent row is never commanded again,
 so a restart never sprays a tree twice; an intent without outcome found at start-up is closed as
 ``interrupted`` and reported, never resent.
@@ -17,15 +17,12 @@ from __future__ import annotations
 import logging
 import math
 import queue
-import sqlite3
 import threading
 import time
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
-from pathlib import Path
 from typing import Literal
 
-from .errors import StoreError
 from .records import TreeDiagnosis
 
 log = logging.getLogger(__name__)
@@ -81,55 +78,46 @@ def _utc() -> str:
 
 
 class SprayLedger:
-    """Intent and outcome per tree, in its own connection to the store's SQLite file (WAL)."""
+    """Intent and outcome per (run, tree), in table ``spray`` of the result store (same SQLite file,
+    same connection and lock, each write committed before it returns)."""
 
     SCHEMA = """CREATE TABLE IF NOT EXISTS spray (
-        tree_id TEXT PRIMARY KEY, intent_utc TEXT NOT NULL, cm REAL, distance_m REAL, command INTEGER,
-        outcome TEXT, detail TEXT, attempts INTEGER, done_utc TEXT)"""
+        run_key TEXT NOT NULL, tree_id TEXT NOT NULL, intent_utc TEXT NOT NULL, cm REAL, distance_m REAL,
+        command INTEGER, outcome TEXT, detail TEXT, attempts INTEGER, done_utc TEXT,
+        PRIMARY KEY (run_key, tree_id))"""
 
-    def __init__(self, path: Path) -> None:
-        self.path = Path(path)
-        try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._db = sqlite3.connect(self.path, timeout=10, check_same_thread=False, isolation_level=None)
-            self._db.execute("PRAGMA journal_mode=WAL")
-            self._db.execute("PRAGMA synchronous=FULL")
-            self._db.execute(self.SCHEMA)
-        except sqlite3.Error as err:
-            raise StoreError(f"{self.path}: cannot open the spray ledger ({err})") from err
-        self._lock = threading.Lock()
+    def __init__(self, store, run_key: str) -> None:
+        self.store = store
+        self.run_key = run_key
+        store.ensure_table(self.SCHEMA)
 
     def record_intent(self, tree_id: str, cm: float, distance_m: float | None, command: int) -> bool:
         """True if this is the first intent for ``tree_id`` (then, and only then, spray)."""
-        with self._lock:
-            cur = self._db.execute(
-                "INSERT OR IGNORE INTO spray (tree_id, intent_utc, cm, distance_m, command) VALUES (?,?,?,?,?)",
-                (tree_id, _utc(), cm, distance_m, command))
+        with self.store.transaction() as c:
+            cur = c.execute("INSERT OR IGNORE INTO spray (run_key, tree_id, intent_utc, cm, distance_m, command) "
+                            "VALUES (?,?,?,?,?,?)", (self.run_key, tree_id, _utc(), cm, distance_m, command))
             return cur.rowcount == 1
 
     def record_outcome(self, tree_id: str, outcome: str, detail: str, attempts: int) -> None:
-        with self._lock:
-            self._db.execute("UPDATE spray SET outcome=?, detail=?, attempts=?, done_utc=? WHERE tree_id=?",
-                             (outcome, detail, attempts, _utc(), tree_id))
+        with self.store.transaction() as c:
+            c.execute("UPDATE spray SET outcome=?, detail=?, attempts=?, done_utc=? WHERE run_key=? AND tree_id=?",
+                      (outcome, detail, attempts, _utc(), self.run_key, tree_id))
 
     def close_interrupted(self) -> list[str]:
         """Intents left without outcome by a crash: closed as 'interrupted' (never resent)."""
-        with self._lock:
-            rows = [r[0] for r in self._db.execute("SELECT tree_id FROM spray WHERE outcome IS NULL")]
-            for tree_id in rows:
-                self._db.execute("UPDATE spray SET outcome='interrupted', detail='service restarted', done_utc=? "
-                                 "WHERE tree_id=?", (_utc(), tree_id))
-            return rows
+        with self.store.transaction() as c:
+            rows = [r[0] for r in c.execute("SELECT tree_id FROM spray WHERE run_key=? AND outcome IS NULL",
+                                            (self.run_key,))]
+            c.execute("UPDATE spray SET outcome='interrupted', detail='service restarted', done_utc=? "
+                      "WHERE run_key=? AND outcome IS NULL", (_utc(), self.run_key))
+        return rows
 
     def rows(self) -> list[dict]:
-        with self._lock:
-            cur = self._db.execute("SELECT * FROM spray ORDER BY intent_utc")
+        with self.store.lock:
+            cur = self.store.connection.execute("SELECT * FROM spray WHERE run_key=? ORDER BY intent_utc",
+                                                (self.run_key,))
             names = [d[0] for d in cur.description]
             return [dict(zip(names, r)) for r in cur.fetchall()]
-
-    def close(self) -> None:
-        with self._lock:
-            self._db.close()
 
 
 class CommandSender:

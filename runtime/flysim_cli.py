@@ -1,0 +1,221 @@
+"""``barkscan fly-sim``: the whole onboard loop on loopback, with a simulated autopilot.
+
+Three parties, as on the drone: the simulated autopilot (its own process, pymavlink), the onboard
+service (``barkscan serve``, its own process, sim frames instead of the camera) and a ground
+station (this process) printing what QGroundControl would show. The autopilot routes the
+companion's messages to the ground station. At the end: a per-tree table (truth, diagnosis,
+spray) and ``report.json`` in ``--out``. ``FlightRig`` is also what the service tests drive.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import socket
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+PROJECT_ROOT = Path(__file__).resolve().parent.parent
+
+
+def free_udp_port() -> int:
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def demo_classifier(path: Path) -> Path:
+    """A Poisson-gamma calibration for sim flights when none is fitted yet (said so in the log)."""
+    path.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 1, "note": "fly-sim demo values",
+                                    "detectors": {d: {"poisson-gamma": {"healthy": {"shape": 2.0, "rate_m2": 0.2},
+                                                                        "infested": {"shape": 1.5, "rate_m2": 0.015}}}
+                                                  for d in ("mser", "yolov7")}}))
+    return path
+
+
+class FlightRig:
+    """Autopilot sim + service processes on free loopback ports, sharing one out folder."""
+
+    def __init__(self, out: Path, trees: int = 6, seed: int = 0, images: int = 3, segmenter: str = "truth",
+                 signing: bool = False, garbage: bool = False, armed: bool = True, nack_first: int = 0,
+                 classifier: Path | None = None, extra: dict | None = None) -> None:
+        self.out = Path(out)
+        self.out.mkdir(parents=True, exist_ok=True)
+        self.trees, self.seed, self.images = trees, seed, images
+        self.companion_port, self.gcs_port = free_udp_port(), free_udp_port()
+        self.key = None
+        if signing:
+            self.key = self.out / "signing.key"
+            self.key.write_text(os.urandom(32).hex())
+        self.garbage, self.nack_first = garbage, nack_first
+        self.config = self.out / "flight.yml"
+        cfg = {
+            "intrinsics": str(PROJECT_ROOT / "calib" / "blackfly_s_25mm.yaml"),
+            "classifier": {"calibration": str(classifier or demo_classifier(self.out / "classifier.yaml"))},
+            "store": {"path": str(self.out / "barkscan.sqlite")},
+            "link": {"url": f"udpout:127.0.0.1:{self.companion_port}",
+                     **({"signing_key_file": str(self.key)} if self.key else {})},
+            "spray": {"armed": armed, "pulse_s": 0.3, "ack_timeout_s": 0.5},
+            "service": {"frame_source": "sim", "run_key": f"flysim-{seed}", "status_interval_s": 1.0,
+                        "sim": {"trees": trees, "seed": seed, "segmenter": segmenter}},
+        }
+        for section, values in (extra or {}).items():
+            cfg.setdefault(section, {}).update(values)
+        self.config.write_text(yaml.safe_dump(cfg, sort_keys=False))
+        self.autopilot: subprocess.Popen | None = None
+        self.service: subprocess.Popen | None = None
+        self.summary = self.out / "autopilot.json"
+        self.service_starts = 0
+
+    def _popen(self, args: list[str], log_name: str) -> subprocess.Popen:
+        env = dict(os.environ, MAVLINK20="1", PYTHONUNBUFFERED="1", OMP_NUM_THREADS="1")
+        log = open(self.out / log_name, "ab")
+        try:
+            return subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, cwd=PROJECT_ROOT, env=env,
+                                    start_new_session=True)
+        finally:
+            log.close()
+
+    def start_autopilot(self) -> None:
+        args = [sys.executable, "-m", "runtime.autopilot_sim", "--listen", f"udpin:127.0.0.1:{self.companion_port}",
+                "--gcs", f"udpout:127.0.0.1:{self.gcs_port}", "--trees", str(self.trees), "--seed", str(self.seed),
+                "--images", str(self.images), "--summary", str(self.summary)]
+        args += ["--key", str(self.key)] if self.key else []
+        args += ["--garbage"] if self.garbage else []
+        args += ["--nack-first", str(self.nack_first)] if self.nack_first else []
+        self.autopilot = self._popen(args, "autopilot.log")
+
+    def start_service(self) -> None:
+        self.service_starts += 1
+        self.service = self._popen([sys.executable, "-m", "runtime.cli", "serve", "--config", str(self.config)],
+                                   "service.log")
+
+    def kill_service(self) -> None:
+        if self.service is not None and self.service.poll() is None:
+            os.kill(self.service.pid, signal.SIGKILL)
+            self.service.wait(10)
+
+    def stop_service(self, timeout_s: float = 20.0) -> int | None:
+        if self.service is None:
+            return None
+        if self.service.poll() is None:
+            self.service.send_signal(signal.SIGTERM)
+        try:
+            return self.service.wait(timeout_s)
+        except subprocess.TimeoutExpired:
+            self.kill_service()
+            return None
+
+    def wait_autopilot(self, timeout_s: float, watch_service: bool = True) -> dict:
+        """The autopilot's summary once its mission is flown; RuntimeError if the service dies."""
+        end = time.monotonic() + timeout_s
+        while self.autopilot.poll() is None:
+            if watch_service and self.service is not None and self.service.poll() is not None:
+                tail = (self.out / "service.log").read_text(errors="replace").splitlines()[-5:]
+                raise RuntimeError(f"the service exited with {self.service.returncode}: " + " | ".join(tail))
+            if time.monotonic() > end:
+                raise TimeoutError(f"the mission did not end within {timeout_s:.0f} s")
+            time.sleep(0.2)
+        return json.loads(self.summary.read_text())
+
+    def cleanup(self) -> None:
+        for p in (self.service, self.autopilot):
+            if p is not None and p.poll() is None:
+                try:
+                    os.killpg(p.pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+                p.wait(10)
+
+    def results(self) -> dict:
+        """From the store: diagnoses and spray rows of this flight (by tree number)."""
+        db = sqlite3.connect(self.out / "barkscan.sqlite")
+        run = f"flysim-{self.seed}"
+        diags = {int(t): (s, c, i) for t, s, c, i in db.execute(
+            "SELECT tree_id, state, confidence, images FROM diagnoses WHERE run_key=?", (run,))}
+        try:
+            sprays = {int(t): o for t, o in db.execute("SELECT tree_id, outcome FROM spray WHERE run_key=?", (run,))}
+        except sqlite3.OperationalError:
+            sprays = {}
+        frames = db.execute("SELECT COUNT(*) FROM frames WHERE run_key=?", (run,)).fetchone()[0]
+        db.close()
+        return {"diagnoses": diags, "sprays": sprays, "frames": frames}
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--trees", type=int, default=6, help="trees along the flight line")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--images", type=int, default=3, help="images per tree")
+    parser.add_argument("--out", type=Path, default=Path("out/flight"))
+    parser.add_argument("--segmenter", choices=("model", "truth"), default=None,
+                        help="trunk masks from the shipped model or from the simulator "
+                             "(default: model if one is in models/, else truth, announced)")
+    parser.add_argument("--signing", action="store_true", help="sign the link with a fresh key")
+    parser.add_argument("--garbage", action="store_true", help="the autopilot also sends garbage")
+    parser.add_argument("--timeout", type=float, default=300.0)
+
+
+def run(args: argparse.Namespace) -> int:
+    from .config import load_config
+    from .flysim import GroundStation
+
+    cfg = load_config(None)
+    segmenter = args.segmenter or ("model" if Path(cfg.segmentation.model).is_file() else "truth")
+    if args.segmenter is None and segmenter == "truth":
+        print(f"fly-sim: no trunk model at {cfg.segmentation.model}: trunk masks come from the simulator "
+              "(--segmenter truth)")
+    calib = Path(cfg.classifier.calibration)
+    if not calib.is_file():
+        print(f"fly-sim: no classifier calibration at {calib}: using fly-sim demo values")
+        calib = None
+    out = args.out
+    for name in ("barkscan.sqlite", "barkscan.sqlite-wal", "barkscan.sqlite-shm", "service.log", "autopilot.log"):
+        (out / name).unlink(missing_ok=True)
+    rig = FlightRig(out, args.trees, args.seed, args.images, segmenter, args.signing, args.garbage,
+                    classifier=calib)
+    gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key)
+    gcs.start()
+    print(f"fly-sim: {args.trees} trees, autopilot on udp {rig.companion_port}, ground station on udp {rig.gcs_port}; "
+          f"logs in {out}")
+    t0 = time.monotonic()
+    try:
+        rig.start_autopilot()
+        rig.start_service()
+        summary = rig.wait_autopilot(args.timeout)
+        rig.stop_service()
+    finally:
+        rig.cleanup()
+        gcs.close()
+    res = rig.results()
+    infested = set(summary["infested"])
+    sprayed_on = {}
+    for c in summary["spray_commands"]:
+        if c["on"] and c["confirmation"] == 0:
+            sprayed_on[c["tree"]] = sprayed_on.get(c["tree"], 0) + 1
+    print(f"\nflight done in {time.monotonic() - t0:.0f} s: {res['frames']} frames stored, "
+          f"{gcs.images} CAMERA_IMAGE_CAPTURED seen by the ground station")
+    print(f"{'tree':>4} {'truth':9} {'diagnosis':9} {'cm':>5} {'img':>3}  spray")
+    rows = []
+    for k in range(1, args.trees + 1):
+        state, cm, images = res["diagnoses"].get(k, ("-", float("nan"), 0))
+        truth = "infested" if k in infested else "healthy"
+        spray = res["sprays"].get(k, "-")
+        print(f"{k:>4} {truth:9} {state:9} {cm:5.2f} {images:>3}  {spray} ({sprayed_on.get(k, 0)} on-commands)")
+        rows.append({"tree": k, "truth": truth, "state": state, "cm": cm, "images": images, "spray": spray,
+                     "spray_on_commands": sprayed_on.get(k, 0)})
+    (out / "report.json").write_text(json.dumps({"trees": rows, "frames": res["frames"],
+                                                 "gcs_texts": [t for _, t in gcs.texts]}, indent=1))
+    ok = all(r["state"] == r["truth"] for r in rows) and all(
+        (r["spray_on_commands"] == 1) == (r["truth"] == "infested") for r in rows)
+    print("all trees diagnosed as the truth, infested sprayed once, healthy never" if ok else
+          "some trees differ from the truth (see above)")
+    return 0

@@ -1,0 +1,292 @@
+"""The onboard service: camera -> newest-wins buffer -> pipeline -> store -> MAVLink reports, spray.
+
+Threads: acquisition (camera -> ``NewestBuffer``), MAVLink I/O (``Link``), spray (ACK waits), and
+the processing loop here, which owns the pipeline and the store writes. Which tree a frame
+belongs to comes from the camera protocol (IMAGE_START/STOP_CAPTURE; tree number = the mission
+item current at START) or, with ``link.tree_marker: mission``, from MISSION_CURRENT alone.
+
+Nothing is lost across a crash: every frame result is stored as it is made; a tree's state
+(open / diagnosed / reported) is kept in table ``service_trees``; on restart an open tree resumes
+with its stored frames, a diagnosed but unreported tree is reported, and spray intents without
+outcome are closed as interrupted (never resent). systemd: READY=1 once camera, models and link
+are up, WATCHDOG=1 from this loop, STATUS= with fps and the last diagnosis, STOPPING=1.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Literal
+
+from .acquisition import AcquisitionThread, NewestBuffer
+from .flysim import SimSourceConfig
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class ServiceConfig:
+    notify: bool = True  # sd_notify when $NOTIFY_SOCKET is set
+    frame_source: Literal["camera", "sim"] = "camera"  # sim: dev/test only (fly-sim)
+    run_key: str = ""  # names the flight in the store; "" = today's UTC date (a restart resumes it)
+    buffer_frames: int = field(default=2, metadata={"min": 1, "max": 16})
+    status_interval_s: float = field(default=2.0, metadata={"min": 0.1})
+    max_images_per_tree: int = field(default=0, metadata={"min": 0})  # 0 = until STOP_CAPTURE
+    mission_range_m: float = field(default=8.0, metadata={"min": 0.1})  # tree_marker mission: frames count nearer
+    sim: SimSourceConfig = field(default_factory=SimSourceConfig)
+
+
+@dataclass
+class Inspection:
+    number: int
+    tree_id: str
+    interval_s: float = 0.0
+    total: int = 0
+    results: list = field(default_factory=list)
+    last_t: float = -math.inf
+
+
+class TreeLedger:
+    """Per (run, tree): open -> diagnosed (with its STATUSTEXT) -> reported."""
+
+    SCHEMA = """CREATE TABLE IF NOT EXISTS service_trees (
+        run_key TEXT NOT NULL, tree_id TEXT NOT NULL, number INTEGER NOT NULL, state TEXT NOT NULL,
+        text TEXT, PRIMARY KEY (run_key, tree_id))"""
+
+    def __init__(self, store, run_key: str) -> None:
+        self.store, self.run_key = store, run_key
+        store.ensure_table(self.SCHEMA)
+
+    def state(self, tree_id: str) -> str | None:
+        with self.store.lock:
+            row = self.store.connection.execute("SELECT state FROM service_trees WHERE run_key=? AND tree_id=?",
+                                                (self.run_key, tree_id)).fetchone()
+        return row[0] if row else None
+
+    def set(self, tree_id: str, number: int, state: str, text: str | None = None) -> None:
+        with self.store.transaction() as c:
+            c.execute("INSERT INTO service_trees (run_key, tree_id, number, state, text) VALUES (?,?,?,?,?) "
+                      "ON CONFLICT (run_key, tree_id) DO UPDATE SET state=excluded.state, "
+                      "text=COALESCE(excluded.text, text)", (self.run_key, tree_id, number, state, text))
+
+    def in_state(self, state: str) -> list[tuple[str, int, str | None]]:
+        with self.store.lock:
+            return list(self.store.connection.execute(
+                "SELECT tree_id, number, text FROM service_trees WHERE run_key=? AND state=? ORDER BY number",
+                (self.run_key, state)))
+
+
+class Service:
+    def __init__(self, cfg, stop: threading.Event | None = None, notifier=None) -> None:
+        from .notify import Notifier
+
+        self.cfg = cfg
+        self.stop = stop or threading.Event()  # set by SIGTERM: finish the frame in hand
+        self._io_stop = threading.Event()  # camera and link stop after the spray jobs are done
+        self.notifier = notifier or (Notifier() if cfg.service.notify else Notifier(address=""))
+        self.run_key = cfg.service.run_key or datetime.now(timezone.utc).strftime("%Y%m%d")
+        self.boot = datetime.now(timezone.utc).strftime("%H%M%S") + f"{time.time_ns() % 1000:03d}"
+        self.current: Inspection | None = None
+        self.last_text = "none yet"
+        self.processed = 0
+        self.idle = 0
+        self.throttled = 0
+        self._last_number = 0
+        self._next_watchdog = 0.0
+        self._next_status = 0.0
+        self._status_count = 0
+
+    # ------------------------------------------------------------------ start-up
+    def start(self) -> None:
+        from .link import CameraComponent, Link, Reporter, Telemetry
+        from .notify import watchdog_interval_s
+        from .spray import SprayLedger, Sprayer
+        from .store import Store
+
+        cfg = self.cfg
+        path = cfg.store.path or Path("out/barkscan.sqlite")
+        self.store = Store.open(path)
+        self.trees = TreeLedger(self.store, self.run_key)
+        self.ledger = SprayLedger(self.store, self.run_key)
+        self.link = Link(cfg.link, self._io_stop)
+        self.telemetry = Telemetry(cfg.link.distance_max_age_s, cfg.link.pose_max_age_s)
+        self.telemetry.attach(self.link)
+        self.camera = CameraComponent(self.link, self.telemetry.mission_seq)
+        self.reporter = Reporter(self.link)
+        self.sprayer = Sprayer(cfg.spray, self.link, self.ledger, self.reporter.text, self._io_stop,
+                               cfg.link.autopilot_component_id)
+        self.link.start()
+        self.sprayer.start()
+        self.source, self.processor = self._source_and_processor()
+        self.buffer = NewestBuffer(cfg.service.buffer_frames)
+        self.acquisition = AcquisitionThread(self.source, self.buffer, self._io_stop)
+        self.acquisition.start()
+        self.watchdog_s = watchdog_interval_s()
+        while not self.acquisition.opened.wait(0.5):
+            self._ping_watchdog(time.monotonic())
+            if self.stop.is_set():
+                return
+        self._recover()
+        self.notifier.ready(f"up: run {self.run_key}, link {cfg.link.url}, {self.source.name}")
+        log.info("service ready: run %s, store %s", self.run_key, path)
+
+    def _source_and_processor(self):
+        cfg = self.cfg
+        if cfg.service.frame_source == "sim":
+            from .flysim import SimSource, sim_pipeline
+
+            source = SimSource(cfg.service.sim, self.telemetry, self._io_stop)
+            return source, sim_pipeline(cfg, source)
+        from .camera import AravisCamera
+        from .pipeline import Pipeline
+
+        return AravisCamera(cfg.camera, self._io_stop), Pipeline.from_config(cfg)
+
+    def _recover(self) -> None:
+        for tree_id in self.ledger.close_interrupted():
+            self.reporter.text(f"tree {tree_id} spray interrupted by restart"[:50], "warning")
+        for tree_id, number, text in self.trees.in_state("diagnosed"):
+            self.reporter.text(text, "info")  # stored before the crash, never sent
+            self.trees.set(tree_id, number, "reported")
+        for tree_id, number, _ in self.trees.in_state("open"):
+            self._open(number, 0.0, 0)
+            log.info("tree %s: resuming with %d stored frames", tree_id, len(self.current.results))
+
+    # ------------------------------------------------------------------ the loop
+    def run(self) -> None:
+        while not self.stop.is_set():
+            self.step(0.2)
+
+    def step(self, timeout_s: float) -> None:
+        frame = self.buffer.get(timeout_s)
+        now = time.monotonic()
+        self._ping_watchdog(now)
+        self._status(now)
+        self._apply_events(frame.capture_time_s if frame is not None else now - 0.5)
+        if frame is None:
+            return
+        insp = self._inspection_for(frame)
+        if insp is None:
+            self.idle += 1
+            return
+        t = frame.capture_time_s
+        if t - insp.last_t < insp.interval_s:
+            self.throttled += 1
+            return
+        snap = self.telemetry.at(t)
+        if self.cfg.link.tree_marker == "mission" and (snap.distance_m is None
+                                                       or snap.distance_m > self.cfg.service.mission_range_m):
+            self.idle += 1
+            return
+        frame = frame.replace(frame_id=f"{self.boot}-{frame.frame_id}", tree_id=insp.tree_id,
+                              distance_m=snap.distance_m, distance_age_s=snap.distance_age_s, pose=snap.pose)
+        result = self.processor.process(frame)
+        self.store.record_frame(self.run_key, result)
+        insp.results.append(result)
+        insp.last_t = t
+        self.processed += 1
+        self.camera.image_captured(snap.pose, ok=True, url=f"barkscan://{self.run_key}/{frame.frame_id}")
+        self.reporter.frame(result.n_holes)
+        cap = insp.total or self.cfg.service.max_images_per_tree
+        if cap and len(insp.results) >= cap:
+            self._close()
+
+    def _inspection_for(self, frame) -> Inspection | None:
+        if self.cfg.link.tree_marker == "mission":
+            seq = self.telemetry.mission_seq()
+            if self.current is not None and self.current.number != seq:
+                self._close()
+            if seq is not None and self.current is None:
+                self._open(seq, 0.0, 0)
+        return self.current
+
+    def _apply_events(self, until_s: float) -> None:
+        if self.cfg.link.tree_marker != "capture":
+            return
+        for ev in self.camera.events_until(until_s):
+            if ev.kind == "start":
+                number = ev.mission_seq if ev.mission_seq is not None else self._last_number + 1
+                if self.current is not None and self.current.number == number:
+                    self.current.interval_s, self.current.total = ev.interval_s, ev.total_images
+                    continue
+                if self.current is not None:
+                    self._close()
+                self._open(number, ev.interval_s, ev.total_images)
+            elif self.current is not None:
+                self._close()
+
+    def _open(self, number: int, interval_s: float, total: int) -> None:
+        tree_id = str(number)
+        self._last_number = number
+        state = self.trees.state(tree_id)
+        if state in ("diagnosed", "reported"):
+            log.info("tree %s already diagnosed in run %s; not inspecting again", tree_id, self.run_key)
+            self.current = None
+            return
+        results = self.store.frames(tree_id, self.run_key) if state == "open" else []
+        self.trees.set(tree_id, number, "open")
+        self.current = Inspection(number, tree_id, interval_s, total, results)
+
+    def _close(self) -> None:
+        from .link import diagnosis_text
+
+        insp, self.current = self.current, None
+        if insp is None:
+            return
+        diag = self.processor.diagnose(insp.tree_id, insp.results)
+        self.store.record_diagnosis(diag, self.run_key)
+        text = diagnosis_text(str(insp.number), diag)
+        self.trees.set(insp.tree_id, insp.number, "diagnosed", text)
+        self.reporter.diagnosis(str(insp.number), insp.number, diag)
+        self.trees.set(insp.tree_id, insp.number, "reported")
+        self.last_text = text
+        outcome = self.sprayer.consider(insp.tree_id, str(insp.number), diag,
+                                        self.telemetry.latest_distance(time.monotonic()))
+        log.info("%s (%d frames; spray: %s)", text, len(insp.results), outcome)
+
+    # ------------------------------------------------------------------ systemd
+    def _ping_watchdog(self, now: float) -> None:
+        if self.watchdog_s is not None and now >= self._next_watchdog:
+            self.notifier.watchdog()
+            self._next_watchdog = now + self.watchdog_s
+
+    def _status(self, now: float) -> None:
+        if now < self._next_status:
+            return
+        interval = self.cfg.service.status_interval_s
+        fps = (self.processed - self._status_count) / interval if self._next_status else 0.0
+        self._status_count = self.processed
+        self._next_status = now + interval
+        self.notifier.status(f"{fps:.1f} fps, {self.processed} frames, {self.buffer.dropped} dropped; "
+                             f"last: {self.last_text}")
+
+    def counters(self) -> dict:
+        cam = getattr(self.source, "counters", None)
+        return {"processed": self.processed, "idle": self.idle, "throttled": self.throttled,
+                "buffer_dropped": self.buffer.dropped, "camera_frames": getattr(cam, "frames", None),
+                "camera_dropped": getattr(cam, "dropped", None), "link_bad_data": self.link.counters.bad_data,
+                "link_rejected_signature": self.link.counters.rejected_signature,
+                "link_malformed": self.link.counters.malformed}
+
+    # ------------------------------------------------------------------ shutdown
+    def shutdown(self) -> None:
+        """After SIGTERM: the frame in hand is done; finish spray jobs, stop I/O, close the store.
+        An open tree stays open in the ledger and resumes on the next start."""
+        self.notifier.stopping()
+        if hasattr(self, "sprayer"):
+            self.sprayer.finish()
+        self._io_stop.set()
+        for thread in (getattr(self, "acquisition", None),):
+            if thread is not None:
+                thread.join(5)
+        if hasattr(self, "link"):
+            self.link.join(3)
+        if hasattr(self, "store"):
+            log.info("service stopped: %s", self.counters() if hasattr(self, "buffer") else {})
+            self.store.close()
+        self.notifier.close()

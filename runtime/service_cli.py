@@ -1,0 +1,50 @@
+"""``barkscan serve --config FILE``: the onboard service, as systemd runs it (Type=notify).
+
+Logs go to stdout (journald adds the timestamps and the unit name). SIGTERM or SIGINT finish the
+frame in hand, let a running spray pulse finish, stop camera and link, and close the store.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import signal
+import sys
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--config", required=True, type=Path, help="the barkscan YAML config")
+
+
+def _log_to_stdout() -> None:
+    root = logging.getLogger()
+    level = root.level
+    for h in list(root.handlers):
+        root.removeHandler(h)
+    handler = logging.StreamHandler(sys.stdout)
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    root.addHandler(handler)
+    root.setLevel(level)
+
+
+def run(args: argparse.Namespace) -> int:
+    from .config import load_config
+    from .service import Service
+
+    _log_to_stdout()
+    cfg = load_config(args.config)
+    service = Service(cfg)
+
+    def on_signal(signum, _frame):
+        logging.getLogger(__name__).info("signal %d: stopping after the frame in hand", signum)
+        service.stop.set()
+
+    signal.signal(signal.SIGTERM, on_signal)
+    signal.signal(signal.SIGINT, on_signal)
+    try:
+        service.start()
+        service.run()
+    finally:
+        service.shutdown()
+    return 0
