@@ -14,9 +14,9 @@ import numpy as np
 from .lighting import Light
 from .textures import smooth_noise
 
-_TRUNK_RGB = np.array([0.30, 0.24, 0.19], np.float32)
-_GREEN_RGB = np.array([0.10, 0.20, 0.07], np.float32)
-_BROWN_RGB = np.array([0.26, 0.18, 0.10], np.float32)
+_TRUNK_RGB = np.array([0.15, 0.12, 0.10], np.float32)
+_GREEN_RGB = np.array([0.05, 0.10, 0.035], np.float32)
+_BROWN_RGB = np.array([0.13, 0.09, 0.05], np.float32)
 _SKY_RGB = np.array([0.85, 0.92, 1.0], np.float32)
 
 
@@ -44,8 +44,9 @@ def render_background(rng: np.random.Generator, shape: tuple[int, int], light: L
         dist = np.abs(xs - cx - (ys - h / 2) * math.tan(angle))
         cover = np.clip((width / 2 - dist) / max(1.0, 0.1 * width), 0.0, 1.0)
         shade = 0.55 + 0.45 * np.clip(1.0 - (dist / max(width / 2, 1.0)) ** 2, 0.0, 1.0)
-        colour = _TRUNK_RGB * (0.5 + 0.6 * rng.random()) * (1.0 - 0.4 * depth) + 0.05 * depth * _SKY_RGB
-        lit = level * (1.0 + (0.6 * light.sun * rng.random() if light.cast_shadows else 0.0))
+        shade = shade * (1.0 + 0.25 * smooth_noise(rng, (1, w), cell_px=max(1.5, width / 4), octaves=2))
+        colour = _TRUNK_RGB * (0.5 + 0.9 * rng.random()) * (1.0 - 0.3 * depth) + 0.04 * depth * _SKY_RGB
+        lit = level * (1.0 + (0.5 * light.sun * rng.random() if light.cast_shadows else 0.0))
         img = img * (1.0 - cover[..., None]) + (colour * lit)[None, None, :] * (shade * cover)[..., None]
     # foreground undergrowth at the bottom sometimes
     if rng.random() < 0.5:

@@ -36,9 +36,9 @@ class Light:
 def light_for(frame: FrameSpec) -> Light:
     sunny = frame.lighting in ("direct_sun", "dappled")
     if frame.lighting == "direct_sun":
-        amb, sun, bump = 0.28, 1.55, 1.6
+        amb, sun, bump = 0.25, 1.9, 1.6
     elif frame.lighting == "dappled":
-        amb, sun, bump = 0.42, 1.25, 1.2
+        amb, sun, bump = 0.38, 1.5, 1.3
     else:  # overcast, and the two exposure cases (overcast-like light, exposure off)
         amb, sun, bump = 0.95, 0.0, 0.45
     return Light(
@@ -75,12 +75,12 @@ def sun_visibility(rng: np.random.Generator, shape: tuple[int, int], light: Ligh
         vis = np.clip((spot - thr) * 4.0, 0.0, 1.0)
     # shadow bands: other trunks (wide, steep) and branches (thin, oblique)
     ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
-    n_bands = int(rng.integers(0, 3 if light.dappled else 4))
+    n_bands = int(rng.integers(0, 3)) if light.dappled else int(rng.integers(1, 5))
     for _ in range(n_bands):
-        trunk_like = rng.random() < 0.5
+        trunk_like = rng.random() < 0.4
         angle = rng.normal(0.0, 0.25) if trunk_like else rng.uniform(-1.2, 1.2)
-        width = (rng.uniform(0.08, 0.35) if trunk_like else rng.uniform(0.01, 0.05)) * px_per_m
-        c = rng.uniform(-0.2, 1.2) * w
+        width = (rng.uniform(0.05, 0.3) if trunk_like else rng.uniform(0.01, 0.06)) * px_per_m
+        c = rng.uniform(0.1, 0.9) * w
         dist = (xs - c - (ys - h / 2) * math.tan(angle)) * math.cos(angle)
         vis *= np.clip(np.abs(dist) / max(width / 2, 0.5) - 0.5, 0.0, 1.0)
     return cv2.GaussianBlur(vis, (0, 0), 0.8)

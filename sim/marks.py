@@ -148,11 +148,21 @@ def _alpha(rho, semi_min):
     return np.clip((1.0 - rho) * max(semi_min, 0.5) + 0.5, 0.0, 1.0)
 
 
-def stamp_marks(marks: Marks, albedo: np.ndarray, height: np.ndarray, hue: np.ndarray,
+# absolute linear colours of the marks (the renderer's albedo = tile value x bark colour)
+_DUST_RGB = np.array([0.50, 0.28, 0.15], np.float32)  # reddish-brown boring dust
+_RESIN_RGB = np.array([0.85, 0.78, 0.55], np.float32)  # fresh / crystallised resin
+_AMBER_RGB = np.array([0.30, 0.16, 0.05], np.float32)  # old dark resin
+_KNOT_RGB = np.array([0.16, 0.10, 0.07], np.float32)
+_LICHEN_DOT_RGB = np.array([0.07, 0.07, 0.065], np.float32)  # black crustose lichen fruit bodies
+
+
+def stamp_marks(marks: Marks, tex: np.ndarray, bark_rgb: np.ndarray, albedo_scale: float,
                 tree: TreeSpec, hidden_out: dict[int, bool]) -> None:
-    """Draw every mark in place. Records, per hole index, whether it is half hidden under a plate."""
-    shape = albedo.shape
-    order = np.argsort(marks.kind != "hole", kind="stable")[::-1]  # distractors first, holes on top
+    """Draw every mark in place into ``tex`` (HxWx4 uint8: albedo factors R, G, B and height).
+    Records, per hole index, whether it is half hidden under a plate."""
+    shape = tex.shape[:2]
+    to_tex = 1.0 / (bark_rgb * albedo_scale)  # absolute colour -> tile units
+    order = np.argsort(marks.kind == "hole", kind="stable")  # distractors first, holes on top
     for i in order:
         kind = marks.kind[i]
         rng = np.random.default_rng(int(marks.seed[i]))
@@ -165,55 +175,62 @@ def stamp_marks(marks: Marks, albedo: np.ndarray, height: np.ndarray, hue: np.nd
             continue
         sl, dx, dy = got
         phi = float(marks.phi[i])
-        rho, u, v = _ellipse_rho(dx, dy, phi, semi_t, semi_a)
+        rho, _, _ = _ellipse_rho(dx, dy, phi, semi_t, semi_a)
         a = _alpha(rho, min(semi_t, semi_a))
-        alb, hgt, hu = albedo[sl], height[sl], hue[sl]
+        px = tex[sl].astype(np.float32) * (1.0 / 255.0)
+        col, hgt = px[..., :3], px[..., 3]
         if kind == "hole":
             hidden = bool(rng.random() < tree.hidden_fraction)
             hidden_out[int(i)] = hidden
             if rng.random() < tree.dust_fraction:  # reddish-brown boring dust, mostly below the hole
-                rho_d, _, _ = _ellipse_rho(dx, dy - 1.2 * r, phi, semi_t * rng.uniform(1.8, 3.0), semi_a * rng.uniform(2.0, 3.5))
-                grain = rng.uniform(0.6, 1.0, rho_d.shape).astype(np.float32)
-                ad = np.clip(1.0 - rho_d, 0.0, 1.0) ** 0.7 * grain
-                alb *= 1.0 + 0.35 * ad
-                hu += (1.0 - hu) * ad
-            dark = rng.uniform(0.04, 0.10)
-            inner = dark * (0.55 + 0.45 * np.clip(rho, 0.0, 1.0))
-            if hidden:  # a bark plate lies over part of the hole: cut by a line 0.15-0.6 r from the centre
-                ang = phi + math.pi / 2 + rng.normal(0.0, 0.5)  # plates overlap from above (axis direction)
+                rho_d, _, _ = _ellipse_rho(dx, dy - 1.3 * r, phi, semi_t * rng.uniform(1.8, 3.0),
+                                           semi_a * rng.uniform(2.0, 3.8))
+                grain = rng.uniform(0.5, 1.0, rho_d.shape).astype(np.float32)
+                ad = (np.clip(1.0 - rho_d, 0.0, 1.0) ** 0.6 * grain * rng.uniform(0.6, 1.0))[..., None]
+                col += ad * (_DUST_RGB * to_tex * rng.uniform(0.8, 1.2) - col)
+            # not a perfect circle: a few lobes of +-8 %, and a rim of chewed lighter bark on some
+            ang_px = np.arctan2(dy, dx)
+            lobes = int(rng.integers(2, 6))
+            rho = rho * (1.0 + rng.uniform(0.03, 0.09) * np.sin(lobes * ang_px + rng.uniform(0, 2 * math.pi)))
+            a = _alpha(rho, min(semi_t, semi_a))
+            if rng.random() < 0.5:
+                ring = np.clip(1.0 - np.abs(rho - 1.2) / 0.25, 0.0, 1.0)
+                col *= 1.0 + rng.uniform(0.1, 0.3) * ring[..., None]
+            dark = rng.uniform(0.03, 0.08)
+            inner = (dark * (0.5 + 0.5 * np.clip(rho, 0.0, 1.0)))[..., None]
+            if hidden:  # a bark scale lies over part of the hole: cut 0.15-0.6 r from the centre
+                ang = phi + math.pi / 2 + rng.normal(0.0, 0.5)  # scales overlap from above (axis direction)
                 off = rng.uniform(0.15, 0.6) * r
-                w = -(dx * math.cos(ang) + dy * math.sin(ang))  # > 0 towards the plate above
+                w = -(dx * math.cos(ang) + dy * math.sin(ang))  # > 0 towards the scale above
                 plate = np.clip(w - off + 0.5, 0.0, 1.0)
                 a = a * (1.0 - plate)
                 rim = np.clip(1.0 - np.abs(w - off) / 1.2, 0.0, 1.0) * (rho < 1.6)
-                alb *= 1.0 + 0.25 * rim
+                col *= 1.0 + 0.3 * rim[..., None]
                 hgt += (1.0 - hgt) * rim * 0.8
-            alb *= 1.0 - a * (1.0 - inner)
+            col *= 1.0 - a[..., None] * (1.0 - inner)
             hgt *= 1.0 - a
-        elif kind == "knot":
-            dark = rng.uniform(0.3, 0.55)
-            ring = np.clip(1.0 - np.abs(rho - 1.25) / 0.3, 0.0, 1.0)
-            alb *= (1.0 - a * (1.0 - dark * (0.7 + 0.3 * rho))) * (1.0 + 0.2 * ring)
-            hgt[:] = hgt * (1 - a) + a * 0.6 + 0.3 * ring
-            hu *= 1.0 - 0.5 * a
+        elif kind == "knot":  # branch stub: dark, oval, with a raised lighter collar
+            ring = np.clip(1.0 - np.abs(rho - 1.25) / 0.35, 0.0, 1.0)
+            knot = _KNOT_RGB * to_tex * rng.uniform(0.7, 1.5) * (0.6 + 0.4 * rho)[..., None]
+            col += a[..., None] * (knot - col)
+            col *= 1.0 + 0.2 * ring[..., None]
+            hgt[:] = hgt * (1 - a) + a * (0.45 + 0.2 * rho) + 0.3 * ring * (1 - a)
         elif kind == "resin":
             if rng.random() < 0.6:  # fresh or crystallised resin: bright, glossy
-                alb *= 1.0 + a * rng.uniform(0.5, 1.2)
+                col += a[..., None] * (_RESIN_RGB * to_tex * rng.uniform(0.8, 1.3) - col)
                 hgt += (1.0 - hgt) * a
             else:  # old dark amber drop: round and fairly dark, a classic false positive
-                alb *= 1.0 - a * rng.uniform(0.35, 0.55)
+                col += a[..., None] * (_AMBER_RGB * to_tex * rng.uniform(0.8, 1.6) - col)
                 hgt += (0.9 - hgt) * a
-                hu += (0.8 - hu) * a
-        elif kind == "lichen_dot":
-            total = a * rng.uniform(0.5, 0.8)
+        elif kind == "lichen_dot":  # clusters of tiny black fruit bodies
+            total = a * rng.uniform(0.5, 0.9)
             for _ in range(int(rng.integers(1, 4))):
                 ox, oy = rng.normal(0.0, 1.0, 2) * semi_a
                 rho2, _, _ = _ellipse_rho(dx - ox, dy - oy, phi, semi_t * 0.6, semi_a * 0.6)
-                total = np.maximum(total, _alpha(rho2, 0.6 * min(semi_t, semi_a)) * rng.uniform(0.4, 0.75))
-            alb *= 1.0 - total
-            hu *= 1.0 - total
+                total = np.maximum(total, _alpha(rho2, 0.6 * min(semi_t, semi_a)) * rng.uniform(0.4, 0.8))
+            col += total[..., None] * (_LICHEN_DOT_RGB * to_tex * rng.uniform(0.8, 2.0) - col)
         elif kind == "crack":  # a deep short crack in shadow: long, thin, dark
-            c_rho, _, _ = _ellipse_rho(dx, dy, phi, max(r * float(marks.aspect[i]) * float(marks.squash[i]), 0.6), r)
-            ac = _alpha(c_rho, 0.6)
-            alb *= 1.0 - ac * rng.uniform(0.55, 0.8)
+            ac = _alpha(rho, 0.6)
+            col *= 1.0 - ac[..., None] * rng.uniform(0.6, 0.85)
             hgt *= 1.0 - ac
+        tex[sl] = np.clip(px * 255.0 + 0.5, 0.0, 255.0).astype(np.uint8)

@@ -1,4 +1,4 @@
-"""The camera end: Bayer colour filter, defocus, exposure, noise, tone curve, 8-bit quantisation.
+"""The camera end: Bayer colour filter, defocus, noise, tone curve, 8-bit quantisation.
 
 The scene is formed directly as a BayerRG8 mosaic (R at (0,0), G at (0,1) and (1,0), B at
 (1,1)), so noise and blur act per photosite as on the real sensor, and the RGB image is what
@@ -7,15 +7,13 @@ OpenCV's debayering (cv2.COLOR_BayerRGGB2RGB) makes of the raw frame.
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import cv2
 import numpy as np
 
-from .textures import tiled_noise
+from .textures import noise_view
 
-READ_NOISE = 0.0035  # std, fraction of full scale
-SHOT_NOISE = 0.0009  # variance per unit signal (fraction of full scale): ~1100 e- full well
+READ_NOISE = 0.003  # std, fraction of full scale
+SHOT_NOISE = 0.0008  # variance per unit signal (fraction of full scale)
 
 
 def to_mosaic(half_rgb: np.ndarray) -> np.ndarray:
@@ -29,44 +27,27 @@ def to_mosaic(half_rgb: np.ndarray) -> np.ndarray:
     return out.reshape(2 * h2, 2 * w2)
 
 
-def times_colour(a: np.ndarray, rgb) -> np.ndarray:
-    """``a`` (H, W) times a constant colour laid out as the RGGB mosaic (new array)."""
-    h, w = a.shape
-    r, g, b = (float(c) for c in rgb)
-    cell = np.array([[r, g], [g, b]], np.float32)[None, :, None, :]
-    return (a.reshape(h // 2, 2, w // 2, 2) * cell).reshape(h, w)
-
-
-@lru_cache(maxsize=1)
-def _tone_lut() -> np.ndarray:
-    """Linear [0, 1] in 4096 steps -> 8-bit: sRGB-like gamma with a soft shoulder."""
-    x = np.linspace(0.0, 1.0, 4096)
-    y = np.where(x < 0.0031308, 12.92 * x, 1.055 * np.power(x, 1 / 2.4) - 0.055)
-    y = y * (1.0 + 0.05) - 0.05 * y * y
-    lut = np.clip(np.round(y * 255.0), 0, 255).astype(np.uint8)
-    lut.setflags(write=False)
-    return lut
-
-
-def _blur_planes(mosaic: np.ndarray, sigma_px: float) -> np.ndarray:
-    """Gaussian defocus applied to each of the four Bayer planes (colours never mix)."""
+def _blur_planes(mosaic: np.ndarray, sigma_px: float) -> None:
+    """Gaussian defocus applied in place to each of the four Bayer planes (colours never mix)."""
     if sigma_px < 0.3:
-        return mosaic
-    out = np.empty_like(mosaic)
-    s = sigma_px / 2.0
+        return
+    s = max(sigma_px / 2.0, 0.2)
     for dy in (0, 1):
         for dx in (0, 1):
             plane = np.ascontiguousarray(mosaic[dy::2, dx::2])
-            out[dy::2, dx::2] = cv2.GaussianBlur(plane, (0, 0), max(s, 0.2))
-    return out
+            mosaic[dy::2, dx::2] = cv2.GaussianBlur(plane, (0, 0), s)
 
 
-def expose(radiance: np.ndarray, gain: float, blur_px: float, rng: np.random.Generator) -> np.ndarray:
-    """Linear radiance mosaic -> uint8 BayerRG8 frame."""
-    sig = _blur_planes(radiance, blur_px)
-    sig *= gain
-    np.clip(sig, 0.0, 1.0, out=sig)
-    noise = tiled_noise(rng, sig.shape)
-    sig += noise * np.sqrt(READ_NOISE**2 + SHOT_NOISE * sig)
-    idx = np.clip(sig * 4095.0, 0.0, 4095.0).astype(np.uint16)
-    return _tone_lut()[idx]
+def expose(signal: np.ndarray, blur_px: float, rng: np.random.Generator) -> np.ndarray:
+    """Linear signal mosaic (exposure applied; 1.0 = full well) -> uint8 BayerRG8 frame. Modifies ``signal``."""
+    _blur_planes(signal, blur_px)
+    np.clip(signal, 0.0, 1.0, out=signal)
+    sigma = signal * SHOT_NOISE
+    sigma += READ_NOISE**2
+    np.sqrt(sigma, out=sigma)
+    sigma *= noise_view(rng, signal.shape)
+    signal += sigma
+    del sigma
+    np.clip(signal, 0.0, 1.0, out=signal)
+    np.sqrt(signal, out=signal)  # tone curve: gamma 2
+    return cv2.convertScaleAbs(signal, alpha=255.0)

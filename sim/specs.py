@@ -116,7 +116,7 @@ def sample_tree(rng: np.random.Generator, tree_id: str, state: str | None = None
         plate_size_m=float(rng.uniform(0.015, 0.022) + 0.03 * (diameter - 0.2)),
         bark_tone=float(rng.uniform(0.0, 1.0)),
         bark_brightness=float(rng.uniform(0.75, 1.2)),
-        lichen_cover=float(rng.uniform(0.0, 0.35)),
+        lichen_cover=float(rng.uniform(0.0, 0.25)),
         moss_cover=float(rng.uniform(0.0, 0.3)),
         knots_per_m2=float(rng.uniform(0.5, 6.0)),
         resin_per_m2=float(rng.uniform(2.0, 25.0)),
@@ -149,8 +149,8 @@ def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None 
         "overcast": rng.uniform(0.85, 1.15),
         "direct_sun": rng.uniform(0.85, 1.1),
         "dappled": rng.uniform(0.9, 1.15),
-        "underexposed": rng.uniform(0.22, 0.45),
-        "overexposed": rng.uniform(1.9, 3.0),
+        "underexposed": rng.uniform(0.1, 0.25),
+        "overexposed": rng.uniform(2.4, 4.5),
     }[lighting]
     return FrameSpec(
         distance_m=round(distance, 4),
@@ -162,7 +162,7 @@ def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None 
         height_m=float(rng.uniform(0.6, 3.5)),
         azimuth_rad=float(rng.uniform(-math.pi, math.pi)),
         exposure_gain=float(gain),
-        sun_azimuth_rad=float(rng.choice([-1.0, 1.0]) * rng.uniform(0.3, 1.3)),
+        sun_azimuth_rad=float(rng.choice([-1.0, 1.0]) * rng.uniform(0.5, 1.45)),
         sun_elevation_rad=float(rng.uniform(0.25, 0.9)),
         focus_blur_px=float(rng.uniform(0.4, 1.1)),
         roll_rad=float(rng.normal(0.0, 0.02)),

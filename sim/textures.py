@@ -13,6 +13,7 @@ import cv2
 import numpy as np
 
 TILE_PX = 1024
+TILE_PLATES = 14  # scales across one tile
 BARK_VARIANTS = 6
 _TILE_SALT = 0x5EED_BA4C
 
@@ -33,16 +34,19 @@ def periodic_noise(rng: np.random.Generator, size: int, beta: float, lo_cut: flo
     return out.astype(np.float32)
 
 
-def _voronoi(rng: np.random.Generator, size: int, cells_x: int, cells_y: int, stretch: float):
-    """Periodic jittered-grid Voronoi: nearest/second-nearest distances and cell index per pixel.
-    Distances in pixels with the vertical axis divided by ``stretch`` (plates taller than wide)."""
+def _voronoi(rng: np.random.Generator, size: int, cells_x: int, cells_y: int, stretch: float, warp: float):
+    """Periodic jittered-grid Voronoi on domain-warped coordinates (wavy plate borders):
+    nearest/second-nearest distances, cell index and the position relative to the cell's seed
+    (vertical, in cell heights) per pixel. Vertical distances are divided by ``stretch``."""
     cw, ch = size / cells_x, size / cells_y
-    jitter = rng.uniform(0.1, 0.9, size=(cells_y, cells_x, 2))
+    jitter = rng.uniform(0.15, 0.85, size=(cells_y, cells_x, 2))
     px = (np.arange(cells_x)[None, :] + jitter[..., 0]) * cw
     py = (np.arange(cells_y)[:, None] + jitter[..., 1]) * ch
     ys, xs = np.mgrid[0:size, 0:size].astype(np.float32)
-    ci = (xs // cw).astype(np.int32)
-    cj = (ys // ch).astype(np.int32)
+    xs = np.mod(xs + warp * periodic_noise(rng, size, beta=1.8, lo_cut=3.0), size)
+    ys = np.mod(ys + warp * periodic_noise(rng, size, beta=1.8, lo_cut=3.0), size)
+    ci = np.minimum((xs // cw).astype(np.int32), cells_x - 1)
+    cj = np.minimum((ys // ch).astype(np.int32), cells_y - 1)
     f1 = np.full((size, size), np.inf, np.float32)
     f2 = np.full((size, size), np.inf, np.float32)
     idx = np.zeros((size, size), np.int32)
@@ -66,39 +70,41 @@ def _voronoi(rng: np.random.Generator, size: int, cells_x: int, cells_y: int, st
 
 @lru_cache(maxsize=BARK_VARIANTS)
 def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
-    """A periodic spruce-bark tile and its mip levels, each HxWx4 uint8:
-    0 plate brightness, 1 height (0 deep crack .. 255 lifted plate edge), 2 plate hue, 3 fine grain.
-    The tile spans 12 plates across; the renderer scales it to the tree's plate size."""
+    """A periodic spruce-bark tile and its mip levels, each HxWx4 uint8: linear albedo detail
+    R, G, B (255 = 1.0 times the tree's bark colour) and height (0 deep crack .. 255 lifted
+    scale edge). It spans ``TILE_PLATES`` scales across; the renderer scales it to the tree's
+    plate size. Spruce bark: thin rounded scales whose lower edges lift off, reddish where
+    fresh, grey where weathered, with thin dark cracks between them."""
     rng = np.random.default_rng([_TILE_SALT, variant])
     size = TILE_PX
-    cells_x, cells_y = 12, 8
-    f1, f2, idx, rel_y = _voronoi(rng, size, cells_x, cells_y, stretch=1.5)
+    cells_x, cells_y = TILE_PLATES, TILE_PLATES - 2
+    f1, f2, idx, rel_y = _voronoi(rng, size, cells_x, cells_y, stretch=1.25, warp=0.18 * size / cells_x)
     n_cells = cells_x * cells_y
-    cell_bright = rng.uniform(0.55, 1.0, n_cells).astype(np.float32)
-    cell_hue = rng.uniform(0.0, 1.0, n_cells).astype(np.float32)
-    cell_lift = rng.uniform(0.3, 1.0, n_cells).astype(np.float32)
-    cell_crack = rng.uniform(2.0, 9.0, n_cells).astype(np.float32)  # crack half-width in texels
-    grain = periodic_noise(rng, size, beta=0.6, lo_cut=20.0)
-    mid = periodic_noise(rng, size, beta=1.4, lo_cut=6.0)
-    fibre = periodic_noise(rng, size, beta=1.0, lo_cut=8.0, y_stretch=8.0)
+    cell_bright = rng.uniform(0.6, 1.0, n_cells).astype(np.float32)
+    cell_hue = rng.beta(1.2, 1.6, n_cells).astype(np.float32)  # 0 grey weathered .. 1 fresh red-brown
+    cell_lift = rng.uniform(0.2, 1.0, n_cells).astype(np.float32)
+    cell_crack = rng.uniform(1.5, 6.0, n_cells).astype(np.float32)  # crack half-width in texels
+    grain = periodic_noise(rng, size, beta=0.5, lo_cut=30.0)
+    mid = periodic_noise(rng, size, beta=1.5, lo_cut=5.0)
+    fibre = periodic_noise(rng, size, beta=1.0, lo_cut=8.0, y_stretch=6.0)
+    flake = periodic_noise(rng, size, beta=1.1, lo_cut=24.0)
     edge = f2 - f1  # 0 on a plate boundary
-    crack_w = cell_crack[idx] * (1.0 + 0.5 * mid)
-    crack = np.clip(1.0 - edge / np.maximum(crack_w, 0.5), 0.0, 1.0) ** 1.5
+    crack_w = cell_crack[idx] * (1.0 + 0.6 * np.clip(mid, -1, 2))
+    crack = np.clip(1.0 - edge / np.maximum(crack_w, 0.5), 0.0, 1.0) ** 1.3
     # a scale is lifted at its lower edge (rel_y > 0) and tucked under the one above at its top
-    lift = np.clip(0.5 + rel_y, 0.0, 1.2) * cell_lift[idx]
-    height = 0.25 + 0.55 * lift + 0.08 * mid + 0.04 * grain
-    height = height * (1.0 - 0.95 * crack)
-    # fresh inner bark shows reddish at lifted edges; old plate surfaces are greyer and flaky
-    bright = cell_bright[idx] * (0.85 + 0.08 * mid + 0.07 * fibre) * (1.0 - 0.55 * crack)
-    bright *= 0.9 + 0.2 * np.clip(lift - 0.6, 0.0, 1.0)
-    hue = np.clip(cell_hue[idx] * 0.7 + 0.3 * np.clip(rel_y + 0.3, 0, 1) + 0.1 * mid, 0.0, 1.0)
-    planes = [
-        np.clip(bright * 230.0, 0, 255),
-        np.clip(height * 255.0, 0, 255),
-        np.clip(hue * 255.0, 0, 255),
-        np.clip(128.0 + 40.0 * grain, 0, 255),
-    ]
-    level0 = np.dstack(planes).astype(np.uint8)
+    lift = np.clip(0.55 + 0.9 * rel_y, 0.0, 1.3) * cell_lift[idx]
+    flakes = np.clip((flake - 0.6) * 2.0, 0.0, 1.0)  # thin flakes peeling on the scale surface
+    height = 0.3 + 0.5 * lift + 0.07 * mid + 0.03 * grain + 0.1 * flakes
+    height = np.clip(height * (1.0 - 0.97 * crack), 0.0, 1.0)
+    rim = np.clip(1.0 - edge / 5.0, 0.0, 1.0) * (rel_y > 0.1) * (1.0 - crack)  # bright broken edge of a lifted scale
+    bright = cell_bright[idx] * (0.86 + 0.07 * mid + 0.05 * fibre + 0.04 * grain) * (1.0 - 0.8 * crack)
+    bright *= 1.0 + 0.25 * rim + 0.12 * flakes
+    hue = np.clip(cell_hue[idx] + 0.25 * rim + 0.15 * mid - 0.2 * flakes, 0.0, 1.0)
+    hue = hue * (1.0 - crack) + 0.2 * crack
+    red, blue = 1.0 + 0.32 * (hue - 0.4), 1.0 - 0.3 * (hue - 0.4)
+    planes = [bright * red, bright, bright * blue, height]
+    level0 = np.dstack([np.clip(p * 255.0 / (1.25 if k < 3 else 1.0), 0, 255) for k, p in enumerate(planes)])
+    level0 = level0.astype(np.uint8)
     levels = [level0]
     for _ in range(4):
         prev = levels[-1]
@@ -108,26 +114,24 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
     return tuple(levels)
 
 
+TILE_ALBEDO_SCALE = 1.25  # tile value 255 means albedo factor 1.25
+
+
 @lru_cache(maxsize=2)
-def sensor_noise_tile(size: int = 512) -> np.ndarray:
-    """Standard-normal noise tile (float32) reused, at a random offset, for every frame."""
-    tile = np.random.default_rng([_TILE_SALT, 7]).standard_normal((size, size)).astype(np.float32)
-    tile.setflags(write=False)
-    return tile
+def noise_field(shape: tuple[int, int], margin: int = 256) -> np.ndarray:
+    """A standard-normal field larger than ``shape`` by ``margin``; frames take views at random offsets."""
+    field = np.random.default_rng([_TILE_SALT, 7, *shape]).standard_normal(
+        (shape[0] + margin, shape[1] + margin), dtype=np.float32)
+    field.setflags(write=False)
+    return field
 
 
-def tiled_noise(rng: np.random.Generator, shape: tuple[int, int]) -> np.ndarray:
-    """A full-size noise field from the cached tile: random roll and flips per frame."""
-    tile = sensor_noise_tile()
-    n = tile.shape[0]
-    oy, ox = rng.integers(0, n, size=2)
-    t = np.roll(tile, (int(oy), int(ox)), axis=(0, 1))
-    if rng.random() < 0.5:
-        t = t[::-1]
-    if rng.random() < 0.5:
-        t = t.T
-    reps = (-(-shape[0] // n), -(-shape[1] // n))
-    return np.tile(t, reps)[: shape[0], : shape[1]]
+def noise_view(rng: np.random.Generator, shape: tuple[int, int]) -> np.ndarray:
+    """Sensor noise for one frame: a view into the cached field at a random even offset."""
+    margin = 256
+    field = noise_field(tuple(shape), margin)
+    oy, ox = 2 * rng.integers(0, margin // 2, size=2)
+    return field[oy:oy + shape[0], ox:ox + shape[1]]
 
 
 def smooth_noise(rng: np.random.Generator, shape: tuple[int, int], cell_px: float, octaves: int = 3,
