@@ -1,0 +1,100 @@
+"""The model card (``models/<name>.md``) of an exported trunk model, from measured numbers only."""
+
+from __future__ import annotations
+
+import logging
+import platform
+from pathlib import Path
+
+from runtime.model_contract import ModelContract
+
+from .coco import Sample, read_rgb
+from .evaluate import Scores, evaluate_onnx, latency_ms, stage_latency_ms
+from .onnx_export import Parity
+
+log = logging.getLogger(__name__)
+
+
+def _scores_table(rows: list[tuple[str, Scores]]) -> list[str]:
+    tags = sorted({t for _, s in rows for t in s.by_lighting})
+    head = "| split | images | mIoU | " + " | ".join(f"{t} (n)" for t in tags) + " |"
+    lines = [head, "|" + "---|" * (3 + len(tags))]
+    for name, s in rows:
+        cells = [f"{s.by_lighting[t][1]:.4f} ({s.by_lighting[t][0]})" if t in s.by_lighting else "-" for t in tags]
+        lines.append(f"| {name} | {s.n} | **{s.miou:.4f}** | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _mb(path: Path) -> str:
+    return f"{path.stat().st_size / 1e6:.2f} MB"
+
+
+def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Parity, val: tuple[Sample, ...],
+               test: tuple[Sample, ...], int8_path: Path | None = None) -> Path:
+    onnx_path = Path(onnx_path)
+    hw = tuple(contract.input_hw)
+    log.info("scoring %s on %d val + %d test images at full resolution", onnx_path, len(val), len(test))
+    s_val, s_test = evaluate_onnx(onnx_path, val), evaluate_onnx(onnx_path, test)
+    lat = latency_ms(onnx_path, hw)
+    frame = read_rgb(test[0].path) if test else None
+    stage = stage_latency_ms(onnx_path, frame) if frame is not None else float("nan")
+    hist = info.get("history") or []
+    cfg = info.get("config") or {}
+    lines = [
+        f"# {onnx_path.name}: trunk segmentation ({info['arch']})", "",
+        "**Trained on SYNTHETIC images only** (barkscan's simulator, `sim/`); no real forest image was used "
+        "for training or for the scores below. Expect lower scores on real photographs until it is "
+        "fine-tuned on real annotated data (the thesis reached mIoU 0.92 with DeepLabV3-ResNet50 on 343 real "
+        "images).", "",
+        "## What it is", "",
+        f"- Architecture: {contract.architecture}; one output channel (trunk logit; sigmoid > 0.5 = trunk), "
+        "trained with BCE" + (f" + {cfg.get('dice_weight')} x soft Dice" if cfg.get("dice_weight") else "") + ".",
+        f"- Input `{contract.input_name}`: float32 [B,3,H,W] RGB, the whole frame resized to "
+        f"{hw[0]}x{hw[1]} (HxW) with INTER_AREA, x/255, mean {list(contract.mean)}, std {list(contract.std)}. "
+        "H/W are dynamic in the graph, the runtime feeds the trained size.",
+        f"- Output `{contract.output_name}`: logits [B,1,H,W] (`binary_logits`); class {list(contract.class_names)}.",
+        "- Contract (all of the above) in the ONNX `metadata_props` (`barkscan.*`), checked by "
+        "`runtime.segmentation.TrunkSegmenter` at load.",
+        f"- Training data: {contract.training_data}.",
+        f"- Training: {len(hist)} epochs, batch {cfg.get('batch')}, AdamW lr {cfg.get('lr')} one-cycle, "
+        f"seed {info.get('seed')}, from random init (no pretrained weights: nothing is downloaded); "
+        f"best val mIoU during training (input resolution) {info.get('best_val_miou', float('nan')):.4f} at "
+        f"epoch {info.get('epoch')}.",
+        f"- Exported from git {contract.git_revision} on {contract.date}; opset 18; "
+        f"parity torch vs ONNX Runtime on {parity.images} held-out images: max |logit diff| "
+        f"{parity.max_abs_diff:.2e}, mask IoU min {parity.min_mask_iou:.5f}.", "",
+        "## Scores (held-out sim images, full 2048x2448 resolution, through the runtime stage)", "",
+        "mIoU = mean over images of the trunk IoU (thesis ch. 3.3), of the mask `TrunkSegmenter` returns "
+        "(main component, holes filled, upsampled), against the simulator's exact mask.", "",
+        *_scores_table([("val", s_val), ("test", s_test)]), "",
+        "## Speed and size", "",
+        f"- ONNX Runtime {_ort_version()}, CPU, 2 intra-op threads ({platform.processor() or platform.machine()}, "
+        "a machine shared with other jobs, so upper bounds):",
+        f"  - model alone at {hw[0]}x{hw[1]}: **{lat:.1f} ms** median",
+        f"  - whole trunk stage on a 2048x2448 frame (resize, model, component, upsample): {stage:.1f} ms median",
+        f"- File size: {_mb(onnx_path)}",
+    ]
+    if int8_path is not None:
+        s8 = evaluate_onnx(int8_path, test)
+        lat8 = latency_ms(int8_path, hw)
+        lines += ["", "## int8 variant", "",
+                  f"`{Path(int8_path).name}`: {contract.extra.get('quantization', 'static QDQ')}; "
+                  f"{_mb(Path(int8_path))}.", "",
+                  "| model | test mIoU | latency 2 threads (ms) | size |", "|---|---|---|---|",
+                  f"| fp32 | {s_test.miou:.4f} | {lat:.1f} | {_mb(onnx_path)} |",
+                  f"| int8 | {s8.miou:.4f} | {lat8:.1f} | {_mb(Path(int8_path))} |", "",
+                  f"mIoU cost {s_test.miou - s8.miou:+.4f}, speed-up x{lat / lat8:.2f}."]
+    lines += ["", "## Reproduce", "", "```",
+              "barkscan train segmentation --data DATA --arch " + info["arch"] + f" --size {hw[0]}x{hw[1]} "
+              f"--epochs {cfg.get('epochs')} --threads 2 --seed {info.get('seed')} --out CKPT_DIR",
+              f"barkscan export segmentation CKPT_DIR/best.pt --out {onnx_path.name} --card"
+              + (" --int8" if int8_path else ""), "```", ""]
+    card = onnx_path.with_suffix(".md")
+    card.write_text("\n".join(lines))
+    return card
+
+
+def _ort_version() -> str:
+    import onnxruntime
+
+    return onnxruntime.__version__

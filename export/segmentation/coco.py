@@ -1,0 +1,220 @@
+"""COCO segmentation datasets: the simulator's output and real annotation-tool exports alike.
+
+``load_coco(DIR or JSON)`` finds the annotation file (``annotations.json``, Roboflow's
+``_annotations.coco.json``, ``annotations/*.json`` or the only ``*.json`` in DIR), resolves every
+image (``file_name`` relative to the JSON's folder, to ``images/`` beside it, or by base name)
+and keeps the trunk category's annotations: polygons (lists of x, y) and RLE (compressed string
+or uncompressed counts, column-major as pycocotools writes them). A missing dataset, a JSON that
+names absent images, or an unknown category is an ``InputError`` naming the file.
+
+``split_samples`` divides images 80/10/10 (thesis ch. 3.1) by a seeded permutation of image ids,
+so a seed gives the same split on any machine.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from runtime.errors import InputError
+
+log = logging.getLogger(__name__)
+
+ANNOTATION_NAMES = ("annotations.json", "_annotations.coco.json", "instances.json", "coco.json")
+
+
+@dataclass(frozen=True)
+class Sample:
+    image_id: int
+    path: Path
+    width: int
+    height: int
+    segmentations: tuple = ()  # each a polygon list or an RLE dict
+    tags: dict = field(default_factory=dict)  # e.g. {"lighting": "direct_sun"}
+
+
+@dataclass(frozen=True)
+class CocoDataset:
+    json_path: Path
+    category: str
+    samples: tuple[Sample, ...]
+
+    def __len__(self) -> int:
+        return len(self.samples)
+
+
+def find_annotation_file(data: Path) -> Path:
+    data = Path(data)
+    if not data.exists():
+        raise InputError(f"dataset not found: {data}")
+    if data.is_file():
+        return data
+    for name in ANNOTATION_NAMES:
+        if (data / name).is_file():
+            return data / name
+    def jsons(pattern: str) -> list[Path]:
+        return sorted(p for p in data.glob(pattern) if p.name != "truth.json")
+
+    candidates = jsons("annotations/*.json") or jsons("*.json")
+    if len(candidates) == 1:
+        return candidates[0]
+    if not candidates:
+        raise InputError(f"{data}: no COCO annotation file (looked for {', '.join(ANNOTATION_NAMES)}, "
+                         "annotations/*.json, *.json)")
+    raise InputError(f"{data}: several JSON files, pass one: {', '.join(p.name for p in candidates[:5])}")
+
+
+def _resolve_image(json_dir: Path, file_name: str) -> Path | None:
+    bases = [json_dir, json_dir / "images", json_dir.parent, json_dir.parent / "images"]
+    for base in bases:
+        for cand in (base / file_name, base / Path(file_name).name):
+            if cand.is_file():
+                return cand
+    return None
+
+
+def _pick_category(cats: list[dict], wanted: str | None, where: Path) -> dict:
+    names = [c.get("name", "") for c in cats]
+    if wanted is not None:
+        for c in cats:
+            if c.get("name") == wanted:
+                return c
+        raise InputError(f"{where}: no category {wanted!r}; categories: {', '.join(names) or '(none)'}")
+    for c in cats:
+        if c.get("name", "").lower() in ("trunk", "tree_trunk", "tree trunk"):
+            return c
+    if len(cats) == 1:
+        return cats[0]
+    raise InputError(f"{where}: cannot tell the trunk category among {names}; pass --category NAME")
+
+
+def _tags_from_truth(json_dir: Path) -> dict[str, dict]:
+    """Per-image tags (lighting, ...) from the simulator's truth.json beside the COCO file, if any."""
+    path = json_dir / "truth.json"
+    if not path.is_file():
+        return {}
+    try:
+        truth = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as err:
+        raise InputError(f"{path}: unreadable truth file ({err})") from err
+    entries = truth.get("images", truth) if isinstance(truth, dict) else truth
+    if isinstance(entries, dict):
+        entries = [dict(v, file_name=k) if isinstance(v, dict) else {} for k, v in entries.items()]
+    out: dict[str, dict] = {}
+    for e in entries if isinstance(entries, list) else []:
+        if not isinstance(e, dict):
+            continue
+        key = e.get("file_name") or e.get("image") or e.get("file")
+        if key is not None:
+            out[Path(str(key)).name] = {k: v for k, v in e.items() if isinstance(v, (str, int, float, bool))}
+    return out
+
+
+def load_coco(data: str | Path, category: str | None = None) -> CocoDataset:
+    json_path = find_annotation_file(Path(data))
+    try:
+        coco = json.loads(json_path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise InputError(f"{json_path}: not a readable COCO JSON file ({err})") from err
+    if not isinstance(coco, dict) or not isinstance(coco.get("images"), list):
+        raise InputError(f"{json_path}: not a COCO file (no 'images' list)")
+    cat = _pick_category(coco.get("categories") or [], category, json_path)
+    by_image: dict[int, list] = {}
+    for ann in coco.get("annotations") or []:
+        if ann.get("category_id") == cat.get("id") and ann.get("segmentation"):
+            by_image.setdefault(ann["image_id"], []).append(ann["segmentation"])
+    truth_tags = _tags_from_truth(json_path.parent)
+    samples, absent = [], []
+    for img in coco["images"]:
+        path = _resolve_image(json_path.parent, img["file_name"])
+        if path is None:
+            absent.append(img["file_name"])
+            continue
+        tags = {k: v for k, v in img.items() if k in ("lighting",)}
+        tags.update({k: v for k, v in truth_tags.get(Path(img["file_name"]).name, {}).items() if k == "lighting"})
+        samples.append(Sample(int(img["id"]), path, int(img["width"]), int(img["height"]),
+                              tuple(by_image.get(img["id"], ())), tags))
+    if absent:
+        raise InputError(f"{json_path}: {len(absent)} of {len(coco['images'])} images named there are absent, "
+                         f"e.g. {absent[0]!r}")
+    if not samples:
+        raise InputError(f"{json_path}: the dataset holds no images")
+    log.info("%s: %d images, category %r", json_path, len(samples), cat.get("name"))
+    return CocoDataset(json_path, str(cat.get("name")), tuple(samples))
+
+
+def rle_counts(rle: dict) -> list[int]:
+    """Run lengths of a COCO RLE; decodes pycocotools' compressed string form too."""
+    counts = rle["counts"]
+    if isinstance(counts, list):
+        return [int(c) for c in counts]
+    s = counts.encode() if isinstance(counts, str) else bytes(counts)
+    out: list[int] = []
+    i = 0
+    while i < len(s):
+        x, k, more = 0, 0, True
+        while more:
+            c = s[i] - 48
+            x |= (c & 0x1F) << (5 * k)
+            more = bool(c & 0x20)
+            i += 1
+            k += 1
+            if not more and (c & 0x10):
+                x |= -1 << (5 * k)
+        if len(out) > 2:
+            x += out[-2]
+        out.append(x)
+    return out
+
+
+def rle_decode(rle: dict) -> np.ndarray:
+    h, w = (int(v) for v in rle["size"])
+    counts = np.asarray(rle_counts(rle), np.int64)
+    if counts.sum() != h * w or (counts < 0).any():
+        raise InputError(f"RLE of size {h}x{w} has run lengths summing to {int(counts.sum())}")
+    flat = np.repeat(np.arange(len(counts)) % 2 == 1, counts)
+    return flat.reshape(w, h).T  # column-major
+
+
+def decode_mask(sample: Sample) -> np.ndarray:
+    """The union of the sample's trunk annotations as an HxW bool mask."""
+    mask = np.zeros((sample.height, sample.width), np.uint8)
+    for seg in sample.segmentations:
+        if isinstance(seg, dict):
+            m = rle_decode(seg)
+            if m.shape != mask.shape:
+                raise InputError(f"{sample.path}: RLE size {m.shape} differs from the image {mask.shape}")
+            mask |= m.astype(np.uint8)
+        else:
+            polys = [np.round(np.asarray(p, np.float64).reshape(-1, 2) * 8).astype(np.int32)
+                     for p in seg if len(p) >= 6]
+            if polys:
+                cv2.fillPoly(mask, polys, 1, lineType=cv2.LINE_8, shift=3)
+    return mask.astype(bool)
+
+
+def read_rgb(path: Path, expect_wh: tuple[int, int] | None = None) -> np.ndarray:
+    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise InputError(f"{path}: not a readable image")
+    if expect_wh is not None and (bgr.shape[1], bgr.shape[0]) != tuple(expect_wh):
+        raise InputError(f"{path}: image is {bgr.shape[1]}x{bgr.shape[0]}, the COCO file says "
+                         f"{expect_wh[0]}x{expect_wh[1]}")
+    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+
+
+def split_samples(samples, seed: int = 0, fractions: tuple[float, float, float] = (0.8, 0.1, 0.1)):
+    """(train, val, test) by a seeded permutation of image ids; each non-empty when n >= 3."""
+    ordered = sorted(samples, key=lambda s: s.image_id)
+    n = len(ordered)
+    perm = np.random.default_rng(seed).permutation(n)
+    n_val = max(1, round(n * fractions[1])) if n >= 3 else 0
+    n_test = max(1, round(n * fractions[2])) if n >= 3 else 0
+    n_train = n - n_val - n_test
+    pick = lambda idx: tuple(ordered[i] for i in sorted(idx))  # noqa: E731
+    return pick(perm[:n_train]), pick(perm[n_train:n_train + n_val]), pick(perm[n_train + n_val:])

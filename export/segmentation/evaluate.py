@@ -1,0 +1,74 @@
+"""Scoring an exported trunk model as the runtime runs it: ONNX Runtime, full resolution.
+
+``evaluate_onnx`` runs ``runtime.segmentation.TrunkSegmenter`` (preprocess, model, choice of the
+main component, hole filling, upsampling) on each image of a COCO split and compares the mask
+with the truth at the image's full resolution: mIoU as the thesis (mean over images of the
+trunk IoU), overall and per lighting tag. ``latency_ms`` times the bare model on 2 threads.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from runtime.onnx_session import open_session
+from runtime.segmentation import SegmentationConfig, TrunkSegmenter
+
+from .coco import Sample, decode_mask, read_rgb
+
+
+@dataclass(frozen=True)
+class Scores:
+    n: int
+    miou: float
+    by_lighting: dict[str, tuple[int, float]] = field(default_factory=dict)  # tag -> (n, mIoU)
+    ious: tuple[float, ...] = ()
+
+
+def _iou(a: np.ndarray, b: np.ndarray) -> float:
+    union = np.count_nonzero(a | b)
+    return 1.0 if union == 0 else np.count_nonzero(a & b) / union
+
+
+def evaluate_onnx(model_path: Path, samples: tuple[Sample, ...], threads: int = 2,
+                  config: SegmentationConfig | None = None) -> Scores:
+    seg = TrunkSegmenter(replace(config or SegmentationConfig(), model=Path(model_path), threads=threads))
+    ious, groups = [], defaultdict(list)
+    for s in samples:
+        pred = seg(read_rgb(s.path, (s.width, s.height))).mask
+        v = _iou(pred, decode_mask(s))
+        ious.append(v)
+        groups[str(s.tags.get("lighting", "untagged"))].append(v)
+    by = {k: (len(v), float(np.mean(v))) for k, v in sorted(groups.items())}
+    return Scores(len(ious), float(np.mean(ious)) if ious else float("nan"), by, tuple(ious))
+
+
+def latency_ms(model_path: Path, input_hw: tuple[int, int], threads: int = 2, runs: int = 30) -> float:
+    """Median ONNX Runtime latency of one [1,3,H,W] inference (ms), after warm-up."""
+    sess = open_session(model_path, threads=threads).session
+    name = sess.get_inputs()[0].name
+    x = np.random.default_rng(0).standard_normal((1, 3, *input_hw)).astype(np.float32)
+    for _ in range(5):
+        sess.run(None, {name: x})
+    times = []
+    for _ in range(runs):
+        t = time.perf_counter()
+        sess.run(None, {name: x})
+        times.append(time.perf_counter() - t)
+    return 1000.0 * float(np.median(times))
+
+
+def stage_latency_ms(model_path: Path, rgb: np.ndarray, threads: int = 2, runs: int = 10) -> float:
+    """Median latency of the whole trunk stage on one full frame (ms)."""
+    seg = TrunkSegmenter(SegmentationConfig(model=Path(model_path), threads=threads))
+    seg(rgb)
+    times = []
+    for _ in range(runs):
+        t = time.perf_counter()
+        seg(rgb)
+        times.append(time.perf_counter() - t)
+    return 1000.0 * float(np.median(times))

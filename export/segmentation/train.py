@@ -1,0 +1,218 @@
+"""Training a trunk model on a COCO dataset: BCE (+ soft Dice) on one logit channel, AdamW,
+one-cycle learning rate, per-epoch val mIoU, checkpoints (``last.pt`` each epoch, ``best.pt``
+at the best val mIoU) and exact resume.
+
+mIoU here is the thesis' (ch. 3.3): the mean over images of the trunk mask's IoU, computed at
+the network's input resolution; the model card's numbers come from the ONNX model at full
+resolution (``export.segmentation.evaluate``).
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from runtime.errors import InputError, ModelError
+from runtime.segmentation import Preprocessing, preprocess
+
+from .augment import AugmentConfig, augment
+from .coco import load_coco, split_samples
+from .data import CachedImages, cache_hw_for, load_cached
+from .models import build_model, load_weights
+
+log = logging.getLogger(__name__)
+
+IMAGENET_MEAN = (0.485, 0.456, 0.406)
+IMAGENET_STD = (0.229, 0.224, 0.225)
+CHECKPOINT_FORMAT = "barkscan-segmentation-1"
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    data: Path
+    out: Path
+    arch: str = "lraspp"
+    epochs: int = 30
+    input_hw: tuple[int, int] = (256, 208)
+    batch: int = 8
+    lr: float = 2e-3
+    weight_decay: float = 1e-4
+    dice_weight: float = 0.5  # 0 = plain BCE as the thesis
+    threads: int = 2
+    seed: int = 0
+    resume: bool = False
+    category: str | None = None
+    max_steps_per_epoch: int | None = None  # smoke runs
+    width_mult: float = 1.0  # lraspp only
+    augment: AugmentConfig = field(default_factory=AugmentConfig)
+
+
+def arch_kwargs(cfg: TrainConfig) -> dict:
+    return {"width_mult": cfg.width_mult} if cfg.arch == "lraspp" else {"aux_loss": False}
+
+
+def iou(pred: np.ndarray, truth: np.ndarray) -> float:
+    union = np.logical_or(pred, truth).sum()
+    return 1.0 if union == 0 else float(np.logical_and(pred, truth).sum() / union)
+
+
+def loss_fn(logits: torch.Tensor, target: torch.Tensor, dice_weight: float) -> torch.Tensor:
+    bce = F.binary_cross_entropy_with_logits(logits, target)
+    if dice_weight <= 0:
+        return bce
+    p = torch.sigmoid(logits)
+    inter = (p * target).sum(dim=(1, 2, 3))
+    dice = 1 - (2 * inter + 1) / (p.sum(dim=(1, 2, 3)) + target.sum(dim=(1, 2, 3)) + 1)
+    return bce + dice_weight * dice.mean()
+
+
+def make_batch(cache: CachedImages, idx: np.ndarray, cfg: TrainConfig, prep: Preprocessing,
+               rng: np.random.Generator) -> tuple[torch.Tensor, torch.Tensor]:
+    xs, ys = [], []
+    for i in idx:
+        img, m = augment(cache.images[i], cache.masks[i].astype(np.float32) / 255.0, cfg.input_hw, cfg.augment, rng)
+        xs.append(preprocess(img, prep)[0])
+        ys.append(m[None].astype(np.float32))
+    return torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
+
+
+@torch.no_grad()
+def evaluate_cached(model: nn.Module, cache: CachedImages, prep: Preprocessing, batch: int = 8) -> list[float]:
+    """Per-image trunk IoU at input resolution (no augmentation)."""
+    model.eval()
+    h, w = prep.input_hw
+    out = []
+    for start in range(0, len(cache), batch):
+        sl = slice(start, start + batch)
+        x = torch.from_numpy(np.concatenate([preprocess(im, prep) for im in cache.images[sl]]))
+        pred = (model(x)["out"][:, 0] > 0).numpy()
+        for p, m in zip(pred, cache.masks[sl]):
+            truth = cv2.resize(m, (w, h), interpolation=cv2.INTER_LINEAR) > 127
+            out.append(iou(p, truth))
+    return out
+
+
+def _set_bn_momentum(model: nn.Module, momentum: float) -> None:
+    for m in model.modules():
+        if isinstance(m, nn.BatchNorm2d):
+            m.momentum = momentum
+
+
+def _save(path: Path, payload: dict) -> None:
+    tmp = path.with_suffix(".tmp")
+    torch.save(payload, tmp)
+    tmp.replace(path)
+
+
+def load_checkpoint(path: Path) -> dict:
+    path = Path(path)
+    if not path.is_file():
+        raise ModelError(f"checkpoint not found: {path}")
+    try:
+        ckpt = torch.load(path, map_location="cpu", weights_only=False)
+    except Exception as err:  # pickle / zip errors of several kinds
+        raise ModelError(f"{path}: not a readable torch checkpoint ({type(err).__name__}: {err})") from err
+    return ckpt
+
+
+def train(cfg: TrainConfig) -> dict:
+    """Train; returns the history. Raises InputError/ModelError with one-line messages."""
+    torch.set_num_threads(max(1, cfg.threads))
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    last, ckpt = out / "last.pt", None
+    if cfg.resume:
+        if not last.is_file():
+            raise ModelError(f"--resume: no checkpoint {last}")
+        ckpt = load_checkpoint(last)
+        if ckpt.get("arch") != cfg.arch:
+            raise ModelError(f"{last}: checkpoint holds a {ckpt.get('arch')!r} model, not {cfg.arch!r}")
+        if tuple(ckpt.get("input_hw", ())) != tuple(cfg.input_hw):
+            raise ModelError(f"{last}: checkpoint was trained at {ckpt.get('input_hw')}, not {cfg.input_hw}")
+    dataset = load_coco(cfg.data, cfg.category)
+    train_s, val_s, _test_s = split_samples(dataset.samples, cfg.seed)
+    if not train_s:
+        raise InputError(f"{dataset.json_path}: too few images to split ({len(dataset)})")
+    prep = Preprocessing(input_hw=cfg.input_hw, mean=IMAGENET_MEAN, std=IMAGENET_STD)
+    cache_hw = cache_hw_for(cfg.input_hw)
+    t0 = time.time()
+    train_c = load_cached(train_s, cache_hw, out)
+    val_c = load_cached(val_s, cfg.input_hw, out)
+    log.info("data: %d train / %d val images cached at %s in %.0f s", len(train_c), len(val_c), cache_hw,
+             time.time() - t0)
+
+    torch.manual_seed(cfg.seed)
+    model = build_model(cfg.arch, **arch_kwargs(cfg))
+    _set_bn_momentum(model, 0.1)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    steps_per_epoch = math.ceil(len(train_c) / cfg.batch)
+    if cfg.max_steps_per_epoch:
+        steps_per_epoch = min(steps_per_epoch, cfg.max_steps_per_epoch)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=cfg.lr, total_steps=cfg.epochs * steps_per_epoch,
+                                                pct_start=0.15)
+    rng = np.random.default_rng(cfg.seed)
+    history: list[dict] = []
+    start_epoch, best = 0, -1.0
+    if ckpt is not None:
+        load_weights(model, cfg.arch, ckpt["model"], str(last))
+        opt.load_state_dict(ckpt["optimizer"])
+        if ckpt.get("config", {}).get("epochs") == cfg.epochs and ckpt["scheduler"]["total_steps"] == sched.total_steps:
+            sched.load_state_dict(ckpt["scheduler"])
+        else:  # --epochs changed: the one-cycle schedule is stretched to the new length
+            sched.last_epoch = ckpt["epoch"] * steps_per_epoch
+            log.info("resume: learning-rate schedule now spans %d epochs", cfg.epochs)
+        rng.bit_generator.state = ckpt["rng"]
+        torch.set_rng_state(ckpt["torch_rng"])
+        start_epoch, best, history = ckpt["epoch"], ckpt["best_val_miou"], ckpt["history"]
+        log.info("resumed %s at epoch %d (best val mIoU %.4f)", last, start_epoch, best)
+
+    meta = {"format": CHECKPOINT_FORMAT, "arch": cfg.arch, "arch_kwargs": arch_kwargs(cfg),
+            "input_hw": list(cfg.input_hw), "mean": list(IMAGENET_MEAN), "std": list(IMAGENET_STD),
+            "category": dataset.category, "data": str(Path(cfg.data).resolve()), "seed": cfg.seed,
+            "n_images": {"train": len(train_s), "val": len(val_s), "total": len(dataset)},
+            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()}}
+    for epoch in range(start_epoch, cfg.epochs):
+        model.train()
+        t = time.time()
+        order = rng.permutation(len(train_c))
+        losses = []
+        for step in range(steps_per_epoch):
+            idx = order[step * cfg.batch:(step + 1) * cfg.batch]
+            if len(idx) < 2:  # BatchNorm needs >1 sample
+                idx = rng.choice(len(train_c), size=min(2, len(train_c)) if len(train_c) > 1 else 2)
+            x, y = make_batch(train_c, idx, cfg, prep, rng)
+            loss = loss_fn(model(x)["out"], y, cfg.dice_weight)
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            sched.step()
+            losses.append(loss.detach().item())
+            if (step + 1) % 25 == 0:
+                log.debug("epoch %d step %d/%d loss %.4f", epoch + 1, step + 1, steps_per_epoch, np.mean(losses))
+        ious = evaluate_cached(model, val_c, prep) if len(val_c) else []
+        miou = float(np.mean(ious)) if ious else float("nan")
+        row = {"epoch": epoch + 1, "loss": float(np.mean(losses)), "val_miou": miou, "seconds": time.time() - t,
+               "lr": sched.get_last_lr()[0]}
+        history.append(row)
+        log.info("epoch %d/%d  loss %.4f  val mIoU %.4f  (%.0f s)", epoch + 1, cfg.epochs, row["loss"], miou,
+                 row["seconds"])
+        is_best = bool(ious) and miou > best
+        best = max(best, miou) if ious else best
+        payload = dict(meta, model=model.state_dict(), optimizer=opt.state_dict(), scheduler=sched.state_dict(),
+                       rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(), epoch=epoch + 1,
+                       best_val_miou=best, val_miou=miou, history=history)
+        _save(last, payload)
+        if is_best or not (out / "best.pt").exists():
+            _save(out / "best.pt", {k: v for k, v in payload.items() if k not in ("optimizer", "scheduler")})
+        (out / "history.json").write_text(json.dumps(history, indent=1))
+    return {"history": history, "best_val_miou": best, "out": str(out)}
