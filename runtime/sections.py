@@ -19,7 +19,4 @@ from .spray import SprayConfig  # noqa: F401
 from .store import StoreConfig  # noqa: F401
 
 
-@dataclass(frozen=True)
-class SegmentationConfig:
-    model: Path = Path("models/trunk-lraspp-mnv3.onnx")
-    threads: int = 2
+from .segmentation import SegmentationConfig  # noqa: E402,F401  (moved next to its stage)
