@@ -32,7 +32,7 @@ class QualityConfig:
     clip_level: int = field(default=250, metadata={"min": 1, "max": 255})
     max_clipped_fraction: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
     min_mean_level: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})
-    min_sharpness: float = field(default=0.0, metadata={"min": 0.0})  # 0 disables the blur gate
+    min_sharpness: float = field(default=0.45, metadata={"min": 0.0})  # 0 disables; sharp sim bark 0.7-1.5
     sample_width_px: int = field(default=512, metadata={"min": 32})  # exposure/blur measured at this width
 
 
@@ -71,9 +71,10 @@ def check_trunk(trunk: TrunkMask, cfg: QualityConfig) -> str | None:
 def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> ExposureStats:
     """Clipped fraction, mean level and sharpness on the trunk, at ``sample_width_px`` width.
 
-    Sharpness is contrast-normalised: mean |Laplacian| over mean |image - its 4-px Gaussian blur|;
-    motion or focus blur removes the finest texture first and lowers it, a darker or flatter
-    exposure of the same sharp bark does not."""
+    Sharpness is contrast-normalised: the mean |second derivative| along x and along y (the
+    smaller of the two: motion blur smears one direction) over mean |image - its 4-px Gaussian
+    blur|; motion or focus blur removes the finest texture first and lowers it, a darker or
+    flatter exposure of the same sharp bark does not."""
     h, w = mask.shape
     scale = min(1.0, cfg.sample_width_px / w)
     if scale < 1.0:
@@ -89,10 +90,12 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
     inner = cv2.erode(mask.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
     if inner.sum() < 64:
         inner = mask
-    lap = np.abs(cv2.Laplacian(gray, cv2.CV_32F, ksize=1))
+    d2x = np.abs(cv2.filter2D(gray, cv2.CV_32F, np.array([[1.0, -2.0, 1.0]], np.float32)))
+    d2y = np.abs(cv2.filter2D(gray, cv2.CV_32F, np.array([[1.0], [-2.0], [1.0]], np.float32)))
     detail = np.abs(gray - cv2.GaussianBlur(gray, (0, 0), 4.0))
     denom = float(detail[inner].mean())
-    sharp = float(lap[inner].mean() / denom) if denom > 1e-6 else 0.0
+    # motion blur smears along one direction: the weaker direction's fine detail decides
+    sharp = float(min(d2x[inner].mean(), d2y[inner].mean()) / denom) if denom > 1e-6 else 0.0
     return ExposureStats(clipped, mean_level, sharp)
 
 
@@ -102,5 +105,5 @@ def check_exposure(stats: ExposureStats, cfg: QualityConfig) -> str | None:
     if stats.mean_level < cfg.min_mean_level:
         return f"too dark: trunk mean level {stats.mean_level:.0f} < {cfg.min_mean_level:g}"
     if cfg.min_sharpness > 0 and stats.sharpness < cfg.min_sharpness:
-        return f"motion blur: sharpness {stats.sharpness:.2f} < {cfg.min_sharpness:g}"
+        return f"blurred (motion or focus): sharpness {stats.sharpness:.2f} < {cfg.min_sharpness:g}"
     return None
