@@ -36,7 +36,7 @@ class Light:
 def light_for(frame: FrameSpec) -> Light:
     sunny = frame.lighting in ("direct_sun", "dappled")
     if frame.lighting == "direct_sun":
-        amb, sun, bump = 0.25, 1.9, 1.6
+        amb, sun, bump = 0.22, 2.5, 1.6
     elif frame.lighting == "dappled":
         amb, sun, bump = 0.38, 1.5, 1.3
     else:  # overcast, and the two exposure cases (overcast-like light, exposure off)
@@ -73,14 +73,18 @@ def sun_visibility(rng: np.random.Generator, shape: tuple[int, int], light: Ligh
         spot = smooth_noise(rng, shape, cell_px=max(2.0, 0.12 * px_per_m), octaves=3, persistence=0.6)
         thr = float(rng.uniform(-0.1, 0.6))
         vis = np.clip((spot - thr) * 4.0, 0.0, 1.0)
-    # shadow bands: other trunks (wide, steep) and branches (thin, oblique)
+    # shadow bands: other trunks (wide, steep) and branches (thin, oblique); a band that would
+    # leave less than 45 % of the middle of the image in the sun is left out (it is a sunny frame)
     ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
-    n_bands = int(rng.integers(0, 3)) if light.dappled else int(rng.integers(1, 5))
+    middle = (slice(None), slice(w // 4, max(w // 4 + 1, 3 * w // 4)))
+    n_bands = int(rng.integers(0, 3)) if light.dappled else int(rng.integers(1, 4))
     for _ in range(n_bands):
         trunk_like = rng.random() < 0.4
         angle = rng.normal(0.0, 0.25) if trunk_like else rng.uniform(-1.2, 1.2)
-        width = (rng.uniform(0.05, 0.3) if trunk_like else rng.uniform(0.01, 0.06)) * px_per_m
+        width = (rng.uniform(0.03, 0.14) if trunk_like else rng.uniform(0.008, 0.05)) * px_per_m
         c = rng.uniform(0.1, 0.9) * w
         dist = (xs - c - (ys - h / 2) * math.tan(angle)) * math.cos(angle)
-        vis *= np.clip(np.abs(dist) / max(width / 2, 0.5) - 0.5, 0.0, 1.0)
+        band = np.clip(np.abs(dist) / max(width / 2, 0.5) - 0.5, 0.0, 1.0)
+        if float((vis * band)[middle].mean()) >= 0.45:
+            vis *= band
     return cv2.GaussianBlur(vis, (0, 0), 0.8)

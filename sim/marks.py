@@ -91,7 +91,7 @@ def place_marks(rng: np.random.Generator, tree: TreeSpec, trunk: Trunk, camera: 
     s, h = _uniform_positions(rng, tree.knots_per_m2, s_range, h_range)
     add("knot", s, h, rng.uniform(0.003, 0.014, len(s)), rng.uniform(1.0, 1.8, len(s)))
     s, h = _uniform_positions(rng, tree.resin_per_m2, s_range, h_range)
-    add("resin", s, h, rng.uniform(0.0008, 0.004, len(s)), rng.uniform(0.7, 1.3, len(s)))
+    add("resin", s, h, rng.uniform(0.0008, 0.0028, len(s)), rng.uniform(0.7, 1.3, len(s)))
     s, h = _uniform_positions(rng, tree.lichen_dots_per_m2, s_range, h_range)
     add("lichen_dot", s, h, rng.uniform(0.0006, 0.002, len(s)), rng.uniform(0.6, 1.6, len(s)))
     s, h = _uniform_positions(rng, tree.crack_marks_per_m2, s_range, h_range)
@@ -150,7 +150,7 @@ def _alpha(rho, semi_min):
 
 # absolute linear colours of the marks (the renderer's albedo = tile value x bark colour)
 _DUST_RGB = np.array([0.50, 0.28, 0.15], np.float32)  # reddish-brown boring dust
-_RESIN_RGB = np.array([0.85, 0.78, 0.55], np.float32)  # fresh / crystallised resin
+_RESIN_RGB = np.array([0.62, 0.52, 0.30], np.float32)  # fresh / crystallised resin
 _AMBER_RGB = np.array([0.30, 0.16, 0.05], np.float32)  # old dark resin
 _KNOT_RGB = np.array([0.16, 0.10, 0.07], np.float32)
 _LICHEN_DOT_RGB = np.array([0.07, 0.07, 0.065], np.float32)  # black crustose lichen fruit bodies
@@ -216,8 +216,13 @@ def stamp_marks(marks: Marks, tex: np.ndarray, bark_rgb: np.ndarray, albedo_scal
             col *= 1.0 + 0.2 * ring[..., None]
             hgt[:] = hgt * (1 - a) + a * (0.45 + 0.2 * rho) + 0.3 * ring * (1 - a)
         elif kind == "resin":
-            if rng.random() < 0.6:  # fresh or crystallised resin: bright, glossy
-                col += a[..., None] * (_RESIN_RGB * to_tex * rng.uniform(0.8, 1.3) - col)
+            if rng.random() < 0.6:  # fresh or crystallised resin: bright, glossy, a drop running down
+                rho_r, _, _ = _ellipse_rho(dx, dy - 0.4 * r, phi, semi_t, semi_a * rng.uniform(1.0, 1.8))
+                a = np.maximum(a, _alpha(rho_r, min(semi_t, semi_a)))
+                glint = np.clip(1.0 - np.hypot(dx + 0.3 * semi_t, dy + 0.3 * semi_a) / max(0.35 * r, 0.6), 0.0, 1.0)
+                tint = _RESIN_RGB * to_tex * rng.uniform(0.6, 1.2) * (0.75 + 0.25 * rho_r.clip(0, 1))[..., None]
+                col += a[..., None] * (tint - col)
+                col += glint[..., None] * 1.5
                 hgt += (1.0 - hgt) * a
             else:  # old dark amber drop: round and fairly dark, a classic false positive
                 col += a[..., None] * (_AMBER_RGB * to_tex * rng.uniform(0.8, 1.6) - col)

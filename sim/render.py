@@ -80,8 +80,8 @@ def _edge_profile(tree: TreeSpec) -> np.ndarray:
     n = 4096
     coarse = rng.standard_normal(n // 4)
     prof = np.interp(np.arange(n) / 4.0, np.arange(n // 4), coarse, period=n // 4)
-    prof += 0.5 * rng.standard_normal(n)
-    return prof * 0.0015 * (tree.plate_size_m / 0.025)
+    prof += 0.3 * np.interp(np.arange(n) / 1.5, np.arange(n), rng.standard_normal(n), period=n)
+    return prof * 0.0012 * (tree.plate_size_m / 0.025)
 
 
 def _visible_h_range(tree: TreeSpec, frame: FrameSpec, camera: SimCamera) -> tuple[float, float]:

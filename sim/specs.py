@@ -147,7 +147,7 @@ def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None 
     offset = float(rng.uniform(-0.35, 0.35) * max(0.0, half_width_m - tree.diameter_m / 2))
     gain = {
         "overcast": rng.uniform(0.85, 1.15),
-        "direct_sun": rng.uniform(0.85, 1.1),
+        "direct_sun": rng.uniform(0.9, 1.2),
         "dappled": rng.uniform(0.9, 1.15),
         "underexposed": rng.uniform(0.1, 0.25),
         "overexposed": rng.uniform(2.4, 4.5),
@@ -162,7 +162,7 @@ def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None 
         height_m=float(rng.uniform(0.6, 3.5)),
         azimuth_rad=float(rng.uniform(-math.pi, math.pi)),
         exposure_gain=float(gain),
-        sun_azimuth_rad=float(rng.choice([-1.0, 1.0]) * rng.uniform(0.5, 1.45)),
+        sun_azimuth_rad=float(rng.choice([-1.0, 1.0]) * rng.uniform(0.5, 1.25)),
         sun_elevation_rad=float(rng.uniform(0.25, 0.9)),
         focus_blur_px=float(rng.uniform(0.4, 1.1)),
         roll_rad=float(rng.normal(0.0, 0.02)),

@@ -14,6 +14,7 @@ import numpy as np
 
 TILE_PX = 1024
 TILE_PLATES = 14  # scales across one tile
+TILE_ALBEDO_SCALE = 2.0  # tile value 255 means 2x the tree's bark colour (room for resin, dust)
 BARK_VARIANTS = 6
 _TILE_SALT = 0x5EED_BA4C
 
@@ -91,6 +92,9 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
     edge = f2 - f1  # 0 on a plate boundary
     crack_w = cell_crack[idx] * (1.0 + 0.6 * np.clip(mid, -1, 2))
     crack = np.clip(1.0 - edge / np.maximum(crack_w, 0.5), 0.0, 1.0) ** 1.3
+    # scales overlap like roof tiles: a border at the bottom of a scale is an open, shadowed gap
+    # under its lifted edge; at the top it is tucked under the scale above (a faint seam only)
+    crack *= 0.25 + 0.75 * np.clip(0.5 + 1.5 * rel_y, 0.0, 1.0)
     # a scale is lifted at its lower edge (rel_y > 0) and tucked under the one above at its top
     lift = np.clip(0.55 + 0.9 * rel_y, 0.0, 1.3) * cell_lift[idx]
     flakes = np.clip((flake - 0.6) * 2.0, 0.0, 1.0)  # thin flakes peeling on the scale surface
@@ -103,7 +107,7 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
     hue = hue * (1.0 - crack) + 0.2 * crack
     red, blue = 1.0 + 0.32 * (hue - 0.4), 1.0 - 0.3 * (hue - 0.4)
     planes = [bright * red, bright, bright * blue, height]
-    level0 = np.dstack([np.clip(p * 255.0 / (1.25 if k < 3 else 1.0), 0, 255) for k, p in enumerate(planes)])
+    level0 = np.dstack([np.clip(p * 255.0 / (TILE_ALBEDO_SCALE if k < 3 else 1.0), 0, 255) for k, p in enumerate(planes)])
     level0 = level0.astype(np.uint8)
     levels = [level0]
     for _ in range(4):
@@ -112,9 +116,6 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
     for lv in levels:
         lv.setflags(write=False)
     return tuple(levels)
-
-
-TILE_ALBEDO_SCALE = 1.25  # tile value 255 means albedo factor 1.25
 
 
 @lru_cache(maxsize=2)
