@@ -27,7 +27,7 @@ PAD = 114
 @dataclass(frozen=True)
 class DataSpec:
     root: Path
-    splits: dict[str, Path]  # split -> images folder
+    splits: dict[str, tuple[Path, ...]]  # split -> image folders
     names: tuple[str, ...]
 
     @property
@@ -63,8 +63,8 @@ def load_data_yaml(path: str | Path) -> DataSpec:
     splits = {}
     for split in ("train", "val", "test"):
         if data.get(split):
-            p = Path(data[split])
-            splits[split] = p if p.is_absolute() else root / p
+            entries = data[split] if isinstance(data[split], list) else [data[split]]
+            splits[split] = tuple(Path(e) if Path(e).is_absolute() else root / e for e in entries)
     for split in ("train", "val"):
         if split not in splits:
             raise InputError(f"{path}: missing key {split!r}")
@@ -118,7 +118,7 @@ def load_split(spec: DataSpec, split: str, limit: int | None = None) -> tuple[li
     """RGB images and their labels as [n, 5] class, cx, cy, w, h in pixels."""
     if split not in spec.splits:
         raise InputError(f"{spec.root}: dataset has no {split!r} split")
-    files = list_images(spec.splits[split])[:limit]
+    files = [f for folder in spec.splits[split] for f in list_images(folder)][:limit]
     images, labels = [], []
     for f in files:
         bgr = cv2.imread(str(f), cv2.IMREAD_COLOR)

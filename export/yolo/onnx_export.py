@@ -80,7 +80,8 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
         raise ValueError(f"input {h}x{w} must be a multiple of 32")
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    model = model.eval()
+    was_training = model.training
+    model.eval()
     e2e = None
     if layout == "raw":
         wrapper, outputs = RawExport(model), ["output", "output_p4", "output_p5"]
@@ -96,6 +97,7 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
             dynamic.update({o: {0: "batch"} for o in outputs})
     if layout == "end2end":
         dynamic = dict(dynamic or {}, output={0: "num_det"})
+    wrapper.eval()  # the exporter restores the wrapper's mode afterwards, and with it the model's
     dummy = torch.zeros(batch or 1, 3, h, w)
     # the TorchScript exporter (as the official export.py) warns that it is legacy and about traced
     # shapes; both are expected here
@@ -103,6 +105,7 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
         warnings.simplefilter("ignore")
         torch.onnx.export(wrapper, (dummy,), str(path), opset_version=OPSET, input_names=["images"],
                           output_names=outputs, dynamic_axes=dynamic, do_constant_folding=True, dynamo=False)
+    model.train(was_training)
     if metadata:
         write_metadata(path, contract_for(model, layout, image_hw, hole_px, training_data, e2e).to_metadata())
     log.info("wrote %s (%s layout, input %s)", path, layout, list(dummy.shape) if batch else ["batch", 3, h, w])

@@ -133,7 +133,7 @@ def train(s: TrainSettings, resume: str | None = None) -> dict:
     val_imgs, val_labs, _ = load_split(spec, "val", s.val_limit or None)
     wh = all_box_wh(train_labs)
     if not len(wh):
-        raise InputError(f"{spec.splits['train']}: no labelled boxes in the training split")
+        raise InputError(f"{spec.splits['train'][0]}: no labelled boxes in the training split")
     hole_px = float(np.median(wh.mean(1)))
     ckpt = load_checkpoint(resume) if resume else None
     if ckpt:

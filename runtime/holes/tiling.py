@@ -120,10 +120,12 @@ def letterbox(img: np.ndarray, dst_hw: tuple[int, int], max_ratio: float | None 
     return out, g
 
 
-def undo_letterbox(xyxy: np.ndarray, g: Letterbox, src_hw: tuple[int, int]) -> np.ndarray:
-    """Letterboxed xyxy -> source-image xyxy, clipped to the source."""
+def undo_letterbox(xyxy: np.ndarray, g: Letterbox, src_hw: tuple[int, int] | None) -> np.ndarray:
+    """Letterboxed xyxy -> source-image xyxy, clipped to ``src_hw`` (None: not clipped)."""
     dw, dh = g.dwdh
     b = (np.asarray(xyxy, np.float64).reshape(-1, 4) - [dw, dh, dw, dh]) / g.ratio
+    if src_hw is None:
+        return b
     h, w = src_hw
     b[:, [0, 2]] = b[:, [0, 2]].clip(0, w)
     b[:, [1, 3]] = b[:, [1, 3]].clip(0, h)

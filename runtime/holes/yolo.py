@@ -181,7 +181,8 @@ def decode_raw(maps: list[np.ndarray], anchors: np.ndarray, input_hw: tuple[int,
     return list(np.concatenate(per_scale, 1))
 
 
-def _nms(xyxy: np.ndarray, score: np.ndarray, iou: float) -> np.ndarray:
+def _nms(xyxy: np.ndarray, score: np.ndarray, iou: float, group: np.ndarray | None = None) -> np.ndarray:
+    """Greedy NMS; with ``group``, a box only suppresses boxes of other groups (tiles)."""
     order = np.argsort(-score, kind="stable")
     keep = []
     area = (xyxy[:, 2] - xyxy[:, 0]) * (xyxy[:, 3] - xyxy[:, 1])
@@ -191,7 +192,10 @@ def _nms(xyxy: np.ndarray, score: np.ndarray, iou: float) -> np.ndarray:
         lt = np.maximum(xyxy[i, :2], xyxy[rest, :2])
         rb = np.minimum(xyxy[i, 2:], xyxy[rest, 2:])
         inter = np.clip(rb - lt, 0, None).prod(1)
-        order = rest[inter / np.maximum(area[i] + area[rest] - inter, 1e-9) <= iou]
+        suppress = inter / np.maximum(area[i] + area[rest] - inter, 1e-9) > iou
+        if group is not None:
+            suppress &= group[rest] != group[i]
+        order = rest[~suppress]
     return np.asarray(keep, np.int64)
 
 
@@ -221,7 +225,11 @@ class YoloHoleDetector:
         scale = hole_scale(expected, lay.hole_px, cfg.min_scale, cfg.max_scale)
         tile = source_tile_px(min(lay.input_hw), scale)
         overlap = min(int(np.ceil(cfg.overlap_px / scale)), tile - 1)
-        return scale, tile_grid(bbox_xyxy, image_wh, tile, overlap)
+        # widen the box by half the overlap so that a hole centred on the trunk's edge is seen whole
+        m = overlap / 2
+        x0, y0, x1, y1 = bbox_xyxy
+        box = (max(0, x0 - m), max(0, y0 - m), min(image_wh[0], x1 + m), min(image_wh[1], y1 + m))
+        return scale, tile_grid(box, image_wh, tile, overlap)
 
     def run(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> tuple[Holes, dict]:
         """Holes and per-step milliseconds (tiles, preprocess, infer, postprocess)."""
@@ -249,10 +257,12 @@ class YoloHoleDetector:
             for j, (rows, sc) in enumerate(self._detections(outputs, len(chunk))):
                 tile, g = chunk[j], boxes[j]
                 x0, y0 = tile.xyxy[:2]
-                xyxy = undo_letterbox(rows, g, (tile.height_px, tile.width_px)) + [x0, y0, x0, y0]
+                xyxy = undo_letterbox(rows, g, None) + [x0, y0, x0, y0]  # frame px, clipped to the frame
+                xyxy[:, [0, 2]] = xyxy[:, [0, 2]].clip(0, rgb.shape[1])
+                xyxy[:, [1, 3]] = xyxy[:, [1, 3]].clip(0, rgb.shape[0])
                 centre = np.column_stack(((xyxy[:, 0] + xyxy[:, 2]) / 2, (xyxy[:, 1] + xyxy[:, 3]) / 2))
                 own = tile.owns(centre)
-                found.append((xyxy[own], sc[own]))
+                found.append((xyxy[own], sc[own], np.full(int(own.sum()), k + j)))
         t4 = time.perf_counter()
         holes = self._merge(found, trunk)
         timings["postprocess_ms"] = (time.perf_counter() - t4) * 1e3
@@ -303,8 +313,9 @@ class YoloHoleDetector:
             return Holes.empty(self.source)
         xyxy = np.concatenate([f[0] for f in found]).reshape(-1, 4)
         score = np.concatenate([f[1] for f in found]).astype(np.float32)
-        if len(score):
-            keep = _nms(xyxy, score, self.config.iou_threshold)
+        tile = np.concatenate([f[2] for f in found])
+        if len(score):  # within a tile NMS already ran (as detect.py); here only across tiles
+            keep = _nms(xyxy, score, self.config.iou_threshold, tile)
             xyxy, score = xyxy[keep], score[keep]
         cx, cy = (xyxy[:, 0] + xyxy[:, 2]) / 2, (xyxy[:, 1] + xyxy[:, 3]) / 2
         h, w = trunk.mask.shape

@@ -1,0 +1,140 @@
+"""Tile geometry and the detect.py letterbox, table-driven."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from runtime.holes.tiling import (
+    axis_starts,
+    hole_scale,
+    letterbox,
+    letterbox_geometry,
+    owned_intervals,
+    source_tile_px,
+    tile_grid,
+    undo_letterbox,
+)
+
+
+@pytest.mark.parametrize(
+    "lo, hi, tile, overlap, limit, want",
+    [
+        (0, 100, 320, 32, 100, (0,)),  # axis shorter than a tile: one tile at 0 (cut to the axis)
+        (100, 200, 320, 32, 2448, (0,)),  # short range near the start: centred, clamped to 0
+        (1000, 1100, 320, 32, 2448, (890,)),  # short range: one tile centred on it
+        (2400, 2448, 320, 32, 2448, (2128,)),  # at the far edge: clamped inside the image
+        (0, 640, 320, 0, 640, (0, 320)),  # exact fit without overlap
+        (0, 608, 320, 32, 640, (0, 288)),  # exact fit with overlap
+        (0, 609, 320, 32, 640, (0, 144, 289)),  # one pixel more needs a third tile
+        (0, 200, 64, 16, 200, (0, 45, 91, 136)),
+    ],
+)
+def test_axis_starts_table(lo, hi, tile, overlap, limit, want):
+    assert axis_starts(lo, hi, tile, overlap, limit) == want
+
+
+@pytest.mark.parametrize("lo, hi, tile, overlap, limit", [
+    (0, 2448, 320, 32, 2448), (300, 1900, 320, 32, 2448), (17, 2047, 256, 24, 2048), (5.5, 999.2, 100, 30, 1000),
+    (0, 5000, 333, 100, 5000),
+])
+def test_axis_starts_cover_with_overlap(lo, hi, tile, overlap, limit):
+    starts = axis_starts(lo, hi, tile, overlap, limit)
+    assert starts[0] <= math.floor(lo) and starts[-1] + tile >= math.ceil(hi)  # covers the range
+    assert all(0 <= s <= limit - tile for s in starts)  # stays inside the image
+    assert all(b - a <= tile - overlap for a, b in zip(starts, starts[1:]))  # overlap at least `overlap`
+    assert list(starts) == sorted(set(starts))
+
+
+@pytest.mark.parametrize("bad", [dict(tile=0), dict(overlap=320), dict(overlap=-1), dict(lo=50, hi=50)])
+def test_axis_starts_rejects_bad_arguments(bad):
+    args = dict(lo=0, hi=100, tile=320, overlap=32, limit=1000) | bad
+    with pytest.raises(ValueError):
+        axis_starts(**args)
+
+
+def test_owned_intervals_partition_the_axis():
+    starts, tile = (0, 45, 91, 136), 64
+    owned = owned_intervals(starts, tile)
+    assert owned[0][0] == -math.inf and owned[-1][1] == math.inf
+    for (a_lo, a_hi), (b_lo, _b_hi) in zip(owned, owned[1:]):
+        assert a_hi == b_lo  # no gap, no double ownership
+    for s, (o_lo, o_hi) in zip(starts, owned):  # an owned point is at least overlap/2 from the tile's inner edges
+        assert o_lo == -math.inf or o_lo - s >= (64 - 45) / 2 - 1
+        assert o_hi == math.inf or s + tile - o_hi >= (64 - 46) / 2 - 1
+
+
+def test_tile_grid_covers_the_bbox_and_each_point_has_one_owner():
+    tiles = tile_grid((700, 100, 1500, 2000), (2448, 2048), 320, 32)
+    assert len({t.xyxy for t in tiles}) == len(tiles)
+    rng = np.random.default_rng(0)
+    pts = np.column_stack([rng.uniform(700, 1500, 2000), rng.uniform(100, 2000, 2000)])
+    owners = np.stack([t.owns(pts) for t in tiles]).sum(0)
+    assert (owners == 1).all()
+    covering = np.stack([(pts[:, 0] >= t.xyxy[0]) & (pts[:, 0] < t.xyxy[2]) & (pts[:, 1] >= t.xyxy[1])
+                         & (pts[:, 1] < t.xyxy[3]) for t in tiles]).sum(0)
+    assert (covering >= 1).all()
+
+
+def test_a_hole_on_a_tile_border_lies_whole_inside_its_owner():
+    overlap, radius = 32, 15.0
+    tiles = tile_grid((0, 0, 1000, 300), (1000, 300), 320, overlap)
+    for x in np.arange(250, 350, 0.5):  # sweep a hole across the first border
+        owner = [t for t in tiles if t.owns(np.array([[x, 150.0]]))[0]]
+        assert len(owner) == 1
+        x0, _, x1, _ = owner[0].xyxy
+        assert x0 <= x - radius and x + radius <= x1
+
+
+@pytest.mark.parametrize(
+    "src_hw, dst_hw, max_ratio, ratio, new_wh, pad_ltrb, dwdh",
+    [
+        ((640, 640), (640, 640), None, 1.0, (640, 640), (0, 0, 0, 0), (0.0, 0.0)),
+        ((480, 640), (640, 640), None, 1.0, (640, 480), (0, 80, 0, 80), (0.0, 80.0)),
+        ((2048, 2448), (640, 640), None, 640 / 2448, (640, 535), (0, 52, 0, 53), (0.0, (640 - 2048 * 640 / 2448) / 2)),  # round(d -/+ 0.1)
+        ((40, 56), (64, 64), 0.8, 0.8, (45, 32), (9, 16, 10, 16), (9.6, 16.0)),
+        ((100, 50), (64, 64), None, 0.64, (32, 64), (16, 0, 16, 0), (16.0, 0.0)),
+        ((30, 30), (64, 64), None, 64 / 30, (64, 64), (0, 0, 0, 0), (0.0, 0.0)),  # scales up like detect.py
+    ],
+)
+def test_letterbox_geometry_table(src_hw, dst_hw, max_ratio, ratio, new_wh, pad_ltrb, dwdh):
+    g = letterbox_geometry(src_hw, dst_hw, max_ratio)
+    assert g.ratio == pytest.approx(ratio)
+    assert g.new_wh == new_wh
+    assert g.pad_ltrb == pad_ltrb
+    assert g.dwdh == pytest.approx(dwdh)
+
+
+def test_letterbox_pads_with_114_and_undo_maps_back():
+    img = np.zeros((40, 56, 3), np.uint8)
+    out, g = letterbox(img, (64, 64), max_ratio=0.8)
+    assert out.shape == (64, 64, 3)
+    left, top, right, bottom = g.pad_ltrb
+    assert (out[:top] == 114).all() and (out[64 - bottom:] == 114).all()
+    assert (out[:, :left] == 114).all() and (out[:, 64 - right:] == 114).all()
+    assert (out[top:64 - bottom, left:64 - right] == 0).all()
+    src = np.array([[10.0, 5.0, 20.0, 30.0]])
+    dw, dh = g.dwdh
+    boxed = src * g.ratio + [dw, dh, dw, dh]
+    np.testing.assert_allclose(undo_letterbox(boxed, g, (40, 56)), src, atol=1e-9)
+    assert undo_letterbox(np.array([[-50.0, -50.0, 500.0, 500.0]]), g, (40, 56)).tolist() == [[0, 0, 56, 40]]
+
+
+@pytest.mark.parametrize("expected, model, lo, hi, want", [
+    (10, 10, 0.25, 4, 1.0), (5, 10, 0.25, 4, 2.0), (15, 10, 0.25, 4, 10 / 15), (1, 10, 0.25, 4, 4.0),
+    (100, 10, 0.25, 4, 0.25),
+])
+def test_hole_scale_table(expected, model, lo, hi, want):
+    assert hole_scale(expected, model, lo, hi) == pytest.approx(want)
+
+
+def test_hole_scale_rejects_non_positive_sizes():
+    with pytest.raises(ValueError):
+        hole_scale(0, 10)
+
+
+@pytest.mark.parametrize("input_px, scale, want", [(320, 1.0, 320), (320, 2.0, 160), (320, 0.5, 640), (256, 1.5, 171)])
+def test_source_tile_px_table(input_px, scale, want):
+    assert source_tile_px(input_px, scale) == want
