@@ -1,0 +1,169 @@
+"""Bench results as markdown, and the change against an older results file (``--compare``)."""
+
+from __future__ import annotations
+
+from .speed import PAIRS, STAGES
+
+STAGE_TITLES = {
+    "debayer": "debayer (BayerRG8 -> RGB)",
+    "segmentation": "segmentation (total)",
+    "segmentation.preprocess": "  - resize + normalise",
+    "segmentation.infer": "  - model run",
+    "segmentation.postprocess": "  - mask to full res",
+    "hole_detection": "hole detection (total)",
+    "hole_detection.preprocess": "  - tiles + letterbox",
+    "hole_detection.infer": "  - model run (all tiles)",
+    "hole_detection.postprocess": "  - merge + NMS",
+    "area_gates": "area + quality gates",
+    "classification": "classification (tree diagnosis)",
+    "store": "store (SQLite, committed)",
+    "other": "other (pipeline glue)",
+    "e2e": "**end to end**",
+}
+ROWS = ("debayer", "segmentation", "segmentation.preprocess", "segmentation.infer", "segmentation.postprocess",
+        "hole_detection", "hole_detection.preprocess", "hole_detection.infer", "hole_detection.postprocess",
+        "area_gates", "classification", "store", "other", "e2e")
+
+
+def _stat(cfg: dict, row: str) -> dict | None:
+    if cfg.get("status") != "ok":
+        return None
+    if row == "e2e":
+        return cfg["e2e"]
+    return cfg["stages"].get(row) or cfg["substeps"].get(row)
+
+
+def _fmt(v, nd=1) -> str:
+    return "–" if v is None else f"{v:.{nd}f}"
+
+
+def markdown(res: dict) -> str:
+    ok = [n for n, c in res["configs"].items() if c.get("status") == "ok"]
+    camp = res["campaign"]
+    lines = [
+        "# barkscan bench",
+        "",
+        f"`{res['command']}` at {res['started_utc']}, {res['wall_s']} s; campaign of {camp['frames']} frames "
+        f"({camp['trees']} trees x {camp['frames_per_tree']}, seed {camp['seed']}), {camp['size_wh'][0]}x"
+        f"{camp['size_wh'][1]} {camp['pixel_format']}; {res['settings']['threads']} cores "
+        f"(applied: {_applied(res.get('limits_applied'))}).",
+        f"Load average at start {_load(res.get('load_at_start'))}, at end {_load(res.get('load_at_end'))} "
+        "(the machine is shared; compare configurations by their ratios, all measured in this run).",
+        "",
+        "## Where the milliseconds go (per frame: median / p90 ms)",
+        "",
+        "| stage | " + " | ".join(ok) + " |",
+        "| --- | " + " | ".join("---:" for _ in ok) + " |",
+    ]
+    for row in ROWS:
+        cells = []
+        for n in ok:
+            st = _stat(res["configs"][n], row)
+            cells.append("–" if not st or st.get("median_ms") is None else
+                         f"{_fmt(st['median_ms'])} / {_fmt(st['p90_ms'])}")
+        if all(c == "–" for c in cells):
+            continue
+        lines.append(f"| {STAGE_TITLES.get(row, row)} | " + " | ".join(cells) + " |")
+    summary = [("frames/s (1 / median e2e)", lambda c: _fmt(c.get("fps"), 2)),
+               ("peak RSS MiB (VmHWM)", lambda c: _fmt(c.get("peak_rss_mib"), 0)),
+               ("start-up s: to first result", lambda c: _fmt(c["startup_s"].get("to_first_result"), 2)),
+               ("  - interpreter + imports", lambda c: _fmt(c["startup_s"]["python_start"] + c["startup_s"]["imports"], 2)),
+               ("  - model loads", lambda c: _fmt(c["startup_s"]["model_load"], 2)),
+               ("  - first frame (warm-up)", lambda c: _fmt(c["startup_s"].get("first_frame"), 2)),
+               ("YOLO tiles per frame (mean)", lambda c: _fmt(c["substeps"].get("hole_detection.tiles", {}).get("mean"), 1)),
+               ("frames timed (usable) x passes", lambda c: f"{c['frames_timed']} ({c['frames_usable']}) x {c['passes']}"),
+               ("holes found / true", lambda c: f"{c['holes_found']} / {c['holes_true']}")]
+    for title, fn in summary:
+        lines.append(f"| {title} | " + " | ".join(fn(res["configs"][n]) for n in ok) + " |")
+    lines += ["", "## Configurations", ""]
+    for n, c in res["configs"].items():
+        status = "" if c.get("status") == "ok" else f" — **{c.get('status')}**: {c.get('reason')}"
+        lines.append(f"- `{n}`: {c['what']}{status}")
+        for note in c.get("notes", []):
+            lines.append(f"  - {note}")
+    lines += ["", "## Ratios (baseline median / ours median; > 1 = ours faster)", "",
+              "| ours | baseline | end to end | segmentation | hole detection | seg. model run | peak RSS | what |",
+              "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |"]
+    for r in res["ratios"]:
+        if r.get("status") != "ok":
+            lines.append(f"| {r['ours']} | {r['baseline']} | {r['status']} | | | | | {r['what']} |")
+            continue
+        sp = r["speedup"]
+        lines.append(f"| {r['ours']} | {r['baseline']} | {_x(sp.get('e2e'))} | {_x(sp.get('segmentation'))} | "
+                     f"{_x(sp.get('hole_detection'))} | {_x(sp.get('segmentation.infer'))} | {_x(r.get('rss_ratio'))} | "
+                     f"{r['what']} |")
+    rf = res.get("roofline", {})
+    gemm = res.get("gemm") or {}
+    lines += ["", f"## Roofline (fp32 GEMM peak of the pinned cores: {_fmt(rf.get('peak_gflops_fp32_gemm'), 1)} GFLOP/s, "
+              f"numpy {gemm.get('n', '?')}^2 matmul, median of {gemm.get('repeats', '?')}; best "
+              f"{_fmt(gemm.get('best_gflops'), 1)})", "",
+              "| config | model | engine | GFLOP per run | runs per frame | GFLOP per frame | model ms | GFLOP/s | of peak |",
+              "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for m in rf.get("models", []):
+        if "error" in m:
+            lines.append(f"| {m['config']} | {m['model']} | | {m['error']} | | | | | |")
+            continue
+        lines.append(f"| {m['config']} | {m['model']} | {m['engine']} | {_fmt(m['gflops_per_run'], 2)} | "
+                     f"{_fmt(m['runs_per_frame'], 1)} | {_fmt(m['gflops_per_frame'], 2)} | {_fmt(m['infer_ms_median'])} | "
+                     f"{_fmt(m['achieved_gflops'], 1)} | {_pct(m['fraction_of_peak'])} |")
+    lines += ["", "## Targets", "", "| target | measured | limit | met |", "| --- | ---: | ---: | --- |"]
+    for c in res.get("checks", []):
+        met = {True: "yes", False: "**no**", None: "not measured"}[c["met"]]
+        lines.append(f"| {c['target']} | {_fmt(c['value'], 2)} | {c['limit']} | {met} |")
+    lines.append("")
+    return "\n".join(lines)
+
+
+def _x(v) -> str:
+    return "–" if v is None else f"{v:.2f}x"
+
+
+def _pct(v) -> str:
+    return "–" if v is None else f"{100 * v:.1f} %"
+
+
+def _load(d) -> str:
+    if not d:
+        return "?"
+    return f"{d['loadavg_1m']} / {d['loadavg_5m']} / {d['loadavg_15m']} (1/5/15 min, {d.get('cpus')} CPUs)"
+
+
+def _applied(a) -> str:
+    if not a:
+        return "?"
+    parts = [f"affinity {a.get('sched_setaffinity')}"]
+    for k in ("cv2.setNumThreads", "ort_intra_op_threads"):
+        if k in a:
+            parts.append(f"{k}={a[k]}")
+    parts.append("torch.set_num_threads=2 in torch configurations, OMP/MKL/OpenBLAS_NUM_THREADS=2")
+    return ", ".join(parts)
+
+
+def compare(new: dict, old: dict) -> str:
+    """Per configuration and row: old median -> new median, change in %."""
+    lines = [f"change against {old.get('started_utc', '?')} (load then {_load(old.get('load_at_start'))}, "
+             f"now {_load(new.get('load_at_start'))})", "",
+             "| config | row | old ms | new ms | change |", "| --- | --- | ---: | ---: | ---: |"]
+    for name, cfg in new["configs"].items():
+        ocfg = old.get("configs", {}).get(name)
+        if not ocfg or ocfg.get("status") != "ok" or cfg.get("status") != "ok":
+            lines.append(f"| {name} | (all) | {(ocfg or {}).get('status', 'absent')} | {cfg.get('status')} | |")
+            continue
+        for row in ROWS:
+            a, b = _stat(ocfg, row), _stat(cfg, row)
+            if not a or not b or a.get("median_ms") is None or b.get("median_ms") is None:
+                continue
+            change = 100.0 * (b["median_ms"] - a["median_ms"]) / a["median_ms"] if a["median_ms"] else None
+            lines.append(f"| {name} | {row} | {_fmt(a['median_ms'])} | {_fmt(b['median_ms'])} | "
+                         f"{'–' if change is None else f'{change:+.1f} %'} |")
+        for key, title in (("peak_rss_mib", "peak RSS MiB"),):
+            a, b = ocfg.get(key), cfg.get(key)
+            if a and b:
+                lines.append(f"| {name} | {title} | {a:.0f} | {b:.0f} | {100 * (b - a) / a:+.1f} % |")
+        a, b = ocfg["startup_s"].get("to_first_result"), cfg["startup_s"].get("to_first_result")
+        if a and b:
+            lines.append(f"| {name} | start-up s | {a:.2f} | {b:.2f} | {100 * (b - a) / a:+.1f} % |")
+    return "\n".join(lines) + "\n"
+
+
+__all__ = ["markdown", "compare", "PAIRS", "STAGES"]

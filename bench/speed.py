@@ -1,0 +1,377 @@
+"""The speed benchmark: configurations, one subprocess each, statistics, ratios, roofline.
+
+``run_bench(settings)`` prepares the fixed campaign and the models (``campaign_cache``,
+``models_cache``), measures the fp32 GEMM peak of the pinned cores, runs every configuration in
+its own ``bench.worker`` process on the same frames, and returns the results dict that
+``bench.report`` writes as JSON and markdown.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .campaign_cache import ensure_campaign
+from .models_cache import EDGE_INPUT_HW, THESIS_INPUT_HW, TINY_INPUT_HW, ModelFile, segmenter_file, torch_available, yolo_file
+
+log = logging.getLogger(__name__)
+
+PROJECT_ROOT = Path(__file__).resolve().parent.parent
+STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classification", "store", "other")
+THREAD_ENV = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUMEXPR_NUM_THREADS",
+              "VECLIB_MAXIMUM_THREADS")
+TARGETS = {"mser_e2e_ms": 100.0, "yolov7_e2e_ms": 300.0, "speedup_vs_thesis": 10.0, "peak_rss_mib": 400.0,
+           "startup_s": 2.0}
+# (name, what, engine, detector, segmenter kind, thesis-style?)
+CONFIGS = (
+    ("mser", "ours: edge trunk model (ORT) + MSER at working scale", "ort", "mser", "edge"),
+    ("yolov7-fp32", "ours: edge trunk model (ORT) + YOLOv7-tiny fp32 (ORT), tiled", "ort", "yolov7", "edge"),
+    ("yolov7-int8", "ours: edge trunk model (ORT) + YOLOv7-tiny int8 (ORT), tiled", "ort", "yolov7-int8", "edge"),
+    ("deeplabv3-ort", "thesis' DeepLabV3-ResNet50 @520 as segmenter (ORT) + our MSER", "ort", "mser", "thesis"),
+    ("thesis-torch", "BASELINE thesis-style: DeepLabV3-ResNet50 @520 in PyTorch eager + full-res MSER",
+     "torch", "mser-thesis", "thesis"),
+    ("mser-torch", "BASELINE our models in PyTorch eager: edge trunk model (torch) + MSER", "torch", "mser", "edge"),
+    ("yolov7-torch", "BASELINE our models in PyTorch eager: edge trunk model + YOLOv7-tiny (torch)", "torch",
+     "yolov7-torch", "edge"),
+)
+# (ours, baseline, what the ratio says)
+PAIRS = (
+    ("mser", "thesis-torch", "MSER path vs the thesis-style pipeline"),
+    ("yolov7-fp32", "thesis-torch", "YOLOv7 path vs the thesis-style pipeline"),
+    ("deeplabv3-ort", "thesis-torch", "DeepLabV3-R50 in ORT vs torch eager (and our MSER vs full-res MSER)"),
+    ("mser", "mser-torch", "our edge trunk model: ONNX Runtime vs PyTorch eager"),
+    ("yolov7-fp32", "yolov7-torch", "our models (edge trunk + YOLOv7-tiny): ONNX Runtime vs PyTorch eager"),
+    ("yolov7-int8", "yolov7-fp32", "YOLOv7-tiny int8 vs fp32"),
+    ("mser", "deeplabv3-ort", "edge trunk model vs DeepLabV3-R50, both ORT"),
+)
+
+
+@dataclass(frozen=True)
+class Settings:
+    out: Path
+    cache: Path
+    trees: int = 4
+    frames_per_tree: int = 2
+    seed: int = 7
+    scale: float = 1.0
+    repeats: int = 3
+    budget_s: float = 90.0  # per configuration; at least one whole pass always runs
+    threads: int = 2
+    only: tuple[str, ...] = ()
+    tiny: bool = False
+    timeout_s: float = 900.0
+    gemm_n: int = 2048
+    extra: dict = field(default_factory=dict)
+
+
+def percentile(values: list[float], q: float) -> float | None:
+    vals = [v for v in values if v is not None]
+    return float(np.percentile(vals, q)) if vals else None
+
+
+def summarise(values: list[float]) -> dict:
+    vals = [float(v) for v in values if v is not None]
+    if not vals:
+        return {"n": 0, "median_ms": None, "p90_ms": None}
+    return {"n": len(vals), "median_ms": round(statistics.median(vals), 3), "p90_ms": round(percentile(vals, 90), 3),
+            "min_ms": round(min(vals), 3)}
+
+
+def machine_load() -> dict:
+    try:
+        one, five, fifteen = os.getloadavg()
+    except OSError:
+        return {}
+    return {"loadavg_1m": round(one, 2), "loadavg_5m": round(five, 2), "loadavg_15m": round(fifteen, 2),
+            "cpus": os.cpu_count()}
+
+
+def _env(threads: int) -> dict:
+    env = dict(os.environ)
+    for k in THREAD_ENV:
+        env[k] = str(threads)
+    env["PYTHONPATH"] = str(PROJECT_ROOT) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    return env
+
+
+def run_worker(spec: dict, work: Path, settings: Settings) -> dict:
+    """Run one configuration in its own process; its result dict, or {"status": "failed", ...}."""
+    spec_path = work / f"{spec['name']}.spec.json"
+    result_path = work / f"{spec['name']}.result.json"
+    result_path.unlink(missing_ok=True)
+    spec = {**spec, "result": str(result_path), "store": str(work / f"{spec['name']}.sqlite"),
+            "threads": settings.threads}
+    log_path = work / f"{spec['name']}.log"
+    spec["spawn_time"] = time.time()
+    spec_path.write_text(json.dumps(spec))
+    spec["spawn_time"] = time.time()  # written again: the file write is not the worker's start-up
+    spec_path.write_text(json.dumps(spec))
+    with open(log_path, "w") as log_fh:
+        try:
+            proc = subprocess.run([sys.executable, "-m", "bench.worker", str(spec_path)], cwd=PROJECT_ROOT,
+                                  env=_env(settings.threads), stdout=log_fh, stderr=subprocess.STDOUT,
+                                  timeout=settings.timeout_s)
+            rc = proc.returncode
+        except subprocess.TimeoutExpired:
+            rc = "timeout"
+    if rc != 0 or not result_path.is_file():
+        tail = [ln for ln in log_path.read_text(errors="replace").splitlines() if ln.strip()][-1:] or ["(no output)"]
+        return {"status": "failed", "reason": f"worker exit {rc}: {tail[0][:300]} (log: {log_path})"}
+    return {"status": "ok", **json.loads(result_path.read_text())}
+
+
+def _model_specs(cache: Path, kind: str, detector: str, engine: str, tiny: bool = False) -> tuple[dict, list[str], str | None]:
+    """Spec fields for the models; notes; a skip reason."""
+    spec: dict = {}
+    notes: list[str] = []
+    if engine == "torch" and not torch_available():
+        return spec, notes, "torch is not installed (train extra): PyTorch-eager baseline skipped"
+    hw = TINY_INPUT_HW if tiny else THESIS_INPUT_HW if kind == "thesis" else EDGE_INPUT_HW
+    if engine == "ort":
+        seg: ModelFile = segmenter_file(cache, kind, tiny)
+        if seg.path is None:
+            return spec, notes, f"segmenter: {seg.note}"
+        spec["seg_model"] = str(Path(seg.path).resolve())
+        spec["seg_weights"] = seg.weights
+        spec["truth_mask"] = seg.weights == "random"
+        if seg.note:
+            notes.append(f"segmenter {Path(seg.path).name}: {seg.note}")
+    else:
+        spec.update(seg_arch="deeplabv3" if kind == "thesis" else "lraspp", seg_input_hw=list(hw),
+                    seg_weights="random", truth_mask=True)
+        notes.append(f"segmenter in torch eager, random weights at {hw[0]}x{hw[1]} (speed does not depend on weights)")
+    if detector.startswith("yolov7"):
+        yolo = yolo_file(cache, "int8" if detector.endswith("int8") else "fp32")
+        if yolo.path is None:
+            return spec, notes, f"YOLOv7 int8 model: {yolo.note}" if detector.endswith("int8") else yolo.note
+        spec["yolo_model"] = str(Path(yolo.path).resolve())
+        spec["yolo_weights"] = "random" if detector == "yolov7-torch" else yolo.weights
+        if yolo.note or detector == "yolov7-torch":
+            notes.append(f"hole model: {'torch eager, random weights, layout of ' if detector == 'yolov7-torch' else ''}"
+                         f"{Path(yolo.path).name}" + (f": {yolo.note}" if yolo.note else ""))
+    return spec, notes, None
+
+
+def run_bench(s: Settings) -> dict:
+    s.out.mkdir(parents=True, exist_ok=True)
+    work = s.out / "work"
+    work.mkdir(exist_ok=True)
+    load_start = machine_load()
+    t0 = time.time()
+    folder, frames = ensure_campaign(s.cache, s.trees, s.frames_per_tree, s.seed, s.scale)
+    res: dict = {
+        "format": "barkscan-bench", "version": 1,
+        "command": " ".join(["barkscan", "bench"] + s.extra.get("argv", [])),
+        "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(t0)),
+        "machine": {"platform": platform.platform(), "python": platform.python_version(),
+                    "processor": platform.processor() or platform.machine(), **_versions()},
+        "load_at_start": load_start,
+        "campaign": {"folder": str(folder), "trees": s.trees, "frames_per_tree": s.frames_per_tree, "seed": s.seed,
+                     "scale": s.scale, "frames": len(frames), "pixel_format": "BayerRG8",
+                     "size_wh": _size_of(folder, frames)},
+        "settings": {"repeats": s.repeats, "budget_s_per_config": s.budget_s, "threads": s.threads, "tiny": s.tiny},
+        "targets": TARGETS, "configs": {},
+    }
+    frame_dicts = [f.__dict__ for f in frames]
+    gemm = run_worker({"name": "gemm-peak", "engine": "gemm", "detector": "", "gemm_n": s.gemm_n}, work, s)
+    res["gemm"] = gemm.get("gemm") if gemm["status"] == "ok" else {"status": "failed", "reason": gemm["reason"]}
+    res["limits_applied"] = gemm.get("applied")
+    for name, what, engine, detector, kind in CONFIGS:
+        if s.only and name not in s.only:
+            continue
+        log.info("bench %s: %s", name, what)
+        spec, notes, skip = _model_specs(s.cache, kind, detector, engine, s.tiny)
+        entry: dict = {"what": what, "engine": engine, "detector": detector, "segmenter": kind}
+        if skip:
+            entry.update(status="skipped", reason=skip)
+            log.info("bench %s: skipped (%s)", name, skip)
+            res["configs"][name] = entry
+            continue
+        spec.update(name=name, engine=engine, detector=detector, campaign=str(folder.resolve()), frames=frame_dicts,
+                    repeats=s.repeats, budget_s=s.budget_s)
+        out = run_worker(spec, work, s)
+        entry.update(notes=notes + out.get("notes", []), models={k: spec[k] for k in spec if k.endswith(("_model", "_weights"))})
+        if out["status"] != "ok":
+            entry.update(status="failed", reason=out["reason"])
+            log.warning("bench %s failed: %s", name, out["reason"])
+        else:
+            entry.update(analyse(out))
+            log.info("bench %s: e2e median %.1f ms, peak RSS %.0f MiB", name, entry["e2e"]["median_ms"] or -1,
+                     entry["peak_rss_mib"] or -1)
+        res["configs"][name] = entry
+    res["ratios"] = ratios(res["configs"])
+    res["roofline"] = roofline(res, s)
+    res["load_at_end"] = machine_load()
+    res["wall_s"] = round(time.time() - t0, 1)
+    res["checks"] = checks(res)
+    return res
+
+
+def _versions() -> dict:
+    out = {}
+    for mod in ("numpy", "cv2", "onnxruntime", "torch"):
+        try:
+            out[mod] = __import__(mod).__version__
+        except ImportError:
+            out[mod] = None
+    return out
+
+
+def _size_of(folder: Path, frames) -> list[int] | None:
+    if not frames:
+        return None
+    from .campaign_cache import load_raw
+
+    h, w = load_raw(folder, frames[0]).shape[:2]
+    return [int(w), int(h)]
+
+
+def analyse(out: dict) -> dict:
+    runs = out["runs"]
+    stages = {st: summarise([r["stages_ms"].get(st) for r in runs]) for st in STAGES}
+    e2e = summarise([r["e2e_ms"] for r in runs])
+    sub: dict[str, dict] = {}
+    for k in ("preprocess", "infer", "postprocess"):
+        sub[f"segmentation.{k}"] = summarise([st[k] for st in out.get("segmenter_steps", [])])
+    det_steps = out.get("detector_steps") or []
+    if det_steps:
+        for k, name in (("preprocess_ms", "preprocess"), ("infer_ms", "infer"), ("postprocess_ms", "postprocess")):
+            sub[f"hole_detection.{name}"] = summarise([st.get(k) for st in det_steps])
+        sub["hole_detection.tiles"] = {"median": statistics.median([st.get("n_tiles", 0) for st in det_steps]),
+                                       "mean": round(float(np.mean([st.get("n_tiles", 0) for st in det_steps])), 2)}
+    rss = out.get("rss_mib", {})
+    med = e2e["median_ms"]
+    return {
+        "status": "ok", "passes": out["passes"], "frames_timed": len(runs),
+        "frames_usable": sum(1 for r in runs if r["usable"]),
+        "unusable_reasons": sorted({r["reason"] for r in runs if not r["usable"]}),
+        "stages": stages, "substeps": sub, "e2e": e2e,
+        "fps": round(1000.0 / med, 2) if med else None,
+        "fps_mean": round(1000.0 * len(runs) / sum(r["e2e_ms"] for r in runs), 2) if runs else None,
+        "peak_rss_mib": rss.get("VmHWM", rss.get("ru_maxrss_mib")), "rss_mib_after_load": out.get("rss_mib_after_load"),
+        "startup_s": out["startup_s"], "applied": out.get("applied"),
+        "holes_found": sum(r["n_holes"] for r in runs), "holes_true": sum(r["truth_holes"] for r in runs),
+        "wall_s": out.get("wall_s"),
+    }
+
+
+def _median(cfg: dict, row: str) -> float | None:
+    if cfg.get("status") != "ok":
+        return None
+    if row == "e2e":
+        return cfg["e2e"]["median_ms"]
+    return (cfg["stages"].get(row) or cfg["substeps"].get(row) or {}).get("median_ms")
+
+
+def ratios(configs: dict) -> list[dict]:
+    out = []
+    for ours, base, what in PAIRS:
+        a, b = configs.get(ours, {}), configs.get(base, {})
+        row = {"ours": ours, "baseline": base, "what": what}
+        if a.get("status") != "ok" or b.get("status") != "ok":
+            row["status"] = f"not measured ({ours}: {a.get('status', 'absent')}, {base}: {b.get('status', 'absent')})"
+            out.append(row)
+            continue
+        per = {}
+        for r in ("e2e", "segmentation", "hole_detection", "segmentation.infer"):
+            x, y = _median(a, r), _median(b, r)
+            per[r] = round(y / x, 2) if x and y else None
+        row.update(status="ok", speedup=per, rss_ratio=round(b["peak_rss_mib"] / a["peak_rss_mib"], 2)
+                   if a.get("peak_rss_mib") and b.get("peak_rss_mib") else None)
+        out.append(row)
+    return out
+
+
+def roofline(res: dict, s: Settings) -> dict:
+    """Per model: GFLOPs per frame, achieved GFLOP/s in its measured inference time, fraction of
+    the measured fp32 GEMM peak."""
+    peak = (res.get("gemm") or {}).get("median_gflops")
+    out: dict = {"peak_gflops_fp32_gemm": peak, "models": []}
+    try:
+        from .roofline import onnx_flops
+    except ImportError:  # pragma: no cover
+        return out
+    seen = {}
+    for name, cfg in res["configs"].items():
+        if cfg.get("status") != "ok":
+            continue
+        for key, stage in (("seg_model", "segmentation.infer"), ("yolo_model", "hole_detection.infer")):
+            path = cfg["models"].get(key)
+            if key == "seg_model" and path is None and cfg["engine"] == "torch":
+                path = _torch_twin(res, cfg)
+            if not path:
+                continue
+            try:
+                if path not in seen:
+                    seen[path] = onnx_flops(path, *_flops_input(path, s))
+                fl = seen[path]
+            except Exception as err:  # onnx missing or a graph it cannot infer
+                out["models"].append({"config": name, "model": Path(path).name, "error": f"{type(err).__name__}: {err}"})
+                continue
+            per_run = fl["gflops"]
+            runs = 1.0
+            if stage.startswith("hole"):
+                runs = cfg["substeps"].get("hole_detection.tiles", {}).get("mean", 0.0)
+            ms = _median(cfg, stage)
+            gf = per_run * runs
+            rate = gf / (ms / 1e3) if ms else None
+            out["models"].append({"config": name, "model": Path(path).name, "engine": cfg["engine"],
+                                  "gflops_per_run": per_run, "runs_per_frame": runs, "gflops_per_frame": round(gf, 3),
+                                  "infer_ms_median": ms, "achieved_gflops": round(rate, 2) if rate else None,
+                                  "fraction_of_peak": round(rate / peak, 3) if rate and peak else None})
+    return out
+
+
+def _torch_twin(res: dict, cfg: dict) -> str | None:
+    """The ONNX file of the same architecture and input size (for counting a torch model's FLOPs)."""
+    want = "thesis" if cfg["segmenter"] == "thesis" else "edge"
+    for other in res["configs"].values():
+        if other.get("status") == "ok" and other["engine"] == "ort" and other["segmenter"] == want:
+            return other["models"].get("seg_model")
+    return None
+
+
+def _flops_input(path: str, s: Settings) -> tuple[tuple[int, int]]:
+    from runtime.onnx_session import open_session
+
+    m = open_session(path, threads=1)
+    if m.contract is not None and m.contract.input_hw:
+        return (tuple(m.contract.input_hw),)
+    shape = m.session.get_inputs()[0].shape
+    return ((int(shape[2]), int(shape[3])),)
+
+
+def checks(res: dict) -> list[dict]:
+    """The issue's targets, met or not, with the measured value."""
+    c = res["configs"]
+    out = []
+
+    def add(what, value, limit, ok_if_le=True):
+        if value is None:
+            out.append({"target": what, "value": None, "limit": limit, "met": None})
+        else:
+            out.append({"target": what, "value": value, "limit": limit,
+                        "met": value <= limit if ok_if_le else value >= limit})
+
+    add("MSER path e2e median ms", _median(c.get("mser", {}), "e2e"), TARGETS["mser_e2e_ms"])
+    add("YOLOv7 path fp32 e2e median ms", _median(c.get("yolov7-fp32", {}), "e2e"), TARGETS["yolov7_e2e_ms"])
+    for r in res["ratios"]:
+        if r["baseline"] == "thesis-torch" and r["ours"] in ("mser", "yolov7-fp32"):
+            add(f"{r['ours']} speed-up vs thesis-style", (r.get("speedup") or {}).get("e2e"),
+                TARGETS["speedup_vs_thesis"], ok_if_le=False)
+    for name in ("mser", "yolov7-fp32", "yolov7-int8"):
+        cfg = c.get(name, {})
+        if cfg.get("status") == "ok":
+            add(f"{name} peak RSS MiB", cfg["peak_rss_mib"], TARGETS["peak_rss_mib"])
+            add(f"{name} start-up s (to first result)", cfg["startup_s"]["to_first_result"], TARGETS["startup_s"])
+    return out

@@ -1,0 +1,90 @@
+"""`barkscan bench --tiny` runs end to end in a subprocess and writes well-formed results.
+
+The benchmark is a script, not a test: nothing here asserts a speed. It checks that the tiny run
+works, that every configuration is reported (measured, or skipped with a reason), that the JSON
+and the markdown have the structure the issue asks for, and that --compare reads it back.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+CONFIGS = ("mser", "yolov7-fp32", "yolov7-int8", "deeplabv3-ort", "thesis-torch", "mser-torch", "yolov7-torch")
+STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classification", "store")
+
+
+def _bench(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    return subprocess.run([sys.executable, "-m", "runtime.cli", "bench", *args], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("bench")
+    proc = _bench("--tiny", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return out
+
+
+@pytest.mark.slow
+def test_tiny_run_writes_json_with_every_configuration(tiny):
+    res = json.loads((tiny / "bench.json").read_text())
+    assert res["format"] == "barkscan-bench"
+    assert res["campaign"]["pixel_format"] == "BayerRG8"
+    assert set(res["configs"]) == set(CONFIGS)
+    assert res["limits_applied"]["cores_requested"] == 2
+    assert res["gemm"]["median_gflops"] > 0
+    for name, cfg in res["configs"].items():
+        assert cfg["status"] in ("ok", "skipped"), (name, cfg.get("reason"))
+        if cfg["status"] == "skipped":
+            assert cfg["reason"]
+            continue
+        assert cfg["frames_timed"] >= 1
+        assert set(STAGES) <= set(cfg["stages"])
+        assert cfg["e2e"]["median_ms"] > 0 and cfg["e2e"]["p90_ms"] >= cfg["e2e"]["median_ms"]
+        assert cfg["peak_rss_mib"] > 0
+        assert cfg["startup_s"]["to_first_result"] >= cfg["startup_s"]["to_pipeline_ready"] > 0
+        assert cfg["stages"]["debayer"]["n"] == cfg["frames_timed"]  # every frame is debayered
+    assert res["configs"]["mser"]["status"] == "ok"
+    ours = {(r["ours"], r["baseline"]) for r in res["ratios"]}
+    assert ("mser", "thesis-torch") in ours and ("mser", "mser-torch") in ours
+    assert all("fraction_of_peak" in m or "error" in m for m in res["roofline"]["models"])
+    assert {c["target"] for c in res["checks"]} >= {"MSER path e2e median ms"}
+
+
+@pytest.mark.slow
+def test_tiny_run_writes_markdown_tables(tiny):
+    md = (tiny / "bench.md").read_text()
+    for heading in ("## Where the milliseconds go", "## Ratios", "## Roofline", "## Targets"):
+        assert heading in md
+    assert "| **end to end** |" in md and "peak RSS MiB" in md and "start-up s" in md
+
+
+@pytest.mark.slow
+def test_compare_against_an_earlier_result(tiny, tmp_path):
+    old = tmp_path / "old.json"
+    data = json.loads((tiny / "bench.json").read_text())
+    data["configs"]["mser"]["e2e"]["median_ms"] *= 2
+    old.write_text(json.dumps(data))
+    proc = _bench("--tiny", "--out", str(tmp_path / "again"), "--cache", str(tiny / "cache"), "--only", "mser",
+                  "--compare", str(old))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (tmp_path / "again" / "compare.md").read_text()
+    assert "| mser | e2e |" in text and "%" in text
+
+
+def test_bad_compare_file_is_one_clear_line(tmp_path):
+    bad = tmp_path / "old.json"
+    bad.write_text("[1, 2]")
+    proc = _bench("--tiny", "--out", str(tmp_path / "o"), "--compare", str(bad), timeout=60)
+    assert proc.returncode == 2
+    assert "not a barkscan bench result" in proc.stderr
+    assert "Traceback" not in proc.stderr
