@@ -145,6 +145,10 @@ class Autopilot:
         c.mav.command_long_send(1, 100, 2000, 0, 0, float("nan"), -5, 0, 0, 0, 0)  # nonsense capture
         c.mav.command_long_send(1, 100, 31999, 0, 0, 0, 0, 0, 0, 0, 0)  # a command nobody knows
         c.mav.statustext_send(6, b"\xff\xfe not text")
+        c.mav.command_long_send(1, 42, 2001, 0, 0, 0, 0, 0, 0, 0, 0)  # STOP for another component
+        if self.a.key:  # an unsigned STOP_CAPTURE would end the tree early if it were accepted
+            enc = m.MAVLink(None, srcSystem=1, srcComponent=1)
+            c.write(enc.command_long_encode(1, 100, 2001, 0, 0, 0, 0, 0, 0, 0, 0).pack(enc))
 
     # --- receiving ----------------------------------------------------------------------------
     def pump(self, seconds: float) -> None:

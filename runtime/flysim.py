@@ -174,6 +174,7 @@ class GroundStation(threading.Thread):
         self.texts: list[tuple[int, str]] = []  # (component, text)
         self.values: list[tuple[str, float]] = []
         self.images = 0
+        self.images_at_tree: dict[int, int] = {}  # images seen when tree k's TREE value arrived
         self.heartbeats: set[tuple[int, int]] = set()
         self.t0 = time.monotonic()
 
@@ -193,6 +194,8 @@ class GroundStation(threading.Thread):
                 self.echo(f"{stamp} [{'onboard' if comp == 191 else comp}] {msg.text}")
             elif mtype == "NAMED_VALUE_FLOAT":
                 self.values.append((msg.name, msg.value))
+                if msg.name == "TREE":
+                    self.images_at_tree[int(round(msg.value))] = self.images
                 if msg.name != "HOLES":
                     self.echo(f"{stamp}   value {msg.name} = {msg.value:.2f}")
             elif mtype == "CAMERA_IMAGE_CAPTURED":

@@ -47,7 +47,7 @@ class FlightRig:
 
     def __init__(self, out: Path, trees: int = 6, seed: int = 0, images: int = 3, segmenter: str = "truth",
                  signing: bool = False, garbage: bool = False, armed: bool = True, nack_first: int = 0,
-                 classifier: Path | None = None, extra: dict | None = None) -> None:
+                 classifier: Path | None = None, extra: dict | None = None, hold_s: float = 20.0) -> None:
         self.out = Path(out)
         self.out.mkdir(parents=True, exist_ok=True)
         self.trees, self.seed, self.images = trees, seed, images
@@ -56,7 +56,7 @@ class FlightRig:
         if signing:
             self.key = self.out / "signing.key"
             self.key.write_text(os.urandom(32).hex())
-        self.garbage, self.nack_first = garbage, nack_first
+        self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
         self.config = self.out / "flight.yml"
         cfg = {
             "intrinsics": str(PROJECT_ROOT / "calib" / "blackfly_s_25mm.yaml"),
@@ -76,8 +76,8 @@ class FlightRig:
         self.summary = self.out / "autopilot.json"
         self.service_starts = 0
 
-    def _popen(self, args: list[str], log_name: str) -> subprocess.Popen:
-        env = dict(os.environ, MAVLINK20="1", PYTHONUNBUFFERED="1", OMP_NUM_THREADS="1")
+    def _popen(self, args: list[str], log_name: str, env: dict | None = None) -> subprocess.Popen:
+        env = dict(os.environ, MAVLINK20="1", PYTHONUNBUFFERED="1", OMP_NUM_THREADS="1", **(env or {}))
         log = open(self.out / log_name, "ab")
         try:
             return subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, cwd=PROJECT_ROOT, env=env,
@@ -88,16 +88,16 @@ class FlightRig:
     def start_autopilot(self) -> None:
         args = [sys.executable, "-m", "runtime.autopilot_sim", "--listen", f"udpin:127.0.0.1:{self.companion_port}",
                 "--gcs", f"udpout:127.0.0.1:{self.gcs_port}", "--trees", str(self.trees), "--seed", str(self.seed),
-                "--images", str(self.images), "--summary", str(self.summary)]
+                "--images", str(self.images), "--hold", str(self.hold_s), "--summary", str(self.summary)]
         args += ["--key", str(self.key)] if self.key else []
         args += ["--garbage"] if self.garbage else []
         args += ["--nack-first", str(self.nack_first)] if self.nack_first else []
         self.autopilot = self._popen(args, "autopilot.log")
 
-    def start_service(self) -> None:
+    def start_service(self, env: dict | None = None) -> None:
         self.service_starts += 1
         self.service = self._popen([sys.executable, "-m", "runtime.cli", "serve", "--config", str(self.config)],
-                                   "service.log")
+                                   "service.log", env)
 
     def kill_service(self) -> None:
         if self.service is not None and self.service.poll() is None:

@@ -1,7 +1,8 @@
 """sd_notify without libsystemd: one AF_UNIX datagram per message to ``$NOTIFY_SOCKET``.
 
 A leading ``@`` names an abstract socket (NUL byte). With no socket set, every call does nothing,
-so the service runs the same outside systemd. ``watchdog_interval_s()`` is half of
+so the service runs the same outside systemd. Sends never block: a datagram that does not fit the
+receiver's queue is dropped and counted. ``watchdog_interval_s()`` is half of
 ``$WATCHDOG_USEC`` (when it is meant for this process), the interval to send WATCHDOG=1 at.
 """
 
@@ -18,13 +19,15 @@ class Notifier:
     def __init__(self, address: str | None = None) -> None:
         self.address = os.environ.get("NOTIFY_SOCKET") if address is None else address
         self._sock: socket.socket | None = None
-        self.sent: list[str] = []
+        self.sent = 0
+        self.dropped = 0  # datagrams not sent because the receiver's queue was full
         if self.address:
             target = self.address
             if target.startswith("@"):
                 target = "\0" + target[1:]
             self._target = target
             self._sock = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM | socket.SOCK_CLOEXEC)
+            self._sock.setblocking(False)  # a reader that lags must never stall the processing loop
 
     @property
     def enabled(self) -> bool:
@@ -36,10 +39,13 @@ class Notifier:
         payload = "\n".join(fields)
         try:
             self._sock.sendto(payload.encode(), self._target)
+        except BlockingIOError:
+            self.dropped += 1
+            return False
         except OSError as err:
             log.warning("sd_notify to %s failed: %s", self.address, err)
             return False
-        self.sent.append(payload)
+        self.sent += 1
         return True
 
     def ready(self, status: str = "") -> bool:

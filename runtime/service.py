@@ -210,7 +210,7 @@ class Service:
             return
         for ev in self.camera.events_until(until_s):
             if ev.kind == "start":
-                number = ev.mission_seq if ev.mission_seq is not None else self._last_number + 1
+                number = self._tree_number(ev)
                 if self.current is not None and self.current.number == number:
                     self.current.interval_s, self.current.total = ev.interval_s, ev.total_images
                     continue
@@ -219,6 +219,14 @@ class Service:
                 self._open(number, ev.interval_s, ev.total_images)
             elif self.current is not None:
                 self._close()
+
+    def _tree_number(self, ev) -> int:
+        """The mission item current at START; if MISSION_CURRENT has not arrived yet (just after a
+        restart), the tree in hand; only without either, the next number."""
+        for number in (ev.mission_seq, self.telemetry.mission_seq()):
+            if number is not None:
+                return number
+        return self.current.number if self.current is not None else self._last_number + 1
 
     def _open(self, number: int, interval_s: float, total: int) -> None:
         tree_id = str(number)

@@ -7,6 +7,7 @@ frame in hand, let a running spray pulse finish, stop camera and link, and close
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import logging
 import signal
 import sys
@@ -33,6 +34,7 @@ def run(args: argparse.Namespace) -> int:
     from .service import Service
 
     _log_to_stdout()
+    faulthandler.register(signal.SIGUSR1)  # `kill -USR1 PID` prints every thread's stack to the log
     cfg = load_config(args.config)
     service = Service(cfg)
 

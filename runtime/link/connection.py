@@ -194,7 +194,10 @@ class Link:
                 handler(msg, t)
             except (ValueError, TypeError, OverflowError) as err:
                 self.counters.malformed += 1
-                log.warning("link: ignored malformed %s: %s", mtype, err)
+                n = self.counters.malformed
+                # the first few in full, then one in a hundred: logging must not flood on a noisy link
+                log.log(logging.WARNING if n <= 5 or n % 100 == 0 else logging.DEBUG,
+                        "link: ignored malformed %s (%d so far): %s", mtype, n, err)
 
     def from_autopilot(self, msg) -> bool:
         return (msg.get_srcSystem() == self.config.system_id

@@ -129,6 +129,17 @@ def test_sd_notify_over_a_real_datagram_socket(tmp_path, abstract):
     s.close()
 
 
+def test_sd_notify_never_blocks_on_a_full_receiver(tmp_path):
+    s, address = _receiver(tmp_path, False)  # bound, never read
+    n = Notifier(address)
+    t0 = time.monotonic()
+    for _ in range(2000):
+        n.watchdog()
+    assert n.dropped > 0 and n.sent > 0 and time.monotonic() - t0 < 5  # generous: it must simply return
+    n.close()
+    s.close()
+
+
 def test_sd_notify_without_socket_does_nothing(monkeypatch):
     monkeypatch.delenv("NOTIFY_SOCKET", raising=False)
     n = Notifier()

@@ -1,0 +1,117 @@
+"""End to end on loopback: simulated autopilot process + `barkscan serve` process + a pymavlink
+ground station. Sim frames (simulator trunk masks, MSER holes, the real Pipeline and Store)."""
+
+from __future__ import annotations
+
+import re
+import socket
+import threading
+import time
+
+import pytest
+
+from runtime.flysim import GroundStation
+from runtime.flysim_cli import FlightRig
+
+pytestmark = pytest.mark.slow
+TREES = 4
+
+
+@pytest.fixture
+def rig_factory(tmp_path):
+    made = []
+
+    def make(**kw):
+        rig = FlightRig(tmp_path / f"flight{len(made)}", trees=TREES, **kw)
+        gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key, echo=lambda s: None)
+        gcs.start()
+        made.append((rig, gcs))
+        return rig, gcs
+
+    yield make
+    for rig, gcs in made:
+        rig.cleanup()
+        gcs.close()
+
+
+def diagnosis_texts(gcs) -> dict[int, list[str]]:
+    out: dict[int, list[str]] = {}
+    for comp, text in gcs.texts:
+        m = re.match(r"tree (\d+) (INFESTED|HEALTHY|UNKNOWN) ", text)
+        if comp == 191 and m:
+            out.setdefault(int(m.group(1)), []).append(text)
+    return out
+
+
+def spray_on_commands(summary) -> dict[int, int]:
+    """First sends (confirmation 0) of 'on' commands, per tree the drone was at."""
+    out: dict[int, int] = {}
+    for c in summary["spray_commands"]:
+        if c["on"] and c["confirmation"] == 0:
+            out[c["tree"]] = out.get(c["tree"], 0) + 1
+    return out
+
+
+def check_mission(rig, gcs, summary):
+    res = rig.results()
+    infested = set(summary["infested"])
+    truth = {k: "infested" if k in infested else "healthy" for k in range(1, TREES + 1)}
+    assert {k: d[0] for k, d in res["diagnoses"].items()} == truth
+    assert {k: len(v) for k, v in diagnosis_texts(gcs).items()} == {k: 1 for k in truth}
+    assert spray_on_commands(summary) == {k: 1 for k in infested}
+    assert {k: o for k, o in res["sprays"].items()} == {k: "sprayed" for k in infested}
+    return res
+
+
+def test_signed_mission_with_garbage_every_tree_once(rig_factory, tmp_path):
+    rig, gcs = rig_factory(seed=0, signing=True, garbage=True)
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+    sock.bind(str(tmp_path / "notify"))
+    sock.settimeout(0.1)
+    notes: list[str] = []
+    stop = threading.Event()
+
+    def drain():  # as systemd does: read every datagram as it comes
+        while not stop.is_set():
+            try:
+                notes.append(sock.recv(4096).decode())
+            except (TimeoutError, socket.timeout):
+                pass
+    reader = threading.Thread(target=drain, daemon=True)
+    reader.start()
+    rig.start_autopilot()
+    rig.start_service(env={"NOTIFY_SOCKET": str(tmp_path / "notify"), "WATCHDOG_USEC": "1000000"})
+    summary = rig.wait_autopilot(150)
+    assert rig.stop_service() == 0  # SIGTERM: clean stop
+    time.sleep(0.3)
+    stop.set()
+    reader.join(2)
+    sock.close()
+    res = check_mission(rig, gcs, summary)
+    print(f"signed mission with garbage: {res['frames']} frames, diagnoses {res['diagnoses']}, sprays {res['sprays']}")
+    assert notes[0].startswith("READY=1") and notes[-1] == "STOPPING=1"
+    assert notes.count("WATCHDOG=1") >= 3 and any(n.startswith("STATUS=") and "fps" in n for n in notes)
+    assert any("last: tree" in n for n in notes)
+    log = (rig.out / "service.log").read_text()
+    counters = re.search(r"service stopped: (\{.*\})", log).group(1)
+    assert re.search(r"'link_bad_data': [1-9]", counters) and re.search(r"'link_rejected_signature': [1-9]", counters)
+    assert re.search(r"'link_malformed': [1-9]", counters)
+
+
+def test_sigkill_mid_mission_and_restart_loses_nothing_sprays_nothing_twice(rig_factory):
+    rig, gcs = rig_factory(seed=2, images=4)  # trees 2 and 3 infested; the kill falls in tree 2
+    rig.start_autopilot()
+    rig.start_service()
+    end = time.monotonic() + 90
+    while not (1 in gcs.images_at_tree and gcs.images - gcs.images_at_tree[1] >= 2):
+        assert time.monotonic() < end, "tree 2 never got two images"
+        time.sleep(0.05)
+    rig.kill_service()
+    killed_after = gcs.images - gcs.images_at_tree[1]
+    rig.start_service()
+    summary = rig.wait_autopilot(150)
+    assert rig.stop_service() == 0
+    res = check_mission(rig, gcs, summary)
+    print(f"SIGKILL after {killed_after} images of tree 2: diagnoses {res['diagnoses']}, sprays {res['sprays']}")
+    assert res["diagnoses"][2][2] >= killed_after + 1  # tree 2's frames from before the kill were kept
+    assert rig.service_starts == 2
