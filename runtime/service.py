@@ -82,7 +82,9 @@ class TreeLedger:
 
 
 class Service:
-    def __init__(self, cfg, stop: threading.Event | None = None, notifier=None) -> None:
+    def __init__(self, cfg, stop: threading.Event | None = None, notifier=None, processor=None) -> None:
+        """``processor`` (anything with ``process(frame)`` and ``diagnose(tree_id, results)``)
+        replaces ``Pipeline.from_config(cfg)``, e.g. a Pipeline built from other parts."""
         from .notify import Notifier
 
         self.cfg = cfg
@@ -91,6 +93,7 @@ class Service:
         self.notifier = notifier or (Notifier() if cfg.service.notify else Notifier(address=""))
         self.run_key = cfg.service.run_key or datetime.now(timezone.utc).strftime("%Y%m%d")
         self.boot = datetime.now(timezone.utc).strftime("%H%M%S") + f"{time.time_ns() % 1000:03d}"
+        self._processor = processor
         self.current: Inspection | None = None
         self.last_text = "none yet"
         self.processed = 0
@@ -141,11 +144,14 @@ class Service:
             from .flysim import SimSource, sim_pipeline
 
             source = SimSource(cfg.service.sim, self.telemetry, self._io_stop)
-            return source, sim_pipeline(cfg, source)
+            return source, self._processor or sim_pipeline(cfg, source)
         from .camera import AravisCamera
-        from .pipeline import Pipeline
 
-        return AravisCamera(cfg.camera, self._io_stop), Pipeline.from_config(cfg)
+        if self._processor is None:
+            from .pipeline import Pipeline
+
+            self._processor = Pipeline.from_config(cfg)
+        return AravisCamera(cfg.camera, self._io_stop), self._processor
 
     def _recover(self) -> None:
         for tree_id in self.ledger.close_interrupted():
