@@ -88,53 +88,53 @@ def coarse_grid(camera: SimCamera, shape: tuple[int, int]) -> tuple[np.ndarray, 
     return np.meshgrid(xs, ys)
 
 
-def _intersect(trunk: Trunk, d: np.ndarray, radius: np.ndarray | float):
-    a = trunk.axis
-    d_perp = d - (d @ a)[..., None] * a
-    o_perp = trunk.origin - np.dot(trunk.origin, a) * a
-    qa = np.einsum("...i,...i->...", d_perp, d_perp)
-    qb = d_perp @ o_perp
-    qc = float(o_perp @ o_perp) - np.asarray(radius) ** 2
-    disc = qb * qb - qa * qc
-    t = (qb - np.sqrt(np.maximum(disc, 0.0))) / qa
-    return t, disc, qa
-
-
 def coarse_maps(tree: TreeSpec, frame: FrameSpec, camera: SimCamera, shape: tuple[int, int],
                 edge_profile: np.ndarray | None = None, profile_step_m: float = 0.005) -> CoarseMaps:
     """Ray-cylinder intersection on a coarse grid. ``edge_profile`` (metres, indexed by
-    h / profile_step_m, wrapped) roughens the silhouette: bark plates stick out of the outline."""
+    h / profile_step_m, wrapped) roughens the silhouette: bark scales stick out of the outline.
+    Written per component (rays are (u, v, 1)): a few passes over the grid."""
     trunk = trunk_pose(tree, frame)
     xs, ys = coarse_grid(camera, shape)
-    d = np.stack([(xs - camera.cx_px) / camera.fx_px, (ys - camera.cy_px) / camera.fy_px, np.ones_like(xs)], axis=-1)
-    t, disc, qa = _intersect(trunk, d, trunk.radius_m)
-    p = t[..., None] * d
-    h = (p - trunk.origin) @ trunk.axis
+    u = (xs - camera.cx_px) / camera.fx_px
+    v = (ys - camera.cy_px) / camera.fy_px
+    a, o = trunk.axis, trunk.origin
+    da = u * a[0] + v * a[1] + a[2]  # ray . axis
+    oa = float(o @ a)
+    o_perp = o - oa * a
     radius: np.ndarray | float = trunk.radius_m
     if edge_profile is not None:
-        idx = np.mod(np.round(h / profile_step_m).astype(np.int64), len(edge_profile))
-        # grow/shrink the radius only near the silhouette, so the front stays a clean cylinder
+        # the radius wanders with the position along the axis (taken where the ray passes the
+        # axis' depth: close enough for a profile of mm bumps): scales stick out of the outline
+        h_axis = da * o[2] - oa
+        idx = np.mod(np.round(h_axis / profile_step_m).astype(np.int64), len(edge_profile))
         radius = trunk.radius_m + edge_profile[idx]
-        t, disc, qa = _intersect(trunk, d, radius)
-        p = t[..., None] * d
-        h = (p - trunk.origin) @ trunk.axis
-    rad_vec = p - trunk.origin - h[..., None] * trunk.axis
-    n = rad_vec / np.linalg.norm(rad_vec, axis=-1, keepdims=True)
-    theta = np.arctan2(n @ trunk.side, n @ trunk.front)
-    view = -p / np.linalg.norm(p, axis=-1, keepdims=True)
-    cos_view = np.einsum("...i,...i->...", n, view)
+    # |t d_perp - o_perp|^2 = R^2 with d_perp = d - (d.a) a
+    qa = u * u + v * v + 1.0 - da * da
+    qb = u * o_perp[0] + v * o_perp[1] + o_perp[2]  # d_perp . o_perp = d . o_perp
+    qc = float(o_perp @ o_perp) - np.asarray(radius) ** 2
+    disc = qb * qb - qa * qc
+    t = (qb - np.sqrt(np.maximum(disc, 0.0))) / qa
+    px, py, pz = t * u, t * v, t
+    h = (px - o[0]) * a[0] + (py - o[1]) * a[1] + (pz - o[2]) * a[2]
+    rx, ry, rz = px - o[0] - h * a[0], py - o[1] - h * a[1], pz - o[2] - h * a[2]
+    inv = 1.0 / np.maximum(np.sqrt(rx * rx + ry * ry + rz * rz), 1e-12)
+    rx, ry, rz = rx * inv, ry * inv, rz * inv
+    theta = np.arctan2(rx * trunk.side[0] + ry * trunk.side[1] + rz * trunk.side[2],
+                       rx * trunk.front[0] + ry * trunk.front[1] + rz * trunk.front[2])
+    cos_view = -(rx * px + ry * py + rz * pz) / np.maximum(np.sqrt(px * px + py * py + pz * pz), 1e-12)
     # signed distance to the silhouette: disc / |grad disc|, gradient in full-res pixels
     step_x = camera.width_px / shape[1]
     step_y = camera.height_px / shape[0]
     gy, gx = np.gradient(disc, step_y, step_x)
     edge = disc / np.maximum(np.hypot(gx, gy), 1e-12)
     edge = np.where(t > 0, edge, -1e3)
+    n = np.stack([rx, ry, rz], axis=-1)
     f32 = np.float32
     return CoarseMaps(
         edge_px=edge.astype(f32),
         theta=theta.astype(f32),
         h_m=h.astype(f32),
-        depth_m=p[..., 2].astype(f32),
+        depth_m=pz.astype(f32),
         cos_view=np.clip(cos_view, 0.0, 1.0).astype(f32),
         normal=n.astype(f32),
     )

@@ -153,6 +153,7 @@ _DUST_RGB = np.array([0.50, 0.28, 0.15], np.float32)  # reddish-brown boring dus
 _RESIN_RGB = np.array([0.62, 0.52, 0.30], np.float32)  # fresh / crystallised resin
 _AMBER_RGB = np.array([0.30, 0.16, 0.05], np.float32)  # old dark resin
 _KNOT_RGB = np.array([0.16, 0.10, 0.07], np.float32)
+_REACH = {"hole": 5.5, "knot": 1.7, "resin": 2.4, "lichen_dot": 3.5, "crack": 1.1}  # patch half-size / semi-axis
 _LICHEN_DOT_RGB = np.array([0.07, 0.07, 0.065], np.float32)  # black crustose lichen fruit bodies
 
 
@@ -169,7 +170,7 @@ def stamp_marks(marks: Marks, tex: np.ndarray, bark_rgb: np.ndarray, albedo_scal
         r = float(marks.r_px[i])
         semi_a = r
         semi_t = max(r * float(marks.aspect[i]) * float(marks.squash[i]), 0.35)
-        reach = 4.0 * max(semi_a, semi_t) + 2
+        reach = _REACH[kind] * max(semi_a, semi_t) + 2
         got = _patch(float(marks.x[i]), float(marks.y[i]), reach, shape)
         if got is None:
             continue

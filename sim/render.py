@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
+from scipy.special import ndtri
 
 from .background import render_background
 from .camera import SimCamera
@@ -104,33 +105,41 @@ def _bark_texture(tree: TreeSpec, frame: FrameSpec, cam: SimCamera, maps, size) 
     up_m = frame.height_m - maps.h_m
     coords = []
     for c in ((arc + off_s) * (tpx / tile_m), (off_h - up_m) * (tpx / tile_m)):
-        c = c - tpx * math.floor(float(c.min()) / tpx)  # whole tiles: BORDER_WRAP makes it the same texel
+        c = c - tpx * math.floor(float(c.min()) / tpx)  # whole tiles: the same texels
         if float(c.max()) > 32000:  # fixed-point maps hold int16 coordinates
             c = np.mod(c, tpx)
         coords.append(_up(c.astype(np.float32), size))
     m1, m2 = cv2.convertMaps(coords[0], coords[1], cv2.CV_16SC2)
     del coords
+    # wrap the integer texel coordinates into the tile (tpx is a power of two): remap's fast
+    # in-range path instead of its per-pixel BORDER_WRAP path; the fraction (m2) is unchanged
+    np.bitwise_and(m1, tpx - 1, out=m1)
     return cv2.remap(tile, m1, m2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
 
 
 def _bark_colour(tree: TreeSpec, frame: FrameSpec, maps, coarse_shape, px_per_m: float) -> np.ndarray:
-    """Coarse (h, w, 3) linear bark colour: tree tone, patchy variation, lichen, moss near the ground."""
+    """Coarse (h, w, 3) linear bark colour: tree tone, patchy variation, lichen, moss near the ground.
+    Computed on a grid half as fine again and upsampled (all of it is smooth)."""
     rng = _rng(tree, frame, 1)
+    full_shape = coarse_shape
+    coarse_shape = (max(4, coarse_shape[0] // 2), max(4, coarse_shape[1] // 2))
+    px_per_m = px_per_m * coarse_shape[1] / full_shape[1]
+    h_m = cv2.resize(maps.h_m, coarse_shape[::-1], interpolation=cv2.INTER_AREA)
     bark = (1.0 - tree.bark_tone) * _GREY_BARK + tree.bark_tone * _RED_BARK
     var = 1.0 + 0.16 * smooth_noise(rng, coarse_shape, cell_px=max(2.0, 0.15 * px_per_m), octaves=3)
     cvar = smooth_noise(rng, coarse_shape, cell_px=max(2.0, 0.25 * px_per_m), octaves=2)
     colour = bark[None, None, :] * var[..., None] * (1.0 + 0.07 * cvar[..., None] * np.array([1, 0, -1], np.float32))
     lich = smooth_noise(rng, coarse_shape, cell_px=max(2.0, 0.08 * px_per_m), octaves=4, persistence=0.6)
     if tree.lichen_cover > 0:
-        thr = float(np.quantile(lich, 1.0 - tree.lichen_cover))
+        thr = float(ndtri(1.0 - tree.lichen_cover))  # the noise is ~standard normal
         a_l = np.clip((lich - thr) * 3.0, 0.0, 0.85)[..., None]
         colour = colour * (1.0 - a_l) + _LICHEN * (0.8 + 0.2 * var[..., None]) * a_l
-    up_m = frame.height_m - maps.h_m
+    up_m = frame.height_m - h_m
     moss_field = smooth_noise(rng, coarse_shape, cell_px=max(2.0, 0.08 * px_per_m), octaves=3)
     moss_bias = tree.moss_cover * 3.0 * np.clip(1.2 - up_m, 0.0, 1.2)  # moss grows near the ground
     a_m = np.clip((moss_field + moss_bias - 1.2) * 2.0, 0.0, 1.0)[..., None]
     colour = colour * (1.0 - a_m) + _MOSS * a_m
-    return colour.astype(np.float32)
+    return cv2.resize(colour.astype(np.float32), full_shape[::-1], interpolation=cv2.INTER_LINEAR)
 
 
 def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera(), scale: float = 1.0) -> SimFrame:

@@ -120,9 +120,12 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
 
 @lru_cache(maxsize=2)
 def noise_field(shape: tuple[int, int], margin: int = 256) -> np.ndarray:
-    """A standard-normal field larger than ``shape`` by ``margin``; frames take views at random offsets."""
+    """Sensor noise (in the gamma domain) larger than ``shape`` by ``margin``; frames take views at random offsets."""
+    from .sensor import NOISE_STD_GAMMA
+
     field = np.random.default_rng([_TILE_SALT, 7, *shape]).standard_normal(
         (shape[0] + margin, shape[1] + margin), dtype=np.float32)
+    field *= NOISE_STD_GAMMA
     field.setflags(write=False)
     return field
 
