@@ -137,11 +137,11 @@ class FlightRig:
                 p.wait(10)
 
     def results(self) -> dict:
-        """From the store: diagnoses and spray rows of this flight (by tree number)."""
+        """From the store, by tree number: diagnoses (state, cm, usable images, frames) and spray outcomes."""
         db = sqlite3.connect(self.out / "barkscan.sqlite")
         run = f"flysim-{self.seed}"
-        diags = {int(t): (s, c, i) for t, s, c, i in db.execute(
-            "SELECT tree_id, state, confidence, images FROM diagnoses WHERE run_key=?", (run,))}
+        diags = {int(t): (s, c, i, n) for t, s, c, i, n in db.execute(
+            "SELECT tree_id, state, confidence, images, frames_total FROM diagnoses WHERE run_key=?", (run,))}
         try:
             sprays = {int(t): o for t, o in db.execute("SELECT tree_id, outcome FROM spray WHERE run_key=?", (run,))}
         except sqlite3.OperationalError:
@@ -206,7 +206,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"{'tree':>4} {'truth':9} {'diagnosis':9} {'cm':>5} {'img':>3}  spray")
     rows = []
     for k in range(1, args.trees + 1):
-        state, cm, images = res["diagnoses"].get(k, ("-", float("nan"), 0))
+        state, cm, images, _ = res["diagnoses"].get(k, ("-", float("nan"), 0, 0))
         truth = "infested" if k in infested else "healthy"
         spray = res["sprays"].get(k, "-")
         print(f"{k:>4} {truth:9} {state:9} {cm:5.2f} {images:>3}  {spray} ({sprayed_on.get(k, 0)} on-commands)")

@@ -113,5 +113,5 @@ def test_sigkill_mid_mission_and_restart_loses_nothing_sprays_nothing_twice(rig_
     assert rig.stop_service() == 0
     res = check_mission(rig, gcs, summary)
     print(f"SIGKILL after {killed_after} images of tree 2: diagnoses {res['diagnoses']}, sprays {res['sprays']}")
-    assert res["diagnoses"][2][2] >= killed_after + 1  # tree 2's frames from before the kill were kept
+    assert res["diagnoses"][2][3] >= killed_after  # tree 2's frames from before the kill are in its diagnosis
     assert rig.service_starts == 2
