@@ -9,10 +9,11 @@ Working scale: the expected hole radius in full-frame px comes from physics
 ``target_radius_px`` (never upsampled), and MSER's area bounds are the areas of the accepted hole
 diameters (``hole_diameter_min_m`` .. ``hole_diameter_max_m``) at that scale.
 
-Speed: filter (c) keeps a region only if its mean is below ``dark_ratio x trunk mean``, so every
-region that can survive contains at least one pixel below that level. MSER therefore runs only in
-small windows around such "seed" pixels (dilated by the largest accepted hole diameter plus a
-margin), not on the whole trunk. Regions are local, so this gives the same regions as a
+Speed: filter (c) keeps a region only if its mean is below ``dark_ratio x trunk mean``, and
+filter (a) only if its mean is below its ring's mean minus ``ring_contrast_min``; so every region
+that can survive contains a pixel below both levels (the ring's mean is at most the local maximum
+around that pixel). MSER therefore runs only in small windows around such "seed" pixels (dilated
+by the largest accepted hole diameter plus a margin), not on the whole trunk. Regions are local, so this gives the same regions as a
 whole-image MSER up to regions that would leave their window (far larger than any accepted hole).
 
 The detector touches no global OpenCV state: the entry point pins ``cv2.setNumThreads``.
@@ -130,9 +131,10 @@ class MserHoleDetector:
         )
         gray = cv2.cvtColor(np.ascontiguousarray(rgb[y0:y1, x0:x1]), cv2.COLOR_RGB2GRAY)
         mask = trunk.mask[y0:y1, x0:x1].view(np.uint8)
-        if ws.scale < 1.0:
+        if ws.scale != 1.0:
             size = (max(1, round((x1 - x0) * ws.scale)), max(1, round((y1 - y0) * ws.scale)))
-            gray = cv2.resize(gray, size, interpolation=cv2.INTER_AREA)
+            interp = cv2.INTER_AREA if ws.scale < 1.0 else cv2.INTER_LINEAR
+            gray = cv2.resize(gray, size, interpolation=interp)
             mask = cv2.resize(mask, size, interpolation=cv2.INTER_NEAREST)
         else:
             mask = np.ascontiguousarray(mask)
@@ -171,10 +173,19 @@ class MserHoleDetector:
         cfg = self.config
         inv = 255 - work.gray
         inv[work.mask == 0] = 0  # never part of a dark region before the very last level
-        seeds = ((work.gray < cfg.dark_ratio * work.trunk_mean) & (work.mask > 0)).view(np.uint8)
+        g = work.gray
+        # seeds: pixels that a surviving region must contain. (c) needs one below dark_ratio x the
+        # trunk mean; (a) needs one below its ring's mean - ring_contrast_min, and the ring lies
+        # within `reach` px of every region pixel, so below the local max over that reach - t.
+        r_max = work.scale.radius_max_px
+        reach = math.ceil(3 * r_max + cfg.ring_inflation_px + 2)
+        local_max = cv2.dilate(g, cv2.getStructuringElement(cv2.MORPH_RECT, (2 * reach + 1, 2 * reach + 1)))
+        seeds = (g < cfg.dark_ratio * work.trunk_mean) & (work.mask > 0)
+        seeds &= g.astype(np.int16) < local_max.astype(np.int16) - cfg.ring_contrast_min
+        seeds = seeds.view(np.uint8)
         if not seeds.any():
             return []
-        half = math.ceil(2 * work.scale.radius_max_px) + 2
+        half = math.ceil(2 * r_max) + 2
         grown = cv2.dilate(seeds, cv2.getStructuringElement(cv2.MORPH_RECT, (2 * half + 1, 2 * half + 1)))
         n, _, stats, _ = cv2.connectedComponentsWithStats(grown, connectivity=8)
         boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n)]
@@ -200,6 +211,9 @@ class MserHoleDetector:
         c_bound = circularity_upper_bound(t.area, t.extent)
         ok = (t.mean < dark_thr) & (c_bound >= cfg.circularity_min)
         cand = np.flatnonzero(ok)
+        # a region seen in two overlapping windows is one region
+        key = np.column_stack([t.area[cand], np.round(t.cx[cand] * 16), np.round(t.cy[cand] * 16)])
+        cand = cand[np.sort(np.unique(key, axis=0, return_index=True)[1])]
         order = [int(i) for i in cand[np.lexsort((t.mean[cand], -t.area[cand]))]]  # largest first
         # exact filters, largest region first (of a nest, the largest that passes outlines the hole
         # best; the smaller ones are its darker cores). One detection per nest: a region whose centre lies within an
