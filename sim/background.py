@@ -23,7 +23,7 @@ _SKY_RGB = np.array([0.85, 0.92, 1.0], np.float32)
 def render_background(rng: np.random.Generator, shape: tuple[int, int], light: Light, blur_px: float) -> np.ndarray:
     """(h, w, 3) float32 linear radiance of the scene behind the trunk."""
     h, w = shape
-    level = light.ambient + 0.35 * light.sun
+    level = light.ambient + 0.25 * light.sun
     ys, xs = np.mgrid[0:h, 0:w].astype(np.float32)
     # canopy layer: green/brown mix with sky gaps, more sky towards the top
     veg = smooth_noise(rng, shape, cell_px=max(3.0, w / 6), octaves=4, persistence=0.55)
@@ -45,8 +45,9 @@ def render_background(rng: np.random.Generator, shape: tuple[int, int], light: L
         cover = np.clip((width / 2 - dist) / max(1.0, 0.1 * width), 0.0, 1.0)
         shade = 0.55 + 0.45 * np.clip(1.0 - (dist / max(width / 2, 1.0)) ** 2, 0.0, 1.0)
         shade = shade * (1.0 + 0.25 * smooth_noise(rng, (1, w), cell_px=max(1.5, width / 4), octaves=2))
+        shade = shade * (1.0 + 0.15 * smooth_noise(rng, (h, 1), cell_px=max(1.5, h / 12), octaves=2))
         colour = _TRUNK_RGB * (0.5 + 0.9 * rng.random()) * (1.0 - 0.3 * depth) + 0.04 * depth * _SKY_RGB
-        lit = level * (1.0 + (0.5 * light.sun * rng.random() if light.cast_shadows else 0.0))
+        lit = level * (1.0 + (0.25 * light.sun * rng.random() if light.cast_shadows else 0.0))
         img = img * (1.0 - cover[..., None]) + (colour * lit)[None, None, :] * (shade * cover)[..., None]
     # foreground undergrowth at the bottom sometimes
     if rng.random() < 0.5:

@@ -18,7 +18,7 @@ from .camera import LIGHTINGS
 from .render import SimFrame, render_frame
 from .specs import sample_frame, sample_tree
 
-COLUMN_PX = 256
+COLUMN_PX = 240
 
 
 def _crop_centre(f: SimFrame) -> tuple[float, float]:

@@ -169,7 +169,8 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera
     del tex
 
     # ---- light on the coarse grid: ambient sky light, sun with cast shadows / dapples; exposure folded in
-    colour = _bark_colour(tree, frame, maps, coarse_shape, px_per_m) * (
+    vignette = _vignette(coarse_shape)
+    colour = _bark_colour(tree, frame, maps, coarse_shape, px_per_m) * vignette[..., None] * (
         frame.exposure_gain * TILE_ALBEDO_SCALE * brightness_scale(tree) / 255.0)
     amb_c = light.ambient * (0.72 + 0.28 * maps.cos_view)
     fg = cv2.LUT(height_u8, _AO_LUT)  # crevices get less sky
@@ -200,7 +201,8 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera
     # ---- the out-of-focus scene behind, then the trunk over it
     bg_shape = (max(4, -(-H // _BG_COARSE)), max(4, -(-W // _BG_COARSE)))
     blur = float(_rng(tree, frame, 6).uniform(1.5, 4.0)) * bg_shape[1] / 256.0
-    bg_c = render_background(_rng(tree, frame, 5), bg_shape, light, blur_px=blur) * frame.exposure_gain
+    bg_c = render_background(_rng(tree, frame, 5), bg_shape, light, blur_px=blur)
+    bg_c *= (frame.exposure_gain * _vignette(bg_shape))[..., None]
     bg = to_mosaic(_up(bg_c.astype(np.float32), half))
     edge = _up(maps.edge_px, size)
     mask = edge > 0.0
@@ -211,9 +213,20 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera
     fg += bg
     del bg, edge
 
-    bayer = expose(fg, frame.focus_blur_px * W / 2048.0, _rng(tree, frame, 7))
+    # short exposures (under-exposed frames) are read-noise limited: relatively noisier
+    noise_gain = float(np.clip(math.sqrt(0.5 / frame.exposure_gain), 1.0, 2.5))
+    bayer = expose(fg, frame.focus_blur_px * W / 2048.0, _rng(tree, frame, 7), noise_gain)
     rgb = cv2.cvtColor(bayer, cv2.COLOR_BayerRGGB2RGB)
     return _with_truth(tree, frame, cam, rgb, bayer, mask, marks, hidden)
+
+
+def _vignette(shape: tuple[int, int]) -> np.ndarray:
+    """Lens falloff: 1 on the axis, ~0.82 in the corners (25 mm lens, 2/3\" sensor, f/4-ish)."""
+    h, w = shape
+    ys = (np.arange(h, dtype=np.float32) + 0.5) / h * 2 - 1
+    xs = (np.arange(w, dtype=np.float32) + 0.5) / w * 2 - 1
+    r2 = (xs[None, :] ** 2 * (w / h) ** 2 + ys[:, None] ** 2) / (1 + (w / h) ** 2)
+    return 1.0 - 0.18 * r2
 
 
 def _relief_lut(bump: float) -> np.ndarray:

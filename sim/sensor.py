@@ -38,7 +38,7 @@ def _blur_planes(mosaic: np.ndarray, sigma_px: float) -> None:
             mosaic[dy::2, dx::2] = cv2.GaussianBlur(plane, (0, 0), s)
 
 
-def expose(signal: np.ndarray, blur_px: float, rng: np.random.Generator) -> np.ndarray:
+def expose(signal: np.ndarray, blur_px: float, rng: np.random.Generator, noise_gain: float = 1.0) -> np.ndarray:
     """Linear signal mosaic (exposure applied; 1.0 = full well) -> uint8 BayerRG8 frame. Modifies ``signal``.
 
     Noise is added after the gamma-2 tone curve, where shot noise is signal-independent
@@ -47,7 +47,10 @@ def expose(signal: np.ndarray, blur_px: float, rng: np.random.Generator) -> np.n
     _blur_planes(signal, blur_px)
     np.clip(signal, 0.0, 1.0, out=signal)
     np.sqrt(signal, out=signal)  # tone curve: gamma 2
-    signal += noise_view(rng, signal.shape)
+    noise = noise_view(rng, signal.shape)
+    if noise_gain != 1.0:
+        noise = noise * np.float32(noise_gain)
+    signal += noise
     return cv2.convertScaleAbs(signal, alpha=255.0)
 
 
