@@ -7,8 +7,11 @@
    configured hole detector, the quality gates) exactly as ``barkscan diagnose`` runs it; frame
    results are cached in an SQLite store (``--store``), so a re-run only fits.
 2. Labels come from each campaign's ``truth/trees.json`` (the runtime never reads it).
-3. Both models are fitted per detector: folded normals to the healthy / infested trees' hpa
-   (thesis ch. 5) and Gamma rate distributions to (holes, bark area) per class (poisson-gamma).
+3. The detector's operating point for counting (``min_hole_score``: detections below it are not
+   evidence) is chosen by leave-one-out log loss of the poisson-gamma fit over the training trees.
+   Both models are then fitted per detector at that cut: folded normals to the healthy /
+   infested trees' hpa (thesis ch. 5) and Gamma rate distributions to (holes, bark area) per
+   class (poisson-gamma).
 4. On the held-out campaigns both are scored per tree: Brier score, AUC, log loss, reliability
    bins, states (infested / healthy / unknown vs truth), split by the tree's main lighting.
 5. The YAML keeps other detectors' fits already in the file; a plot like thesis Fig. 5.1 and a
@@ -84,12 +87,51 @@ def collect(campaigns, pipe, store, progress=None) -> list[dict]:
             if t is None:
                 log.warning("%s: %s has no truth label, left out", root, d.tree_id)
                 continue
+            usable = [r for r in run.frames[d.tree_id] if r.usable and r.area_m2 > 0]
             trees.append({"campaign": root.name, "tree_id": d.tree_id, "state": t["state"], "lighting": t["lighting"],
                           "density_per_m2": t["density_per_m2"], "images": d.images, "frames": d.frames_total,
-                          "holes": d.holes_total, "area_m2": round(d.area_m2, 6),
-                          "hpa_per_m2": None if d.hpa_per_m2 is None else round(d.hpa_per_m2, 4)})
+                          "area_m2": round(d.area_m2, 6),
+                          "_scores": [np.asarray(r.holes.score, float) for r in usable]})
         log.info("%s: %d trees, %d frames processed, %d from the store", root, len(run.diagnoses), run.processed, run.resumed)
     return trees
+
+
+def at_score(trees: list[dict], min_score: float) -> list[dict]:
+    """The trees' evidence counting detections with score >= ``min_score`` (what pool() does)."""
+    out = []
+    for t in trees:
+        n = int(sum(int((s >= min_score).sum()) if min_score > 0 else len(s) for s in t["_scores"]))
+        a = t["area_m2"]
+        out.append({**{k: v for k, v in t.items() if k != "_scores"}, "holes": n,
+                    "hpa_per_m2": round(n / a, 4) if a > 0 else None})
+    return out
+
+
+SCORE_CANDIDATES = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6)
+
+
+def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict]:
+    """The detector operating point: the score cut whose poisson-gamma fit predicts held-out
+    training trees best (leave-one-out log loss). Returns (cut, {cut: loss})."""
+    losses = {}
+    for cut in SCORE_CANDIDATES:
+        ts = [t for t in at_score(trees, cut) if t["area_m2"] > 0]
+        ll = []
+        for k in range(len(ts)):
+            rest = ts[:k] + ts[k + 1:]
+            try:
+                clf = classifiers(fit(rest), prior)["poisson-gamma"]
+            except InputError:
+                continue
+            t = ts[k]
+            ev = TreeEvidence(t["tree_id"], t["images"], t["frames"], t["holes"], t["area_m2"], t["hpa_per_m2"], (), "", None)
+            cm = min(max(clf(ev).confidence, 1e-6), 1 - 1e-6)
+            ll.append(-math.log(cm if t["state"] == "infested" else 1 - cm))
+        losses[cut] = round(float(np.mean(ll)), 5) if ll else math.inf
+    best = min(losses, key=lambda c: (losses[c], -c))
+    return best, losses
+
+
 
 
 def fit(trees: list[dict]) -> dict:
@@ -221,6 +263,18 @@ def summary(evaluation: dict) -> str:
     return "\n".join(lines)
 
 
+def fit_and_evaluate(train: list[dict], test: list[dict], ccfg):
+    """Choose the score cut (unless configured), fit both models, score them on ``test``."""
+    if ccfg.min_hole_score is not None:
+        cut, losses = ccfg.min_hole_score, {}
+    else:
+        cut, losses = choose_min_score(train, ccfg.prior_infested)
+    train, test = at_score(train, cut), at_score(test, cut)
+    fits = {"min_hole_score": cut, **fit(train)}
+    evaluation = evaluate(fits, test, ccfg) if test else None
+    return fits, evaluation, train, test, losses
+
+
 def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None, progress=None) -> dict:
     from runtime.config import load_config
     from runtime.pipeline import Pipeline
@@ -232,11 +286,11 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
     with Store.open(store_path) as store:
         train = collect(campaigns, pipe, store, progress)
         test = collect(heldout, pipe, store, progress) if heldout else []
-    fits = fit(train)
-    evaluation = evaluate(fits, test, cfg.classifier) if test else None
+    fits, evaluation, train, test, losses = fit_and_evaluate(train, test, cfg.classifier)
     meta = {"date": dt.date.today().isoformat(), "detector": pipe.detector_name,
             "segmentation_model": Path(cfg.segmentation.model).name, "train_campaigns": [Path(c).name for c in campaigns],
             "heldout_campaigns": [Path(c).name for c in heldout or []],
+            "min_hole_score_loo_log_loss": {str(k): v for k, v in losses.items()},
             "train_trees": {"healthy": sum(t["state"] == "healthy" for t in train),
                             "infested": sum(t["state"] == "infested" for t in train)}}
     files = write(Path(out), pipe.detector_name, fits, train, evaluation, meta)

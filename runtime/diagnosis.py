@@ -48,6 +48,8 @@ class ClassifierConfig:
     prior_infested: float = field(default=0.5, metadata={"min": 1e-6, "max": 1 - 1e-6})
     min_images: int = field(default=1, metadata={"min": 0})  # usable frames needed to call a tree healthy
     min_area_m2: float = field(default=0.1, metadata={"min": 0.0})  # bark needed to call a tree healthy
+    # holes count as evidence from this detector score on; None = the calibration's fitted value
+    min_hole_score: float | None = field(default=None, metadata={"min": 0.0, "max": 1.0})
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,7 @@ class Verdict:
 
 class Classifier(Protocol):
     name: str
+    min_hole_score: float  # detections below this score are not counted as holes
 
     def __call__(self, ev: TreeEvidence) -> Verdict: ...
 
@@ -115,10 +118,12 @@ class GammaRate:
                      + a * (math.log(b) - math.log(b + area_m2)) + n * (math.log(area_m2) - math.log(b + area_m2)))
 
     @classmethod
-    def fit(cls, counts: np.ndarray, areas: np.ndarray, pseudo_holes: float = 0.5) -> "GammaRate":
+    def fit(cls, counts: np.ndarray, areas: np.ndarray, pseudo_holes: float = 0.5, max_shape: float = 20.0) -> "GammaRate":
         """Maximum likelihood over trees (count, area), with ``pseudo_holes`` spread over the
         class' total area as a floor, so that a class never seen with a hole (a perfect detector
-        on healthy bark) still allows a small false-positive rate instead of rate 0."""
+        on healthy bark) still allows a small false-positive rate instead of rate 0. The shape is
+        capped at ``max_shape`` (rates vary by at least ~1/sqrt(20) = 22 % between trees): a few
+        training trees that happen to agree must not make the model certain."""
         from scipy import optimize
 
         n = np.asarray(counts, float)
@@ -138,9 +143,9 @@ class GammaRate:
 
         mean = max(n_fit.sum() / a_fit.sum(), 1e-6)
         best = None
-        for sh0 in (0.5, 2.0, 10.0):
+        for sh0 in (0.5, 2.0, min(10.0, max_shape)):
             res = optimize.minimize(nll, x0=np.log([sh0, sh0 / mean]), method="L-BFGS-B",
-                                    bounds=[(math.log(0.05), math.log(1e4)), (math.log(1e-8), math.log(1e8))])
+                                    bounds=[(math.log(0.05), math.log(max_shape)), (math.log(1e-8), math.log(1e8))])
             if best is None or res.fun < best.fun:
                 best = res
         sh, rt = np.exp(best.x)
@@ -152,6 +157,7 @@ class FoldedNormalClassifier:
     healthy: FoldedNormal
     infested: FoldedNormal
     prior_infested: float = 0.5
+    min_hole_score: float = 0.0
     name: str = "folded-normal"
 
     def __call__(self, ev: TreeEvidence) -> Verdict:
@@ -166,6 +172,7 @@ class PoissonGammaClassifier:
     healthy: GammaRate
     infested: GammaRate
     prior_infested: float = 0.5
+    min_hole_score: float = 0.0
     name: str = "poisson-gamma"
 
     def __call__(self, ev: TreeEvidence) -> Verdict:
@@ -242,10 +249,13 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
     model = fits.get(cfg.kind)
     if not isinstance(model, dict):
         raise ConfigError(f"{where}: missing; allowed kinds: {', '.join(KINDS)}")
+    score = cfg.min_hole_score
+    if score is None:
+        score = _num(fits, "min_hole_score", f"{path}: detectors.{detector}") if "min_hole_score" in fits else 0.0
     if cfg.kind == "folded-normal":
         h, i = (FoldedNormal(_num(model.get(k), "c", f"{where}.{k}"), _num(model.get(k), "loc", f"{where}.{k}"),
                              _num(model.get(k), "scale", f"{where}.{k}")) for k in ("healthy", "infested"))
-        return FoldedNormalClassifier(h, i, cfg.prior_infested)
+        return FoldedNormalClassifier(h, i, cfg.prior_infested, score)
     h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}"), _num(model.get(k), "rate_m2", f"{where}.{k}"))
             for k in ("healthy", "infested"))
-    return PoissonGammaClassifier(h, i, cfg.prior_infested)
+    return PoissonGammaClassifier(h, i, cfg.prior_infested, score)

@@ -172,5 +172,7 @@ class Pipeline:
 
     # ------------------------------------------------------------------ one tree
     def diagnose(self, tree_id: str, results: Sequence[FrameResult]) -> TreeDiagnosis:
-        """Pooled hpa (total holes / total usable bark area) -> the classifier -> state."""
-        return diagnose(pool(tree_id, results), self.classifier, self.cfg.classifier)
+        """Pooled hpa (counted holes / total usable bark area) -> the classifier -> state. Holes
+        count from the classifier's ``min_hole_score`` on (fitted with it, per detector)."""
+        score = getattr(self.classifier, "min_hole_score", 0.0)
+        return diagnose(pool(tree_id, results, score), self.classifier, self.cfg.classifier)

@@ -1,7 +1,9 @@
 """Per-tree aggregation: a tree's frame results pooled into the evidence its diagnosis uses.
 
 The tree's holes per area is pooled, total holes over total usable bark area (thesis ch. 5 uses
-the per-tree hpa); per-frame values are kept for the report. The tree's position is the camera
+the per-tree hpa); per-frame values are kept for the report. Holes count as evidence when the
+detector scored them at least ``min_hole_score`` (an operating point fitted with the classifier:
+a stricter cut drops the detector's false positives on sunlit bark faster than true holes). The tree's position is the camera
 position pushed ``distance_m`` along the heading (the gimbal looks forward), averaged over the
 usable frames that carry a pose.
 """
@@ -62,9 +64,18 @@ def tree_position(results: Sequence[FrameResult]) -> Pose | None:
     )
 
 
-def pool(tree_id: str, results: Sequence[FrameResult]) -> TreeEvidence:
+def counted_holes(r: FrameResult, min_hole_score: float = 0.0) -> int:
+    """Holes of a frame that count as evidence: detections scoring at least ``min_hole_score``."""
+    if min_hole_score <= 0.0:
+        return int(r.n_holes)
+    return int((r.holes.score >= min_hole_score).sum())
+
+
+def pool(tree_id: str, results: Sequence[FrameResult], min_hole_score: float = 0.0) -> TreeEvidence:
+    """Pool the usable frames: counted holes (score >= ``min_hole_score``) over bark area."""
     usable = [r for r in results if r.usable and r.area_m2 > 0]
-    holes = sum(r.n_holes for r in usable)
+    counts = [counted_holes(r, min_hole_score) for r in usable]
+    holes = sum(counts)
     area = sum(r.area_m2 for r in usable)
     detectors = sorted({r.detector for r in results if r.detector})
     return TreeEvidence(
@@ -74,7 +85,7 @@ def pool(tree_id: str, results: Sequence[FrameResult]) -> TreeEvidence:
         holes_total=holes,
         area_m2=area,
         hpa_per_m2=holes / area if area > 0 else None,
-        frame_hpa_per_m2=tuple(r.n_holes / r.area_m2 for r in usable),
+        frame_hpa_per_m2=tuple(n / r.area_m2 for n, r in zip(counts, usable)),
         detector="+".join(detectors),
         position=tree_position(results),
     )
