@@ -118,7 +118,8 @@ def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: 
         bearing = float(rng.uniform(-math.pi, math.pi))  # from the tree towards the drone
         for f_idx in range(frames):
             light = lights[t_idx]
-            if light in ("overcast", "direct_sun", "dappled") and rng.random() < 0.1:
+            # auto exposure sometimes misses (never on a tree's first frame: its light is its own)
+            if f_idx > 0 and light in ("overcast", "direct_sun", "dappled") and rng.random() < 0.1:
                 light = str(rng.choice(["underexposed", "overexposed"]))
             frame = sample_frame(rng, tree, light)
             sim = render_frame(tree, frame, SimCamera(), scale=scale)
@@ -149,18 +150,19 @@ def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: 
             writer = csv.DictWriter(fh, fieldnames=SIDECAR_FIELDS)
             writer.writeheader()
             writer.writerows(rows)
-        truth_trees.append(_tree_truth(tree, frame_lights))
+        truth_trees.append(_tree_truth(tree, frame_lights, lights[t_idx]))
         log.info("tree %s (%s, %s): %d frames", tree_id, tree.state, lights[t_idx], frames)
     _json(out / "truth" / "trees.json", {"seed": seed, "trees": truth_trees})
     return out
 
 
-def _tree_truth(tree: TreeSpec, lightings: list[str]) -> dict:
+def _tree_truth(tree: TreeSpec, lightings: list[str], tree_lighting: str) -> dict:
     return {
         "tree_id": tree.tree_id,
         "state": tree.state,
         "density_per_m2": tree.density_per_m2,
         "diameter_m": tree.diameter_m,
         "lighting": lightings,
+        "tree_lighting": tree_lighting,
         "seed": tree.seed,
     }

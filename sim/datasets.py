@@ -9,6 +9,7 @@ renders on and around the trunk, split 80/10/10.
 
 from __future__ import annotations
 
+import dataclasses
 import datetime as _dt
 import json
 import logging
@@ -45,19 +46,25 @@ def mask_polygons(mask: np.ndarray, min_area_px: float = 16.0) -> list[list[floa
     return polys
 
 
+def segmentation_frames(count: int, seed: int, scale: float):
+    """The frames ``write_segmentation_dataset`` writes, in order (every lighting equally often)."""
+    rng = np.random.default_rng([seed, 0x5E6])
+    lights = _lighting_cycle(rng, count)
+    for i in range(count):
+        tree = sample_tree(rng, f"seg_{i:06d}")
+        frame = sample_frame(rng, tree, lights[i])
+        yield render_frame(tree, frame, SimCamera(), scale=scale)
+
+
 def write_segmentation_dataset(out: Path, count: int, seed: int, scale: float = 0.25) -> Path:
     """``count`` trunk images (JPEG) with their foreground-trunk polygons in COCO format."""
     out = Path(out)
     if count < 0:
         raise ValueError(f"count must be >= 0, got {count}")
     (out / "images").mkdir(parents=True, exist_ok=True)
-    rng = np.random.default_rng([seed, 0x5E6])
-    lights = _lighting_cycle(rng, count)
     images, annotations, truth = [], [], []
-    for i in range(count):
-        tree = sample_tree(rng, f"seg_{i:06d}")
-        frame = sample_frame(rng, tree, lights[i])
-        f = render_frame(tree, frame, SimCamera(), scale=scale)
+    for i, f in enumerate(segmentation_frames(count, seed, scale)):
+        tree, frame = f.tree, f.frame
         name = f"{i:06d}.jpg"
         if not cv2.imwrite(str(out / "images" / name), cv2.cvtColor(f.rgb, cv2.COLOR_RGB2BGR),
                            [cv2.IMWRITE_JPEG_QUALITY, 92]):
@@ -132,7 +139,8 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640) -> 
         (out / "labels" / split).mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng([seed, 0x401E])
     splits = _split_names(count, rng)
-    tiles_per_frame = 4
+    # a few tiles per render (more when they are small): a full-res render costs ~0.4 s
+    tiles_per_frame = int(np.clip(round(0.25 * cam.width_px * cam.height_px / tile_px**2), 4, 16))
     truth = []
     i = 0
     frame_no = 0
@@ -140,6 +148,8 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640) -> 
         state = "healthy" if rng.random() < 0.3 else "infested"
         tree = sample_tree(rng, f"holes_{frame_no:05d}", state)
         frame = sample_frame(rng, tree, LIGHTINGS[frame_no % len(LIGHTINGS)])
+        # 1.1-2.9 m: holes 2-3 mm come out 5-20 px across at full resolution
+        frame = dataclasses.replace(frame, distance_m=round(float(np.interp(frame.distance_m, [1.0, 4.0], [1.1, 2.9])), 4))
         f = render_frame(tree, frame, cam, scale=1.0)
         frame_no += 1
         for x0, y0 in _tile_origins(f, rng, min(tiles_per_frame, count - i), tile_px):

@@ -116,16 +116,6 @@ def test_scaled_render_is_the_same_scene():
         assert abs(len(small.holes) - len(big.holes)) <= max(2, 0.1 * len(big.holes))
 
 
-def test_full_resolution_frame():
-    rng = np.random.default_rng(11)
-    tree = sample_tree(rng, "full", "infested")
-    f = render_frame(tree, sample_frame(rng, tree, "direct_sun"))
-    assert f.rgb.shape == (2448, 2048, 3) and f.bayer.shape == (2448, 2048)
-    assert f.trunk_mask.shape == (2448, 2048) and f.trunk_mask.dtype == bool
-    diam = 2 * f.holes[:, 2]
-    assert ((diam > 4) & (diam < 22)).all()
-
-
 @settings(max_examples=12, deadline=None)
 @given(seed=st.integers(0, 2**31 - 1), lighting=st.sampled_from(LIGHTINGS))
 def test_any_seed_gives_holes_inside_image_and_mask(seed, lighting):

@@ -11,7 +11,7 @@ import pytest
 
 from sim import random_frame, write_campaign, write_hole_dataset, write_segmentation_dataset
 from sim.campaign import SIDECAR_FIELDS
-from sim.datasets import mask_polygons
+from sim.datasets import mask_polygons, segmentation_frames
 
 
 @pytest.fixture(scope="module")
@@ -94,18 +94,24 @@ def test_coco_segmentation_dataset(tmp_path):
     coco = json.loads((out / "annotations.json").read_text())
     assert coco["categories"] == [{"id": 1, "name": "trunk", "supercategory": "tree"}]
     assert [im["file_name"] for im in coco["images"]] == [f"{i:06d}.jpg" for i in range(5)]
-    ids = {im["id"] for im in coco["images"]}
-    for im in coco["images"]:
+    masks = [f.trunk_mask for f in segmentation_frames(5, 2, 0.1)]  # the same renders, again
+    by_image = {a["image_id"]: a for a in coco["annotations"]}
+    assert len(by_image) == len(coco["annotations"])  # one trunk per image
+    for im, mask in zip(coco["images"], masks):
         img = cv2.imread(str(out / "images" / im["file_name"]))
-        assert img.shape[:2] == (im["height"], im["width"])
-    assert {a["image_id"] for a in coco["annotations"]} <= ids
-    for a in coco["annotations"]:
+        assert img.shape[:2] == (im["height"], im["width"]) == mask.shape
+        a = by_image[im["id"]]
         assert a["category_id"] == 1 and a["iscrowd"] == 0
         assert all(len(p) >= 6 and len(p) % 2 == 0 for p in a["segmentation"])
         x, y, w, h = a["bbox"]
         assert w > 0 and h > 0 and 0 < a["area"] <= w * h
-        pts = np.concatenate([np.array(p).reshape(-1, 2) for p in a["segmentation"]])
-        assert pts[:, 0].min() >= x - 1 and pts[:, 0].max() <= x + w and pts[:, 1].max() <= y + h
+        canvas = np.zeros(mask.shape, np.uint8)
+        for p in a["segmentation"]:
+            pts = np.array(p).reshape(-1, 2)
+            assert pts[:, 0].min() >= x - 1 and pts[:, 0].max() <= x + w and pts[:, 1].max() <= y + h
+            cv2.fillPoly(canvas, [np.round(pts).astype(np.int32)], 1)
+        iou = np.logical_and(canvas > 0, mask).sum() / np.logical_or(canvas > 0, mask).sum()
+        assert iou > 0.95, iou
     truth = json.loads((out / "truth.json").read_text())
     assert len(truth["images"]) == 5 and len({t["lighting"] for t in truth["images"]}) == 5
 
@@ -130,6 +136,9 @@ def test_yolo_hole_dataset(tmp_path):
                 assert cls == "0" and len(vals) == 4
                 cx, cy, w, h = map(float, vals)
                 assert 0 <= cx <= 1 and 0 <= cy <= 1 and 0 < w < 0.1 and 0 < h < 0.1
+                inside = min(cx - w / 2, cy - h / 2) > 0 and max(cx + w / 2, cy + h / 2) < 1
+                if inside:  # holes of 2-3 mm from 1.1-2.9 m: 5-20 px across at full resolution
+                    assert 4.5 <= w * 320 <= 20.5 and 4.5 <= h * 320 <= 20.5, (w * 320, h * 320)
                 n_boxes += 1
     assert n_boxes > 0
     assert {t["state"] for t in truth.values()} <= {"healthy", "infested"}
