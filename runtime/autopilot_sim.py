@@ -236,8 +236,11 @@ class Autopilot:
         self.seq = k
         self.fly_to(self.world.north(k))
         self.current_tree = k
-        if self.a.mode == "mission":  # no commands: the mission item marks the tree
-            self.pump(self.a.images * self.a.interval + 1.5)
+        if self.a.mode == "mission":  # no camera commands: the mission item marks the tree
+            end = time.monotonic() + self.a.hold
+            while k not in self.reported and time.monotonic() < end:
+                self.pump(0.05)
+            self.pump(1.0)
             return
         start_images = self.images
         self.camera_gap = False

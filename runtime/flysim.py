@@ -39,7 +39,7 @@ class SimSourceConfig:
     scale: float = field(default=0.25, metadata={"min": 0.05, "max": 1.0})  # of the 2048x2448 sensor
     frame_rate_hz: float = field(default=8.0, metadata={"min": 0.5, "max": 60.0})
     lighting: Literal["overcast", "direct_sun", "dappled", "underexposed", "overexposed"] = "overcast"
-    infested_density_per_m2: float = field(default=300.0, metadata={"min": 1.0})  # holes on infested trees
+    infested_density_per_m2: float = field(default=800.0, metadata={"min": 1.0})  # clear cases: the loop is tested
     segmenter: Literal["model", "truth"] = "model"
 
 

@@ -47,7 +47,8 @@ class FlightRig:
 
     def __init__(self, out: Path, trees: int = 6, seed: int = 0, images: int = 3, segmenter: str = "truth",
                  signing: bool = False, garbage: bool = False, armed: bool = True, nack_first: int = 0,
-                 classifier: Path | None = None, extra: dict | None = None, hold_s: float = 20.0) -> None:
+                 classifier: Path | None = None, extra: dict | None = None, hold_s: float = 20.0,
+                 tree_marker: str = "capture") -> None:
         self.out = Path(out)
         self.out.mkdir(parents=True, exist_ok=True)
         self.trees, self.seed, self.images = trees, seed, images
@@ -57,15 +58,17 @@ class FlightRig:
             self.key = self.out / "signing.key"
             self.key.write_text(os.urandom(32).hex())
         self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
+        self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
         cfg = {
             "intrinsics": str(PROJECT_ROOT / "calib" / "blackfly_s_25mm.yaml"),
             "classifier": {"calibration": str(classifier or demo_classifier(self.out / "classifier.yaml"))},
             "store": {"path": str(self.out / "barkscan.sqlite")},
-            "link": {"url": f"udpout:127.0.0.1:{self.companion_port}",
+            "link": {"url": f"udpout:127.0.0.1:{self.companion_port}", "tree_marker": tree_marker,
                      **({"signing_key_file": str(self.key)} if self.key else {})},
             "spray": {"armed": armed, "pulse_s": 0.3, "ack_timeout_s": 0.5},
             "service": {"frame_source": "sim", "run_key": f"flysim-{seed}", "status_interval_s": 1.0,
+                        **({"max_images_per_tree": images} if tree_marker == "mission" else {}),
                         "sim": {"trees": trees, "seed": seed, "segmenter": segmenter}},
         }
         for section, values in (extra or {}).items():
@@ -92,6 +95,7 @@ class FlightRig:
         args += ["--key", str(self.key)] if self.key else []
         args += ["--garbage"] if self.garbage else []
         args += ["--nack-first", str(self.nack_first)] if self.nack_first else []
+        args += ["--mode", "mission"] if self.tree_marker == "mission" else []
         self.autopilot = self._popen(args, "autopilot.log")
 
     def start_service(self, env: dict | None = None) -> None:

@@ -100,6 +100,7 @@ class Service:
         self.idle = 0
         self.throttled = 0
         self._last_number = 0
+        self._done: set[int] = set()  # tree numbers diagnosed in this run
         self._next_watchdog = 0.0
         self._next_status = 0.0
         self._status_count = 0
@@ -176,18 +177,14 @@ class Service:
         self._apply_events(frame.capture_time_s if frame is not None else now - 0.5)
         if frame is None:
             return
-        insp = self._inspection_for(frame)
+        t = frame.capture_time_s
+        snap = self.telemetry.at(t)
+        insp = self._inspection_for(snap)
         if insp is None:
             self.idle += 1
             return
-        t = frame.capture_time_s
         if t - insp.last_t < insp.interval_s:
             self.throttled += 1
-            return
-        snap = self.telemetry.at(t)
-        if self.cfg.link.tree_marker == "mission" and (snap.distance_m is None
-                                                       or snap.distance_m > self.cfg.service.mission_range_m):
-            self.idle += 1
             return
         frame = frame.replace(frame_id=f"{self.boot}-{frame.frame_id}", tree_id=insp.tree_id,
                               distance_m=snap.distance_m, distance_age_s=snap.distance_age_s, pose=snap.pose)
@@ -202,12 +199,15 @@ class Service:
         if cap and len(insp.results) >= cap:
             self._close()
 
-    def _inspection_for(self, frame) -> Inspection | None:
+    def _inspection_for(self, snap) -> Inspection | None:
         if self.cfg.link.tree_marker == "mission":
-            seq = self.telemetry.mission_seq()
+            seq = snap.mission_seq
             if self.current is not None and self.current.number != seq:
                 self._close()
-            if seq is not None and self.current is None:
+            near = snap.distance_m is not None and snap.distance_m <= self.cfg.service.mission_range_m
+            if not near:
+                return None  # between trees (take-off, transit, the way home): no trunk ahead
+            if seq is not None and self.current is None and seq not in self._done:
                 self._open(seq, 0.0, 0)
         return self.current
 
@@ -240,6 +240,7 @@ class Service:
         state = self.trees.state(tree_id)
         if state in ("diagnosed", "reported"):
             log.info("tree %s already diagnosed in run %s; not inspecting again", tree_id, self.run_key)
+            self._done.add(number)
             self.current = None
             return
         results = self.store.frames(tree_id, self.run_key) if state == "open" else []
@@ -258,6 +259,7 @@ class Service:
         self.trees.set(insp.tree_id, insp.number, "diagnosed", text)
         self.reporter.diagnosis(str(insp.number), insp.number, diag)
         self.trees.set(insp.tree_id, insp.number, "reported")
+        self._done.add(insp.number)
         self.last_text = text
         outcome = self.sprayer.consider(insp.tree_id, str(insp.number), diag,
                                         self.telemetry.latest_distance(time.monotonic()))

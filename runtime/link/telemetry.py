@@ -32,7 +32,7 @@ class TelemetrySnapshot:
     pose: Pose | None
     pose_age_s: float | None
     pose_stale: bool
-    mission_seq: int | None
+    mission_seq: int | None  # the mission item in effect at that time
 
 
 class _History:
@@ -53,6 +53,13 @@ class _History:
         i = bisect.bisect_left(times, t)
         best = min((j for j in (i - 1, i) if 0 <= j < len(times)), key=lambda j: abs(times[j] - t))
         return self.values[best], abs(times[best] - t)
+
+    def in_effect(self, t: float):
+        """The last value received at or before ``t`` (for states such as the mission item)."""
+        if not self.times:
+            return None
+        i = bisect.bisect_right(list(self.times), t)
+        return self.values[i - 1] if i > 0 else None
 
     def latest(self):
         return (self.values[-1], self.times[-1]) if self.times else (None, None)
@@ -118,7 +125,7 @@ class Telemetry:
             local, local_age = self._h["local"].nearest(t)
             att, att_age = self._h["attitude"].nearest(t)
             glob, glob_age = self._h["global"].nearest(t)
-            mission, _ = self._h["mission"].latest()
+            mission = self._h["mission"].in_effect(t)
         d_stale = dist is None or dist_age > self.distance_max_age_s
         p_stale = local is None or att is None or max(local_age, att_age) > self.pose_max_age_s
         pose = None

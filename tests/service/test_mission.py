@@ -22,7 +22,8 @@ def rig_factory(tmp_path):
     made = []
 
     def make(**kw):
-        rig = FlightRig(tmp_path / f"flight{len(made)}", trees=TREES, **kw)
+        kw.setdefault("trees", TREES)
+        rig = FlightRig(tmp_path / f"flight{len(made)}", **kw)
         gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key, echo=lambda s: None)
         gcs.start()
         made.append((rig, gcs))
@@ -55,7 +56,7 @@ def spray_on_commands(summary) -> dict[int, int]:
 def check_mission(rig, gcs, summary):
     res = rig.results()
     infested = set(summary["infested"])
-    truth = {k: "infested" if k in infested else "healthy" for k in range(1, TREES + 1)}
+    truth = {k: "infested" if k in infested else "healthy" for k in range(1, rig.trees + 1)}
     assert {k: d[0] for k, d in res["diagnoses"].items()} == truth
     assert {k: len(v) for k, v in diagnosis_texts(gcs).items()} == {k: 1 for k in truth}
     assert spray_on_commands(summary) == {k: 1 for k in infested}
@@ -115,3 +116,15 @@ def test_sigkill_mid_mission_and_restart_loses_nothing_sprays_nothing_twice(rig_
     print(f"SIGKILL after {killed_after} images of tree 2: diagnoses {res['diagnoses']}, sprays {res['sprays']}")
     assert res["diagnoses"][2][3] >= killed_after  # tree 2's frames from before the kill are in its diagnosis
     assert rig.service_starts == 2
+
+
+def test_without_camera_commands_the_mission_item_marks_the_tree(rig_factory):
+    rig, gcs = rig_factory(seed=5, trees=3, tree_marker="mission")
+    rig.start_autopilot()
+    rig.start_service()
+    summary = rig.wait_autopilot(120)
+    assert rig.stop_service() == 0
+    res = check_mission(rig, gcs, summary)
+    # the take-off leg (mission item 0) and the leg home see no trunk: no tree, no diagnosis
+    assert sorted(res["diagnoses"]) == [1, 2, 3]
+    assert all(d[3] == rig.images for d in res["diagnoses"].values())  # service.max_images_per_tree

@@ -92,7 +92,10 @@ def test_telemetry_nearest_in_time_and_stale():
     tel.on_distance(_Msg(orientation=25, min_distance=10, max_distance=4000, current_distance=999), 10.3)  # down
     tel.on_local(_Msg(x=5.0, y=0.0, z=-1.5), 10.0)
     tel.on_attitude(_Msg(roll=0.0, pitch=0.0, yaw=1.57), 10.0)
+    tel.on_mission(_Msg(seq=3), 10.0)
+    tel.on_mission(_Msg(seq=4), 10.3)
     s = tel.at(10.25)
+    assert s.mission_seq == 3 and tel.at(10.3).mission_seq == 4 and tel.at(9.0).mission_seq is None
     assert s.distance_m == pytest.approx(1.6) and s.distance_age_s == pytest.approx(0.05)
     assert s.pose is not None and s.pose.north_m == 5.0
     late = tel.at(11.5)
