@@ -201,11 +201,11 @@ def stamp_marks(marks: Marks, tex: np.ndarray, bark_rgb: np.ndarray, albedo_scal
             inner = (dark * (0.5 + 0.5 * np.clip(rho, 0.0, 1.0)))[..., None]
             if hidden:  # a bark scale lies over part of the hole: cut 0.15-0.6 r from the centre
                 ang = phi + math.pi / 2 + rng.normal(0.0, 0.5)  # scales overlap from above (axis direction)
-                off = rng.uniform(0.15, 0.6) * r
+                off = rng.uniform(0.3, 0.7) * r  # at most ~1/3 of the hole is covered; its centre shows
                 w = -(dx * math.cos(ang) + dy * math.sin(ang))  # > 0 towards the scale above
                 plate = np.clip(w - off + 0.5, 0.0, 1.0)
                 a = a * (1.0 - plate)
-                rim = np.clip(1.0 - np.abs(w - off) / 1.2, 0.0, 1.0) * (rho < 1.6)
+                rim = np.clip(1.0 - (w - off) / 1.2, 0.0, 1.0) * (w >= off) * (rho < 1.6)  # the scale's edge
                 col *= 1.0 + 0.3 * rim[..., None]
                 hgt += (1.0 - hgt) * rim * 0.8
             col *= 1.0 - a[..., None] * (1.0 - inner)

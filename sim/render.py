@@ -24,7 +24,8 @@ from .lighting import light_for, sun_direction, sun_visibility
 from .marks import DISTRACTOR_KINDS, place_marks, stamp_marks
 from .sensor import expose, to_mosaic
 from .specs import FrameSpec, TreeSpec, sample_frame, sample_tree
-from .textures import BARK_VARIANTS, TILE_ALBEDO_SCALE, TILE_PLATES, TILE_PX, bark_tile_levels, smooth_noise
+from .textures import (BARK_VARIANTS, GRAIN_PER_TEXEL, TILE_ALBEDO_SCALE, TILE_PLATES, TILE_PX, bark_tile_levels,
+                       grain_tile_levels, smooth_noise)
 
 log = logging.getLogger(__name__)
 
@@ -93,28 +94,48 @@ def _visible_h_range(tree: TreeSpec, frame: FrameSpec, camera: SimCamera) -> tup
     return float(h.min()) - 0.02, float(h.max()) + 0.02
 
 
-def _bark_texture(tree: TreeSpec, frame: FrameSpec, cam: SimCamera, maps, size) -> np.ndarray:
-    """Full-resolution HxWx4 uint8 bark detail sampled from the tile at the mip level of the footprint."""
+def _wrapped_remap(tile: np.ndarray, mx: np.ndarray, my: np.ndarray) -> np.ndarray:
+    """Sample a periodic power-of-two tile at texel coordinates (>= 0, < 32000)."""
+    m1, m2 = cv2.convertMaps(mx, my, cv2.CV_16SC2)
+    # wrap the integer texel coordinates into the tile: remap's fast in-range path instead of
+    # its per-pixel BORDER_WRAP path (5x slower); the fraction table (m2) is unchanged
+    np.bitwise_and(m1, tile.shape[0] - 1, out=m1)
+    return cv2.remap(tile, m1, m2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
+
+
+def _bark_texture(tree: TreeSpec, frame: FrameSpec, cam: SimCamera, maps, size) -> tuple[np.ndarray, np.ndarray | None]:
+    """Full-resolution bark detail: HxWx4 uint8 from the tile at the mip level of the pixel
+    footprint, and (close up, where it is resolved) HxW uint8 micro-texture, else None."""
     tile_m = tree.plate_size_m * TILE_PLATES
     footprint_m = frame.distance_m / cam.fx_px
-    level = int(np.clip(math.floor(math.log2(max(footprint_m / (tile_m / TILE_PX), 1e-9)) + 0.3), 0, 4))
+    texel0_m = tile_m / TILE_PX
+    level = int(np.clip(math.floor(math.log2(max(footprint_m / texel0_m, 1e-9)) + 0.3), 0, 4))
     tile = bark_tile_levels(tree.seed % BARK_VARIANTS)[level]
     tpx = tile.shape[0]
     off_s, off_h = np.random.default_rng([tree.seed, 12]).uniform(0, tile_m, 2)
     arc = (maps.theta + frame.azimuth_rad) * (tree.diameter_m / 2)
     up_m = frame.height_m - maps.h_m
-    coords = []
-    for c in ((arc + off_s) * (tpx / tile_m), (off_h - up_m) * (tpx / tile_m)):
-        c = c - tpx * math.floor(float(c.min()) / tpx)  # whole tiles: the same texels
+    coarse = []
+    for c in ((arc + off_s) / texel0_m, (off_h - up_m) / texel0_m):  # level-0 texels
+        coarse.append(c - TILE_PX * math.floor(float(c.min()) / TILE_PX))  # whole tiles: the same texels
+    grain = None
+    grain_ratio = footprint_m / (texel0_m / GRAIN_PER_TEXEL)  # image px per grain texel
+    if grain_ratio < 2.5:
+        g_level = int(np.clip(math.floor(math.log2(max(grain_ratio, 1e-9)) + 0.3), 0, 3))
+        g_tile = grain_tile_levels()[g_level]
+        k = GRAIN_PER_TEXEL / 2**g_level
+        n = g_tile.shape[0]
+        gx, gy = (c * k - n * math.floor(float(c.min()) * k / n) for c in coarse)
+        if max(float(gx.max()), float(gy.max())) < 32000:  # close up the trunk in view is small: always
+            grain = _wrapped_remap(g_tile, _up(gx.astype(np.float32), size), _up(gy.astype(np.float32), size))
+    scale = 2.0**-level
+    maps_full = []
+    for c in coarse:
+        c = c * scale
         if float(c.max()) > 32000:  # fixed-point maps hold int16 coordinates
             c = np.mod(c, tpx)
-        coords.append(_up(c.astype(np.float32), size))
-    m1, m2 = cv2.convertMaps(coords[0], coords[1], cv2.CV_16SC2)
-    del coords
-    # wrap the integer texel coordinates into the tile (tpx is a power of two): remap's fast
-    # in-range path instead of its per-pixel BORDER_WRAP path; the fraction (m2) is unchanged
-    np.bitwise_and(m1, tpx - 1, out=m1)
-    return cv2.remap(tile, m1, m2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
+        maps_full.append(_up(c.astype(np.float32), size))
+    return _wrapped_remap(tile, maps_full[0], maps_full[1]), grain
 
 
 def _bark_colour(tree: TreeSpec, frame: FrameSpec, maps, coarse_shape, px_per_m: float) -> np.ndarray:
@@ -154,7 +175,7 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera
     px_per_m = cam.fx_px / frame.distance_m / (W / coarse_shape[1])  # coarse pixels per metre of bark
 
     # ---- full-res bark detail, with the holes and distractors stamped in
-    tex = _bark_texture(tree, frame, cam, maps, size)
+    tex, grain = _bark_texture(tree, frame, cam, maps, size)
     bark_rgb = (1.0 - tree.bark_tone) * _GREY_BARK + tree.bark_tone * _RED_BARK
     marks = place_marks(_rng(tree, frame, 2), tree, trunk, cam, _visible_h_range(tree, frame, cam))
     hidden: dict[int, bool] = {}
@@ -197,6 +218,9 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera
         fg += relief
         del relief
     fg *= albedo_u8
+    if grain is not None:  # micro-texture, strongest in grazing sun
+        fg *= cv2.LUT(grain, _grain_lut(0.45 if light.sun > 0 else 0.3))
+        del grain
 
     # ---- the out-of-focus scene behind, then the trunk over it
     bg_shape = (max(4, -(-H // _BG_COARSE)), max(4, -(-W // _BG_COARSE)))
@@ -218,6 +242,10 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera
     bayer = expose(fg, frame.focus_blur_px * W / 2048.0, _rng(tree, frame, 7), noise_gain)
     rgb = cv2.cvtColor(bayer, cv2.COLOR_BayerRGGB2RGB)
     return _with_truth(tree, frame, cam, rgb, bayer, mask, marks, hidden)
+
+
+def _grain_lut(contrast: float) -> np.ndarray:
+    return np.clip(1.0 + contrast * (np.arange(256) - 128.0) / 128.0, 0.3, 2.0).astype(np.float32).reshape(1, 256)
 
 
 def _vignette(shape: tuple[int, int]) -> np.ndarray:

@@ -118,6 +118,27 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
     return tuple(levels)
 
 
+GRAIN_PX = 512
+GRAIN_PER_TEXEL = 4  # grain texels per level-0 bark texel
+
+
+@lru_cache(maxsize=1)
+def grain_tile_levels() -> tuple[np.ndarray, ...]:
+    """Periodic micro-texture of the bark surface (fibres, flakes, pits ~0.05-0.5 mm), uint8
+    around 128, with mip levels; multiplies the albedo at close range."""
+    rng = np.random.default_rng([_TILE_SALT, 99])
+    g = 0.6 * periodic_noise(rng, GRAIN_PX, beta=0.8, lo_cut=6.0, y_stretch=2.5)
+    g += 0.4 * periodic_noise(rng, GRAIN_PX, beta=0.2, lo_cut=60.0)
+    g = np.clip(128.0 + 42.0 * g, 0, 255).astype(np.uint8)
+    levels = [g]
+    for _ in range(3):
+        prev = levels[-1]
+        levels.append(cv2.resize(prev, (prev.shape[1] // 2, prev.shape[0] // 2), interpolation=cv2.INTER_AREA))
+    for lv in levels:
+        lv.setflags(write=False)
+    return tuple(levels)
+
+
 @lru_cache(maxsize=2)
 def noise_field(shape: tuple[int, int], margin: int = 256) -> np.ndarray:
     """Sensor noise (in the gamma domain) larger than ``shape`` by ``margin``; frames take views at random offsets."""
