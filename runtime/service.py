@@ -101,6 +101,8 @@ class Service:
         self.throttled = 0
         self._last_number = 0
         self._done: set[int] = set()  # tree numbers diagnosed in this run
+        self._mission_seq: int | None = None
+        self._need_gap = True
         self._next_watchdog = 0.0
         self._next_status = 0.0
         self._status_count = 0
@@ -162,6 +164,7 @@ class Service:
             self.trees.set(tree_id, number, "reported")
         for tree_id, number, _ in self.trees.in_state("open"):
             self._open(number, 0.0, 0)
+            self._mission_seq, self._need_gap = number, False
             log.info("tree %s: resuming with %d stored frames", tree_id, len(self.current.results))
 
     # ------------------------------------------------------------------ the loop
@@ -202,11 +205,16 @@ class Service:
     def _inspection_for(self, snap) -> Inspection | None:
         if self.cfg.link.tree_marker == "mission":
             seq = snap.mission_seq
-            if self.current is not None and self.current.number != seq:
-                self._close()
+            if seq != self._mission_seq:  # the item changes as the drone leaves: the old trunk is still ahead
+                self._mission_seq, self._need_gap = seq, True
+                if self.current is not None:
+                    self._close()
             near = snap.distance_m is not None and snap.distance_m <= self.cfg.service.mission_range_m
             if not near:
+                self._need_gap = False
                 return None  # between trees (take-off, transit, the way home): no trunk ahead
+            if self._need_gap:
+                return None  # still the previous tree's trunk: wait for the LiDAR to see past it
             if seq is not None and self.current is None and seq not in self._done:
                 self._open(seq, 0.0, 0)
         return self.current

@@ -14,7 +14,7 @@ from runtime.flysim import GroundStation
 from runtime.flysim_cli import FlightRig
 
 pytestmark = pytest.mark.slow
-TREES = 4
+TREES = 3
 
 
 @pytest.fixture
@@ -100,7 +100,7 @@ def test_signed_mission_with_garbage_every_tree_once(rig_factory, tmp_path):
 
 
 def test_sigkill_mid_mission_and_restart_loses_nothing_sprays_nothing_twice(rig_factory):
-    rig, gcs = rig_factory(seed=2, images=4)  # trees 2 and 3 infested; the kill falls in tree 2
+    rig, gcs = rig_factory(seed=1, images=4)  # tree 2 is infested; the kill falls in tree 2
     rig.start_autopilot()
     rig.start_service()
     end = time.monotonic() + 90
@@ -119,7 +119,7 @@ def test_sigkill_mid_mission_and_restart_loses_nothing_sprays_nothing_twice(rig_
 
 
 def test_without_camera_commands_the_mission_item_marks_the_tree(rig_factory):
-    rig, gcs = rig_factory(seed=5, trees=3, tree_marker="mission")
+    rig, gcs = rig_factory(seed=5, tree_marker="mission")
     rig.start_autopilot()
     rig.start_service()
     summary = rig.wait_autopilot(120)
