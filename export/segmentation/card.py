@@ -6,6 +6,8 @@ import logging
 import platform
 from pathlib import Path
 
+import cv2
+
 from runtime.model_contract import ModelContract
 
 from .coco import Sample, read_rgb
@@ -25,6 +27,17 @@ def _scores_table(rows: list[tuple[str, Scores]]) -> list[str]:
     return lines
 
 
+def _source_lines(s: Scores) -> list[str]:
+    if not s.by_source:
+        return []
+    return ["Test mIoU per dataset: " + "; ".join(f"{k}: {m:.4f} ({n} images)" for k, (n, m) in s.by_source.items()),
+            ""]
+
+
+def _sizes(samples) -> str:
+    return ", ".join(f"{w}x{h}" for w, h in sorted({(x.width, x.height) for x in samples})) + " px (WxH)"
+
+
 def _mb(path: Path) -> str:
     return f"{path.stat().st_size / 1e6:.2f} MB"
 
@@ -36,7 +49,8 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
     log.info("scoring %s on %d val + %d test images at full resolution", onnx_path, len(val), len(test))
     s_val, s_test = evaluate_onnx(onnx_path, val), evaluate_onnx(onnx_path, test)
     lat = latency_ms(onnx_path, hw)
-    frame = read_rgb(test[0].path) if test else None
+    # the stage's cost is set by the camera's frame size, not by the dataset's: time it on a 5 MP frame
+    frame = cv2.resize(read_rgb(test[0].path), (2048, 2448), interpolation=cv2.INTER_LINEAR) if test else None
     stage = stage_latency_ms(onnx_path, frame) if frame is not None else float("nan")
     hist = info.get("history") or []
     cfg = info.get("config") or {}
@@ -57,21 +71,24 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
         "`runtime.segmentation.TrunkSegmenter` at load.",
         f"- Training data: {contract.training_data}.",
         f"- Training: {len(hist)} epochs, batch {cfg.get('batch')}, AdamW lr {cfg.get('lr')} one-cycle, "
-        f"seed {info.get('seed')}, from random init (no pretrained weights: nothing is downloaded); "
+        f"seed {info.get('seed')}, {_init_text(cfg.get('init'))}; "
         f"best val mIoU during training (input resolution) {info.get('best_val_miou', float('nan')):.4f} at "
         f"epoch {info.get('epoch')}.",
         f"- Exported from git {contract.git_revision} on {contract.date}; opset 18; "
         f"parity torch vs ONNX Runtime on {parity.images} held-out images: max |logit diff| "
         f"{parity.max_abs_diff:.2e}, mask IoU min {parity.min_mask_iou:.5f}.", "",
-        "## Scores (held-out sim images, full 2048x2448 resolution, through the runtime stage)", "",
+        "## Scores (held-out sim images, through the runtime stage)", "",
         "mIoU = mean over images of the trunk IoU (thesis ch. 3.3), of the mask `TrunkSegmenter` returns "
-        "(main component, holes filled, upsampled), against the simulator's exact mask.", "",
+        "(main component, holes filled, upsampled to the image size), against the simulator's exact mask, at "
+        f"the dataset's image size ({_sizes(test)}).", "",
         *_scores_table([("val", s_val), ("test", s_test)]), "",
+        *_source_lines(s_test),
         "## Speed and size", "",
         f"- ONNX Runtime {_ort_version()}, CPU, 2 intra-op threads ({platform.processor() or platform.machine()}, "
         "a machine shared with other jobs, so upper bounds):",
         f"  - model alone at {hw[0]}x{hw[1]}: **{lat:.1f} ms** median",
-        f"  - whole trunk stage on a 2048x2448 frame (resize, model, component, upsample): {stage:.1f} ms median",
+        f"  - whole trunk stage on a 2048x2448 (5 MP) frame (resize, model, component, upsample): "
+        f"{stage:.1f} ms median",
         f"- File size: {_mb(onnx_path)}",
     ]
     if int8_path is not None:
@@ -98,3 +115,18 @@ def _ort_version() -> str:
     import onnxruntime
 
     return onnxruntime.__version__
+
+
+def _init_text(init: str | None) -> str:
+    """Where the weights started: random, or a first training phase (described from its checkpoint)."""
+    if not init or init == "None":
+        return "from random init (no pretrained weights: nothing is downloaded)"
+    try:
+        import torch
+
+        first = torch.load(init, map_location="cpu", weights_only=False)
+        hist, cfg = first.get("history") or [], first.get("config") or {}
+        return (f"fine-tuned from a first phase of {len(hist)} epochs at lr {cfg.get('lr')} on {first.get('data')} "
+                f"({first.get('n_images', {}).get('total', '?')} images; that phase from random init)")
+    except Exception:  # the first phase's checkpoint may be gone; say what is known
+        return f"fine-tuned from {init}"

@@ -29,7 +29,8 @@ def parse_hw(text: str) -> tuple[int, int]:
 
 
 def add_train_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--data", type=Path, required=True, help="COCO dataset folder or annotation JSON")
+    p.add_argument("--data", type=Path, required=True, nargs="+",
+                   help="COCO dataset folder or annotation JSON; several are trained on as one")
     p.add_argument("--arch", choices=("lraspp", "deeplabv3"), default="lraspp",
                    help="lraspp = LR-ASPP MobileNetV3-Large (edge), deeplabv3 = DeepLabV3-ResNet50 (thesis)")
     p.add_argument("--out", type=Path, required=True, help="checkpoint folder (last.pt, best.pt, history.json)")
@@ -43,6 +44,8 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     p.add_argument("--category", default=None, help="COCO category of the trunk (default: 'trunk' or the only one)")
     p.add_argument("--width-mult", type=float, default=1.0, help="lraspp channel multiplier")
+    p.add_argument("--init", type=Path, default=None,
+                   help="start from this checkpoint's weights (fine-tuning, e.g. sim -> real) with a fresh schedule")
     p.add_argument("--steps-per-epoch", type=int, default=None, help="cap steps per epoch (smoke runs)")
 
 
@@ -52,10 +55,10 @@ def run_train(args) -> int:
     for name in ("epochs", "batch", "threads"):
         if getattr(args, name) < 1:
             raise InputError(f"--{name} must be >= 1, got {getattr(args, name)}")
-    cfg = TrainConfig(data=args.data, out=args.out, arch=args.arch, epochs=args.epochs, input_hw=args.size,
+    cfg = TrainConfig(data=tuple(args.data), out=args.out, arch=args.arch, epochs=args.epochs, input_hw=args.size,
                       batch=args.batch, lr=args.lr, dice_weight=args.dice_weight, threads=args.threads,
                       seed=args.seed, resume=args.resume, category=args.category, width_mult=args.width_mult,
-                      max_steps_per_epoch=args.steps_per_epoch)
+                      max_steps_per_epoch=args.steps_per_epoch, init=args.init)
     result = train(cfg)
     print(f"best val mIoU {result['best_val_miou']:.4f}; checkpoints in {result['out']}")
     return 0
@@ -67,8 +70,8 @@ def add_export_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--arch", choices=("lraspp", "deeplabv3"), default=None,
                    help="architecture of a bare state_dict (checked against the checkpoint otherwise)")
     p.add_argument("--size", type=parse_hw, default=None, help="input HxW (default: the trained size)")
-    p.add_argument("--data", type=Path, default=None,
-                   help="COCO dataset for parity and scores (default: the checkpoint's training data)")
+    p.add_argument("--data", type=Path, default=None, nargs="+",
+                   help="COCO dataset(s) for parity and scores (default: the checkpoint's training data)")
     p.add_argument("--parity-images", type=int, default=6)
     p.add_argument("--int8", action="store_true", help="also write OUT-int8.onnx (static QDQ)")
     p.add_argument("--calib-data", type=Path, default=None, help="images for int8 calibration (default: train split)")
@@ -89,20 +92,21 @@ def _images_in(folder: Path, limit: int) -> list:
 
 
 def run_export(args) -> int:
-    from .coco import load_coco, read_rgb, split_samples
+    from .coco import load_datasets, read_rgb, split_samples
     from .onnx_export import export_model, model_from_checkpoint
 
     model, info = model_from_checkpoint(args.checkpoint, args.arch, args.size)
-    data = args.data or (Path(info["data"]) if info.get("data") else None)
-    if data is None:
+    data = args.data or info.get("data") or None
+    if not data:
         raise InputError(f"{args.checkpoint}: no dataset recorded; pass --data DIR for the parity images")
-    dataset = load_coco(data, info.get("category"))
+    dataset = load_datasets(data, info.get("category"))
     train_s, val_s, test_s = split_samples(dataset.samples, int(info.get("seed", 0)))
     held_out = (test_s + val_s) or train_s
     parity_imgs = [read_rgb(s.path) for s in held_out[:max(1, args.parity_images)]]
     n = info.get("n_images", {}).get("total", len(dataset))
     training_data = args.training_data or (
-        f"{n} images of {dataset.json_path.parent} (category {dataset.category!r}), split 80/10/10 "
+        f"{n} images of {', '.join(str(d) for d in ([data] if isinstance(data, (str, Path)) else data))} "
+        f"(category {dataset.category!r}), split 80/10/10 "
         f"seed {info.get('seed', 0)}")
     contract, parity = export_model(model, info, args.out, parity_imgs, training_data)
     print(f"wrote {args.out}: parity on {parity.images} images max |diff| {parity.max_abs_diff:.2e}, "

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import json
 import logging
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import cv2
@@ -146,6 +146,21 @@ def load_coco(data: str | Path, category: str | None = None) -> CocoDataset:
         raise InputError(f"{json_path}: the dataset holds no images")
     log.info("%s: %d images, category %r", json_path, len(samples), cat.get("name"))
     return CocoDataset(json_path, str(cat.get("name")), tuple(samples))
+
+
+def load_datasets(paths, category: str | None = None) -> CocoDataset:
+    """One dataset from several COCO datasets (e.g. two simulator versions, or sim + real).
+
+    Image ids are made unique as ``k * 1_000_000 + id`` for the k-th dataset, so the seeded split
+    of the union is as reproducible as that of one dataset.
+    """
+    paths = [paths] if isinstance(paths, (str, Path)) else list(paths)
+    if len(paths) == 1:
+        return load_coco(paths[0], category)
+    parts = [load_coco(p, category) for p in paths]
+    samples = tuple(replace(s, image_id=k * 1_000_000 + s.image_id, tags={**s.tags, "source": d.json_path.parent.name})
+                    for k, d in enumerate(parts) for s in d.samples)
+    return CocoDataset(parts[0].json_path, parts[0].category, samples)
 
 
 def rle_counts(rle: dict) -> list[int]:

@@ -26,6 +26,7 @@ class Scores:
     n: int
     miou: float
     by_lighting: dict[str, tuple[int, float]] = field(default_factory=dict)  # tag -> (n, mIoU)
+    by_source: dict[str, tuple[int, float]] = field(default_factory=dict)  # dataset -> (n, mIoU), when several
     ious: tuple[float, ...] = ()
 
 
@@ -37,14 +38,17 @@ def _iou(a: np.ndarray, b: np.ndarray) -> float:
 def evaluate_onnx(model_path: Path, samples: tuple[Sample, ...], threads: int = 2,
                   config: SegmentationConfig | None = None) -> Scores:
     seg = TrunkSegmenter(replace(config or SegmentationConfig(), model=Path(model_path), threads=threads))
-    ious, groups = [], defaultdict(list)
+    ious, groups, sources = [], defaultdict(list), defaultdict(list)
     for s in samples:
         pred = seg(read_rgb(s.path, (s.width, s.height))).mask
         v = _iou(pred, decode_mask(s))
         ious.append(v)
         groups[str(s.tags.get("lighting", "untagged"))].append(v)
+        if "source" in s.tags:
+            sources[str(s.tags["source"])].append(v)
     by = {k: (len(v), float(np.mean(v))) for k, v in sorted(groups.items())}
-    return Scores(len(ious), float(np.mean(ious)) if ious else float("nan"), by, tuple(ious))
+    by_src = {k: (len(v), float(np.mean(v))) for k, v in sorted(sources.items())}
+    return Scores(len(ious), float(np.mean(ious)) if ious else float("nan"), by, by_src, tuple(ious))
 
 
 def latency_ms(model_path: Path, input_hw: tuple[int, int], threads: int = 2, runs: int = 30) -> float:

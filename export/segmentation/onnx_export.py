@@ -12,6 +12,7 @@ from __future__ import annotations
 import datetime as dt
 import logging
 import subprocess
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -111,9 +112,11 @@ def to_onnx(model: torch.nn.Module, path: Path, input_hw: tuple[int, int], opset
     dims = {0: torch.export.Dim("batch", min=1, max=64), 2: torch.export.Dim("height", min=32, max=4096),
             3: torch.export.Dim("width", min=32, max=4096)}
     try:
-        torch.onnx.export(wrapped, (example,), str(path), input_names=["images"], output_names=["out"],
-                          opset_version=opset, dynamo=True, external_data=False,
-                          dynamic_shapes={"images": dims}, verbose=False)
+        with warnings.catch_warnings():  # the exporter's own deprecation chatter is not ours to fix
+            warnings.simplefilter("ignore")
+            torch.onnx.export(wrapped, (example,), str(path), input_names=["images"], output_names=["out"],
+                              opset_version=opset, dynamo=True, external_data=False,
+                              dynamic_shapes={"images": dims}, verbose=False)
     except Exception as err:  # exporter errors come in many types
         raise ModelError(f"{path}: ONNX export failed ({type(err).__name__}: {str(err).splitlines()[0]})") from err
     onnx.checker.check_model(str(path))
@@ -135,6 +138,22 @@ def check_parity(model: torch.nn.Module, onnx_path: Path, images: list[np.ndarra
     return Parity(len(images), max(diffs), min(ious), float(np.mean(ious)))
 
 
+def parity_gate(model: torch.nn.Module, candidate: Path, out: Path, images: list[np.ndarray], prep: Preprocessing,
+                max_abs: float = 1e-3, min_iou: float = 0.999) -> Parity:
+    """Move ``candidate`` to ``out`` only if torch and ONNX Runtime agree; else delete it and raise."""
+    try:
+        parity = check_parity(model, candidate, images, prep)
+        log.info("parity on %d images: max |diff| %.2e, mask IoU min %.5f", parity.images, parity.max_abs_diff,
+                 parity.min_mask_iou)
+        if not parity.ok(max_abs, min_iou):
+            raise ModelError(f"{out}: parity check failed: max |logit diff| {parity.max_abs_diff:.3g} (limit "
+                             f"{max_abs}), mask IoU min {parity.min_mask_iou:.5f} (limit {min_iou})")
+        Path(candidate).replace(out)
+    finally:
+        Path(candidate).unlink(missing_ok=True)
+    return parity
+
+
 def export_model(model: torch.nn.Module, info: dict, out: Path, images: list[np.ndarray], training_data: str,
                  max_abs: float = 1e-3, min_iou: float = 0.999) -> tuple[ModelContract, Parity]:
     """Export, write the contract, check parity; only then move the file to ``out``."""
@@ -148,13 +167,7 @@ def export_model(model: torch.nn.Module, info: dict, out: Path, images: list[np.
     try:
         to_onnx(model, tmp, hw)
         write_metadata(tmp, contract, doc=f"barkscan trunk segmentation: {contract.architecture}")
-        parity = check_parity(model, tmp, images, Preprocessing.from_contract(contract))
-        log.info("parity on %d images: max |diff| %.2e, mask IoU min %.5f", parity.images, parity.max_abs_diff,
-                 parity.min_mask_iou)
-        if not parity.ok(max_abs, min_iou):
-            raise ModelError(f"{out}: parity check failed: max |logit diff| {parity.max_abs_diff:.3g} (limit "
-                             f"{max_abs}), mask IoU min {parity.min_mask_iou:.5f} (limit {min_iou})")
-        tmp.replace(out)
+        parity = parity_gate(model, tmp, out, images, Preprocessing.from_contract(contract), max_abs, min_iou)
     finally:
         tmp.unlink(missing_ok=True)
     return contract, parity

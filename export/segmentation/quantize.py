@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import tempfile
+import warnings
 from dataclasses import replace
 from pathlib import Path
 
@@ -40,9 +41,11 @@ def quantize_int8(fp32_path: Path, out_path: Path, images: list[np.ndarray], con
     with tempfile.TemporaryDirectory() as tmp:
         pre = Path(tmp) / "pre.onnx"
         try:
-            quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
-            quantize_static(str(pre), str(out_path), _Reader(images, prep), quant_format=QuantFormat.QDQ,
-                            activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8, per_channel=True)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")  # the quantizer's deprecation chatter
+                quant_pre_process(str(fp32_path), str(pre), skip_symbolic_shape=True)
+                quantize_static(str(pre), str(out_path), _Reader(images, prep), quant_format=QuantFormat.QDQ,
+                                activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8, per_channel=True)
         except Exception as err:  # the quantizer raises assorted errors
             raise ModelError(f"{out_path}: int8 quantization failed ({type(err).__name__}: {err})") from err
     q = replace(contract, extra={**contract.extra, "quantization": f"int8 static QDQ, per-channel weights, "

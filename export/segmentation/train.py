@@ -26,7 +26,7 @@ from runtime.errors import InputError, ModelError
 from runtime.segmentation import Preprocessing, preprocess
 
 from .augment import AugmentConfig, augment
-from .coco import load_coco, split_samples
+from .coco import load_datasets, split_samples
 from .data import CachedImages, cache_hw_for, load_cached
 from .models import build_model, load_weights
 
@@ -39,7 +39,7 @@ CHECKPOINT_FORMAT = "barkscan-segmentation-1"
 
 @dataclass(frozen=True)
 class TrainConfig:
-    data: Path
+    data: Path | tuple[Path, ...]  # one COCO dataset, or several trained on as one
     out: Path
     arch: str = "lraspp"
     epochs: int = 30
@@ -54,7 +54,14 @@ class TrainConfig:
     category: str | None = None
     max_steps_per_epoch: int | None = None  # smoke runs
     width_mult: float = 1.0  # lraspp only
+    init: Path | None = None  # start from these weights (fine-tuning), with a fresh schedule
     augment: AugmentConfig = field(default_factory=AugmentConfig)
+
+
+def _data_paths(data) -> str | list[str]:
+    paths = [data] if isinstance(data, (str, Path)) else list(data)
+    out = [str(Path(p).resolve()) for p in paths]
+    return out[0] if len(out) == 1 else out
 
 
 def arch_kwargs(cfg: TrainConfig) -> dict:
@@ -139,7 +146,7 @@ def train(cfg: TrainConfig) -> dict:
             raise ModelError(f"{last}: checkpoint holds a {ckpt.get('arch')!r} model, not {cfg.arch!r}")
         if tuple(ckpt.get("input_hw", ())) != tuple(cfg.input_hw):
             raise ModelError(f"{last}: checkpoint was trained at {ckpt.get('input_hw')}, not {cfg.input_hw}")
-    dataset = load_coco(cfg.data, cfg.category)
+    dataset = load_datasets(cfg.data, cfg.category)
     train_s, val_s, _test_s = split_samples(dataset.samples, cfg.seed)
     if not train_s:
         raise InputError(f"{dataset.json_path}: too few images to split ({len(dataset)})")
@@ -163,6 +170,13 @@ def train(cfg: TrainConfig) -> dict:
     rng = np.random.default_rng(cfg.seed)
     history: list[dict] = []
     start_epoch, best = 0, -1.0
+    if cfg.init is not None and ckpt is None:
+        init = load_checkpoint(cfg.init)
+        if init.get("format") == CHECKPOINT_FORMAT and init.get("arch_kwargs") != arch_kwargs(cfg):
+            raise ModelError(f"{cfg.init}: weights are {init.get('arch')} {init.get('arch_kwargs')}, not "
+                             f"{cfg.arch} {arch_kwargs(cfg)}")
+        load_weights(model, cfg.arch, init.get("model", init), str(cfg.init))
+        log.info("initialised from %s", cfg.init)
     if ckpt is not None:
         load_weights(model, cfg.arch, ckpt["model"], str(last))
         opt.load_state_dict(ckpt["optimizer"])
@@ -178,9 +192,10 @@ def train(cfg: TrainConfig) -> dict:
 
     meta = {"format": CHECKPOINT_FORMAT, "arch": cfg.arch, "arch_kwargs": arch_kwargs(cfg),
             "input_hw": list(cfg.input_hw), "mean": list(IMAGENET_MEAN), "std": list(IMAGENET_STD),
-            "category": dataset.category, "data": str(Path(cfg.data).resolve()), "seed": cfg.seed,
+            "category": dataset.category, "data": _data_paths(cfg.data), "seed": cfg.seed,
             "n_images": {"train": len(train_s), "val": len(val_s), "total": len(dataset)},
-            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()}}
+            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()
+                       if k != "data"}}
     for epoch in range(start_epoch, cfg.epochs):
         model.train()
         t = time.time()
@@ -198,7 +213,7 @@ def train(cfg: TrainConfig) -> dict:
             sched.step()
             losses.append(loss.detach().item())
             if (step + 1) % 25 == 0:
-                log.debug("epoch %d step %d/%d loss %.4f", epoch + 1, step + 1, steps_per_epoch, np.mean(losses))
+                log.info("epoch %d step %d/%d loss %.4f", epoch + 1, step + 1, steps_per_epoch, np.mean(losses))
         ious = evaluate_cached(model, val_c, prep) if len(val_c) else []
         miou = float(np.mean(ious)) if ious else float("nan")
         row = {"epoch": epoch + 1, "loss": float(np.mean(losses)), "val_miou": miou, "seconds": time.time() - t,

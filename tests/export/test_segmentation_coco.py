@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from export.segmentation.augment import AugmentConfig, augment
-from export.segmentation.coco import decode_mask, load_coco, rle_decode, split_samples
+from export.segmentation.coco import decode_mask, load_coco, load_datasets, rle_decode, split_samples
 from runtime.errors import InputError
 
 from seg_fixtures import rle_encode, write_dataset  # noqa: E402  (tests/export is on sys.path)
@@ -100,3 +100,13 @@ def test_augmentation_keeps_image_and_mask_aligned():
     a1, m1 = augment(img, mask, (64, 48), AugmentConfig(), np.random.default_rng(7))
     a2, m2 = augment(img, mask, (64, 48), AugmentConfig(), np.random.default_rng(7))
     assert np.array_equal(a1, a2) and np.array_equal(m1, m2)
+
+
+def test_several_datasets_train_as_one(tmp_path):
+    a = load_coco(write_dataset(tmp_path / "a", n=5))
+    both = load_datasets([tmp_path / "a", write_dataset(tmp_path / "b", n=5, kind="rle")])
+    assert len(both) == 10 and len({s.image_id for s in both.samples}) == 10
+    assert {s.path.parent.parent.name for s in both.samples} == {"a", "b"}
+    assert load_datasets([tmp_path / "a"]).samples == a.samples
+    tr, va, te = split_samples(both.samples, seed=0)
+    assert len(tr) + len(va) + len(te) == 10
