@@ -120,7 +120,7 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
         for k in range(len(ts)):
             rest = ts[:k] + ts[k + 1:]
             try:
-                clf = classifiers(fit(rest), prior)["poisson-gamma"]
+                clf = PoissonGammaClassifier(*fit_gamma(rest), prior)
             except InputError:
                 continue
             t = ts[k]
@@ -134,17 +134,23 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
 
 
 
-def fit(trees: list[dict]) -> dict:
-    def cls(state):
-        return [t for t in trees if t["state"] == state and t["area_m2"] > 0]
-
-    h, i = cls("healthy"), cls("infested")
+def _classes(trees: list[dict]) -> tuple[list[dict], list[dict]]:
+    h = [t for t in trees if t["state"] == "healthy" and t["area_m2"] > 0]
+    i = [t for t in trees if t["state"] == "infested" and t["area_m2"] > 0]
     if not h or not i:
         raise InputError(f"need healthy and infested training trees with bark seen; have {len(h)} healthy, {len(i)} infested")
+    return h, i
+
+
+def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate]:
+    return tuple(GammaRate.fit(np.array([t["holes"] for t in c]), np.array([t["area_m2"] for t in c]))
+                 for c in _classes(trees))  # type: ignore[return-value]
+
+
+def fit(trees: list[dict]) -> dict:
+    h, i = _classes(trees)
     fn = (FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in h])), FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in i])))
-    pg = (GammaRate.fit(np.array([t["holes"] for t in h]), np.array([t["area_m2"] for t in h])),
-          GammaRate.fit(np.array([t["holes"] for t in i]), np.array([t["area_m2"] for t in i])))
-    return fits_to_plain(fn, pg)
+    return fits_to_plain(fn, fit_gamma(trees))
 
 
 def classifiers(fits: dict, prior: float = 0.5):

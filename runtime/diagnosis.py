@@ -135,20 +135,29 @@ class GammaRate:
         n_fit = np.append(n, pseudo_holes)
         a_fit = np.append(a, a.sum())
 
+        lo, hi = math.log(0.05), math.log(max_shape)
+
         def nll(theta):
-            sh, rt = np.exp(theta)
+            sh, rt = math.exp(min(max(theta[0], lo), hi)), math.exp(min(max(theta[1], -25.0), 25.0))
+            lb, lba = np.log(rt), np.log(rt + a_fit)
             ll = (special.gammaln(n_fit + sh) - special.gammaln(sh) - special.gammaln(n_fit + 1)
-                  + sh * (np.log(rt) - np.log(rt + a_fit)) + n_fit * (np.log(a_fit) - np.log(rt + a_fit)))
-            return -float(ll.sum())
+                  + sh * (lb - lba) + n_fit * (np.log(a_fit) - lba))
+            d_sh = special.digamma(n_fit + sh) - special.digamma(sh) + lb - lba
+            d_rt = sh / rt - (sh + n_fit) / (rt + a_fit)
+            inside = lo < theta[0] < hi
+            return -float(ll.sum()), -np.array([sh * d_sh.sum() if inside else 0.0, rt * d_rt.sum()])
 
         mean = max(n_fit.sum() / a_fit.sum(), 1e-6)
+        rates = n_fit / a_fit
+        excess = float(np.var(rates) - mean * np.mean(1.0 / a_fit))  # between-tree variance of the rate
+        sh0 = min(max_shape, max(0.1, mean * mean / excess)) if excess > 0 else max_shape
         best = None
-        for sh0 in (0.5, 2.0, min(10.0, max_shape)):
-            res = optimize.minimize(nll, x0=np.log([sh0, sh0 / mean]), method="L-BFGS-B",
-                                    bounds=[(math.log(0.05), math.log(max_shape)), (math.log(1e-8), math.log(1e8))])
+        for start in (sh0, 1.0):  # BFGS in log parameters; the shape is clipped to [0.05, max_shape]
+            res = optimize.minimize(nll, x0=np.log([start, start / mean]), jac=True, method="BFGS")
             if best is None or res.fun < best.fun:
                 best = res
-        sh, rt = np.exp(best.x)
+        sh = math.exp(min(max(best.x[0], lo), hi))
+        rt = math.exp(min(max(best.x[1], -25.0), 25.0))
         return cls(float(sh), float(rt))
 
 

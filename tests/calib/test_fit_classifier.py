@@ -1,0 +1,72 @@
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from calib.fit_classifier import at_score, auc, choose_min_score, fit, fit_and_evaluate, score, summary, write
+from runtime.diagnosis import ClassifierConfig, load_classifier
+
+
+def _trees(seed: int, n: int = 16):
+    """Synthetic per-tree evidence: healthy trees carry low-score false positives, infested trees
+    add high-score true holes (what the MSER detector does on sunlit bark)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(n):
+        state = "infested" if k % 2 else "healthy"
+        frames = []
+        area = 0.0
+        for _ in range(4):
+            a = float(rng.uniform(0.2, 0.6))
+            area += a
+            fp = rng.uniform(0.3, 0.5, rng.poisson(15 * a))
+            tp = rng.uniform(0.35, 0.7, rng.poisson(rng.gamma(3, 20) * a)) if state == "infested" else np.zeros(0)
+            frames.append(np.concatenate([fp, tp]))
+        out.append({"campaign": f"c{seed}", "tree_id": f"t{k:02d}", "state": state, "lighting": "direct_sun" if k % 3 else "overcast",
+                    "density_per_m2": 0.0, "images": 4, "frames": 4, "area_m2": area, "_scores": frames})
+    return out
+
+
+def test_auc_and_brier():
+    assert auc(np.array([0.9, 0.8, 0.1]), np.array([1, 1, 0])) == 1.0
+    assert auc(np.array([0.5, 0.5]), np.array([1, 0])) == 0.5
+    assert auc(np.array([0.5]), np.array([1])) is None
+    s = score(np.array([1.0, 0.0, 0.5]), np.array([1.0, 0.0, 1.0]), ["infested", "healthy", "unknown"],
+              ["infested", "healthy", "infested"])
+    assert s["brier"] == pytest.approx(0.25 / 3, abs=1e-5) and s["wrong"] == 0 and s["unknown"] == 1
+
+
+def test_score_cut_is_chosen_where_false_positives_end():
+    train = _trees(1, 24)
+    cut, losses = choose_min_score(train)
+    assert cut >= 0.45 and losses[cut] < losses[0.0]
+    counted = at_score(train, 0.5)
+    assert all(t["holes"] == 0 for t in counted if t["state"] == "healthy")
+
+
+def test_fit_evaluate_write_and_load(tmp_path):
+    fits, ev, train, test, _ = fit_and_evaluate(_trees(1, 24), _trees(2, 16), ClassifierConfig())
+    pg, fn = ev["poisson-gamma"]["all"], ev["folded-normal"]["all"]
+    assert pg["auc"] > 0.9 and pg["brier"] < 0.1 and pg["wrong"] == 0
+    assert {"auc", "brier", "log_loss", "reliability"} <= set(fn)
+    assert "poisson-gamma" in summary(ev)
+    out = tmp_path / "classifier.yaml"
+    files = write(out, "mser", fits, train, ev, {"test": True})
+    write(out, "yolov7", fits, train, None, {"test": True})  # a second detector keeps the first
+    data = yaml.safe_load(out.read_text())
+    assert set(data["detectors"]) == {"mser", "yolov7"}
+    assert data["detectors"]["mser"]["min_hole_score"] == fits["min_hole_score"]
+    for f in files[1:]:
+        img = cv2.imread(str(f))
+        assert img is not None and img.shape[2] == 3 and img.std() > 5
+    clf = load_classifier(ClassifierConfig(calibration=out), "mser")
+    assert clf.min_hole_score == fits["min_hole_score"]
+
+
+def test_fit_needs_both_classes():
+    from runtime.errors import InputError
+
+    with pytest.raises(InputError, match="need healthy and infested"):
+        fit([t for t in at_score(_trees(3), 0.0) if t["state"] == "healthy"])
