@@ -40,6 +40,7 @@ class SimSourceConfig:
     frame_rate_hz: float = field(default=8.0, metadata={"min": 0.5, "max": 60.0})
     lighting: Literal["overcast", "direct_sun", "dappled", "underexposed", "overexposed"] = "overcast"
     infested_density_per_m2: float = field(default=800.0, metadata={"min": 1.0})  # clear cases: the loop is tested
+    clean_healthy_bark: bool = True
     segmenter: Literal["model", "truth"] = "model"
 
 
@@ -69,8 +70,14 @@ class SimSource:
         if k not in self._trees:
             state = "infested" if k in self.world.infested() else "healthy"
             tree = sample_tree(np.random.default_rng([self.cfg.seed, k]), str(k), state)
-            if state == "infested":  # a clear case: the loop is under test here, not the detector
+            # clear cases: the onboard loop is under test here, not the detector's limits
+            if state == "infested":
                 tree = dataclasses.replace(tree, density_per_m2=self.cfg.infested_density_per_m2)
+            elif self.cfg.clean_healthy_bark:  # few hole-like distractors (resin, lichen dots, cracks)
+                tree = dataclasses.replace(tree, resin_per_m2=min(tree.resin_per_m2, 3.0),
+                                           lichen_dots_per_m2=min(tree.lichen_dots_per_m2, 15.0),
+                                           crack_marks_per_m2=min(tree.crack_marks_per_m2, 10.0),
+                                           knots_per_m2=min(tree.knots_per_m2, 1.0))
             self._trees[k] = tree
         return self._trees[k]
 
