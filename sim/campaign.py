@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import logging
 import math
@@ -116,12 +117,17 @@ def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: 
         rows, frame_lights = [], []
         clock += float(rng.uniform(8.0, 20.0))
         bearing = float(rng.uniform(-math.pi, math.pi))  # from the tree towards the drone
+        scan_height = float(rng.uniform(1.0, 2.8))  # the drone circles the trunk at about this height
         for f_idx in range(frames):
             light = lights[t_idx]
             # auto exposure sometimes misses (never on a tree's first frame: its light is its own)
             if f_idx > 0 and light in ("overcast", "direct_sun", "dappled") and rng.random() < 0.1:
                 light = str(rng.choice(["underexposed", "overexposed"]))
             frame = sample_frame(rng, tree, light)
+            # facing the bark at bearing b: consecutive frames overlap and see the same holes
+            b = bearing + 0.15 * f_idx
+            frame = dataclasses.replace(frame, azimuth_rad=math.remainder(b, 2 * math.pi),
+                                        height_m=scan_height + float(rng.normal(0.0, 0.08)))
             sim = render_frame(tree, frame, SimCamera(), scale=scale)
             name = f"frame_{f_idx:03d}.png"
             if pixel_format == "BayerRG8":
@@ -132,7 +138,6 @@ def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: 
             write_png(tdir_truth / f"frame_{f_idx:03d}_mask.png", sim.trunk_mask.astype(np.uint8) * 255, rgb=False)
             frame_lights.append(frame.lighting)
             # drone pose: facing the trunk from distance + radius, at the frame's height
-            b = bearing + 0.15 * f_idx
             rng_c = frame.distance_m + tree.diameter_m / 2
             north = tree_n + rng_c * math.cos(b)
             east = tree_e + rng_c * math.sin(b)

@@ -1,6 +1,7 @@
 """Small things on the bark: beetle entrance holes and the distractors that look like them.
 
-Marks are placed on the cylinder surface in metres (arc ``s`` = R*theta, axial ``h``), projected
+Marks belong to the tree: placed once on its whole surface (azimuth, height above ground) from
+its seed, so frames that look at the same bark see the same holes. Per frame they are projected
 with the pinhole model (so size in pixels follows distance and fx, and holes near the trunk's
 sides are foreshortened into ellipses), then stamped into the full-resolution albedo, height
 and hue maps before shading. Holes: 2-3 mm across, clustered (Thomas process).
@@ -10,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -44,70 +46,71 @@ class Marks:
         return Marks(**{k: getattr(self, k)[keep] for k in self.__dataclass_fields__})
 
 
-def _cluster_positions(rng: np.random.Generator, density: float, per_cluster: float, spread: float,
-                       s_range: tuple[float, float], h_range: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
-    """Thomas cluster process with mean intensity ``density`` per m2 over the window (+ 20 % scattered)."""
-    s0, s1 = s_range
-    h0, h1 = h_range
-    m = 3.0 * spread
-    area_ext = (s1 - s0 + 2 * m) * (h1 - h0 + 2 * m)
-    n_clusters = rng.poisson(0.8 * density / per_cluster * area_ext)
-    cs = rng.uniform(s0 - m, s1 + m, n_clusters)
-    ch = rng.uniform(h0 - m, h1 + m, n_clusters)
-    kids = rng.poisson(per_cluster, n_clusters)
-    s = np.repeat(cs, kids) + rng.normal(0.0, spread, kids.sum())
-    h = np.repeat(ch, kids) + rng.normal(0.0, spread * 1.3, kids.sum())  # galleries run along the trunk
-    n_scatter = rng.poisson(0.2 * density * (s1 - s0) * (h1 - h0))
-    s = np.concatenate([s, rng.uniform(s0, s1, n_scatter)])
-    h = np.concatenate([h, rng.uniform(h0, h1, n_scatter)])
-    keep = (s >= s0) & (s <= s1) & (h >= h0) & (h <= h1)
-    return s[keep], h[keep]
+BAND_M = 1.0  # marks are generated per 1 m band of trunk height, on the whole circumference
 
 
-def _uniform_positions(rng, per_m2, s_range, h_range):
-    area = (s_range[1] - s_range[0]) * (h_range[1] - h_range[0])
-    n = rng.poisson(per_m2 * area)
-    return rng.uniform(*s_range, n), rng.uniform(*h_range, n)
+@lru_cache(maxsize=96)
+def _band_marks(tree: TreeSpec, band: int) -> tuple[np.ndarray, ...]:
+    """Every mark of ``tree`` whose cluster (or itself) lies between heights band and band+1 m:
+    (kind, azimuth_rad, up_m, size_m, aspect, seed), fixed by the tree's seed. Frames of the same
+    tree that look at the same bark see the same holes."""
+    rng = np.random.default_rng([tree.seed, 21, band + 10_000])
+    radius = tree.diameter_m / 2
+    circ = 2 * math.pi * radius
+    u0, u1 = band * BAND_M, (band + 1) * BAND_M
+    area = circ * BAND_M
+    kinds, ss, us, sizes, aspects = [], [], [], [], []
 
-
-def place_marks(rng: np.random.Generator, tree: TreeSpec, trunk: Trunk, camera: SimCamera,
-                h_range: tuple[float, float]) -> Marks:
-    """All marks on the camera-facing half of the trunk between axial positions ``h_range``."""
-    radius = trunk.radius_m
-    s_range = (-0.5 * math.pi * radius, 0.5 * math.pi * radius)
-    kinds, ss, hs, sizes, aspects = [], [], [], [], []
-
-    def add(kind, s, h, size, aspect):
+    def add(kind, s, u, size, aspect):
         kinds.append(np.full(len(s), kind, dtype=object))
-        ss.append(s)
-        hs.append(h)
+        ss.append(np.mod(s, circ))
+        us.append(u)
         sizes.append(np.broadcast_to(size, len(s)).astype(float))
         aspects.append(np.broadcast_to(aspect, len(s)).astype(float))
 
-    if tree.density_per_m2 > 0:
-        s, h = _cluster_positions(rng, tree.density_per_m2, tree.holes_per_cluster, tree.cluster_spread_m,
-                                  s_range, h_range)
-        add("hole", s, h, 0.5 * rng.uniform(*HOLE_DIAMETER_M, len(s)), rng.uniform(0.85, 1.15, len(s)))
-    s, h = _uniform_positions(rng, tree.knots_per_m2, s_range, h_range)
-    add("knot", s, h, rng.uniform(0.003, 0.014, len(s)), rng.uniform(1.0, 1.8, len(s)))
-    s, h = _uniform_positions(rng, tree.resin_per_m2, s_range, h_range)
-    add("resin", s, h, rng.uniform(0.0008, 0.0028, len(s)), rng.uniform(0.7, 1.3, len(s)))
-    s, h = _uniform_positions(rng, tree.lichen_dots_per_m2, s_range, h_range)
-    add("lichen_dot", s, h, rng.uniform(0.0006, 0.002, len(s)), rng.uniform(0.6, 1.6, len(s)))
-    s, h = _uniform_positions(rng, tree.crack_marks_per_m2, s_range, h_range)
-    add("crack", s, h, rng.uniform(0.003, 0.013, len(s)), rng.uniform(0.06, 0.2, len(s)))
+    if tree.density_per_m2 > 0:  # Thomas cluster process (80 %) plus scattered holes (20 %)
+        spread, per = tree.cluster_spread_m, tree.holes_per_cluster
+        n_clusters = rng.poisson(0.8 * tree.density_per_m2 / per * area)
+        cs, cu = rng.uniform(0, circ, n_clusters), rng.uniform(u0, u1, n_clusters)
+        kids = rng.poisson(per, n_clusters)
+        s = np.repeat(cs, kids) + rng.normal(0.0, spread, kids.sum())
+        u = np.repeat(cu, kids) + rng.normal(0.0, spread * 1.3, kids.sum())  # galleries run along the trunk
+        n_scatter = rng.poisson(0.2 * tree.density_per_m2 * area)
+        s = np.concatenate([s, rng.uniform(0, circ, n_scatter)])
+        u = np.concatenate([u, rng.uniform(u0, u1, n_scatter)])
+        add("hole", s, u, 0.5 * rng.uniform(*HOLE_DIAMETER_M, len(s)), rng.uniform(0.85, 1.15, len(s)))
+    for kind, per_m2, size, aspect in (
+        ("knot", tree.knots_per_m2, (0.003, 0.014), (1.0, 1.8)),
+        ("resin", tree.resin_per_m2, (0.0008, 0.0028), (0.7, 1.3)),
+        ("lichen_dot", tree.lichen_dots_per_m2, (0.0006, 0.002), (0.6, 1.6)),
+        ("crack", tree.crack_marks_per_m2, (0.003, 0.013), (0.06, 0.2)),
+    ):
+        n = rng.poisson(per_m2 * area)
+        add(kind, rng.uniform(0, circ, n), rng.uniform(u0, u1, n), rng.uniform(*size, n), rng.uniform(*aspect, n))
+    out = (np.concatenate(kinds), np.concatenate(ss) / radius, np.concatenate(us), np.concatenate(sizes),
+           np.concatenate(aspects), rng.integers(0, 2**31 - 1, sum(len(k) for k in kinds)))
+    for a in out:
+        a.setflags(write=False)
+    return out
 
-    kind = np.concatenate(kinds) if kinds else np.zeros(0, object)
-    s = np.concatenate(ss)
-    h = np.concatenate(hs)
-    size = np.concatenate(sizes)
-    aspect = np.concatenate(aspects)
-    theta = s / radius
+
+def place_marks(tree: TreeSpec, trunk: Trunk, camera: SimCamera, height_m: float, azimuth_rad: float,
+                h_range: tuple[float, float]) -> Marks:
+    """The tree's marks on the camera-facing half of the trunk between axial positions ``h_range``
+    (h down the trunk from the optical axis, which meets it ``height_m`` above ground)."""
+    up_lo, up_hi = height_m - h_range[1], height_m - h_range[0]
+    bands = range(math.floor(up_lo / BAND_M) - 1, math.floor(up_hi / BAND_M) + 2)
+    parts = [_band_marks(tree, b) for b in bands]
+    kind, az, up, size, aspect, seed = (np.concatenate([p[k] for p in parts]) for k in range(6))
+    theta = np.mod(az - azimuth_rad + math.pi, 2 * math.pi) - math.pi
+    keep = (up >= up_lo) & (up <= up_hi) & (np.abs(theta) <= 0.5 * math.pi)
+    kind, theta, size, aspect, seed = kind[keep], theta[keep], size[keep], aspect[keep], seed[keep]
+    h = height_m - up[keep]
     pts = trunk.surface_point(theta, h)
     x, y, z = project(camera, pts)
     n = trunk.normal(theta)
     view = -pts / np.linalg.norm(pts, axis=-1, keepdims=True)
-    cos_view = np.einsum("ij,ij->i", n, view) if len(s) else np.zeros(0)
+    cos_view = np.einsum("ij,ij->i", n, view) if len(theta) else np.zeros(0)
     # image direction of the circumferential tangent
     eps = 1e-3
     x2, y2, _ = project(camera, pts + eps * trunk.tangent(theta))
@@ -115,7 +118,7 @@ def place_marks(rng: np.random.Generator, tree: TreeSpec, trunk: Trunk, camera: 
     r_px = size * camera.fx_px / np.maximum(z, 1e-6)
     marks = Marks(
         kind=kind, x=x, y=y, size_m=size, aspect=aspect, r_px=r_px, squash=np.clip(cos_view, 0.0, 1.0), phi=phi,
-        seed=rng.integers(0, 2**31 - 1, len(s)), cos_view=cos_view,
+        seed=seed, cos_view=cos_view,
     )
     margin = 4.0 * np.maximum(r_px, 1.0) * np.maximum(aspect, 1.0)
     inside = (x > -margin) & (y > -margin) & (x < camera.width_px + margin) & (y < camera.height_px + margin)

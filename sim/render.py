@@ -177,7 +177,7 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera
     # ---- full-res bark detail, with the holes and distractors stamped in
     tex, grain = _bark_texture(tree, frame, cam, maps, size)
     bark_rgb = (1.0 - tree.bark_tone) * _GREY_BARK + tree.bark_tone * _RED_BARK
-    marks = place_marks(_rng(tree, frame, 2), tree, trunk, cam, _visible_h_range(tree, frame, cam))
+    marks = place_marks(tree, trunk, cam, frame.height_m, frame.azimuth_rad, _visible_h_range(tree, frame, cam))
     hidden: dict[int, bool] = {}
     stamp_marks(marks, tex, bark_rgb, TILE_ALBEDO_SCALE, tree, hidden)
     albedo_u8 = np.empty((H // 2, 2, W // 2, 2), np.uint8)  # the tile channel each photosite sees

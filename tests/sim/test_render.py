@@ -126,3 +126,30 @@ def test_any_seed_gives_holes_inside_image_and_mask(seed, lighting):
     assert ((xi >= 0) & (yi >= 0) & (xi < w) & (yi < h)).all()
     assert f.trunk_mask[yi, xi].all()
     assert (f.holes[:, 2] > 0).all()
+
+
+def test_frames_of_a_tree_share_its_holes():
+    rng = np.random.default_rng(12)
+    tree = sample_tree(rng, "same", "infested")
+    tree = type(tree)(**{**tree.__dict__, "density_per_m2": 200.0})
+    frame = sample_frame(rng, tree, "overcast")
+    a = render_frame(tree, frame, scale=0.25)
+    # another exposure of the same pose (other light, other noise): the very same holes
+    b = render_frame(tree, type(frame)(**{**frame.__dict__, "seed": frame.seed + 1, "lighting": "dappled"}), scale=0.25)
+    assert len(a.holes) > 0 and np.array_equal(a.holes, b.holes)
+    # turning the trunk a little moves the holes sideways: most are seen again
+    c = render_frame(tree, type(frame)(**{**frame.__dict__, "azimuth_rad": frame.azimuth_rad + 0.05}), scale=0.25)
+    assert abs(len(c.holes) - len(a.holes)) <= max(3, 0.2 * len(a.holes))
+
+
+def test_hole_density_on_the_bark_matches_the_tree():
+    from sim.marks import BAND_M, _band_marks
+
+    rng = np.random.default_rng(13)
+    tree = sample_tree(rng, "dense", "infested")
+    tree = type(tree)(**{**tree.__dict__, "density_per_m2": 150.0, "cluster_spread_m": 0.05})
+    counts = [int((_band_marks(tree, b)[0] == "hole").sum()) for b in range(40)]
+    area = np.pi * tree.diameter_m * BAND_M
+    assert np.mean(counts) / area == pytest.approx(150.0, rel=0.2)
+    healthy = type(tree)(**{**tree.__dict__, "state": "healthy", "density_per_m2": 0.0})
+    assert not (_band_marks(healthy, 0)[0] == "hole").any()
