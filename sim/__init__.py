@@ -16,8 +16,11 @@ with shadow bands and relief shadows, dappled canopy light, under- and over-expo
 out-of-focus forest with sky gaps; vignetting, per-channel defocus, shot/read noise,
 gamma and 8-bit quantisation.
 
-Not modelled (yet): the same holes across a tree's frames (each frame draws its own from the
-tree's density and cluster parameters); branches, twigs or needles in front of the trunk;
+Holes and distractors belong to the tree (the same bark shows the same holes in every frame)
+and so does the scale pattern; lichen, moss and colour patches are drawn per frame.
+
+Not modelled (yet): lichen/moss/colour patches that stay put between frames; LiDAR noise (the
+sidecar distance is exact); branches, twigs or needles in front of the trunk;
 motion blur; lens distortion and chromatic aberration; specular gloss beyond resin glints;
 rain, wet bark, snow; trunk taper, bends and buttresses; the trunk's own cast shadow on the
 ground scene; resin flow from attacked holes; Bayer crosstalk and hot pixels. At scales < 1
