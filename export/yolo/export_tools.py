@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from .dataset import load_data_yaml, load_split
+from .holesize import trained_hole_px
 from .onnx_export import export_onnx, quantize_int8
 from .train import load_checkpoint, model_from_checkpoint
 
@@ -34,7 +35,12 @@ def export_checkpoint(weights: Path, out: Path, layout: str, hw: tuple[int, int]
     ckpt = load_checkpoint(weights)
     model = model_from_checkpoint(ckpt)
     data = training_data or f"{ckpt.get('data', '')} ({len(ckpt.get('history', []))} epochs)"
-    written = {"fp32": export_onnx(model, out, layout, hw, batch=batch, hole_px=ckpt.get("hole_px"),
+    hole_px = ckpt.get("hole_px")
+    data_yaml = ckpt.get("settings", {}).get("data")
+    if data_yaml and Path(data_yaml).exists():
+        hole_px, how = trained_hole_px(load_data_yaml(data_yaml))
+        log.info("trained hole size %.2f px (%s)", hole_px, how)
+    written = {"fp32": export_onnx(model, out, layout, hw, batch=batch, hole_px=hole_px,
                                    training_data=data, max_wh=max_wh, conf=conf, iou=iou, max_det=max_det,
                                    metadata=metadata)}
     if int8 is not None:

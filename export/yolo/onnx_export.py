@@ -138,9 +138,11 @@ def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.n
     quant_pre_process(str(src), str(pre), skip_symbolic_shape=True)
     m = onnx.load(str(pre))
     meta = {p.key: p.value for p in onnx.load(str(src)).metadata_props}
-    # keep the three 1x1 detection convs float: their outputs are logits with a wide range
-    head = [n.name for n in m.graph.node if n.op_type == "Conv" and any(
-        o for o in n.output if any(c.op_type in ("Mul", "Add") and o in c.input for c in m.graph.node))]
+    # keep the three 1x1 detection convs float (their outputs are the box/objectness logits)
+    head_channels = 3 * (5 + len(json.loads(meta.get("barkscan.class_names", '["hole"]'))))
+    weights = {t.name: tuple(t.dims) for t in m.graph.initializer}
+    head = [n.name for n in m.graph.node if n.op_type == "Conv" and len(n.input) > 1
+            and weights.get(n.input[1], (0, 0, 0, 0))[0] == head_channels and weights[n.input[1]][2:] == (1, 1)]
     quantize_static(str(pre), str(dst), _TileReader(m.graph.input[0].name, calibration_tiles),
                     quant_format=QuantFormat.QDQ, per_channel=True, activation_type=QuantType.QUInt8,
                     weight_type=QuantType.QInt8, op_types_to_quantize=["Conv", "MaxPool", "Concat", "LeakyRelu"],

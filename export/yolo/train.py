@@ -148,13 +148,14 @@ def train(s: TrainSettings, resume: str | None = None) -> dict:
              anchor_fitness(wh, anchors_px))
     opt = torch.optim.SGD(param_groups(model, s.weight_decay), lr=s.lr0, momentum=s.momentum, nesterov=True)
     ema = Ema(model)
-    start_epoch, best, history = 0, -1.0, []
+    start_epoch, best, history, elapsed0 = 0, -1.0, [], 0.0
     if ckpt:
         model.load_state_dict(ckpt["model"])
         ema = Ema(model, updates=ckpt["ema_updates"])
         ema.model.load_state_dict(ckpt["ema"])
         opt.load_state_dict(ckpt["optimizer"])
         start_epoch, best, history = ckpt["epoch"] + 1, ckpt["best_map50"], ckpt["history"]
+        elapsed0 = ckpt.get("elapsed_s", 0.0)
         log.info("resuming from %s at epoch %d", resume, start_epoch + 1)
     loss_fn = YoloLoss(model, s.image_px)
     ipe = s.iters_per_epoch or max(1, math.ceil(len(train_imgs) / s.batch))
@@ -167,7 +168,10 @@ def train(s: TrainSettings, resume: str | None = None) -> dict:
         for it in range(ipe):
             step = epoch * ipe + it
             warm = min(1.0, (step + 1) / max(s.warmup_iters, 1))
-            lr = s.lr0 * warm * (((1 - math.cos(step * math.pi / total)) / 2) * (s.lrf - 1) + 1)
+            progress = step / total  # with a time budget the cosine follows the clock instead, if faster
+            if s.max_minutes:
+                progress = max(progress, min(1.0, (elapsed0 + time.time() - t_start) / 60 / s.max_minutes))
+            lr = s.lr0 * warm * (((1 - math.cos(progress * math.pi)) / 2) * (s.lrf - 1) + 1)
             for g in opt.param_groups:
                 g["lr"] = lr
             imgs, targets = view.batch(s.batch)
@@ -184,7 +188,7 @@ def train(s: TrainSettings, resume: str | None = None) -> dict:
                 left = ((s.epochs - epoch - 1) * ipe + ipe - it - 1) * spi
                 log.info("epoch %d/%d iter %d/%d loss box %.4f obj %.4f cls %.4f lr %.5f  %.2f s/iter, ETA %.1f min",
                          epoch + 1, s.epochs, it + 1, ipe, *mean, lr, spi, left / 60)
-            if s.max_minutes and (time.time() - t_start) / 60 >= s.max_minutes:
+            if s.max_minutes and (elapsed0 + time.time() - t_start) / 60 >= s.max_minutes:
                 stopped_early = True
                 break
         ev = evaluate(ema.model, val_imgs, val_labs)
@@ -199,7 +203,7 @@ def train(s: TrainSettings, resume: str | None = None) -> dict:
         state = {"model_kwargs": model_kwargs, "model": model.state_dict(), "ema": ema.model.state_dict(),
                  "ema_updates": ema.updates, "optimizer": opt.state_dict(), "epoch": epoch,
                  "best_map50": max(best, res.ap50), "history": history, "hole_px": hole_px,
-                 "settings": asdict(s), "data": str(spec.root)}
+                 "settings": asdict(s), "data": str(spec.root), "elapsed_s": elapsed0 + time.time() - t_start}
         _save(out / "last.pt", state)
         if res.ap50 > best:
             best = res.ap50

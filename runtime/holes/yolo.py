@@ -16,6 +16,7 @@ Score: raw/grid as detect.py (one class: obj; else obj x best cls); end2end: the
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import time
@@ -46,15 +47,21 @@ class YoloConfig:
     threads: int = field(default=2, metadata={"min": 1, "max": 16})
     conf_threshold: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
     iou_threshold: float = field(default=0.45, metadata={"min": 0.0, "max": 1.0})
-    # hole diameter expected in the frame when the caller gives no hole radius (5-15 px at 5 MP)
-    expected_hole_px: float = field(default=10.0, metadata={"min": 1.0, "max": 500.0})
-    # hole diameter the model was trained at, for files without barkscan metadata
-    model_hole_px: float = field(default=10.0, metadata={"min": 1.0, "max": 500.0})
+    # Scale: frames are resized by trained / expected hole diameter, so holes get the size the model
+    # was trained at. expected = 2 x the caller's hole radius (physics: 0.5 * 2.5 mm * fx / distance),
+    # else this value; trained = the file's barkscan.extra.hole_px, else model_hole_px. 0 = unknown:
+    # run at native resolution (scale 1).
+    expected_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
+    model_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
     min_scale: float = field(default=0.25, metadata={"min": 0.01, "max": 16.0})
     max_scale: float = field(default=4.0, metadata={"min": 0.01, "max": 16.0})
     tile_px: int = field(default=320, metadata={"min": 32, "max": 4096})  # input size of dynamic-shape files
     overlap_px: int = field(default=32, metadata={"min": 0, "max": 1024})  # in model-input px, >= hole size
     batch: int = field(default=4, metadata={"min": 1, "max": 64})  # tiles per run where the batch is dynamic
+    # fusion (holes.detector: fusion): YOLOv7 candidates down to fusion_low are kept when confident
+    # (>= conf_threshold) or confirmed by an MSER hole within max(radius, fusion_confirm_px)
+    fusion_low: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})
+    fusion_confirm_px: float = field(default=3.0, metadata={"min": 0.0, "max": 100.0})
 
     def __post_init__(self) -> None:
         if self.tile_px % 32:
@@ -212,7 +219,7 @@ class YoloHoleDetector:
         _refuse_trt(path)
         self.model = open_session(path, config.threads)
         self.layout = recognise_layout(self.model, config)
-        log.info("%s: %s layout, input %s, batch %s, trained hole size %.1f px", path, self.layout.kind,
+        log.info("%s: %s layout, input %s, batch %s, trained hole size %.1f px (0 = unknown)", path, self.layout.kind,
                  self.layout.input_hw, self.layout.batch or "dynamic", self.layout.hole_px)
 
     def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
@@ -222,7 +229,7 @@ class YoloHoleDetector:
         """Scale and tiles for one frame (pure)."""
         cfg, lay = self.config, self.layout
         expected = 2.0 * hole_radius_px if hole_radius_px else cfg.expected_hole_px
-        scale = hole_scale(expected, lay.hole_px, cfg.min_scale, cfg.max_scale)
+        scale = hole_scale(expected, lay.hole_px, cfg.min_scale, cfg.max_scale) if expected > 0 and lay.hole_px > 0 else 1.0
         tile = source_tile_px(min(lay.input_hw), scale)
         overlap = min(int(np.ceil(cfg.overlap_px / scale)), tile - 1)
         # widen the box by half the overlap so that a hole centred on the trunk's edge is seen whole
@@ -324,3 +331,36 @@ class YoloHoleDetector:
         order = np.argsort(-score[inside], kind="stable")
         return Holes(np.column_stack((cx, cy))[inside][order].astype(np.float32),
                      radius[inside][order].astype(np.float32), score[inside][order], self.source)
+
+
+class FusionHoleDetector:
+    """Thesis future work (ch. 6.1): YOLOv7 candidates confirmed by the MSER blob filters.
+
+    YOLOv7 runs down to ``fusion_low``; a candidate at or above ``conf_threshold`` is kept as is, a
+    weaker one only when the MSER detector (CLAHE, circularity and intensity filters) found a hole
+    within ``max(radius, fusion_confirm_px)`` of it; confirmed scores are fused as a noisy-OR.
+    """
+
+    source = "fusion"
+
+    def __init__(self, config: YoloConfig, mser) -> None:
+        self.config = config
+        self.yolo = YoloHoleDetector(dataclasses.replace(config, conf_threshold=min(config.fusion_low,
+                                                                                     config.conf_threshold)))
+        self.mser = mser
+
+    def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
+        cand = self.yolo(rgb, trunk, hole_radius_px)
+        if not len(cand):
+            return Holes.empty(self.source)
+        blobs = self.mser(rgb, trunk, hole_radius_px)
+        score = cand.score.copy()
+        keep = score >= self.config.conf_threshold
+        if len(blobs):
+            d = np.linalg.norm(cand.xy_px[:, None, :] - blobs.xy_px[None, :, :], axis=2)
+            near = d <= np.maximum(cand.radius_px, self.config.fusion_confirm_px)[:, None]
+            confirmed = near.any(1)
+            best = np.where(near, blobs.score[None, :], 0.0).max(1)
+            score = np.where(confirmed, 1 - (1 - score) * (1 - best), score).astype(np.float32)
+            keep |= confirmed
+        return Holes(cand.xy_px[keep], cand.radius_px[keep], score[keep], self.source)

@@ -184,3 +184,35 @@ def test_an_empty_trunk_gives_no_holes(squares_model):
 def test_config_rejects_inconsistent_values(bad, key):
     with pytest.raises(ValueError, match=key):
         YoloConfig(**bad)
+
+
+class _Blobs:
+    """Stands in for the MSER detector: returns fixed holes (the fusion rule is what is tested)."""
+
+    def __init__(self, circles):
+        self.circles = np.asarray(circles, np.float32).reshape(-1, 3)
+
+    def __call__(self, rgb, trunk, hole_radius_px=None):
+        from runtime.records import Holes
+
+        return Holes.from_circles(self.circles, "mser", score=np.full(len(self.circles), 0.5, np.float32))
+
+
+def test_fusion_keeps_confident_yolo_holes_and_weak_ones_only_when_mser_confirms(squares_model):
+    from runtime.holes.yolo import FusionHoleDetector
+
+    h, w = 120, 160
+    img = _frame(h, w, [(20, 20)])  # a 10 px square: score 1.0
+    img[70:78, 100:108] = 30  # an 8 px square: score 64/81, a weak candidate
+    img[70:78, 30:38] = 30  # another weak one, that MSER does not confirm
+    cfg = YoloConfig(model=squares_model, conf_threshold=0.9, fusion_low=0.75, overlap_px=16, model_hole_px=HOLE,
+                     expected_hole_px=HOLE)
+    trunk = _trunk(np.ones((h, w), bool))
+    fused = FusionHoleDetector(cfg, _Blobs([(104.5, 74.0, 4.0)]))(img, trunk)
+    assert fused.source == "fusion"
+    got = sorted(map(tuple, fused.xy_px.round()))
+    assert len(got) == 2 and got[0] == pytest.approx((25, 25), abs=1) and got[1] == pytest.approx((104, 74), abs=1)
+    weak = fused.score[np.argmin(np.abs(fused.xy_px[:, 0] - 104))]
+    assert weak == pytest.approx(1 - (1 - 64 / 81) * 0.5, abs=0.02)
+    alone = FusionHoleDetector(cfg, _Blobs([]))(img, trunk)
+    assert len(alone) == 1
