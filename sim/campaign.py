@@ -20,7 +20,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from .camera import LIGHTINGS, SimCamera
+from .camera import SimCamera
 from .render import SimFrame, render_frame
 from .specs import TreeSpec, sample_frame, sample_tree
 
