@@ -240,7 +240,7 @@ class Autopilot:
             end = time.monotonic() + self.a.hold
             while k not in self.reported and time.monotonic() < end:
                 self.pump(0.05)
-            self.pump(1.0)
+            self.pump(0.7)
             return
         start_images = self.images
         self.camera_gap = False
@@ -259,7 +259,7 @@ class Autopilot:
                 self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
                 self.pump(self.a.images * self.a.interval * 2)
                 self.command(2001, [0, 0, 0, 0, 0, 0, 0])
-        self.pump(1.0)  # stay in spray range while a spray pulse runs
+        self.pump(0.7)  # stay in spray range while a spray pulse runs
 
     def run(self) -> dict:
         end = time.monotonic() + self.a.wait_camera

@@ -49,7 +49,7 @@ class FlightRig:
                  signing: bool = False, garbage: bool = False, armed: bool = True, nack_first: int = 0,
                  classifier: Path | None = None, extra: dict | None = None, hold_s: float = 20.0,
                  tree_marker: str = "capture") -> None:
-        self.out = Path(out)
+        self.out = Path(out).resolve()  # the config written here names absolute paths
         self.out.mkdir(parents=True, exist_ok=True)
         self.trees, self.seed, self.images = trees, seed, images
         self.companion_port, self.gcs_port = free_udp_port(), free_udp_port()
@@ -170,6 +170,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from .config import load_config
+    from .errors import BarkscanError
     from .flysim import GroundStation
 
     cfg = load_config(None)
@@ -196,6 +197,8 @@ def run(args: argparse.Namespace) -> int:
         rig.start_service()
         summary = rig.wait_autopilot(args.timeout)
         rig.stop_service()
+    except (RuntimeError, TimeoutError) as err:
+        raise BarkscanError(f"fly-sim: {err} (logs in {out})") from err
     finally:
         rig.cleanup()
         gcs.close()
