@@ -12,7 +12,7 @@ def add_arguments(parser) -> None:
     p.add_argument("--heldout", nargs="*", default=[], metavar="DIR", help="labelled campaigns to score the fits on")
     p.add_argument("--out", default="calib/classifier.yaml", help="calibration YAML to write (other detectors kept)")
     p.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded default)")
-    p.add_argument("--detector", choices=("mser", "yolov7"), help="hole detector (default: holes.detector)")
+    p.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
     p.add_argument("--store", metavar="FILE", help="frame-result cache (default out/calib/frames.sqlite)")
 
 

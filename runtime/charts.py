@@ -156,8 +156,10 @@ def classifier_plot(fits: dict, trees: Sequence[dict], marks: Marks | None = Non
             series.append(Series(f"{cls}: gamma rate", x[::6], stats.gamma.pdf(x[::6], p["shape"], scale=1.0 / p["rate_m2"]),
                                  color, dashed=True))
     hists = [Histogram(f"healthy trees ({len(hpa_h)})", hpa_h, GREEN), Histogram(f"infested trees ({len(hpa_i)})", hpa_i, RED)]
-    ys = [float(np.max(s.y[np.isfinite(s.y)])) for s in series if np.isfinite(s.y).any()]
-    ymax = min(max(ys + [1e-6]), 50 * (max(ys) if ys else 1.0))
+    # the y range follows the histograms and folded normals; a gamma density with shape < 1
+    # diverges at 0 and is clipped at the top
+    ys = [float(np.max(s.y[np.isfinite(s.y)])) for s in series if not s.dashed and np.isfinite(s.y).any()]
+    ymax = max(ys + [1e-6])
     edges = np.linspace(0, x1, 21)
     for v in (hpa_h, hpa_i):
         if v.size:

@@ -1,5 +1,162 @@
 # barkscan embedded default config. Paths are relative to the project root.
-# Every key is documented in the dataclass that owns its section (see runtime/config.py).
+# Every key is documented in the dataclass that owns its section (see runtime/config.py);
+# a wrong key or value stops start-up with one line naming this file, the key and what is allowed.
+
+# camera calibration (calib/*.yaml), scaled to each frame; a campaign.json camera block overrides it
 intrinsics: calib/blackfly_s_25mm.yaml
+
+# GigE camera (runtime/camera.py)
+camera:
+  device_id: null
+  pixel_format: BayerRG8
+  exposure_auto: true
+  exposure_us: 2000.0
+  gain_auto: true
+  gain_db: 0.0
+  frame_rate_hz: 10.0
+  trigger: free
+  packet_size_bytes: 0
+  throughput_limit_bytes_s: 0
+  packet_resend: true
+  buffers: 4
+  pop_timeout_s: 0.5
+  stall_timeout_s: 3.0
+  reconnect_min_s: 0.5
+  reconnect_max_s: 8.0
+
+# frame folders (runtime/frames.py): pixel_format null = RGB8 for 3-channel files, else campaign/calibration Bayer pattern; fixed_distance_m when no sidecar distance
+frames:
+  pixel_format: null
+  fixed_distance_m: null
+  sidecar: frames.csv
+
+# trunk model (runtime/segmentation.py); preprocessing comes from the model contract
+segmentation:
+  model: models/trunk-lraspp-mnv3.onnx
+  threads: 2
+  threshold: 0.5
+  min_coverage: 0.01
+  close_area_ratio: 0.7
+  fill_holes: true
+  input_hw: null
+
+# hole detectors (runtime/holes/): mser (thesis ch. 4) or yolov7
 holes:
   detector: mser
+  mser:
+    target_radius_px: 3.0
+    nominal_hole_radius_px: 3.6
+    hole_diameter_min_m: 0.0015
+    hole_diameter_max_m: 0.0045
+    clahe_clip_limit: 0.8
+    clahe_tile: 8
+    delta: 4
+    min_area_px: 5
+    max_area_px: 2000
+    max_variation: 0.5
+    min_diversity: 0.1
+    circularity_min: 0.5
+    ring_inflation_px: 3.0
+    ring_contrast_min: 30.0
+    hist_intersection_max: 0.3
+    hist_bins: 256
+    dark_ratio: 0.5
+    min_score: 0.0
+    threads: 1
+  yolov7:
+    model: models/holes-yolov7-tiny.onnx
+    threads: 2
+    conf_threshold: 0.25
+    iou_threshold: 0.45
+    expected_hole_px: 0.0
+    model_hole_px: 0.0
+    min_scale: 0.25
+    max_scale: 4.0
+    tile_px: 320
+    overlap_px: 32
+    batch: 4
+    fusion_low: 0.1
+    fusion_confirm_px: 3.0
+
+# frame gates (runtime/quality.py): a failed gate keeps the frame with its reason, not counted
+quality:
+  max_distance_age_s: 0.5
+  min_distance_m: 0.3
+  max_distance_m: 8.0
+  hole_diameter_m: 0.0025
+  min_hole_radius_px: 1.0
+  min_trunk_coverage: 0.02
+  min_trunk_width_px: 16.0
+  clip_level: 250
+  max_clipped_fraction: 0.25
+  min_mean_level: 20.0
+  min_sharpness: 0.45
+  sample_width_px: 512
+
+# tree classifier (runtime/diagnosis.py): poisson-gamma (area-aware, default) or folded-normal (thesis); calibration from calib/fit_classifier.py
+classifier:
+  kind: poisson-gamma
+  calibration: calib/classifier.yaml
+  cm_infested: 0.8
+  cm_healthy: 0.2
+  prior_infested: 0.5
+  min_images: 1
+  min_area_m2: 0.1
+  min_hole_score: null
+
+# SQLite result store (runtime/store.py); path null = REPORT_DIR/barkscan.sqlite for diagnose
+store:
+  path: null
+  busy_timeout_s: 10.0
+
+# MAVLink (runtime/link/)
+link:
+  url: udpout:127.0.0.1:14550
+  baud: 921600
+  system_id: 1
+  component_id: 191
+  camera_component_id: 100
+  autopilot_component_id: 1
+  heartbeat_hz: 1.0
+  signing_key_file: null
+  signing_link_id: 1
+  distance_max_age_s: 0.5
+  pose_max_age_s: 1.0
+  tree_marker: capture
+  camera_vendor: FLIR
+  camera_model: Blackfly S barkscan
+
+# paint spray (runtime/spray.py)
+spray:
+  armed: false
+  threshold_cm: 0.8
+  max_range_m: 4.0
+  actuator: servo
+  instance: 9
+  actuator_index: 1
+  pwm_on_us: 1900
+  pwm_off_us: 1100
+  pulse_s: 0.5
+  ack_timeout_s: 1.0
+  retries: 3
+
+# onboard service (runtime/service.py)
+service:
+  notify: true
+  frame_source: camera
+  run_key: ''
+  buffer_frames: 2
+  status_interval_s: 2.0
+  max_images_per_tree: 0
+  mission_range_m: 8.0
+  sim:
+    trees: 6
+    seed: 0
+    spacing_m: 6.0
+    distance_m: 1.5
+    scale: 0.25
+    frame_rate_hz: 8.0
+    lighting: overcast
+    infested_density_per_m2: 800.0
+    clean_healthy_bark: true
+    segmenter: model

@@ -23,7 +23,7 @@ def add_arguments(p) -> None:
     p.add_argument("--frames", type=int, default=4, help="frames per tree (default 4)")
     p.add_argument("--seed", type=int, default=DEMO_SEED, help=f"simulator seed (default {DEMO_SEED})")
     p.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded default)")
-    p.add_argument("--detector", choices=("mser", "yolov7"), help="hole detector (default: holes.detector)")
+    p.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
 
 
 def _render(campaign: Path, trees: int, frames: int, seed: int) -> bool:

@@ -26,7 +26,7 @@ def add_arguments(p) -> None:
                    "a folder of tree folders, or one folder of images")
     p.add_argument("--out", required=True, metavar="REPORT_DIR", help="where the report files go")
     p.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded runtime/default.yml)")
-    p.add_argument("--detector", choices=("mser", "yolov7"), help="hole detector (default: holes.detector)")
+    p.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
     p.add_argument("--store", metavar="FILE", help="SQLite store (default: store.path, else REPORT_DIR/barkscan.sqlite)")
     p.add_argument("--fresh", action="store_true", help="process every frame again instead of resuming")
     p.add_argument("--progress", choices=("auto", "always", "never"), default="auto",

@@ -48,14 +48,18 @@ def make_detector(cfg: Config, name: str) -> HoleDetector:
         from .holes.mser import MserHoleDetector
 
         return MserHoleDetector(cfg.holes.mser)
-    if name == "yolov7":
+    if name in ("yolov7", "fusion"):
         from .holes import yolo
 
-        cls = getattr(yolo, "YoloHoleDetector", None) or getattr(yolo, "YoloV7HoleDetector", None)
+        cls = getattr(yolo, "YoloHoleDetector" if name == "yolov7" else "FusionHoleDetector", None)
         if cls is None:
-            raise ConfigError(f"{cfg.source_file}: holes.detector: 'yolov7' is not available in this build yet; allowed: 'mser'")
-        return cls(cfg.holes.yolov7)
-    raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available; allowed: 'mser', 'yolov7'")
+            raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available in this build yet; allowed: 'mser'")
+        if name == "yolov7":
+            return cls(cfg.holes.yolov7)
+        from .holes.mser import MserHoleDetector
+
+        return cls(cfg.holes.yolov7, MserHoleDetector(cfg.holes.mser))
+    raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available; allowed: 'mser', 'yolov7', 'fusion'")
 
 
 @dataclass(frozen=True)

@@ -34,3 +34,31 @@ def test_bad_yaml_and_missing_file(tmp_path):
         load_config(f)
     with pytest.raises(ConfigError, match="not found"):
         load_config(tmp_path / "absent.yml")
+
+
+def test_default_yml_holds_every_key_of_the_core_sections(project_root):
+    """runtime/default.yml spells out every parameter of the sections owned by the core stages."""
+    import dataclasses
+
+    import yaml
+
+    data = yaml.safe_load((project_root / "runtime" / "default.yml").read_text())
+    assert set(f.name for f in dataclasses.fields(Config) if f.name != "source_file") <= set(data)
+    for section in ("frames", "quality", "classifier", "store"):
+        cls = type(getattr(Config(), section))
+        assert set(data[section]) == {f.name for f in dataclasses.fields(cls)}, section
+
+
+def test_wrong_key_in_a_core_section_lists_allowed_keys(tmp_path):
+    f = tmp_path / "c.yml"
+    f.write_text("classifier:\n  knd: poisson-gamma\n")
+    with pytest.raises(ConfigError) as err:
+        load_config(f)
+    msg = str(err.value)
+    assert msg.startswith(f"{f}: classifier.knd: unknown key; allowed here: ") and "cm_infested" in msg
+    f.write_text("classifier:\n  kind: bayes\n")
+    with pytest.raises(ConfigError, match="classifier.kind: 'bayes' is not allowed; allowed: 'poisson-gamma', 'folded-normal'"):
+        load_config(f)
+    f.write_text("quality:\n  max_clipped_fraction: 2\n")
+    with pytest.raises(ConfigError, match="quality.max_clipped_fraction: 2.0 is above the maximum 1"):
+        load_config(f)
