@@ -10,10 +10,10 @@ Working scale: the expected hole radius in full-frame px comes from physics
 diameters (``hole_diameter_min_m`` .. ``hole_diameter_max_m``) at that scale.
 
 Speed: filter (c) keeps a region only if its mean is below ``dark_ratio x trunk mean``, and
-filter (a) only if its mean is below its ring's mean minus ``ring_contrast_min``; so every region
-that can survive contains a pixel below both levels (the ring's mean is at most the local maximum
-around that pixel). MSER therefore runs only in small windows around such "seed" pixels (dilated
-by the largest accepted hole diameter plus a margin), not on the whole trunk. Regions are local, so this gives the same regions as a
+filter (a) only if its mean is below its ring's mean minus ``ring_contrast_min``; so the darkest
+pixel of every region that can survive is a local minimum below both levels (the ring's mean is at
+most the local maximum around it). MSER therefore runs only in small windows around such "seed"
+pixels (dilated by the largest accepted hole diameter plus a margin), not on the whole trunk. Regions are local, so this gives the same regions as a
 whole-image MSER up to regions that would leave their window (far larger than any accepted hole).
 
 The detector touches no global OpenCV state: the entry point pins ``cv2.setNumThreads``.
@@ -54,7 +54,7 @@ class MserConfig:
     target_radius_px: float = field(default=3.0, metadata={"min": 1.5, "max": 20.0})
     nominal_hole_radius_px: float = field(default=3.6, metadata={"min": 0.5, "max": 200.0})  # full-frame, distance unknown
     hole_diameter_min_m: float = field(default=0.0015, metadata={"min": 0.0001, "max": 0.02})
-    hole_diameter_max_m: float = field(default=0.0045, metadata={"min": 0.0001, "max": 0.05})
+    hole_diameter_max_m: float = field(default=0.003, metadata={"min": 0.0001, "max": 0.05})
     # CLAHE (thesis: clip limit 0.8, 8x8 tiles)
     clahe_clip_limit: float = field(default=0.8, metadata={"min": 0.0, "max": 40.0})
     clahe_tile: int = field(default=8, metadata={"min": 1, "max": 64})  # tiles across the FULL frame, each way
@@ -67,11 +67,12 @@ class MserConfig:
     # circularity c = r_inscribed / r_enclosing
     circularity_min: float = field(default=0.5, metadata={"min": 0.0, "max": 1.0})
     # intensity filters
-    ring_inflation_px: float = field(default=3.0, metadata={"min": 1.0, "max": 100.0})  # thesis: 15 px at its scale
-    ring_contrast_min: float = field(default=30.0, metadata={"min": 0.0, "max": 255.0})  # mean_ring - mean_blob
-    hist_intersection_max: float = field(default=0.3, metadata={"min": 0.0, "max": 1.0})
+    ring_inflation_px: float = field(default=2.0, metadata={"min": 1.0, "max": 100.0})  # thesis: 15 px at its scale
+    ring_contrast_min: float = field(default=15.0, metadata={"min": 0.0, "max": 255.0})  # mean_ring - mean_blob
+    hist_intersection_max: float = field(default=0.05, metadata={"min": 0.0, "max": 1.0})
+    hist_bins: int = field(default=256, metadata={"min": 2, "max": 256})  # thesis: 256; a power of 2
     dark_ratio: float = field(default=0.5, metadata={"min": 0.01, "max": 1.0})  # mean_blob < ratio * trunk mean
-    min_score: float = field(default=0.0, metadata={"min": 0.0, "max": 1.0})
+    min_score: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
     # speed
     threads: int = field(default=1, metadata={"min": 1, "max": 16})
 
@@ -81,6 +82,8 @@ class MserConfig:
                 f"hole_diameter_min_m ({self.hole_diameter_min_m}) must be below hole_diameter_max_m "
                 f"({self.hole_diameter_max_m})"
             )
+        if self.hist_bins & (self.hist_bins - 1):
+            raise ValueError(f"hist_bins must be a power of 2 (2 .. 256), got {self.hist_bins}")
         if self.min_area_px >= self.max_area_px:
             raise ValueError(f"min_area_px ({self.min_area_px}) must be below max_area_px ({self.max_area_px})")
 
@@ -174,21 +177,26 @@ class MserHoleDetector:
         inv = 255 - work.gray
         inv[work.mask == 0] = 0  # never part of a dark region before the very last level
         g = work.gray
-        # seeds: pixels that a surviving region must contain. (c) needs one below dark_ratio x the
-        # trunk mean; (a) needs one below its ring's mean - ring_contrast_min, and the ring lies
-        # within `reach` px of every region pixel, so below the local max over that reach - t.
+        # seeds: the darkest pixel of every region that can survive. It is a 3x3 local minimum
+        # (the region is a connected component of a level set); (c) puts it below dark_ratio x the
+        # trunk mean; (a) below the ring's mean - ring_contrast_min, and the ring lies within
+        # `reach` px of it, so below the local maximum over that reach - ring_contrast_min.
         r_max = work.scale.radius_max_px
         reach = math.ceil(3 * r_max + cfg.ring_inflation_px + 2)
-        local_max = cv2.dilate(g, cv2.getStructuringElement(cv2.MORPH_RECT, (2 * reach + 1, 2 * reach + 1)))
-        seeds = (g < cfg.dark_ratio * work.trunk_mean) & (work.mask > 0)
-        seeds &= g.astype(np.int16) < local_max.astype(np.int16) - cfg.ring_contrast_min
-        seeds = seeds.view(np.uint8)
-        if not seeds.any():
+        box = lambda r: cv2.getStructuringElement(cv2.MORPH_RECT, (2 * r + 1, 2 * r + 1))  # noqa: E731
+        local_max = cv2.subtract(cv2.dilate(g, box(reach)), int(cfg.ring_contrast_min))
+        seeds = cv2.compare(g, local_max, cv2.CMP_LT)
+        seeds &= cv2.compare(g, cv2.erode(g, box(1)), cv2.CMP_LE)
+        seeds &= cv2.threshold(g, math.ceil(cfg.dark_ratio * work.trunk_mean) - 1, 255, cv2.THRESH_BINARY_INV)[1]
+        seeds &= work.mask * np.uint8(255)
+        if not cv2.countNonZero(seeds):
             return []
         half = math.ceil(2 * r_max) + 2
-        grown = cv2.dilate(seeds, cv2.getStructuringElement(cv2.MORPH_RECT, (2 * half + 1, 2 * half + 1)))
+        grown = cv2.dilate(seeds, box(half))
         n, _, stats, _ = cv2.connectedComponentsWithStats(grown, connectivity=8)
         boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n)]
+        if stats[1:, 2].astype(np.int64) @ stats[1:, 3] > 0.5 * g.size:  # windows cover most of it
+            boxes = [(0, 0, g.shape[1], g.shape[0])]
 
         def run(part: list[tuple[int, int, int, int]]) -> list[tuple[tuple, int, int]]:
             mser = self._mser(work.scale)
@@ -285,10 +293,13 @@ class MserHoleDetector:
         contrast = mean_ring - mean_blob
         if contrast <= cfg.ring_contrast_min:
             return None
-        # (b) histogram intersection sum min(I, O) / sum O, both histograms normalised to 1
-        blob_vals = t.values(i)
-        h_in = np.bincount(blob_vals, minlength=256) * (1.0 / blob_vals.size)
-        h_out = np.bincount(ring_vals, minlength=256) * (1.0 / ring_vals.size)
+        # (b) histogram intersection sum min(I, O) / sum O, both histograms normalised to 1; with
+        # the few pixels of a small blob, 256 bins rarely overlap at all, so fewer bins may be used
+        nb = cfg.hist_bins
+        shift = 8 - (nb.bit_length() - 1)  # 256 gray levels -> nb bins
+        blob_vals = t.values(i) >> shift
+        h_in = np.bincount(blob_vals, minlength=nb) * (1.0 / blob_vals.size)
+        h_out = np.bincount(ring_vals >> shift, minlength=nb) * (1.0 / ring_vals.size)
         inter = float(np.minimum(h_in, h_out).sum())
         if inter >= cfg.hist_intersection_max:
             return None

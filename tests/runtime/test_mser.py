@@ -188,6 +188,7 @@ def test_bad_radius_is_a_clear_error(radius):
         ({"delta": "five"}, "holes.mser.delta: expected an integer"),
         ({"hole_diameter_min_m": 0.004, "hole_diameter_max_m": 0.003}, "must be below hole_diameter_max_m"),
         ({"min_area": 5}, "holes.mser.min_area: unknown key"),
+        ({"hist_bins": 12}, "hist_bins must be a power of 2"),
     ],
 )
 def test_config_errors_name_the_key(data, message):
