@@ -1,0 +1,53 @@
+"""MSER hole detector against the simulator's truth, on half-resolution sim frames.
+
+Floors, not targets: the held-out accuracy is measured by ``python -m bench.hole_accuracy`` at
+full resolution. These seeds are not among the bench's test seeds nor the tuning seeds.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from bench.hole_accuracy import trunk_from_mask
+from runtime.holes.evaluate import match_holes
+from runtime.holes.geometry import expected_hole_radius_px
+from runtime.holes.mser import MserHoleDetector
+from runtime.records import Holes
+
+sim = pytest.importorskip("sim")
+
+
+def detect(frame):
+    trunk = trunk_from_mask(frame.trunk_mask, frame.trunk_width_px, frame.trunk_height_px)
+    radius = expected_hole_radius_px(frame.camera.fx_px, frame.distance_m)
+    return MserHoleDetector()(frame.rgb, trunk, radius)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed, precision_min, recall_min", [(15, 0.8, 0.4), (16, 0.8, 0.4)])  # direct sun, dappled
+def test_infested_frame_precision_and_recall_floor(seed, precision_min, recall_min):
+    frame = sim.random_frame(seed, state="infested", scale=0.5)
+    holes = detect(frame)
+    counts = match_holes(holes, Holes.from_circles(frame.holes, "truth")).counts
+    assert counts.precision >= precision_min and counts.recall >= recall_min, counts
+    inside = frame.trunk_mask[holes.xy_px[:, 1].round().astype(int), holes.xy_px[:, 0].round().astype(int)]
+    assert inside.all()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "seed, lighting, max_false",
+    [
+        (3, "overcast", 1),
+        # direct sun is the known weak spot (crack shadows end in round dark spots that pass every
+        # thesis filter); this ceiling only guards against it getting worse
+        (2, "direct_sun", 15),
+    ],
+)
+def test_healthy_frame_false_holes_ceiling(seed, lighting, max_false):
+    frame = sim.random_frame(seed, state="healthy", lighting=lighting, scale=0.5)
+    assert len(frame.holes) == 0
+    holes = detect(frame)
+    assert len(holes) <= max_false, holes.circles
+    assert np.all((holes.score >= 0.4) & (holes.score <= 1))
