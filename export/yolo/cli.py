@@ -20,7 +20,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--batch", type=int, default=16)
     p.add_argument("--epochs", type=int, default=30)
     p.add_argument("--iters-per-epoch", type=int, default=0, help="0 = one pass over the training images")
-    p.add_argument("--lr0", type=float, default=0.01)
+    p.add_argument("--lr0", type=float, default=0.01, help="0.01 for sgd, 0.001 for adam (official)")
+    p.add_argument("--optimizer", choices=("sgd", "adam"), default="sgd")
+    p.add_argument("--warmup-iters", type=int, default=100)
     p.add_argument("--threads", type=int, default=2, help="torch threads (at most 2)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--anchors", choices=("kmeans", "official"), default="kmeans")
@@ -38,6 +40,7 @@ def run_train(args) -> int:
         raise InputError(f"--img {args.img} must be a multiple of 32")
     s = TrainSettings(data=args.data, out=args.out, arch=args.arch, image_px=args.img, batch=args.batch,
                       epochs=args.epochs, iters_per_epoch=args.iters_per_epoch, lr0=args.lr0, threads=args.threads,
+                      optimizer=args.optimizer, warmup_iters=args.warmup_iters,
                       seed=args.seed, anchors=args.anchors, max_minutes=args.max_minutes, val_limit=args.val_limit,
                       augment=Augment(mosaic=args.mosaic))
     result = train(s, resume=args.resume)

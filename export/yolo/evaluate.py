@@ -42,11 +42,10 @@ def _counts_dict(c: MatchCounts) -> dict:
 
 
 def evaluate_tiles(model: Path, data: str | Path, split: str = "test", threads: int = 2,
-                   conf: float | None = None) -> dict:
+                   confs: tuple[float, ...] = (0.25,)) -> dict:
+    """P/R/F1 per score threshold in ``confs`` (one detector pass at the lowest), overall and by lighting."""
     spec = load_data_yaml(data)
-    cfg = YoloConfig(model=model, threads=threads) if conf is None else YoloConfig(model=model, threads=threads,
-                                                                                      conf_threshold=conf)
-    det = YoloHoleDetector(cfg)
+    det = YoloHoleDetector(YoloConfig(model=model, threads=threads, conf_threshold=min(confs)))
     fx = None
     try:
         from sim import SimCamera
@@ -56,7 +55,7 @@ def evaluate_tiles(model: Path, data: str | Path, split: str = "test", threads: 
         fx = SimCamera().fx_px
     except ImportError:  # pragma: no cover
         pass
-    groups: dict[str, MatchCounts] = {}
+    groups: dict[float, dict[str, MatchCounts]] = {c: {} for c in confs}
     n = 0
     for folder in spec.splits[split]:
         index = _truth_index(folder)
@@ -68,12 +67,15 @@ def evaluate_tiles(model: Path, data: str | Path, split: str = "test", threads: 
             info = index.get(str(f.resolve()), {})
             radius = expected_hole_radius_px(fx, info["distance_m"]) if fx and info.get("distance_m") else None
             trunk = TrunkMask(np.ones((h, w), bool), (0, 0, w, h), float(w), float(h), 1.0)
-            counts = match_holes(det(rgb, trunk, radius), truth).counts
-            for g in ("all", info.get("lighting")):
-                if g:
-                    groups[g] = groups.get(g, MatchCounts()) + counts
+            found = det(rgb, trunk, radius)
+            for c in confs:
+                counts = match_holes(found[found.score >= c], truth).counts
+                for g in ("all", info.get("lighting")):
+                    if g:
+                        groups[c][g] = groups[c].get(g, MatchCounts()) + counts
             n += 1
-    return {"tiles": n, "conf": det.config.conf_threshold, "by_lighting": {g: _counts_dict(c) for g, c in groups.items()}}
+    return {"tiles": n, "split": split, "by_conf": {str(c): {g: _counts_dict(v) for g, v in groups[c].items()}
+                                                   for c in confs}}
 
 
 def frame_latency(model: Path, frames: int = 3, threads: int = 2, seed: int = 700000) -> dict:
@@ -105,14 +107,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--model", type=Path, required=True)
     p.add_argument("--data", default=None)
     p.add_argument("--split", default="test")
-    p.add_argument("--conf", type=float, default=None)
+    p.add_argument("--conf", type=float, nargs="+", default=[0.25], help="score thresholds to report")
     p.add_argument("--frames", type=int, default=0)
     p.add_argument("--threads", type=int, default=2)
     args = p.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
     out = {"model": str(args.model)}
     if args.data:
-        out["accuracy"] = evaluate_tiles(args.model, args.data, args.split, args.threads, args.conf)
+        out["accuracy"] = evaluate_tiles(args.model, args.data, args.split, args.threads, tuple(args.conf))
     if args.frames:
         out["latency"] = frame_latency(args.model, args.frames, args.threads)
     print(json.dumps(out, indent=1))

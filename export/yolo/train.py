@@ -41,6 +41,7 @@ class TrainSettings:
     momentum: float = 0.937
     weight_decay: float = 5e-4
     warmup_iters: int = 100
+    optimizer: str = "sgd"  # sgd (official default) | adam (official --adam: lr0 0.001, betas (momentum, 0.999))
     threads: int = 2
     seed: int = 0
     anchors: str = "kmeans"  # kmeans | official
@@ -146,14 +147,22 @@ def train(s: TrainSettings, resume: str | None = None) -> dict:
     log.info("data %s: %d train / %d val images, %d boxes, median hole %.1f px; anchors %s (fit %.3f)",
              spec.root, len(train_imgs), len(val_imgs), len(wh), hole_px, model_kwargs["anchors"],
              anchor_fitness(wh, anchors_px))
-    opt = torch.optim.SGD(param_groups(model, s.weight_decay), lr=s.lr0, momentum=s.momentum, nesterov=True)
+    if s.optimizer == "adam":
+        opt = torch.optim.Adam(param_groups(model, s.weight_decay), lr=s.lr0, betas=(s.momentum, 0.999))
+    elif s.optimizer == "sgd":
+        opt = torch.optim.SGD(param_groups(model, s.weight_decay), lr=s.lr0, momentum=s.momentum, nesterov=True)
+    else:
+        raise ValueError(f"optimizer {s.optimizer!r} must be sgd or adam")
     ema = Ema(model)
     start_epoch, best, history, elapsed0 = 0, -1.0, [], 0.0
     if ckpt:
         model.load_state_dict(ckpt["model"])
         ema = Ema(model, updates=ckpt["ema_updates"])
         ema.model.load_state_dict(ckpt["ema"])
-        opt.load_state_dict(ckpt["optimizer"])
+        if ckpt.get("settings", {}).get("optimizer", "sgd") == s.optimizer:
+            opt.load_state_dict(ckpt["optimizer"])
+        else:
+            log.info("optimizer changed to %s: its state starts fresh", s.optimizer)
         start_epoch, best, history = ckpt["epoch"] + 1, ckpt["best_map50"], ckpt["history"]
         elapsed0 = ckpt.get("elapsed_s", 0.0)
         log.info("resuming from %s at epoch %d", resume, start_epoch + 1)

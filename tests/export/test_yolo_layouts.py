@@ -37,9 +37,10 @@ def _model(anchors):
         for k in range(3):
             m(torch.rand(4, 3, INPUT, INPUT, generator=torch.Generator().manual_seed(k)))
     m.eval()
-    with torch.no_grad():  # spread the objectness so that some cells pass a threshold
-        for conv in m.head.m:
+    with torch.no_grad():  # spread the objectness so that some cells pass a threshold, keep boxes small
+        for conv in m.head.m:  # (random giant boxes make NMS order-sensitive to the last float bit)
             conv.bias.view(3, -1)[:, 4] += 4.0
+            conv.bias.view(3, -1)[:, 2:4] -= 1.0
     return m
 
 
@@ -72,6 +73,7 @@ def _reference(model, img, ratio, conf, iou=0.45, score_kind="obj"):
     top, left = int(round((INPUT - nh) / 2 - 0.1)), int(round((INPUT - nw) / 2 - 0.1))
     canvas[top:top + nh, left:left + nw] = resized
     x = torch.from_numpy(canvas.transpose(2, 0, 1)[None].astype(np.float32) / 255.0)
+    assert not model.training
     with torch.no_grad():
         maps = [t.numpy() for t in model(x)]
     anchors = model.head.anchors.numpy()
@@ -142,7 +144,7 @@ def files(tmp_path_factory):
     path = d / "official-grid-4outputs.onnx"
     with torch.no_grad(), warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        torch.onnx.export(GridPlusRaw(official), (torch.zeros(1, 3, INPUT, INPUT),), str(path), opset_version=12,
+        torch.onnx.export(GridPlusRaw(official).eval(), (torch.zeros(1, 3, INPUT, INPUT),), str(path), opset_version=12,
                           input_names=["images"], output_names=["output", "aux_p3", "aux_p4", "aux_p5"], dynamo=False)
     out["official_grid4"] = path
     return out
