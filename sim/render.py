@@ -30,7 +30,7 @@ from .textures import (BARK_VARIANTS, GRAIN_PER_TEXEL, TILE_ALBEDO_SCALE, TILE_P
 log = logging.getLogger(__name__)
 
 _COARSE = 4  # geometry / light grid: 1/4 of the image
-_BG_COARSE = 8  # background grid: 1/8 of the image
+_BG_COARSE = 16  # background grid: 1/16 of the image (it is far out of focus)
 _PROFILE_STEP_M = 0.004
 _GREY_BARK = np.array([0.30, 0.25, 0.20], np.float32)
 _RED_BARK = np.array([0.40, 0.22, 0.13], np.float32)
