@@ -11,7 +11,7 @@ import cv2
 from runtime.model_contract import ModelContract
 
 from .coco import Sample, read_rgb
-from .evaluate import Scores, evaluate_onnx, latency_ms, stage_latency_ms
+from .evaluate import Scores, evaluate_onnx, latency_ms, size_table, stage_latency_ms
 from .onnx_export import Parity
 
 log = logging.getLogger(__name__)
@@ -43,11 +43,13 @@ def _mb(path: Path) -> str:
 
 
 def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Parity, val: tuple[Sample, ...],
-               test: tuple[Sample, ...], int8_path: Path | None = None) -> Path:
+               test: tuple[Sample, ...], int8_path: Path | None = None,
+               extra: list[tuple[str, tuple[Sample, ...]]] = ()) -> Path:
     onnx_path = Path(onnx_path)
     hw = tuple(contract.input_hw)
     log.info("scoring %s on %d val + %d test images at full resolution", onnx_path, len(val), len(test))
     s_val, s_test = evaluate_onnx(onnx_path, val), evaluate_onnx(onnx_path, test)
+    s_extra = [(name, evaluate_onnx(onnx_path, samples)) for name, samples in extra]
     lat = latency_ms(onnx_path, hw)
     # the stage's cost is set by the camera's frame size, not by the dataset's: time it on a 5 MP frame
     frame = cv2.resize(read_rgb(test[0].path), (2048, 2448), interpolation=cv2.INTER_LINEAR) if test else None
@@ -81,7 +83,9 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
         "mIoU = mean over images of the trunk IoU (thesis ch. 3.3), of the mask `TrunkSegmenter` returns "
         "(main component, holes filled, upsampled to the image size), against the simulator's exact mask, at "
         f"the dataset's image size ({_sizes(test)}).", "",
-        *_scores_table([("val", s_val), ("test", s_test)]), "",
+        *_scores_table([("val", s_val), ("test", s_test), *s_extra]), "",
+        *([f"Extra test sets (whole datasets, never trained on): {', '.join(f'{n} ({_sizes(smp)})' for n, smp in extra)}.",
+           ""] if extra else []),
         *_source_lines(s_test),
         "## Speed and size", "",
         f"- ONNX Runtime {_ort_version()}, CPU, 2 intra-op threads ({platform.processor() or platform.machine()}, "
@@ -90,6 +94,14 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
         f"  - whole trunk stage on a 2048x2448 (5 MP) frame (resize, model, component, upsample): "
         f"{stage:.1f} ms median",
         f"- File size: {_mb(onnx_path)}",
+        "", "## Input size", "",
+        "Latency of this graph (dynamic H/W) per input size on 2 threads, and the resolution ceiling: the "
+        "test mIoU a perfect network would reach at that size (true mask downsampled, upsampled back "
+        "bilinearly as the runtime does). Training cost grows with the pixels; the size was chosen where "
+        "the ceiling no longer limits the score and the CPU budget allowed enough training steps.", "",
+        "| input HxW | latency ms | resolution ceiling mIoU |", "|---|---|---|",
+        *[f"| {h}x{w}{' (shipped)' if (h, w) == hw else ''} | {ms:.1f} | {ceil:.4f} |"
+          for (h, w), ms, ceil in size_table(onnx_path, test, _candidate_sizes(hw))],
     ]
     if int8_path is not None:
         s8 = evaluate_onnx(int8_path, test)
@@ -109,6 +121,11 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
     card = onnx_path.with_suffix(".md")
     card.write_text("\n".join(lines))
     return card
+
+
+def _candidate_sizes(hw: tuple[int, int]) -> list[tuple[int, int]]:
+    sizes = {(128, 104), (160, 128), (192, 160), (256, 208), (320, 256), tuple(hw)}
+    return sorted(sizes)
 
 
 def _ort_version() -> str:

@@ -78,6 +78,8 @@ def add_export_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--calib-images", type=int, default=32)
     p.add_argument("--card", action="store_true", help="score val/test at full resolution and write OUT.md")
     p.add_argument("--training-data", default=None, help="training-data text for the contract")
+    p.add_argument("--extra-test", type=Path, nargs="*", default=(),
+                   help="with --card: also score these whole COCO datasets (never trained on)")
 
 
 def _images_in(folder: Path, limit: int) -> list:
@@ -125,6 +127,7 @@ def run_export(args) -> int:
     if args.card:
         from .card import write_card
 
-        card = write_card(args.out, info, contract, parity, val_s, test_s, int8_path)
+        extra = [(Path(d).name, load_datasets(d, info.get("category")).samples) for d in args.extra_test]
+        card = write_card(args.out, info, contract, parity, val_s, test_s, int8_path, extra)
         print(f"wrote {card}")
     return 0

@@ -13,6 +13,7 @@ from collections import defaultdict
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 from runtime.onnx_session import open_session
@@ -76,3 +77,21 @@ def stage_latency_ms(model_path: Path, rgb: np.ndarray, threads: int = 2, runs: 
         seg(rgb)
         times.append(time.perf_counter() - t)
     return 1000.0 * float(np.median(times))
+
+
+def resolution_ceiling(samples: tuple[Sample, ...], input_hw: tuple[int, int]) -> float:
+    """mIoU a perfect network could reach at ``input_hw``: the true mask area-downsampled to the
+    input size, upsampled back bilinearly (as the runtime upsamples logits) and thresholded."""
+    ious = []
+    for s in samples:
+        m = decode_mask(s)
+        soft = cv2.resize(m.astype(np.float32), (input_hw[1], input_hw[0]), interpolation=cv2.INTER_AREA)
+        up = cv2.resize(soft - 0.5, (m.shape[1], m.shape[0]), interpolation=cv2.INTER_LINEAR) > 0
+        ious.append(_iou(up, m))
+    return float(np.mean(ious)) if ious else float("nan")
+
+
+def size_table(model_path: Path, samples: tuple[Sample, ...], sizes) -> list[tuple[tuple[int, int], float, float]]:
+    """(input HxW, ONNX Runtime latency on 2 threads in ms, resolution ceiling mIoU) per candidate size.
+    The graph has dynamic H/W, so one exported model times every size."""
+    return [(hw, latency_ms(model_path, hw), resolution_ceiling(samples, hw)) for hw in sizes]

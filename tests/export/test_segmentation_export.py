@@ -50,7 +50,8 @@ def trained(tmp_path_factory):
     assert _train(data, ck, "--epochs", "2", "--resume") == 0
     out = root / "models" / "trunk-test.onnx"
     argv = [str(ck / "last.pt"), "--out", str(out), "--parity-images", "2", "--int8", "--calib-images", "4",
-            "--card"]
+            "--card",
+            "--extra-test", str(data)]
     assert cli.run_export(_args(cli.add_export_arguments, argv)) == 0
     return {"data": data, "ck": ck, "onnx": out}
 
@@ -102,6 +103,7 @@ def test_int8_variant_and_card(trained):
     assert {"QuantizeLinear", "DequantizeLinear"} <= ops
     card = trained["onnx"].with_suffix(".md").read_text()
     assert "SYNTHETIC" in card and "mIoU" in card and "int8" in card and "ms" in card
+    assert "| data | 12 |" in card and "Extra test sets" in card  # the whole extra dataset scored too
 
 
 def test_parity_failure_fails_the_export_and_leaves_no_file(tmp_path, trained):
