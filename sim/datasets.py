@@ -3,7 +3,7 @@
 Segmentation: OUT/images/000000.jpg..., OUT/annotations.json (COCO as annotation tools export
 it: only the foreground trunk, category 1 "trunk", polygons), OUT/truth.json (lighting per image).
 Holes: OUT/images/{train,val,test}/*.png, OUT/labels/{train,val,test}/*.txt ("0 cx cy w h",
-normalised, one line per hole), OUT/data.yaml, OUT/truth.json; tiles cut from full-resolution
+normalised, one line per hole: the box of its foreshortened ellipse), OUT/data.yaml, OUT/truth.json; tiles cut from full-resolution
 renders on and around the trunk, split 80/10/10.
 """
 
@@ -159,11 +159,12 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640) -> 
                                [cv2.IMWRITE_PNG_COMPRESSION, 1]):
                 raise OSError(f"could not write image {out / 'images' / split / name}.png")
             lines = []
-            for x, y, r in f.holes:
+            for (x, y, _), (ex, ey) in zip(f.holes, f.hole_extent_px):
                 lx, ly = x - x0, y - y0
-                if 0 <= lx < tile_px and 0 <= ly < tile_px:
-                    bx0, by0 = max(lx - r, 0.0), max(ly - r, 0.0)
-                    bx1, by1 = min(lx + r, tile_px), min(ly + r, tile_px)
+                if 0 <= lx < tile_px and 0 <= ly < tile_px:  # box of the (foreshortened) hole, >= 2 px
+                    ex, ey = max(float(ex), 1.0), max(float(ey), 1.0)
+                    bx0, by0 = max(lx - ex, 0.0), max(ly - ey, 0.0)
+                    bx1, by1 = min(lx + ex, tile_px), min(ly + ey, tile_px)
                     lines.append(f"0 {(bx0 + bx1) / 2 / tile_px:.6f} {(by0 + by1) / 2 / tile_px:.6f} "
                                  f"{(bx1 - bx0) / tile_px:.6f} {(by1 - by0) / tile_px:.6f}")
             (out / "labels" / split / f"{name}.txt").write_text("".join(line + "\n" for line in lines))

@@ -51,6 +51,7 @@ class SimFrame:
     circumferential one is shorter by the foreshortening cosine).
     ``distractors``: (M, 4) float32 x, y, r, kind index into ``DISTRACTOR_KINDS``.
     ``hidden``: (N,) bool, per hole: partly under a bark scale.
+    ``hole_extent_px``: (N, 2) half width and half height of each hole's (foreshortened) ellipse.
     """
 
     rgb: np.ndarray
@@ -66,6 +67,7 @@ class SimFrame:
     trunk_height_px: float
     distractors: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), np.float32))
     hidden: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))
+    hole_extent_px: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))  # per hole: box half w, h
 
 
 def _up(a: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -277,6 +279,13 @@ def _with_truth(tree, frame, cam, rgb, bayer, mask, marks, hidden) -> SimFrame:
     ok[in_img] = mask[yi[in_img], xi[in_img]]
     holes = np.stack([hx[ok], hy[ok], hr[ok]], axis=1).astype(np.float32).reshape(-1, 3)
     hidden_arr = np.array([hidden.get(int(i), False) for i in hole_idx[ok]], bool)
+    # the foreshortened ellipse's bounding box: semi-axis r*aspect*cos(view) along the trunk's
+    # circumference (image angle phi), r along its axis
+    sel = hole_idx[ok]
+    semi_t = np.maximum(marks.r_px[sel] * marks.aspect[sel] * marks.squash[sel], 0.35)
+    semi_a = marks.r_px[sel]
+    c, s_ = np.cos(marks.phi[sel]), np.sin(marks.phi[sel])
+    extent = np.stack([np.hypot(semi_t * c, semi_a * s_), np.hypot(semi_t * s_, semi_a * c)], axis=1)
     dis = ~is_hole
     kinds = np.array([DISTRACTOR_KINDS.index(k) for k in marks.kind[dis]], np.float32)
     distractors = np.stack([marks.x[dis], marks.y[dis], marks.r_px[dis], kinds], axis=1).astype(np.float32).reshape(-1, 4)
@@ -287,6 +296,7 @@ def _with_truth(tree, frame, cam, rgb, bayer, mask, marks, hidden) -> SimFrame:
         lighting=frame.lighting, distance_m=frame.distance_m,
         trunk_width_px=float(rows[covered].mean()) if covered.any() else 0.0,
         trunk_height_px=float(covered.sum()), distractors=distractors, hidden=hidden_arr,
+        hole_extent_px=extent.astype(np.float32).reshape(-1, 2),
     )
 
 

@@ -63,6 +63,21 @@ def test_hole_radius_follows_distance_and_focal_length(small_frames):
         assert (r >= lo * 0.97).all() and (r <= hi * 1.03).all(), (f.lighting, r.min(), r.max(), lo, hi)
 
 
+def test_hole_boxes_follow_foreshortening(small_frames):
+    for f in small_frames:
+        ex, ey = f.hole_extent_px[:, 0], f.hole_extent_px[:, 1]
+        r = f.holes[:, 2]
+        assert f.hole_extent_px.shape == (len(f.holes), 2)
+        assert (ex <= r * 1.2 + 0.5).all() and (ey <= r * 1.2 + 0.5).all()  # never larger than the circle
+        assert (np.maximum(ex, ey) >= 0.95 * r * 0.85).all()  # the axial extent is not foreshortened
+        # holes on the flanks (far from the trunk's middle column) are narrower than tall
+        cols = np.nonzero(f.trunk_mask.any(axis=0))[0]
+        middle = (cols[0] + cols[-1]) / 2
+        flank = np.abs(f.holes[:, 0] - middle) > 0.4 * (cols[-1] - cols[0])
+        if flank.sum() >= 3:
+            assert np.median(ex[flank] / ey[flank]) < 0.9
+
+
 def test_mask_extent_matches_truth(small_frames):
     for f in small_frames:
         rows = f.trunk_mask.sum(axis=1)

@@ -138,7 +138,8 @@ def test_yolo_hole_dataset(tmp_path):
                 assert 0 <= cx <= 1 and 0 <= cy <= 1 and 0 < w < 0.1 and 0 < h < 0.1
                 inside = min(cx - w / 2, cy - h / 2) > 0 and max(cx + w / 2, cy + h / 2) < 1
                 if inside:  # holes of 2-3 mm from 1.1-2.9 m: 5-20 px across at full resolution
-                    assert 4.5 <= w * 320 <= 20.5 and 4.5 <= h * 320 <= 20.5, (w * 320, h * 320)
+                    # (along the trunk; across it they are foreshortened on the flanks)
+                    assert 4.5 <= max(w, h) * 320 <= 20.5 and min(w, h) * 320 >= 2.0, (w * 320, h * 320)
                 n_boxes += 1
     assert n_boxes > 0
     assert {t["state"] for t in truth.values()} <= {"healthy", "infested"}
