@@ -202,15 +202,16 @@ class Autopilot:
             self.comp.mav.command_ack_send(msg.command, m.MAV_RESULT_UNSUPPORTED, 0, 0, msg.get_srcSystem(),
                                            msg.get_srcComponent())
             return
-        if self.nacked < self.a.nack_first:
-            self.nacked += 1
-            return
         on = (msg.command == 183 and msg.param2 > 1500) or (msg.command == 181 and msg.param2 == 1) or \
              (msg.command == 187 and any(p == 1.0 for p in (msg.param1, msg.param2, msg.param3, msg.param4,
                                                                msg.param5, msg.param6)))
         tree = self.world.tree_in_view(self.north)
+        answered = self.nacked >= self.a.nack_first
         self.spray_cmds.append({"tree": tree, "command": msg.command, "param1": msg.param1, "param2": msg.param2,
-                                "confirmation": msg.confirmation, "on": on})
+                                "confirmation": msg.confirmation, "on": on, "acked": answered})
+        if not answered:  # as if the ACK were lost: the companion must resend
+            self.nacked += 1
+            return
         self.comp.mav.command_ack_send(msg.command, m.MAV_RESULT_ACCEPTED, 0, 0, msg.get_srcSystem(),
                                        msg.get_srcComponent())
 
@@ -240,7 +241,7 @@ class Autopilot:
             end = time.monotonic() + self.a.hold
             while k not in self.reported and time.monotonic() < end:
                 self.pump(0.05)
-            self.pump(0.7)
+            self.settle(k)
             return
         start_images = self.images
         self.camera_gap = False
@@ -259,7 +260,18 @@ class Autopilot:
                 self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
                 self.pump(self.a.images * self.a.interval * 2)
                 self.command(2001, [0, 0, 0, 0, 0, 0, 0])
-        self.pump(0.7)  # stay in spray range while a spray pulse runs
+        self.settle(k)
+
+    def settle(self, k: int) -> None:
+        """Hover on after the report while the companion marks an infested tree (on ... off)."""
+        self.pump(0.5)
+        if not any(t.startswith(f"tree {k} INFESTED") for t in self.texts):
+            return
+        end = time.monotonic() + 6.0
+        while time.monotonic() < end and not any(c["tree"] == k and not c["on"] for c in self.spray_cmds) \
+                and not any(t.startswith(f"tree {k} no spray") for t in self.texts):
+            self.pump(0.05)
+        self.pump(0.2)
 
     def run(self) -> dict:
         end = time.monotonic() + self.a.wait_camera

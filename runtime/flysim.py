@@ -62,7 +62,7 @@ class SimSource:
         self.counters = type("SimCounters", (), {"frames": 0, "dropped": 0})()
 
     def open(self) -> None:
-        from sim import SimCamera  # noqa: F401  (fails here, at start-up, if sim is missing)
+        import sim  # noqa: F401  (fails here, at start-up, if sim is missing)
 
     def tree_spec(self, k: int):
         from sim import sample_tree

@@ -49,6 +49,7 @@ class Inspection:
     total: int = 0
     results: list = field(default_factory=list)
     last_t: float = -math.inf
+    start_s: float = -math.inf  # START_CAPTURE arrival; frames captured earlier are not this tree's
 
 
 class TreeLedger:
@@ -186,6 +187,9 @@ class Service:
         if insp is None:
             self.idle += 1
             return
+        if t < insp.start_s:
+            self.idle += 1  # captured before this tree's START (e.g. still in flight from the camera)
+            return
         if t - insp.last_t < insp.interval_s:
             self.throttled += 1
             return
@@ -231,6 +235,8 @@ class Service:
                 if self.current is not None:
                     self._close()
                 self._open(number, ev.interval_s, ev.total_images)
+                if self.current is not None:
+                    self.current.start_s = ev.t_s
             elif self.current is not None:
                 self._close()
 

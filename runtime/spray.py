@@ -213,7 +213,7 @@ class Sprayer(threading.Thread):
         cmd_off, p_off = actuator_params(cfg, False)
         off, tries_off = self.sender.send(cmd_off, p_off, cfg.ack_timeout_s, cfg.retries)
         if on == "accepted" and off == "accepted":
-            outcome, text, sev = "sprayed", f"tree {label} SPRAYED ({tries_on} try)", "warning"
+            outcome, text, sev = "sprayed", f"tree {label} SPRAYED (on: try {tries_on})", "warning"
         elif on == "accepted":
             outcome, text, sev = "sprayed, off failed", f"tree {label} sprayed, OFF {off}", "error"
         else:

@@ -1,16 +1,27 @@
-"""Start and stop Aravis' GigE Vision camera simulator (arv-fake-gv-camera-0.8) on loopback."""
+"""Test helpers: Aravis' GigE Vision camera simulator (arv-fake-gv-camera-0.8) on loopback, free UDP ports.
+(A uniquely named module, so that tests import it and not some other folder's conftest.)"""
 
 from __future__ import annotations
 
-import os
 import shutil
 import socket
 import subprocess
 import time
 import uuid
 
+import pytest
+
 FAKE_CAMERA = shutil.which("arv-fake-gv-camera-0.8")
+needs_fake_camera = pytest.mark.skipif(FAKE_CAMERA is None, reason="arv-fake-gv-camera-0.8 not installed")
 GVCP_PORT = 3956  # fixed by the GigE Vision standard: one fake camera per address at a time
+
+
+def free_udp_port() -> int:
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
 
 
 def gvcp_port_free(address: str = "127.0.0.1") -> bool:
@@ -81,4 +92,5 @@ class FakeCamera:
     stop = kill
 
 
-__all__ = ["FAKE_CAMERA", "FakeCamera", "free_serial", "gvcp_port_free", "device_ids", "os"]
+__all__ = ["FAKE_CAMERA", "FakeCamera", "device_ids", "free_serial", "free_udp_port", "gvcp_port_free",
+           "needs_fake_camera"]

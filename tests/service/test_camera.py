@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import needs_fake_camera
+from fakecam import needs_fake_camera
 
 from runtime.acquisition import AcquisitionThread, NewestBuffer
 from runtime.camera import AravisCamera, CameraConfig

@@ -7,7 +7,7 @@ import threading
 import time
 
 import pytest
-from conftest import free_udp_port
+from fakecam import free_udp_port
 
 from runtime.link import CameraComponent, Link, LinkConfig, Telemetry, mavutil
 from runtime.spray import CommandSender

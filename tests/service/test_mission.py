@@ -65,7 +65,7 @@ def check_mission(rig, gcs, summary):
 
 
 def test_signed_mission_with_garbage_every_tree_once(rig_factory, tmp_path):
-    rig, gcs = rig_factory(seed=0, signing=True, garbage=True)
+    rig, gcs = rig_factory(seed=0, signing=True, garbage=True, nack_first=1)  # first spray command unanswered
     sock = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
     sock.bind(str(tmp_path / "notify"))
     sock.settimeout(0.1)
@@ -89,6 +89,8 @@ def test_signed_mission_with_garbage_every_tree_once(rig_factory, tmp_path):
     reader.join(2)
     sock.close()
     res = check_mission(rig, gcs, summary)
+    first = summary["spray_commands"][:2]
+    assert [(c["on"], c["confirmation"]) for c in first] == [(True, 0), (True, 1)]  # resent, confirmation 1
     print(f"signed mission with garbage: {res['frames']} frames, diagnoses {res['diagnoses']}, sprays {res['sprays']}")
     assert notes[0].startswith("READY=1") and notes[-1] == "STOPPING=1"
     assert notes.count("WATCHDOG=1") >= 3 and any(n.startswith("STATUS=") and "fps" in n for n in notes)
