@@ -9,8 +9,11 @@ the TRUE trunk mask and the true distance (hole radius from physics), so this me
 detector alone. Matching: ``runtime.holes.evaluate`` (one-to-one, greedy by score, a detection
 matches a true hole when its centre lies within max(r_true, 3 px)).
 
-Held out: the MSER defaults were tuned on seeds 900000..900059 (``--seed 900000 --count 60``);
-keep the test seeds (default 500000..) away from any seed used for tuning or training.
+Held out: the MSER defaults were tuned on seeds 900000..900039 (the same plan, ``--seed 900000
+--count 40``); keep the test seeds (default 500000..) away from any seed used for tuning or
+training. Timings are of the detector call alone (median over frames of the median of
+``--repeats`` calls); on a shared machine they move with its load, so compare detectors within one
+run.
 
 ``DETECTORS`` maps a name to a factory ``(threads) -> detector``; a detector is called as
 ``detector(rgb, trunk, hole_radius_px) -> Holes``.
@@ -45,7 +48,7 @@ DETECTORS: dict[str, Callable[[int], Detector]] = {
 }
 
 DEFAULT_SEED = 500000
-TUNING_SEEDS = range(900000, 900060)
+TUNING_SEEDS = range(900000, 900040)
 
 
 @dataclass(frozen=True)
@@ -119,10 +122,12 @@ class DetectorResult:
 def run_detector(name: str, detector: Detector, frames: list[TestFrame], tolerance_px: float, repeats: int = 1) -> DetectorResult:
     per_frame, rows, times, healthy_fp = [], [], [], []
     for f in frames:
+        calls = []
         for _ in range(repeats):
             t0 = time.perf_counter()
             found = detector(f.rgb, f.trunk, f.hole_radius_px)
-            times.append((time.perf_counter() - t0) * 1000)
+            calls.append((time.perf_counter() - t0) * 1000)
+        times.append(statistics.median(calls))
         counts = match_holes(found, f.truth, tolerance_px).counts
         per_frame.append((f.lighting, counts))
         if f.state == "healthy":

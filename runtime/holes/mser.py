@@ -47,12 +47,27 @@ log = logging.getLogger(__name__)
 class MserConfig:
     """Every threshold of the MSER hole detector (thesis ch. 4, ``config_real_data.yml``).
 
-    Pixel quantities are at the working scale unless the name says full-frame.
+    Pixel quantities are at the working scale unless the name says full-frame. Filters, as in the
+    thesis: ``c = r_inscribed / r_enclosing >= circularity_min``; (a) the blob's moment ellipse
+    inflated by ``ring_inflation_px`` minus the blob is its ring, keep if ``mean_ring - mean_blob >
+    ring_contrast_min``; (b) keep if the intersection ``sum min(I_j, O_j) / sum O_j`` of the blob's
+    and the ring's normalised ``hist_bins``-bin histograms is below ``hist_intersection_max``;
+    (c) keep if ``mean_blob < dark_ratio x`` the trunk's mean. ``score`` is the mean of the four
+    margins (0 at a threshold, 1 far past it); below ``min_score`` a blob is dropped.
+
+    Defaults: CLAHE 0.8 / 8x8 as in the thesis; the rest tuned (coordinate descent on F1 with a
+    penalty for false holes on healthy trees) on sim seeds 900000..900039 (``sim.random_frame``,
+    frame i lighting ``LIGHTINGS[i % 5]``, every third tree healthy), never on the bench's test
+    seeds. The thesis' 15 px ring and 0.3 dark ratio are at its own scale and for clean lab logs;
+    here holes are 2-6 px in radius and blurred, so their darkest MSER region has a mean of
+    0.2-0.5 x the trunk's. With 256 bins filter (b) barely acts on blobs of ~10-30 pixels.
     """
 
     # working scale
-    target_radius_px: float = field(default=3.0, metadata={"min": 1.5, "max": 20.0})
+    target_radius_px: float = field(default=3.0, metadata={"min": 1.5, "max": 20.0})  # expected hole radius after downsampling
     nominal_hole_radius_px: float = field(default=3.6, metadata={"min": 0.5, "max": 200.0})  # full-frame, distance unknown
+    # accepted equivalent diameter of a blob (Ips typographus: 2-3 mm; a blurred hole's darkest
+    # MSER region is smaller); sets MSER's area bounds at the working scale
     hole_diameter_min_m: float = field(default=0.0015, metadata={"min": 0.0001, "max": 0.02})
     hole_diameter_max_m: float = field(default=0.003, metadata={"min": 0.0001, "max": 0.05})
     # CLAHE (thesis: clip limit 0.8, 8x8 tiles)
@@ -63,17 +78,17 @@ class MserConfig:
     min_area_px: int = field(default=5, metadata={"min": 1, "max": 10000})  # floor under the physics bound
     max_area_px: int = field(default=2000, metadata={"min": 2, "max": 1000000})  # ceiling over it
     max_variation: float = field(default=0.5, metadata={"min": 0.0, "max": 10.0})
-    min_diversity: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})
+    min_diversity: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})  # applied by us (OpenCV ignores it on gray)
     # circularity c = r_inscribed / r_enclosing
     circularity_min: float = field(default=0.5, metadata={"min": 0.0, "max": 1.0})
     # intensity filters
     ring_inflation_px: float = field(default=2.0, metadata={"min": 1.0, "max": 100.0})  # thesis: 15 px at its scale
-    ring_contrast_min: float = field(default=15.0, metadata={"min": 0.0, "max": 255.0})  # mean_ring - mean_blob
+    ring_contrast_min: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})  # mean_ring - mean_blob
     hist_intersection_max: float = field(default=0.05, metadata={"min": 0.0, "max": 1.0})
     hist_bins: int = field(default=256, metadata={"min": 2, "max": 256})  # thesis: 256; a power of 2
     dark_ratio: float = field(default=0.5, metadata={"min": 0.01, "max": 1.0})  # mean_blob < ratio * trunk mean
     min_score: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
-    # speed
+    # speed: MSER windows split over this many threads (OpenCV's own threads: cv2.setNumThreads)
     threads: int = field(default=1, metadata={"min": 1, "max": 16})
 
     def __post_init__(self) -> None:
