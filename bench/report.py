@@ -52,6 +52,10 @@ def markdown(res: dict) -> str:
         "",
         "## Where the milliseconds go (per frame: median / p90 ms)",
         "",
+        "Wall-clock per stage. The CPU rows below are process CPU time (user + system, all threads): on a "
+        "shared machine they hardly depend on the load, and an unloaded 2-core run takes between CPU/2 "
+        "(both cores busy) and CPU (one core busy) per stage.",
+        "",
         "| stage | " + " | ".join(ok) + " |",
         "| --- | " + " | ".join("---:" for _ in ok) + " |",
     ]
@@ -64,7 +68,11 @@ def markdown(res: dict) -> str:
         if all(c == "–" for c in cells):
             continue
         lines.append(f"| {STAGE_TITLES.get(row, row)} | " + " | ".join(cells) + " |")
-    summary = [("frames/s (1 / median e2e)", lambda c: _fmt(c.get("fps"), 2)),
+    summary = [("end to end, fastest frame ms (least disturbed)", lambda c: _fmt(c["e2e"].get("min_ms"))),
+               ("frames/s (1 / median e2e)", lambda c: _fmt(c.get("fps"), 2)),
+               ("CPU ms per frame, all threads (median)", lambda c: _fmt((c.get("cpu") or {}).get("e2e", {}).get("median_ms"))),
+               ("  - of which segmentation", lambda c: _fmt((c.get("cpu") or {}).get("segmentation", {}).get("median_ms"))),
+               ("  - of which hole detection", lambda c: _fmt((c.get("cpu") or {}).get("hole_detection", {}).get("median_ms"))),
                ("peak RSS MiB (VmHWM)", lambda c: _fmt(c.get("peak_rss_mib"), 0)),
                ("start-up s: to first result", lambda c: _fmt(c["startup_s"].get("to_first_result"), 2)),
                ("  - interpreter + imports", lambda c: _fmt(c["startup_s"]["python_start"] + c["startup_s"]["imports"], 2)),
@@ -97,15 +105,19 @@ def markdown(res: dict) -> str:
     lines += ["", f"## Roofline (fp32 GEMM peak of the pinned cores: {_fmt(rf.get('peak_gflops_fp32_gemm'), 1)} GFLOP/s, "
               f"numpy {gemm.get('n', '?')}^2 matmul, median of {gemm.get('repeats', '?')}; best "
               f"{_fmt(gemm.get('best_gflops'), 1)})", "",
-              "| config | model | engine | GFLOP per run | runs per frame | GFLOP per frame | model ms | GFLOP/s | of peak |",
-              "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+              "Median model time against the median GEMM rate, and (least disturbed) the fastest model run "
+              "against the best GEMM run; on a shared machine both are measured under the same contention.", "",
+              "| config | model | engine | GFLOP per run | runs per frame | GFLOP per frame | model ms (median) | GFLOP/s | of peak "
+              "| model ms (min) | of best peak |",
+              "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for m in rf.get("models", []):
         if "error" in m:
-            lines.append(f"| {m['config']} | {m['model']} | | {m['error']} | | | | | |")
+            lines.append(f"| {m['config']} | {m['model']} | | {m['error']} | | | | | | | |")
             continue
         lines.append(f"| {m['config']} | {m['model']} | {m['engine']} | {_fmt(m['gflops_per_run'], 2)} | "
                      f"{_fmt(m['runs_per_frame'], 1)} | {_fmt(m['gflops_per_frame'], 2)} | {_fmt(m['infer_ms_median'])} | "
-                     f"{_fmt(m['achieved_gflops'], 1)} | {_pct(m['fraction_of_peak'])} |")
+                     f"{_fmt(m['achieved_gflops'], 1)} | {_pct(m['fraction_of_peak'])} | {_fmt(m.get('infer_ms_min'))} | "
+                     f"{_pct(m.get('best_fraction_of_best_peak'))} |")
     lines += ["", "## Targets", "", "| target | measured | limit | met |", "| --- | ---: | ---: | --- |"]
     for c in res.get("checks", []):
         met = {True: "yes", False: "**no**", None: "not measured"}[c["met"]]

@@ -100,6 +100,9 @@ def _env(threads: int) -> dict:
     env = dict(os.environ)
     for k in THREAD_ENV:
         env[k] = str(threads)
+    # OpenMP (torch) waits passively, as ONNX Runtime's pool does (allow_spinning 0): spinning
+    # 2-thread teams collapse when the cores are shared, which would flatter ORT unfairly
+    env["OMP_WAIT_POLICY"] = "PASSIVE"
     env["PYTHONPATH"] = str(PROJECT_ROOT) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
     return env
 
@@ -183,7 +186,9 @@ def run_bench(s: Settings) -> dict:
         "targets": TARGETS, "configs": {},
     }
     frame_dicts = [f.__dict__ for f in frames]
-    gemm = run_worker({"name": "gemm-peak", "engine": "gemm", "detector": "", "gemm_n": s.gemm_n}, work, s)
+    gemm_spec = {"name": "gemm-peak", "engine": "gemm", "detector": "", "gemm_n": s.gemm_n,
+                 "gemm_repeats": 5 if s.tiny else 15}
+    gemm = run_worker(gemm_spec, work, s)
     res["gemm"] = gemm.get("gemm") if gemm["status"] == "ok" else {"status": "failed", "reason": gemm["reason"]}
     res["limits_applied"] = gemm.get("applied")
     for name, what, engine, detector, kind in CONFIGS:
@@ -209,6 +214,12 @@ def run_bench(s: Settings) -> dict:
             log.info("bench %s: e2e median %.1f ms, peak RSS %.0f MiB", name, entry["e2e"]["median_ms"] or -1,
                      entry["peak_rss_mib"] or -1)
         res["configs"][name] = entry
+    if not s.tiny and gemm["status"] == "ok":  # again at the end: the load changes; keep the faster
+        again = run_worker({**gemm_spec, "name": "gemm-peak-end"}, work, s)
+        if again["status"] == "ok":
+            res["gemm_at_start"] = res["gemm"]
+            res["gemm_at_end"] = again["gemm"]
+            res["gemm"] = max(res["gemm_at_start"], again["gemm"], key=lambda g: g["median_gflops"])
     res["ratios"] = ratios(res["configs"])
     res["roofline"] = roofline(res, s)
     res["load_at_end"] = machine_load()
@@ -239,7 +250,8 @@ def _size_of(folder: Path, frames) -> list[int] | None:
 def analyse(out: dict) -> dict:
     runs = out["runs"]
     stages = {st: summarise([r["stages_ms"].get(st) for r in runs]) for st in STAGES}
-    e2e = summarise([r["e2e_ms"] for r in runs])
+    full = [r for r in runs if r["usable"]] or runs  # end to end: frames that went through every stage
+    e2e = summarise([r["e2e_ms"] for r in full])
     sub: dict[str, dict] = {}
     for k in ("preprocess", "infer", "postprocess"):
         sub[f"segmentation.{k}"] = summarise([st[k] for st in out.get("segmenter_steps", [])])
@@ -249,15 +261,18 @@ def analyse(out: dict) -> dict:
             sub[f"hole_detection.{name}"] = summarise([st.get(k) for st in det_steps])
         sub["hole_detection.tiles"] = {"median": statistics.median([st.get("n_tiles", 0) for st in det_steps]),
                                        "mean": round(float(np.mean([st.get("n_tiles", 0) for st in det_steps])), 2)}
+    cpu = {k: summarise([(r.get("cpu_ms") or {}).get(k) for r in (full if k == "e2e" else runs)])
+           for k in ("e2e", "segmentation", "hole_detection")}
     rss = out.get("rss_mib", {})
     med = e2e["median_ms"]
     return {
         "status": "ok", "passes": out["passes"], "frames_timed": len(runs),
         "frames_usable": sum(1 for r in runs if r["usable"]),
         "unusable_reasons": sorted({r["reason"] for r in runs if not r["usable"]}),
-        "stages": stages, "substeps": sub, "e2e": e2e,
+        "stages": stages, "substeps": sub, "e2e": e2e, "cpu": cpu,
         "fps": round(1000.0 / med, 2) if med else None,
-        "fps_mean": round(1000.0 * len(runs) / sum(r["e2e_ms"] for r in runs), 2) if runs else None,
+        "fps_mean": round(1000.0 * len(full) / sum(r["e2e_ms"] for r in full), 2) if full else None,
+        "e2e_over": "usable frames" if any(r["usable"] for r in runs) else "all frames (none usable)",
         "peak_rss_mib": rss.get("VmHWM", rss.get("ru_maxrss_mib")), "rss_mib_after_load": out.get("rss_mib_after_load"),
         "startup_s": out["startup_s"], "applied": out.get("applied"),
         "holes_found": sum(r["n_holes"] for r in runs), "holes_true": sum(r["truth_holes"] for r in runs),
@@ -296,7 +311,8 @@ def roofline(res: dict, s: Settings) -> dict:
     """Per model: GFLOPs per frame, achieved GFLOP/s in its measured inference time, fraction of
     the measured fp32 GEMM peak."""
     peak = (res.get("gemm") or {}).get("median_gflops")
-    out: dict = {"peak_gflops_fp32_gemm": peak, "models": []}
+    best_peak = (res.get("gemm") or {}).get("best_gflops")
+    out: dict = {"peak_gflops_fp32_gemm": peak, "best_peak_gflops_fp32_gemm": best_peak, "models": []}
     try:
         from .roofline import onnx_flops
     except ImportError:  # pragma: no cover
@@ -323,12 +339,16 @@ def roofline(res: dict, s: Settings) -> dict:
             if stage.startswith("hole"):
                 runs = cfg["substeps"].get("hole_detection.tiles", {}).get("mean", 0.0)
             ms = _median(cfg, stage)
+            ms_min = (cfg["substeps"].get(stage) or {}).get("min_ms")
             gf = per_run * runs
             rate = gf / (ms / 1e3) if ms else None
+            best = gf / (ms_min / 1e3) if ms_min else None
             out["models"].append({"config": name, "model": Path(path).name, "engine": cfg["engine"],
                                   "gflops_per_run": per_run, "runs_per_frame": runs, "gflops_per_frame": round(gf, 3),
                                   "infer_ms_median": ms, "achieved_gflops": round(rate, 2) if rate else None,
-                                  "fraction_of_peak": round(rate / peak, 3) if rate and peak else None})
+                                  "fraction_of_peak": round(rate / peak, 3) if rate and peak else None,
+                                  "infer_ms_min": ms_min, "best_achieved_gflops": round(best, 2) if best else None,
+                                  "best_fraction_of_best_peak": round(best / best_peak, 3) if best and best_peak else None})
     return out
 
 

@@ -30,7 +30,8 @@ def pin_cores(n: int) -> dict:
         applied["cpus_available"] = len(allowed)
     else:
         applied["sched_setaffinity"] = "not available on this platform"
-    applied["env"] = {k: os.environ.get(k) for k in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")}
+    applied["env"] = {k: os.environ.get(k) for k in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS",
+                                                     "OMP_WAIT_POLICY")}
     return applied
 
 
@@ -46,6 +47,20 @@ def proc_status() -> dict:
         pass
     out["ru_maxrss_mib"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
     return out
+
+
+class CpuTimed:
+    """Wraps a stage callable; records the process CPU ms (all threads) of each call."""
+
+    def __init__(self, inner) -> None:
+        self.inner = inner
+        self.cpu_ms: list[float] = []
+
+    def __call__(self, *args):
+        c = time.process_time()
+        out = self.inner(*args)
+        self.cpu_ms.append((time.process_time() - c) * 1e3)
+        return out
 
 
 class TruthTrunk:
@@ -126,6 +141,7 @@ def build(spec: dict, campaign):
     if spec.get("truth_mask"):
         pipe = dataclasses.replace(pipe, segmenter=TruthTrunk(pipe.segmenter))
         notes.append("segmenter has random weights: its run is timed, the later stages get the sim's truth trunk")
+    pipe = dataclasses.replace(pipe, segmenter=CpuTimed(pipe.segmenter), detector=CpuTimed(pipe.detector))
     return pipe.with_camera(campaign.calibration), seg, notes
 
 
@@ -159,6 +175,10 @@ def main(spec_path: str) -> int:
 
     from pathlib import Path
 
+    import runtime.config  # noqa: F401  (imports count as start-up imports, not model loading)
+    import runtime.holes.mser  # noqa: F401
+    import runtime.holes.yolo  # noqa: F401
+    import runtime.pipeline  # noqa: F401
     from runtime.frames import open_campaign
     from runtime.records import Frame, TrunkMask
     from runtime.segmentation import trunk_extent
@@ -166,6 +186,8 @@ def main(spec_path: str) -> int:
 
     from .campaign_cache import CachedFrame, load_raw, load_truth_mask
 
+    if spec["engine"] == "torch" or spec["detector"] == "yolov7-torch":
+        from . import torch_models  # noqa: F401
     t_import1 = time.time()
     folder = Path(spec["campaign"])
     campaign = open_campaign(folder)
@@ -197,16 +219,18 @@ def main(spec_path: str) -> int:
             continue
         if pass_no >= 0 and budget_end is None:
             budget_end = time.time() + spec["budget_s"]
-            marks = {"seg": len(getattr(seg, "steps", [])), "det": len(getattr(pipe.detector, "steps", []))}
+            marks = {"seg": len(getattr(seg, "steps", [])), "det": len(getattr(pipe.detector.inner, "steps", []))}
         if pass_no > 0 and f is frames[0] and time.time() > budget_end:
             break  # whole passes only
         pixels = np.array(load_raw(folder, f))
         frame = Frame(frame_id=f.frame_id, tree_id=f.tree_id, pixels=pixels, pixel_format=f.pixel_format,
                       capture_time_s=f.capture_time_s, distance_m=f.distance_m, distance_age_s=0.0,
                       source=f.raw_npy)
-        if isinstance(pipe.segmenter, TruthTrunk):
-            pipe.segmenter.current = truth_trunk(f)
+        if isinstance(pipe.segmenter.inner, TruthTrunk):
+            pipe.segmenter.inner.current = truth_trunk(f)
         key = (pass_no, f.tree_id)
+        n_seg, n_det = len(pipe.segmenter.cpu_ms), len(pipe.detector.cpu_ms)
+        c0 = time.process_time()
         t0 = time.perf_counter()
         r = pipe.process(frame)
         t1 = time.perf_counter()
@@ -216,6 +240,7 @@ def main(spec_path: str) -> int:
         store.record_frame(spec["name"], r)
         store.record_diagnosis(diag, spec["name"])
         t3 = time.perf_counter()
+        c3 = time.process_time()
         if t_first is None:
             t_first = time.time()
         if pass_no < 0:
@@ -228,9 +253,13 @@ def main(spec_path: str) -> int:
                   "area_gates": tm.get("quality"), "classification": (t2 - t1) * 1e3, "store": (t3 - t2) * 1e3}
         e2e = (t3 - t0) * 1e3
         stages["other"] = e2e - sum(v for v in stages.values() if v is not None)
+        seg_cpu = pipe.segmenter.cpu_ms[n_seg:]
+        det_cpu = pipe.detector.cpu_ms[n_det:]
+        cpu = {"e2e": (c3 - c0) * 1e3, "segmentation": seg_cpu[0] if seg_cpu else None,
+               "hole_detection": det_cpu[0] if det_cpu else None}
         runs.append({"frame": f"{f.tree_id}/{f.frame_id}", "pass": pass_no, "usable": r.usable, "reason": r.reason,
                      "n_holes": r.n_holes, "truth_holes": f.truth_holes, "e2e_ms": e2e, "stages_ms": stages,
-                     "pipeline_total_ms": tm.get("total")})
+                     "cpu_ms": cpu, "pipeline_total_ms": tm.get("total")})
     store.close()
     t_end = time.time()
     result.update({
@@ -243,7 +272,7 @@ def main(spec_path: str) -> int:
                       "to_first_result": round(t_first - spec["spawn_time"], 3) if t_first else None},
         "rss_mib_after_load": rss_loaded, "rss_mib": proc_status(), "wall_s": round(t_end - T_MAIN, 2),
     })
-    det = pipe.detector
+    det = pipe.detector.inner
     if isinstance(det, DetectorSteps):
         result["detector_steps"] = det.steps[marks.get("det", 0):]  # without the warm-up frames
     result["segmenter_steps"] = segmenter_breakdown(seg, folder, frames, spec, marks.get("seg", 0))
