@@ -253,6 +253,7 @@ class Autopilot:
                 self.camera_gap = False  # the companion restarted: start this tree's burst again
                 self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
         self.command(2001, [0, 0, 0, 0, 0, 0, 0])
+        end = max(end, time.monotonic() + 8.0)  # the report follows the burst: wait for it
         while k not in self.reported and time.monotonic() < end:
             self.pump(0.05)
             if self.camera_gap and self.camera_seen and time.monotonic() - self.camera_seen < 1.0:

@@ -126,7 +126,8 @@ class Service:
         self.camera = CameraComponent(self.link, self.telemetry.mission_seq)
         self.reporter = Reporter(self.link)
         self.sprayer = Sprayer(cfg.spray, self.link, self.ledger, self.reporter.text, self._io_stop,
-                               cfg.link.autopilot_component_id)
+                               cfg.link.autopilot_component_id,
+                               distance_now=lambda: self.telemetry.latest_distance(time.monotonic()))
         self.link.start()
         self.sprayer.start()
         self.source, self.processor = self._source_and_processor()

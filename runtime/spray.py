@@ -170,11 +170,12 @@ class Sprayer(threading.Thread):
     commands on, waits the pulse, commands off, stores and reports the outcome."""
 
     def __init__(self, cfg: SprayConfig, link, ledger: SprayLedger, report, stop: threading.Event,
-                 target_component: int = 1) -> None:
+                 target_component: int = 1, distance_now=lambda: None) -> None:
         super().__init__(name="spray", daemon=True)
         self.cfg = cfg
         self.ledger = ledger
         self.report = report  # report(text, severity)
+        self.distance_now = distance_now  # fresh forward distance (m) or None, checked again before "on"
         self.stop_event = stop
         self.sender = CommandSender(link, target_component, threading.Event())
         self._jobs: queue.Queue = queue.Queue()
@@ -207,6 +208,13 @@ class Sprayer(threading.Thread):
 
     def _spray(self, tree_id: str, label: str) -> None:
         cfg = self.cfg
+        distance = self.distance_now()
+        if distance is None or distance > cfg.max_range_m:  # the drone moved on while the job waited
+            why = "no fresh distance" if distance is None else f"out of range {distance:.1f}m"
+            self.ledger.record_outcome(tree_id, "skipped", why, 0)
+            self.outcomes[tree_id] = "skipped"
+            self.report(f"tree {label} no spray: {why}"[:50], "notice")
+            return
         cmd_on, p_on = actuator_params(cfg, True)
         on, tries_on = self.sender.send(cmd_on, p_on, cfg.ack_timeout_s, cfg.retries)
         time.sleep(cfg.pulse_s)  # the paint pulse; finishing it beats leaving the valve open
