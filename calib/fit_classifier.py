@@ -38,6 +38,7 @@ from runtime.diagnosis import (
     PoissonGammaClassifier,
     Verdict,
     diagnose,
+    fit_sun_gain,
     fits_to_plain,
 )
 from runtime.errors import InputError
@@ -91,6 +92,8 @@ def collect(campaigns, pipe, store, progress=None) -> list[dict]:
             trees.append({"campaign": root.name, "tree_id": d.tree_id, "state": t["state"], "lighting": t["lighting"],
                           "density_per_m2": t["density_per_m2"], "images": d.images, "frames": d.frames_total,
                           "area_m2": round(d.area_m2, 6),
+                          "frame_area_m2": [round(r.area_m2, 6) for r in usable],
+                          "frame_shadow": [round(float(r.exposure.get("shadow_fraction", 0.0)), 5) for r in usable],
                           "_scores": [np.asarray(r.holes.score, float) for r in usable]})
         log.info("%s: %d trees, %d frames processed, %d from the store", root, len(run.diagnoses), run.processed, run.resumed)
     return trees
@@ -120,12 +123,12 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
         for k in range(len(ts)):
             rest = ts[:k] + ts[k + 1:]
             try:
-                clf = PoissonGammaClassifier(*fit_gamma(rest), prior)
+                gh, gi, gain = fit_gamma(rest)
+                clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain)
             except InputError:
                 continue
             t = ts[k]
-            ev = TreeEvidence(t["tree_id"], t["images"], t["frames"], t["holes"], t["area_m2"], t["hpa_per_m2"], (), "", None)
-            cm = min(max(clf(ev).confidence, 1e-6), 1 - 1e-6)
+            cm = min(max(clf(_evidence(t)).confidence, 1e-6), 1 - 1e-6)
             ll.append(-math.log(cm if t["state"] == "infested" else 1 - cm))
         losses[cut] = round(float(np.mean(ll)), 5) if ll else math.inf
     best = min(losses, key=lambda c: (losses[c], -c))
@@ -142,15 +145,25 @@ def _classes(trees: list[dict]) -> tuple[list[dict], list[dict]]:
     return h, i
 
 
-def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate]:
-    return tuple(GammaRate.fit(np.array([t["holes"] for t in c]), np.array([t["area_m2"] for t in c]))
-                 for c in _classes(trees))  # type: ignore[return-value]
+def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate, float]:
+    """(healthy, infested, sun_gain): healthy with the hard-light term, infested on plain area."""
+    h, i = _classes(trees)
+    gh, gain = fit_sun_gain([t["holes"] for t in h],
+                            [list(zip(t.get("frame_area_m2", [t["area_m2"]]), t.get("frame_shadow", [0.0]))) for t in h])
+    gi = GammaRate.fit(np.array([t["holes"] for t in i]), np.array([t["area_m2"] for t in i]))
+    return gh, gi, gain
 
 
 def fit(trees: list[dict]) -> dict:
     h, i = _classes(trees)
     fn = (FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in h])), FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in i])))
-    return fits_to_plain(fn, fit_gamma(trees))
+    gh, gi, gain = fit_gamma(trees)
+    return fits_to_plain(fn, (gh, gi), gain)
+
+
+def _evidence(t: dict) -> TreeEvidence:
+    return TreeEvidence(t["tree_id"], t["images"], t["frames"], t["holes"], t["area_m2"], t["hpa_per_m2"], (), "", None,
+                        tuple(t.get("frame_area_m2", ())), tuple(t.get("frame_shadow", ())))
 
 
 def classifiers(fits: dict, prior: float = 0.5):
@@ -158,7 +171,8 @@ def classifiers(fits: dict, prior: float = 0.5):
     return {
         "folded-normal": FoldedNormalClassifier(FoldedNormal(**fn["healthy"]), FoldedNormal(**fn["infested"]), prior),
         "poisson-gamma": PoissonGammaClassifier(GammaRate(pg["healthy"]["shape"], pg["healthy"]["rate_m2"]),
-                                                GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]), prior),
+                                                GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]), prior,
+                                                fits.get("min_hole_score", 0.0), pg.get("sun_gain", 0.0)),
     }
 
 
@@ -199,8 +213,7 @@ def evaluate(fits: dict, trees: list[dict], cfg) -> dict:
     for name, clf in classifiers(fits, cfg.prior_infested).items():
         rows = []
         for t in trees:
-            ev = TreeEvidence(t["tree_id"], t["images"], t["frames"], t["holes"], t["area_m2"], t["hpa_per_m2"], (), "", None)
-            d = diagnose(ev, clf, cfg)
+            d = diagnose(_evidence(t), clf, cfg)
             rows.append((t, d))
         res = {"all": _score_rows(rows)}
         for light in sorted({t["lighting"] for t in trees}):

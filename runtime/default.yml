@@ -47,7 +47,7 @@ holes:
     target_radius_px: 3.0
     nominal_hole_radius_px: 3.6
     hole_diameter_min_m: 0.0015
-    hole_diameter_max_m: 0.0045
+    hole_diameter_max_m: 0.003
     clahe_clip_limit: 0.8
     clahe_tile: 8
     delta: 4
@@ -56,12 +56,12 @@ holes:
     max_variation: 0.5
     min_diversity: 0.1
     circularity_min: 0.5
-    ring_inflation_px: 3.0
-    ring_contrast_min: 30.0
-    hist_intersection_max: 0.3
+    ring_inflation_px: 2.0
+    ring_contrast_min: 20.0
+    hist_intersection_max: 0.05
     hist_bins: 256
     dark_ratio: 0.5
-    min_score: 0.0
+    min_score: 0.4
     threads: 1
   yolov7:
     model: models/holes-yolov7-tiny.onnx

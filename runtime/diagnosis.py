@@ -13,7 +13,9 @@ YAML (``calib/classifier.yaml``), one fit per hole detector:
   binomial, p_c = P(N | A, class c); CM = P(infested | N, A) by Bayes with ``prior_infested``.
   Little bark seen gives likelihoods close to each other, so CM stays near the prior: unknown.
   The healthy class' rate *is* the detector's false-positive rate on healthy bark, so a stray
-  detection on a large healthy trunk is expected and does not flip the verdict.
+  detection on a large healthy trunk is expected and does not flip the verdict; that rate grows
+  with hard light (direct sun, the thesis' failure case) as exp(sun_gain * shadow%) per frame,
+  the frame's shadow share measured by the quality stage, with sun_gain fitted (0 = none).
 
 State: infested if CM >= cm_infested; healthy if CM <= cm_healthy and the tree has at least
 ``min_images`` usable frames and ``min_area_m2`` of bark; otherwise unknown.
@@ -176,16 +178,35 @@ class FoldedNormalClassifier:
         return Verdict(math.exp(lh), math.exp(li), _posterior(lh, li, self.prior_infested))
 
 
+def fit_sun_gain(counts, trees_area_shadow, gains=(0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)) -> tuple[GammaRate, float]:
+    """Healthy class with a hard-light term: its false-positive rate on a frame is
+    lambda * exp(gain * shadow%), so the tree's count is NB over the sun-weighted area. The gain is
+    the grid value of largest likelihood (0 = light does not matter)."""
+    from .tree import SHADOW_CAP_PCT
+
+    counts = np.asarray(counts, float)
+    best = None
+    for g in gains:
+        exp_area = np.array([sum(a * math.exp(g * min(100.0 * z, SHADOW_CAP_PCT)) for a, z in tz)
+                             for tz in trees_area_shadow])
+        fit = GammaRate.fit(counts, exp_area)
+        ll = sum(fit.logpmf(int(n), float(e)) for n, e in zip(counts, exp_area))
+        if best is None or ll > best[0] + 1e-9:
+            best = (ll, fit, g)
+    return best[1], float(best[2])
+
+
 @dataclass(frozen=True)
 class PoissonGammaClassifier:
     healthy: GammaRate
     infested: GammaRate
     prior_infested: float = 0.5
     min_hole_score: float = 0.0
+    sun_gain: float = 0.0  # healthy false positives grow as exp(sun_gain * shadow%) in hard light
     name: str = "poisson-gamma"
 
     def __call__(self, ev: TreeEvidence) -> Verdict:
-        lh = self.healthy.logpmf(ev.holes_total, ev.area_m2)
+        lh = self.healthy.logpmf(ev.holes_total, ev.exposure_m2(self.sun_gain))
         li = self.infested.logpmf(ev.holes_total, ev.area_m2)
         return Verdict(math.exp(lh), math.exp(li), _posterior(lh, li, self.prior_infested))
 
@@ -220,14 +241,16 @@ def diagnose(ev: TreeEvidence, classifier: Classifier, cfg: ClassifierConfig) ->
 # ----------------------------------------------------------------------------- calibration file
 
 
-def fits_to_plain(folded: tuple[FoldedNormal, FoldedNormal], gamma: tuple[GammaRate, GammaRate]) -> dict:
+def fits_to_plain(folded: tuple[FoldedNormal, FoldedNormal], gamma: tuple[GammaRate, GammaRate],
+                  sun_gain: float = 0.0) -> dict:
     h, i = folded
     gh, gi = gamma
     return {
         "folded-normal": {"healthy": {"c": h.c, "loc": h.loc, "scale": h.scale},
                           "infested": {"c": i.c, "loc": i.loc, "scale": i.scale}},
         "poisson-gamma": {"healthy": {"shape": gh.shape, "rate_m2": gh.rate_m2, "mean_per_m2": gh.mean_per_m2},
-                          "infested": {"shape": gi.shape, "rate_m2": gi.rate_m2, "mean_per_m2": gi.mean_per_m2}},
+                          "infested": {"shape": gi.shape, "rate_m2": gi.rate_m2, "mean_per_m2": gi.mean_per_m2},
+                          "sun_gain": sun_gain},
     }
 
 
@@ -267,4 +290,5 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
         return FoldedNormalClassifier(h, i, cfg.prior_infested, score)
     h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}"), _num(model.get(k), "rate_m2", f"{where}.{k}"))
             for k in ("healthy", "infested"))
-    return PoissonGammaClassifier(h, i, cfg.prior_infested, score)
+    gain = _num(model, "sun_gain", where) if "sun_gain" in model else 0.0
+    return PoissonGammaClassifier(h, i, cfg.prior_infested, score, gain)

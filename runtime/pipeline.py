@@ -123,6 +123,7 @@ class Pipeline:
                 holes=holes if usable else Holes.empty(self.detector_name), detector=self.detector_name,
                 timings_ms={k: round(v, 3) for k, v in timings.items()}, pose=frame.pose,
                 trunk_bbox_xyxy=tuple(int(v) for v in trunk.bbox_xyxy) if trunk is not None and not trunk.empty else None,
+                exposure=state.get("exposure", {}),
             )
 
         stage = "debayer"
@@ -147,7 +148,9 @@ class Pipeline:
                 timings["quality"] = (time.perf_counter() - t) * 1e3
                 return done(reason)
             state["area"] = bark_area_m2(frame.distance_m, trunk.width_px, trunk.height_px, intr)
-            reason = check_exposure(measure_exposure(rgb, trunk.mask, self.cfg.quality), self.cfg.quality)
+            stats = measure_exposure(rgb, trunk.mask, self.cfg.quality)
+            state["exposure"] = stats.as_dict()
+            reason = check_exposure(stats, self.cfg.quality)
             timings["quality"] = (time.perf_counter() - t) * 1e3
             if reason:
                 return done(reason)

@@ -41,6 +41,11 @@ class ExposureStats:
     clipped_fraction: float
     mean_level: float
     sharpness: float
+    shadow_fraction: float = 0.0  # trunk pixels darker than half their neighbourhood: hard (direct) light
+
+    def as_dict(self) -> dict[str, float]:
+        return {"clipped_fraction": round(self.clipped_fraction, 5), "mean_level": round(self.mean_level, 2),
+                "sharpness": round(self.sharpness, 4), "shadow_fraction": round(self.shadow_fraction, 5)}
 
 
 def check_distance(frame: Frame, cfg: QualityConfig, intr: Intrinsics) -> str | None:
@@ -96,7 +101,10 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
     denom = float(detail[inner].mean())
     # motion blur smears along one direction: the weaker direction's fine detail decides
     sharp = float(min(d2x[inner].mean(), d2y[inner].mean()) / denom) if denom > 1e-6 else 0.0
-    return ExposureStats(clipped, mean_level, sharp)
+    # direct sun casts hard shadows between the bark scales (where a hole detector finds most of
+    # its false positives): the share of pixels below half their 6-px neighbourhood mean
+    shadow = float((gray < 0.5 * cv2.GaussianBlur(gray, (0, 0), 6.0))[inner].mean())
+    return ExposureStats(clipped, mean_level, sharp, shadow)
 
 
 def check_exposure(stats: ExposureStats, cfg: QualityConfig) -> str | None:

@@ -199,6 +199,7 @@ class FrameResult:
     timings_ms: dict[str, float] = field(default_factory=dict)
     pose: Pose | None = None
     trunk_bbox_xyxy: tuple[int, int, int, int] | None = None  # the trunk's box in the frame (report crops)
+    exposure: dict[str, float] = field(default_factory=dict)  # quality measures (clipped, level, sharpness, shadow)
 
 
 @dataclass(frozen=True)

@@ -179,7 +179,7 @@ class Store:
                r.distance_m, float(r.trunk_width_px), float(r.trunk_height_px), float(r.area_m2), int(r.n_holes),
                r.hpa_per_m2, r.detector, json.dumps({"source": r.holes.source, "xyrs": holes}),
                json.dumps(r.timings_ms), _pose_json(r.pose),
-               json.dumps({"trunk_bbox_xyxy": list(bbox) if bbox else None}))
+               json.dumps({"trunk_bbox_xyxy": list(bbox) if bbox else None, "exposure": getattr(r, "exposure", {})}))
         with self.transaction() as c:
             c.execute(_FRAME_SQL, row)
 
@@ -213,9 +213,12 @@ class Store:
             timings_ms=json.loads(d["timings_json"]), pose=_pose(d["pose_json"]),
         )
         extra = json.loads(d["extra_json"] or "{}")
-        if "trunk_bbox_xyxy" in {f.name for f in dataclasses.fields(FrameResult)}:
+        names = {f.name for f in dataclasses.fields(FrameResult)}
+        if "trunk_bbox_xyxy" in names:
             bbox = extra.get("trunk_bbox_xyxy")
             kwargs["trunk_bbox_xyxy"] = tuple(bbox) if bbox else None
+        if "exposure" in names:
+            kwargs["exposure"] = extra.get("exposure") or {}
         return FrameResult(**kwargs)
 
     def frame_keys(self, run_key: str) -> set[tuple[str, str]]:

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from .records import FrameResult, Pose
 
 EARTH_RADIUS_M = 6_371_000.0
+SHADOW_CAP_PCT = 3.0  # hard-light measure is clipped at 3 % shadow pixels
 
 
 @dataclass(frozen=True)
@@ -30,6 +31,16 @@ class TreeEvidence:
     frame_hpa_per_m2: tuple[float, ...]  # usable frames, in order
     detector: str
     position: Pose | None
+    frame_area_m2: tuple[float, ...] = ()  # usable frames, in order
+    frame_shadow: tuple[float, ...] = ()  # their hard-light measure (quality shadow_fraction)
+
+    def exposure_m2(self, sun_gain: float) -> float:
+        """Bark area weighted by how much hard light each frame had: sum A_f * exp(gain * 100 * shadow_f).
+        The detector's false positives on healthy bark scale with it (direct sun: hard shadows)."""
+        if not self.frame_area_m2 or sun_gain == 0.0:
+            return self.area_m2
+        return float(sum(a * math.exp(sun_gain * min(100.0 * z, SHADOW_CAP_PCT))
+                         for a, z in zip(self.frame_area_m2, self.frame_shadow)))
 
 
 def _target(r: FrameResult) -> Pose | None:
@@ -88,4 +99,6 @@ def pool(tree_id: str, results: Sequence[FrameResult], min_hole_score: float = 0
         frame_hpa_per_m2=tuple(n / r.area_m2 for n, r in zip(counts, usable)),
         detector="+".join(detectors),
         position=tree_position(results),
+        frame_area_m2=tuple(r.area_m2 for r in usable),
+        frame_shadow=tuple(float((getattr(r, "exposure", None) or {}).get("shadow_fraction", 0.0)) for r in usable),
     )
