@@ -49,24 +49,25 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--only", default="", help=f"comma-separated configurations ({', '.join(CONFIG_NAMES)})")
     p.add_argument("--tiny", action="store_true", help="tiny campaign at 1/4 size, 1 pass, tiny stand-in models (CI)")
     p.add_argument("--compare", type=Path, default=None, metavar="OLD.json", help="print the change against OLD.json")
+    p.add_argument("--from-json", type=Path, default=None, metavar="RESULT.json",
+                   help="run nothing: recompute ratios and targets of an earlier result and write its tables to --out")
 
 
 def run(args: argparse.Namespace) -> int:
-    from .report import compare, markdown
     from .speed import Settings, run_bench
 
     only = tuple(x.strip() for x in args.only.split(",") if x.strip())
     unknown = [x for x in only if x not in CONFIG_NAMES]
     if unknown:
         raise InputError(f"--only: unknown configuration {unknown[0]!r}; choose from {', '.join(CONFIG_NAMES)}")
-    old = None
-    if args.compare is not None:
-        try:
-            old = json.loads(args.compare.read_text())
-        except (OSError, ValueError) as err:
-            raise InputError(f"{args.compare}: not a readable bench JSON ({err})") from err
-        if not isinstance(old, dict) or old.get("format") != "barkscan-bench":
-            raise InputError(f"{args.compare}: not a barkscan bench result (format must be 'barkscan-bench')")
+    old = _read_result(args.compare) if args.compare is not None else None
+    if args.from_json is not None:
+        from .speed import checks, ratios
+
+        res = _read_result(args.from_json)
+        res["ratios"] = ratios(res["configs"])
+        res["checks"] = checks(res)
+        return _write(args, res, old)
     frames = args.frames or (2 if args.tiny else 8)
     per_tree = 2 if frames >= 2 else 1
     cache = args.cache or (args.out / "cache" if args.tiny else Path("out/bench-cache"))
@@ -77,7 +78,22 @@ def run(args: argparse.Namespace) -> int:
         only=only, tiny=args.tiny, gemm_n=512 if args.tiny else 2048,
         extra={"argv": _argv(args)},
     )
-    res = run_bench(settings)
+    return _write(args, run_bench(settings), old)
+
+
+def _read_result(path: Path) -> dict:
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        raise InputError(f"{path}: not a readable bench JSON ({err})") from err
+    if not isinstance(data, dict) or data.get("format") != "barkscan-bench":
+        raise InputError(f"{path}: not a barkscan bench result (format must be 'barkscan-bench')")
+    return data
+
+
+def _write(args: argparse.Namespace, res: dict, old: dict | None) -> int:
+    from .report import compare, markdown
+
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "bench.json").write_text(json.dumps(res, indent=1) + "\n")
     md = markdown(res)

@@ -90,15 +90,19 @@ def markdown(res: dict) -> str:
         for note in c.get("notes", []):
             lines.append(f"  - {note}")
     lines += ["", "## Ratios (baseline median / ours median; > 1 = ours faster)", "",
-              "| ours | baseline | end to end | segmentation | hole detection | seg. model run | peak RSS | what |",
-              "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |"]
+              "Wall-clock ratios move with the load while configurations run one after another; the CPU-time "
+              "ratios do not.", "",
+              "| ours | baseline | end to end | segmentation | hole detection | seg. model run | e2e CPU | seg. CPU "
+              "| holes CPU | peak RSS | what |",
+              "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
     for r in res["ratios"]:
         if r.get("status") != "ok":
-            lines.append(f"| {r['ours']} | {r['baseline']} | {r['status']} | | | | | {r['what']} |")
+            lines.append(f"| {r['ours']} | {r['baseline']} | {r['status']} | | | | | | | | {r['what']} |")
             continue
-        sp = r["speedup"]
+        sp, cp = r["speedup"], r.get("cpu_speedup") or {}
         lines.append(f"| {r['ours']} | {r['baseline']} | {_x(sp.get('e2e'))} | {_x(sp.get('segmentation'))} | "
-                     f"{_x(sp.get('hole_detection'))} | {_x(sp.get('segmentation.infer'))} | {_x(r.get('rss_ratio'))} | "
+                     f"{_x(sp.get('hole_detection'))} | {_x(sp.get('segmentation.infer'))} | {_x(cp.get('e2e'))} | "
+                     f"{_x(cp.get('segmentation'))} | {_x(cp.get('hole_detection'))} | {_x(r.get('rss_ratio'))} | "
                      f"{r['what']} |")
     rf = res.get("roofline", {})
     gemm = res.get("gemm") or {}
@@ -168,6 +172,10 @@ def compare(new: dict, old: dict) -> str:
             change = 100.0 * (b["median_ms"] - a["median_ms"]) / a["median_ms"] if a["median_ms"] else None
             lines.append(f"| {name} | {row} | {_fmt(a['median_ms'])} | {_fmt(b['median_ms'])} | "
                          f"{'–' if change is None else f'{change:+.1f} %'} |")
+        a = ((ocfg.get("cpu") or {}).get("e2e") or {}).get("median_ms")
+        b = ((cfg.get("cpu") or {}).get("e2e") or {}).get("median_ms")
+        if a and b:
+            lines.append(f"| {name} | e2e CPU ms | {a:.1f} | {b:.1f} | {100 * (b - a) / a:+.1f} % |")
         for key, title in (("peak_rss_mib", "peak RSS MiB"),):
             a, b = ocfg.get(key), cfg.get(key)
             if a and b:

@@ -301,7 +301,12 @@ def ratios(configs: dict) -> list[dict]:
         for r in ("e2e", "segmentation", "hole_detection", "segmentation.infer"):
             x, y = _median(a, r), _median(b, r)
             per[r] = round(y / x, 2) if x and y else None
-        row.update(status="ok", speedup=per, rss_ratio=round(b["peak_rss_mib"] / a["peak_rss_mib"], 2)
+        cpu = {}
+        for r in ("e2e", "segmentation", "hole_detection"):
+            x = ((a.get("cpu") or {}).get(r) or {}).get("median_ms")
+            y = ((b.get("cpu") or {}).get(r) or {}).get("median_ms")
+            cpu[r] = round(y / x, 2) if x and y else None
+        row.update(status="ok", speedup=per, cpu_speedup=cpu, rss_ratio=round(b["peak_rss_mib"] / a["peak_rss_mib"], 2)
                    if a.get("peak_rss_mib") and b.get("peak_rss_mib") else None)
         out.append(row)
     return out
@@ -371,6 +376,12 @@ def _flops_input(path: str, s: Settings) -> tuple[tuple[int, int]]:
     return ((int(shape[2]), int(shape[3])),)
 
 
+def _cpu(cfg: dict) -> float | None:
+    if cfg.get("status") != "ok":
+        return None
+    return ((cfg.get("cpu") or {}).get("e2e") or {}).get("median_ms")
+
+
 def checks(res: dict) -> list[dict]:
     """The issue's targets, met or not, with the measured value."""
     c = res["configs"]
@@ -384,10 +395,14 @@ def checks(res: dict) -> list[dict]:
                         "met": value <= limit if ok_if_le else value >= limit})
 
     add("MSER path e2e median ms", _median(c.get("mser", {}), "e2e"), TARGETS["mser_e2e_ms"])
+    add("MSER path e2e CPU ms (load-independent)", _cpu(c.get("mser", {})), TARGETS["mser_e2e_ms"])
     add("YOLOv7 path fp32 e2e median ms", _median(c.get("yolov7-fp32", {}), "e2e"), TARGETS["yolov7_e2e_ms"])
+    add("YOLOv7 path fp32 e2e CPU ms (load-independent)", _cpu(c.get("yolov7-fp32", {})), TARGETS["yolov7_e2e_ms"])
     for r in res["ratios"]:
         if r["baseline"] == "thesis-torch" and r["ours"] in ("mser", "yolov7-fp32"):
-            add(f"{r['ours']} speed-up vs thesis-style", (r.get("speedup") or {}).get("e2e"),
+            add(f"{r['ours']} speed-up vs thesis-style (wall)", (r.get("speedup") or {}).get("e2e"),
+                TARGETS["speedup_vs_thesis"], ok_if_le=False)
+            add(f"{r['ours']} speed-up vs thesis-style (CPU time)", (r.get("cpu_speedup") or {}).get("e2e"),
                 TARGETS["speedup_vs_thesis"], ok_if_le=False)
     for name in ("mser", "yolov7-fp32", "yolov7-int8"):
         cfg = c.get(name, {})
