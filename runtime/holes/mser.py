@@ -210,14 +210,19 @@ class MserHoleDetector:
         grown = cv2.dilate(seeds, box(half))
         n, _, stats, _ = cv2.connectedComponentsWithStats(grown, connectivity=8)
         boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n)]
-        if stats[1:, 2].astype(np.int64) @ stats[1:, 3] > 0.5 * g.size:  # windows cover most of it
-            boxes = [(0, 0, g.shape[1], g.shape[0])]
+        if stats[1:, 2].astype(np.int64) @ stats[1:, 3] > 0.5 * g.size:
+            # the windows would cover most of the crop: one MSER over it, in horizontal bands (one
+            # per thread) that overlap by more than any accepted region
+            h, w = g.shape
+            k = max(1, min(self._threads, h // (8 * half)))
+            edges = [round(i * h / k) for i in range(k + 1)]
+            boxes = [(0, max(0, a - 2 * half), w, min(h, b + 2 * half) - max(0, a - 2 * half)) for a, b in zip(edges, edges[1:])]
 
         def run(part: list[tuple[int, int, int, int]]) -> list[tuple[tuple, int, int]]:
             mser = self._mser(work.scale)
             return [(mser.detectRegions(inv[y : y + h, x : x + w])[0], x, y) for x, y, w, h in part]
 
-        if self._pool is None or len(boxes) < 2 * self._threads:
+        if self._pool is None or len(boxes) < self._threads:
             found = run(boxes)
         else:
             found = [f for part in self._pool.map(run, [boxes[i :: self._threads] for i in range(self._threads)]) for f in part]
