@@ -47,8 +47,8 @@ def physics_hole_px(spec: DataSpec, split: str = "train") -> float | None:
     for folder in spec.splits[split]:
         root = folder.parent.parent
         truth = root / "truth.json"
-        if not truth.is_file():
-            return None
+        if not truth.is_file():  # e.g. an interrupted sim run: its tiles are not counted
+            continue
         for tile in json.loads(truth.read_text()).get("tiles", []):
             if tile.get("split") != split or not tile.get("holes") or not tile.get("distance_m"):
                 continue

@@ -127,8 +127,8 @@ class _TileReader:
 
 
 def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.ndarray]) -> Path:
-    """Static QDQ int8 (per-channel weights, uint8 activations) of the backbone and neck convs;
-    the decode / NMS tail stays float. ``calibration_tiles`` are RGB uint8 at the model input size."""
+    """Static QDQ int8 (per-channel weights, uint8 activations; opset raised to 13 for per-channel)
+    of the backbone and neck; the detection convs and the decode / NMS tail stay float. ``calibration_tiles`` are RGB uint8 at the model input size."""
     import onnx
     from onnxruntime.quantization import CalibrationMethod, QuantFormat, QuantType, quantize_static
     from onnxruntime.quantization.shape_inference import quant_pre_process
@@ -137,12 +137,27 @@ def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.n
     pre = dst.with_suffix(".pre.onnx")
     quant_pre_process(str(src), str(pre), skip_symbolic_shape=True)
     m = onnx.load(str(pre))
+    if m.opset_import[0].version < 13:  # per-channel DequantizeLinear (axis) needs opset 13
+        from onnx import version_converter
+
+        m = version_converter.convert_version(m, 13)
+        onnx.save(m, str(pre))
     meta = {p.key: p.value for p in onnx.load(str(src)).metadata_props}
     # keep the three 1x1 detection convs float (their outputs are the box/objectness logits)
     head_channels = 3 * (5 + len(json.loads(meta.get("barkscan.class_names", '["hole"]'))))
     weights = {t.name: tuple(t.dims) for t in m.graph.initializer}
     head = [n.name for n in m.graph.node if n.op_type == "Conv" and len(n.input) > 1
             and weights.get(n.input[1], (0, 0, 0, 0))[0] == head_channels and weights[n.input[1]][2:] == (1, 1)]
+    # ... and everything after them (sigmoid, grid, anchors, the concat of px boxes with 0..1 scores)
+    tail, frontier = set(head), {o for n in m.graph.node if n.name in head for o in n.output}
+    while frontier:
+        nxt = set()
+        for n in m.graph.node:
+            if n.name not in tail and frontier.intersection(n.input):
+                tail.add(n.name)
+                nxt.update(n.output)
+        frontier = nxt
+    head = sorted(tail)
     quantize_static(str(pre), str(dst), _TileReader(m.graph.input[0].name, calibration_tiles),
                     quant_format=QuantFormat.QDQ, per_channel=True, activation_type=QuantType.QUInt8,
                     weight_type=QuantType.QInt8, op_types_to_quantize=["Conv", "MaxPool", "Concat", "LeakyRelu"],
