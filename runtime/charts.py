@@ -26,7 +26,8 @@ class Series:
     x: np.ndarray
     y: np.ndarray
     color: tuple[int, int, int]
-    dashed: bool = False
+    dashed: bool = False  # drawn as dots
+    markers: bool = False  # solid line with a dot at each point
 
 
 @dataclass(frozen=True)
@@ -93,12 +94,13 @@ def chart(title: str, xlabel: str, ylabel: str, x_range: tuple[float, float], se
         u, v = px(s.x, s.y)
         pts = np.stack([u, v], 1).astype(np.int32)
         if s.dashed:
-            for a in range(0, len(pts) - 1, 2):
-                cv2.line(img, tuple(map(int, pts[a])), tuple(map(int, pts[a + 1])), s.color, 2, cv2.LINE_AA)
             for p in pts:
-                cv2.circle(img, tuple(map(int, p)), 4, s.color, -1, cv2.LINE_AA)
+                cv2.circle(img, tuple(map(int, p)), 3, s.color, -1, cv2.LINE_AA)
         else:
             cv2.polylines(img, [pts], False, s.color, 2, cv2.LINE_AA)
+            if s.markers:
+                for p in pts:
+                    cv2.circle(img, tuple(map(int, p)), 5, s.color, -1, cv2.LINE_AA)
     if marks is not None:
         for x, c in zip(marks.x, marks.colors):
             u, _ = px(min(max(x, x0), x1), y0)
@@ -182,6 +184,6 @@ def reliability_plot(rows: Sequence[tuple[str, np.ndarray, np.ndarray, tuple[int
             if sel.any():
                 mx.append(p[sel].mean())
                 my.append(y[sel].mean())
-        series.append(Series(label, np.array(mx), np.array(my), color, dashed=True))
+        series.append(Series(label, np.array(mx), np.array(my), color, markers=True))
     return chart("reliability on held-out trees", "predicted CM", "observed infested", (0.0, 1.0), series,
                  y_range=(0.0, 1.0), diagonal=True)

@@ -120,7 +120,7 @@ class GammaRate:
                      + a * (math.log(b) - math.log(b + area_m2)) + n * (math.log(area_m2) - math.log(b + area_m2)))
 
     @classmethod
-    def fit(cls, counts: np.ndarray, areas: np.ndarray, pseudo_holes: float = 0.5, max_shape: float = 20.0) -> "GammaRate":
+    def fit(cls, counts: np.ndarray, areas: np.ndarray, pseudo_holes: float = 0.5, max_shape: float = 5.0) -> "GammaRate":
         """Maximum likelihood over trees (count, area), with ``pseudo_holes`` spread over the
         class' total area as a floor, so that a class never seen with a hole (a perfect detector
         on healthy bark) still allows a small false-positive rate instead of rate 0. The shape is
