@@ -46,6 +46,7 @@ class TrainSettings:
     seed: int = 0
     anchors: str = "kmeans"  # kmeans | official
     max_minutes: float = 0.0  # 0 = no limit; else stop after the epoch in which it is reached
+    stop_after_epoch: int = 0  # 0 = run to the end; else stop after this epoch (resume later)
     val_limit: int = 0  # 0 = all validation images
     log_every: int = 20
     augment: Augment = field(default_factory=Augment)
@@ -218,6 +219,10 @@ def train(s: TrainSettings, resume: str | None = None) -> dict:
             best = res.ap50
             _save(out / "best.pt", state)
         (out / "history.json").write_text(json.dumps(history, indent=1))
+        if s.stop_after_epoch and epoch + 1 >= s.stop_after_epoch and epoch + 1 < s.epochs:
+            log.info("stopping after epoch %d as asked; resume from %s", epoch + 1, out / "last.pt")
+            stopped_early = True
+            break
         if stopped_early:
             log.info("time budget of %.1f min reached; stopped after epoch %d", s.max_minutes, epoch + 1)
             break
