@@ -9,6 +9,7 @@ from pathlib import Path
 import cv2
 
 from runtime.model_contract import ModelContract
+from runtime.onnx_session import open_session
 
 from .coco import Sample, read_rgb
 from .evaluate import Scores, evaluate_onnx, latency_ms, size_table, stage_latency_ms
@@ -105,14 +106,16 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
     ]
     if int8_path is not None:
         s8 = evaluate_onnx(int8_path, test)
-        lat8 = latency_ms(int8_path, hw)
+        rounds = [(latency_ms(onnx_path, hw), latency_ms(int8_path, hw)) for _ in range(3)]  # interleaved
+        lat, lat8 = min(r[0] for r in rounds), min(r[1] for r in rounds)
+        quant = (open_session(int8_path, threads=1).contract.extra or {}).get("quantization", "static QDQ")
         lines += ["", "## int8 variant", "",
-                  f"`{Path(int8_path).name}`: {contract.extra.get('quantization', 'static QDQ')}; "
-                  f"{_mb(Path(int8_path))}.", "",
+                  f"`{Path(int8_path).name}`: {quant}; {_mb(Path(int8_path))}. Latencies: best of 3 "
+                  "interleaved rounds of fp32 and int8.", "",
                   "| model | test mIoU | latency 2 threads (ms) | size |", "|---|---|---|---|",
                   f"| fp32 | {s_test.miou:.4f} | {lat:.1f} | {_mb(onnx_path)} |",
                   f"| int8 | {s8.miou:.4f} | {lat8:.1f} | {_mb(Path(int8_path))} |", "",
-                  f"mIoU cost {s_test.miou - s8.miou:+.4f}, speed-up x{lat / lat8:.2f}."]
+                  f"int8 loses {s_test.miou - s8.miou:.4f} test mIoU; speed-up x{lat / lat8:.2f}."]
     lines += ["", "## Reproduce", "", "```",
               "barkscan train segmentation --data DATA --arch " + info["arch"] + f" --size {hw[0]}x{hw[1]} "
               f"--epochs {cfg.get('epochs')} --threads 2 --seed {info.get('seed')} --out CKPT_DIR",
