@@ -154,3 +154,16 @@ def test_bad_data_is_a_clear_error(tmp_path):
         _train(data, tmp_path / "ck")
     with pytest.raises(SystemExit):
         _args(cli.add_train_arguments, ["--data", "x", "--out", "y", "--size", "100x7"])
+
+
+def test_bare_torchvision_state_dict_is_recognised(tmp_path):
+    """A thesis-style checkpoint (torch.save(torchvision_model.state_dict())) with the aux head."""
+    src = build_model("deeplabv3", aux_loss=True)
+    path = tmp_path / "thesis.pth"
+    torch.save(src.state_dict(), path)
+    model, info = model_from_checkpoint(path, input_hw=(96, 80))
+    assert info["arch"] == "deeplabv3" and info["input_hw"] == [96, 80]
+    assert model.aux_classifier is None
+    assert torch.equal(model.state_dict()["classifier.4.weight"], src.state_dict()["classifier.4.weight"])
+    with pytest.raises(ModelError, match="holds a 'deeplabv3' model, not 'lraspp'"):
+        model_from_checkpoint(path, arch="lraspp")
