@@ -62,10 +62,11 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--only: unknown configuration {unknown[0]!r}; choose from {', '.join(CONFIG_NAMES)}")
     old = _read_result(args.compare) if args.compare is not None else None
     if args.from_json is not None:
-        from .speed import checks, ratios
+        from .speed import checks, ratios, roofline
 
         res = _read_result(args.from_json)
         res["ratios"] = ratios(res["configs"])
+        res["roofline"] = roofline(res, None)
         res["checks"] = checks(res)
         return _write(args, res, old)
     frames = args.frames or (2 if args.tiny else 8)

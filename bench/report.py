@@ -111,17 +111,20 @@ def markdown(res: dict) -> str:
               f"{_fmt(gemm.get('best_gflops'), 1)})", "",
               "Median model time against the median GEMM rate, and (least disturbed) the fastest model run "
               "against the best GEMM run; on a shared machine both are measured under the same contention.", "",
+              "Load-independent: the whole stage's FLOP per CPU-second (pre/post-processing included, so a lower "
+              f"bound) against the GEMM's {_fmt(rf.get('gemm_gflops_per_cpu_s'), 1)} GFLOP per CPU-second.", "",
               "| config | model | engine | GFLOP per run | runs per frame | GFLOP per frame | model ms (median) | GFLOP/s | of peak "
-              "| model ms (min) | of best peak |",
-              "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+              "| model ms (min) | of best peak | stage CPU ms | GFLOP per CPU-s | of GEMM per CPU-s |",
+              "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for m in rf.get("models", []):
         if "error" in m:
-            lines.append(f"| {m['config']} | {m['model']} | | {m['error']} | | | | | | | |")
+            lines.append(f"| {m['config']} | {m['model']} | | {m['error']} | | | | | | | | | | |")
             continue
         lines.append(f"| {m['config']} | {m['model']} | {m['engine']} | {_fmt(m['gflops_per_run'], 2)} | "
                      f"{_fmt(m['runs_per_frame'], 1)} | {_fmt(m['gflops_per_frame'], 2)} | {_fmt(m['infer_ms_median'])} | "
                      f"{_fmt(m['achieved_gflops'], 1)} | {_pct(m['fraction_of_peak'])} | {_fmt(m.get('infer_ms_min'))} | "
-                     f"{_pct(m.get('best_fraction_of_best_peak'))} |")
+                     f"{_pct(m.get('best_fraction_of_best_peak'))} | {_fmt(m.get('stage_cpu_ms_median'))} | "
+                     f"{_fmt(m.get('gflops_per_cpu_s'), 1)} | {_pct(m.get('cpu_fraction_of_gemm'))} |")
     lines += ["", "## Targets", "", "| target | measured | limit | met |", "| --- | ---: | ---: | --- |"]
     for c in res.get("checks", []):
         met = {True: "yes", False: "**no**", None: "not measured"}[c["met"]]

@@ -95,10 +95,14 @@ def gemm_peak_gflops(n: int = 2048, repeats: int = 7) -> dict:
     a = rng.standard_normal((n, n), dtype=np.float32)
     b = rng.standard_normal((n, n), dtype=np.float32)
     a @ b  # warm-up (thread pool, page faults)
-    rates = []
+    rates, cpu_rates = [], []
     for _ in range(repeats):
+        c = time.process_time()
         t = time.perf_counter()
         a @ b
-        rates.append(2.0 * n**3 / (time.perf_counter() - t) / 1e9)
+        wall, cpu = time.perf_counter() - t, time.process_time() - c
+        rates.append(2.0 * n**3 / wall / 1e9)
+        cpu_rates.append(2.0 * n**3 / max(cpu, 1e-9) / 1e9)
+    # per CPU-second (one core busy for one second): hardly depends on how loaded the machine is
     return {"n": n, "repeats": repeats, "median_gflops": round(statistics.median(rates), 2),
-            "best_gflops": round(max(rates), 2)}
+            "best_gflops": round(max(rates), 2), "gflops_per_cpu_s": round(statistics.median(cpu_rates), 2)}

@@ -150,6 +150,10 @@ def _model_specs(cache: Path, kind: str, detector: str, engine: str, tiny: bool 
         if seg.note:
             notes.append(f"segmenter {Path(seg.path).name}: {seg.note}")
     else:
+        if kind == "edge":  # the torch twin runs at the input size of the ORT model it stands beside
+            twin = segmenter_file(cache, kind, tiny)
+            if twin.path is not None:
+                hw = _flops_input(twin.path, None)[0]
         spec.update(seg_arch="deeplabv3" if kind == "thesis" else "lraspp", seg_input_hw=list(hw),
                     seg_weights="random", truth_mask=True)
         notes.append(f"segmenter in torch eager, random weights at {hw[0]}x{hw[1]} (speed does not depend on weights)")
@@ -317,7 +321,9 @@ def roofline(res: dict, s: Settings) -> dict:
     the measured fp32 GEMM peak."""
     peak = (res.get("gemm") or {}).get("median_gflops")
     best_peak = (res.get("gemm") or {}).get("best_gflops")
-    out: dict = {"peak_gflops_fp32_gemm": peak, "best_peak_gflops_fp32_gemm": best_peak, "models": []}
+    cpu_peak = (res.get("gemm") or {}).get("gflops_per_cpu_s")
+    out: dict = {"peak_gflops_fp32_gemm": peak, "best_peak_gflops_fp32_gemm": best_peak,
+                 "gemm_gflops_per_cpu_s": cpu_peak, "models": []}
     try:
         from .roofline import onnx_flops
     except ImportError:  # pragma: no cover
@@ -345,6 +351,7 @@ def roofline(res: dict, s: Settings) -> dict:
                 runs = cfg["substeps"].get("hole_detection.tiles", {}).get("mean", 0.0)
             ms = _median(cfg, stage)
             ms_min = (cfg["substeps"].get(stage) or {}).get("min_ms")
+            cpu_ms = ((cfg.get("cpu") or {}).get(stage.split(".")[0]) or {}).get("median_ms")
             gf = per_run * runs
             rate = gf / (ms / 1e3) if ms else None
             best = gf / (ms_min / 1e3) if ms_min else None
@@ -353,7 +360,11 @@ def roofline(res: dict, s: Settings) -> dict:
                                   "infer_ms_median": ms, "achieved_gflops": round(rate, 2) if rate else None,
                                   "fraction_of_peak": round(rate / peak, 3) if rate and peak else None,
                                   "infer_ms_min": ms_min, "best_achieved_gflops": round(best, 2) if best else None,
-                                  "best_fraction_of_best_peak": round(best / best_peak, 3) if best and best_peak else None})
+                                  "best_fraction_of_best_peak": round(best / best_peak, 3) if best and best_peak else None,
+                                  "stage_cpu_ms_median": cpu_ms,
+                                  "gflops_per_cpu_s": round(gf / (cpu_ms / 1e3), 2) if cpu_ms else None,
+                                  "cpu_fraction_of_gemm": round(gf / (cpu_ms / 1e3) / cpu_peak, 3)
+                                  if cpu_ms and cpu_peak else None})
     return out
 
 
