@@ -113,7 +113,8 @@ class TrunkMask:
     """The inspected trunk in one frame, at the frame's full resolution.
 
     ``width_px`` / ``height_px`` are the trunk's extent used by the bark-area formula
-    (median horizontal width across the rows it covers, and the number of rows it covers).
+    (``height_px`` = rows the trunk covers, ``width_px`` = mask pixels / rows, i.e. the mean row
+    width, so that width_px * height_px is the trunk's area in pixels).
     """
 
     mask: np.ndarray  # HxW bool
