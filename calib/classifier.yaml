@@ -5,1364 +5,1422 @@ format: barkscan-classifier
 version: 1
 detectors:
   mser:
-    min_hole_score: 0.6
+    min_hole_score: 0.4
     folded-normal:
       healthy:
-        c: 0.0010889086938616042
-        loc: -2.5437609576536156e-08
-        scale: 0.11829875101848561
+        c: 0.002273721625816197
+        loc: -1.4865653274600992e-10
+        scale: 27.951428916208563
       infested:
-        c: 1.0251990802065158
-        loc: 0.7488999995532313
-        scale: 6.375881358182909
+        c: 0.01184028214407788
+        loc: 5.771099999929428
+        scale: 55.57405433137176
     poisson-gamma:
       healthy:
-        shape: 4.999999999999999
-        rate_m2: 219.965348663081
-        mean_per_m2: 0.02273085297474947
+        shape: 0.8788801567443264
+        rate_m2: 0.7019125155025367
+        mean_per_m2: 1.252122076944431
       infested:
-        shape: 1.0743816236810644
-        rate_m2: 0.13886864351572098
-        mean_per_m2: 7.736675440049476
-      sun_gain: 0.25
+        shape: 0.817359482111694
+        rate_m2: 0.01875622592525023
+        mean_per_m2: 43.5780356543551
+      sun_gain: 2.0
     fitted:
       date: '2026-12-12'
       detector: mser
-      segmentation_model: trunk-dev.onnx
+      segmentation_model: trunk-lraspp-mnv3.onnx
       train_campaigns:
-      - train_101
-      - train_102
-      - train_103
+      - train_121
+      - train_122
+      - train_123
       heldout_campaigns:
-      - test_201
-      - test_202
+      - test_221
+      - test_222
       min_hole_score_loo_log_loss:
-        '0.0': 0.25599
-        '0.3': 0.25599
-        '0.35': 0.25599
-        '0.4': 0.25599
-        '0.45': 0.22696
-        '0.5': 0.25536
-        '0.55': 0.2791
-        '0.6': 0.09707
+        '0.0': 0.27034
+        '0.3': 0.27034
+        '0.35': 0.27034
+        '0.4': 0.27034
+        '0.45': 0.29917
+        '0.5': 0.30568
+        '0.55': 0.34544
+        '0.6': 0.3963
       train_trees:
         healthy: 15
         infested: 15
     trees:
-    - campaign: train_101
+    - campaign: train_121
       tree_id: tree_00
-      state: infested
-      lighting: overcast
-      density_per_m2: 213.13
-      images: 4
-      frames: 4
-      area_m2: 3.349336
-      frame_area_m2:
-      - 0.848301
-      - 1.006201
-      - 0.692417
-      - 0.802417
-      frame_shadow:
-      - 0.00061
-      - 0.00167
-      - 0.00072
-      - 0.0002
-      holes: 30
-      hpa_per_m2: 8.957
-    - campaign: train_101
-      tree_id: tree_01
       state: healthy
-      lighting: direct_sun
+      lighting: underexposed
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 2.846331
+      area_m2: 3.615531
       frame_area_m2:
-      - 0.817198
-      - 0.638006
-      - 0.326509
-      - 1.064619
+      - 0.875218
+      - 0.926229
+      - 1.08376
+      - 0.730323
       frame_shadow:
-      - 0.0122
-      - 0.00927
-      - 0.01386
-      - 0.00301
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_101
-      tree_id: tree_02
+      - 5.0e-05
+      - 8.0e-05
+      - 5.0e-05
+      - 0.00011
+      holes: 3
+      hpa_per_m2: 0.8298
+    - campaign: train_121
+      tree_id: tree_01
       state: infested
       lighting: underexposed
-      density_per_m2: 209.27
+      density_per_m2: 44.98
       images: 4
       frames: 4
-      area_m2: 1.857131
+      area_m2: 1.354978
       frame_area_m2:
-      - 0.34067
-      - 0.597619
-      - 0.674819
-      - 0.244023
+      - 0.337855
+      - 0.45853
+      - 0.401189
+      - 0.157405
       frame_shadow:
-      - 0.00188
-      - 0.00119
-      - 0.00505
-      - 0.00222
-      holes: 14
-      hpa_per_m2: 7.5385
-    - campaign: train_101
-      tree_id: tree_03
-      state: healthy
-      lighting: dappled
-      density_per_m2: 0.0
-      images: 4
-      frames: 4
-      area_m2: 2.796523
-      frame_area_m2:
-      - 0.738166
-      - 0.748395
-      - 0.483428
-      - 0.826534
-      frame_shadow:
-      - 0.00102
-      - 0.00237
-      - 0.00145
-      - 0.00215
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_101
-      tree_id: tree_04
-      state: healthy
-      lighting: direct_sun
-      density_per_m2: 0.0
-      images: 4
-      frames: 4
-      area_m2: 2.004548
-      frame_area_m2:
-      - 0.705909
-      - 0.531374
-      - 0.32977
-      - 0.437496
-      frame_shadow:
-      - 0.00286
-      - 0.00607
-      - 0.00998
-      - 0.00628
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_101
-      tree_id: tree_05
-      state: healthy
-      lighting: direct_sun
-      density_per_m2: 0.0
-      images: 4
-      frames: 4
-      area_m2: 1.616677
-      frame_area_m2:
-      - 0.304857
-      - 0.57744
-      - 0.415071
-      - 0.319309
-      frame_shadow:
-      - 0.00065
-      - 0.00243
-      - 8.0e-05
-      - 0.00872
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_101
-      tree_id: tree_06
-      state: infested
-      lighting: dappled
-      density_per_m2: 159.12
-      images: 4
-      frames: 4
-      area_m2: 2.946529
-      frame_area_m2:
-      - 0.784247
-      - 0.206108
-      - 0.935617
-      - 1.020557
-      frame_shadow:
-      - 0.0001
-      - 0.0014
-      - 0.00247
-      - 0.00224
-      holes: 17
-      hpa_per_m2: 5.7695
-    - campaign: train_101
-      tree_id: tree_07
-      state: healthy
-      lighting: overcast
-      density_per_m2: 0.0
-      images: 4
-      frames: 4
-      area_m2: 1.500986
-      frame_area_m2:
-      - 0.607672
-      - 0.387545
-      - 0.212439
-      - 0.293331
-      frame_shadow:
-      - 0.00027
-      - 0.00026
-      - 0.00033
-      - 0.00049
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_101
-      tree_id: tree_08
-      state: infested
-      lighting: overcast
-      density_per_m2: 68.49
-      images: 4
-      frames: 4
-      area_m2: 2.397231
-      frame_area_m2:
-      - 0.700571
-      - 0.464043
-      - 0.53506
-      - 0.697556
-      frame_shadow:
-      - 0.0006
-      - 0.00027
-      - 0.00024
-      - 0.00644
-      holes: 14
-      hpa_per_m2: 5.8401
-    - campaign: train_101
-      tree_id: tree_09
-      state: infested
-      lighting: direct_sun
-      density_per_m2: 66.17
-      images: 4
-      frames: 4
-      area_m2: 1.998689
-      frame_area_m2:
-      - 0.512681
-      - 0.43732
-      - 0.497648
-      - 0.551039
-      frame_shadow:
-      - 0.012
-      - 0.01024
-      - 0.00613
-      - 0.00724
-      holes: 15
-      hpa_per_m2: 7.5049
-    - campaign: train_102
-      tree_id: tree_00
-      state: healthy
-      lighting: overcast
-      density_per_m2: 0.0
-      images: 4
-      frames: 4
-      area_m2: 1.603386
-      frame_area_m2:
-      - 0.366019
-      - 0.514715
-      - 0.401546
-      - 0.321107
-      frame_shadow:
-      - 0.00042
-      - 0.00052
-      - 0.00023
-      - 0.00015
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_102
-      tree_id: tree_01
-      state: healthy
-      lighting: overcast
-      density_per_m2: 0.0
-      images: 4
-      frames: 4
-      area_m2: 1.235269
-      frame_area_m2:
-      - 0.523061
-      - 0.302479
-      - 0.208832
-      - 0.200897
-      frame_shadow:
-      - 0.00147
-      - 0.00078
-      - 0.0002
-      - 0.00029
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_102
+      - 0.00059
+      - 0.00014
+      - 0.00046
+      - 0.0004
+      holes: 26
+      hpa_per_m2: 19.1885
+    - campaign: train_121
       tree_id: tree_02
       state: healthy
-      lighting: overcast
+      lighting: direct_sun
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 1.553979
+      area_m2: 1.180286
       frame_area_m2:
-      - 0.144879
-      - 0.618612
-      - 0.157901
-      - 0.632586
+      - 0.43348
+      - 0.349608
+      - 0.269141
+      - 0.128058
       frame_shadow:
-      - 0.00018
-      - 0.00236
-      - 0.00014
-      - 0.00131
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_102
+      - 0.00934
+      - 0.00897
+      - 0.01216
+      - 0.00641
+      holes: 28
+      hpa_per_m2: 23.7231
+    - campaign: train_121
       tree_id: tree_03
       state: infested
-      lighting: direct_sun
-      density_per_m2: 109.29
+      lighting: dappled
+      density_per_m2: 121.3
       images: 4
       frames: 4
-      area_m2: 3.67536
+      area_m2: 2.856195
       frame_area_m2:
-      - 0.833556
-      - 0.615657
-      - 1.153402
-      - 1.072746
+      - 1.055347
+      - 0.566838
+      - 0.822382
+      - 0.411627
       frame_shadow:
-      - 0.00404
-      - 0.005
-      - 0.01184
-      - 0.00945
-      holes: 47
-      hpa_per_m2: 12.7879
-    - campaign: train_102
+      - 0.00015
+      - 0.00193
+      - 0.00075
+      - 0.00062
+      holes: 86
+      hpa_per_m2: 30.11
+    - campaign: train_121
       tree_id: tree_04
       state: infested
       lighting: direct_sun
-      density_per_m2: 133.61
+      density_per_m2: 29.44
       images: 4
       frames: 4
-      area_m2: 2.097852
+      area_m2: 1.698017
       frame_area_m2:
-      - 0.396385
-      - 0.421022
-      - 0.899876
-      - 0.380569
+      - 0.311752
+      - 0.293369
+      - 0.567437
+      - 0.525459
       frame_shadow:
-      - 0.00753
-      - 0.0021
-      - 0.00333
-      - 0.00059
-      holes: 23
-      hpa_per_m2: 10.9636
-    - campaign: train_102
+      - 0.01552
+      - 0.01375
+      - 0.01134
+      - 0.01488
+      holes: 91
+      hpa_per_m2: 53.5919
+    - campaign: train_121
       tree_id: tree_05
+      state: infested
+      lighting: dappled
+      density_per_m2: 18.57
+      images: 4
+      frames: 4
+      area_m2: 2.071273
+      frame_area_m2:
+      - 0.688364
+      - 0.614217
+      - 0.451067
+      - 0.317624
+      frame_shadow:
+      - 0.00228
+      - 0.00088
+      - 0.00071
+      - 0.00429
+      holes: 12
+      hpa_per_m2: 5.7935
+    - campaign: train_121
+      tree_id: tree_06
       state: healthy
       lighting: overexposed
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 3.361979
+      area_m2: 2.014948
       frame_area_m2:
-      - 0.873267
-      - 0.719056
-      - 0.67106
-      - 1.098596
-      frame_shadow:
-      - 1.0e-05
-      - 9.0e-05
-      - 4.0e-05
-      - 4.0e-05
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_102
-      tree_id: tree_06
-      state: healthy
-      lighting: direct_sun
-      density_per_m2: 0.0
-      images: 4
-      frames: 4
-      area_m2: 2.182314
-      frame_area_m2:
-      - 0.552804
-      - 0.70805
-      - 0.293438
-      - 0.628022
-      frame_shadow:
-      - 0.002
-      - 0.0001
-      - 0.00319
-      - 0.00575
-      holes: 1
-      hpa_per_m2: 0.4582
-    - campaign: train_102
-      tree_id: tree_07
-      state: infested
-      lighting: direct_sun
-      density_per_m2: 166.75
-      images: 4
-      frames: 4
-      area_m2: 2.410543
-      frame_area_m2:
-      - 0.347778
-      - 0.272842
-      - 0.727201
-      - 1.062721
-      frame_shadow:
-      - 0.00909
-      - 0.00803
-      - 0.00915
-      - 0.00221
-      holes: 52
-      hpa_per_m2: 21.5719
-    - campaign: train_102
-      tree_id: tree_08
-      state: infested
-      lighting: overcast
-      density_per_m2: 155.66
-      images: 4
-      frames: 4
-      area_m2: 2.720135
-      frame_area_m2:
-      - 0.58942
-      - 0.829793
-      - 0.698124
-      - 0.602798
+      - 0.434751
+      - 0.151297
+      - 0.745353
+      - 0.683547
       frame_shadow:
       - 7.0e-05
-      - 0.00018
-      - 0.00048
-      - 0.00046
-      holes: 21
-      hpa_per_m2: 7.7202
-    - campaign: train_102
-      tree_id: tree_09
-      state: infested
-      lighting: overexposed
-      density_per_m2: 109.74
-      images: 4
-      frames: 4
-      area_m2: 2.460541
-      frame_area_m2:
-      - 0.78502
-      - 0.339566
-      - 0.528397
-      - 0.807558
-      frame_shadow:
-      - 0.00012
-      - 0.00143
-      - 0.00041
-      - 9.0e-05
-      holes: 19
-      hpa_per_m2: 7.7219
-    - campaign: train_103
-      tree_id: tree_00
+      - 0.00013
+      - 5.0e-05
+      - 3.0e-05
+      holes: 2
+      hpa_per_m2: 0.9926
+    - campaign: train_121
+      tree_id: tree_07
       state: healthy
       lighting: underexposed
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 1.688182
+      area_m2: 1.847672
       frame_area_m2:
-      - 0.408779
-      - 0.457314
-      - 0.444998
-      - 0.377092
+      - 0.430448
+      - 0.537609
+      - 0.404749
+      - 0.474866
       frame_shadow:
-      - 0.00258
-      - 0.00251
-      - 0.00191
-      - 0.00152
+      - 0.0002
+      - 0.00024
+      - 0.00079
+      - 0.00023
       holes: 0
       hpa_per_m2: 0.0
-    - campaign: train_103
-      tree_id: tree_01
+    - campaign: train_121
+      tree_id: tree_08
+      state: infested
+      lighting: dappled
+      density_per_m2: 38.11
+      images: 4
+      frames: 4
+      area_m2: 2.141319
+      frame_area_m2:
+      - 0.577734
+      - 0.424097
+      - 0.484268
+      - 0.65522
+      frame_shadow:
+      - 0.00043
+      - 0.00096
+      - 0.002
+      - 0.0008
+      holes: 55
+      hpa_per_m2: 25.6851
+    - campaign: train_121
+      tree_id: tree_09
       state: healthy
       lighting: direct_sun
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 1.626275
+      area_m2: 0.98988
       frame_area_m2:
-      - 0.32881
-      - 0.148502
-      - 0.458585
-      - 0.690378
+      - 0.184106
+      - 0.499
+      - 0.150069
+      - 0.156704
       frame_shadow:
-      - 0.00216
-      - 0.00897
-      - 0.00914
-      - 0.00522
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_103
-      tree_id: tree_02
+      - 0.01957
+      - 0.0333
+      - 0.01412
+      - 0.00776
+      holes: 89
+      hpa_per_m2: 89.9099
+    - campaign: train_122
+      tree_id: tree_00
       state: healthy
-      lighting: overcast
+      lighting: direct_sun
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 1.092551
+      area_m2: 1.845389
       frame_area_m2:
-      - 0.431629
-      - 0.134205
-      - 0.338151
-      - 0.188566
+      - 0.610461
+      - 0.347031
+      - 0.379206
+      - 0.50869
       frame_shadow:
+      - 0.021
+      - 0.00576
+      - 0.01023
+      - 0.00612
+      holes: 77
+      hpa_per_m2: 41.7256
+    - campaign: train_122
+      tree_id: tree_01
+      state: infested
+      lighting: overcast
+      density_per_m2: 46.8
+      images: 4
+      frames: 4
+      area_m2: 1.956724
+      frame_area_m2:
+      - 0.514217
+      - 0.706348
+      - 0.387709
+      - 0.348451
+      frame_shadow:
+      - 0.00018
+      - 1.0e-05
+      - 0.00018
       - 0.00029
-      - 0.00025
-      - 0.00012
-      - 0.00058
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_103
+      holes: 34
+      hpa_per_m2: 17.376
+    - campaign: train_122
+      tree_id: tree_02
+      state: infested
+      lighting: overcast
+      density_per_m2: 164.92
+      images: 4
+      frames: 4
+      area_m2: 1.121561
+      frame_area_m2:
+      - 0.599551
+      - 0.138806
+      - 0.251778
+      - 0.131426
+      frame_shadow:
+      - 4.0e-05
+      - 0.00096
+      - 0.00065
+      - 0.00092
+      holes: 96
+      hpa_per_m2: 85.595
+    - campaign: train_122
       tree_id: tree_03
       state: healthy
       lighting: overcast
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 2.928234
+      area_m2: 2.506489
       frame_area_m2:
-      - 0.987673
-      - 1.019942
-      - 0.757
-      - 0.163619
+      - 0.510156
+      - 0.945449
+      - 0.637183
+      - 0.413701
       frame_shadow:
-      - 0.0005
       - 0.00021
-      - 0.00013
-      - 8.0e-05
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_103
+      - 0.00125
+      - 0.0001
+      - 0.00087
+      holes: 9
+      hpa_per_m2: 3.5907
+    - campaign: train_122
       tree_id: tree_04
+      state: infested
+      lighting: overcast
+      density_per_m2: 71.74
+      images: 4
+      frames: 4
+      area_m2: 1.963632
+      frame_area_m2:
+      - 0.707998
+      - 0.354564
+      - 0.232746
+      - 0.668325
+      frame_shadow:
+      - 0.00019
+      - 0.001
+      - 0.00057
+      - 0.00183
+      holes: 83
+      hpa_per_m2: 42.2686
+    - campaign: train_122
+      tree_id: tree_05
+      state: infested
+      lighting: dappled
+      density_per_m2: 180.23
+      images: 4
+      frames: 4
+      area_m2: 1.771818
+      frame_area_m2:
+      - 0.387135
+      - 0.525867
+      - 0.39142
+      - 0.467396
+      frame_shadow:
+      - 0.00072
+      - 0.00181
+      - 0.00071
+      - 0.00011
+      holes: 85
+      hpa_per_m2: 47.9733
+    - campaign: train_122
+      tree_id: tree_06
       state: healthy
       lighting: dappled
       density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 3.594581
+      area_m2: 1.766089
       frame_area_m2:
-      - 1.006366
-      - 1.113348
-      - 0.708608
-      - 0.76626
+      - 0.24041
+      - 1.01931
+      - 0.189305
+      - 0.317063
       frame_shadow:
-      - 0.0013
-      - 0.0045
-      - 0.00135
-      - 0.00127
-      holes: 0
-      hpa_per_m2: 0.0
-    - campaign: train_103
-      tree_id: tree_05
-      state: infested
-      lighting: underexposed
-      density_per_m2: 81.79
+      - 0.00466
+      - 0.00089
+      - 0.00225
+      - 0.00047
+      holes: 2
+      hpa_per_m2: 1.1324
+    - campaign: train_122
+      tree_id: tree_07
+      state: healthy
+      lighting: overcast
+      density_per_m2: 0.0
       images: 4
       frames: 4
-      area_m2: 2.832584
+      area_m2: 1.734362
       frame_area_m2:
-      - 0.962401
-      - 0.795995
-      - 0.162337
-      - 0.911851
+      - 0.475032
+      - 0.377565
+      - 0.451222
+      - 0.430543
       frame_shadow:
-      - 0.00299
-      - 0.00075
-      - 0.00013
-      - 0.00188
-      holes: 11
-      hpa_per_m2: 3.8834
-    - campaign: train_103
+      - 0.00014
+      - 0.0002
+      - 9.0e-05
+      - 0.00014
+      holes: 0
+      hpa_per_m2: 0.0
+    - campaign: train_122
+      tree_id: tree_08
+      state: healthy
+      lighting: dappled
+      density_per_m2: 0.0
+      images: 4
+      frames: 4
+      area_m2: 3.072726
+      frame_area_m2:
+      - 0.886734
+      - 0.982011
+      - 1.01943
+      - 0.18455
+      frame_shadow:
+      - 0.00117
+      - 0.00211
+      - 0.00175
+      - 0.00148
+      holes: 4
+      hpa_per_m2: 1.3018
+    - campaign: train_122
+      tree_id: tree_09
+      state: infested
+      lighting: direct_sun
+      density_per_m2: 119.57
+      images: 4
+      frames: 4
+      area_m2: 1.896277
+      frame_area_m2:
+      - 0.633214
+      - 0.193473
+      - 0.546323
+      - 0.523267
+      frame_shadow:
+      - 0.00534
+      - 0.01246
+      - 0.01716
+      - 0.02025
+      holes: 231
+      hpa_per_m2: 121.8176
+    - campaign: train_123
+      tree_id: tree_00
+      state: infested
+      lighting: overcast
+      density_per_m2: 23.71
+      images: 4
+      frames: 4
+      area_m2: 2.30531
+      frame_area_m2:
+      - 0.426309
+      - 0.831101
+      - 0.564425
+      - 0.483474
+      frame_shadow:
+      - 0.00031
+      - 7.0e-05
+      - 0.00076
+      - 0.00022
+      holes: 89
+      hpa_per_m2: 38.6065
+    - campaign: train_123
+      tree_id: tree_01
+      state: healthy
+      lighting: dappled
+      density_per_m2: 0.0
+      images: 4
+      frames: 4
+      area_m2: 1.574485
+      frame_area_m2:
+      - 0.304948
+      - 0.430432
+      - 0.654822
+      - 0.184284
+      frame_shadow:
+      - 0.00264
+      - 0.00332
+      - 0.00048
+      - 0.00071
+      holes: 3
+      hpa_per_m2: 1.9054
+    - campaign: train_123
+      tree_id: tree_02
+      state: infested
+      lighting: overcast
+      density_per_m2: 17.97
+      images: 4
+      frames: 4
+      area_m2: 3.63885
+      frame_area_m2:
+      - 0.836499
+      - 0.884872
+      - 1.114236
+      - 0.803243
+      frame_shadow:
+      - 0.00055
+      - 0.0001
+      - 3.0e-05
+      - 6.0e-05
+      holes: 21
+      hpa_per_m2: 5.7711
+    - campaign: train_123
+      tree_id: tree_03
+      state: healthy
+      lighting: direct_sun
+      density_per_m2: 0.0
+      images: 4
+      frames: 4
+      area_m2: 2.159614
+      frame_area_m2:
+      - 0.693326
+      - 0.229671
+      - 0.352966
+      - 0.88365
+      frame_shadow:
+      - 0.01055
+      - 0.01774
+      - 0.0076
+      - 0.01457
+      holes: 54
+      hpa_per_m2: 25.0045
+    - campaign: train_123
+      tree_id: tree_04
+      state: healthy
+      lighting: overcast
+      density_per_m2: 0.0
+      images: 4
+      frames: 4
+      area_m2: 1.423211
+      frame_area_m2:
+      - 0.30299
+      - 0.52574
+      - 0.381045
+      - 0.213436
+      frame_shadow:
+      - 9.0e-05
+      - 6.0e-05
+      - 7.0e-05
+      - 0.00041
+      holes: 2
+      hpa_per_m2: 1.4053
+    - campaign: train_123
+      tree_id: tree_05
+      state: infested
+      lighting: dappled
+      density_per_m2: 66.27
+      images: 4
+      frames: 4
+      area_m2: 1.575875
+      frame_area_m2:
+      - 0.647055
+      - 0.198843
+      - 0.201011
+      - 0.528966
+      frame_shadow:
+      - 0.00023
+      - 0.00227
+      - 0.00191
+      - 0.00101
+      holes: 46
+      hpa_per_m2: 29.1901
+    - campaign: train_123
       tree_id: tree_06
       state: infested
       lighting: direct_sun
-      density_per_m2: 24.68
+      density_per_m2: 198.43
       images: 4
       frames: 4
-      area_m2: 1.335315
+      area_m2: 2.226787
       frame_area_m2:
-      - 0.188161
-      - 0.404282
-      - 0.528291
-      - 0.214581
+      - 0.674155
+      - 0.212939
+      - 0.719159
+      - 0.620535
       frame_shadow:
-      - 0.01047
-      - 0.00731
-      - 0.00138
-      - 0.00605
-      holes: 1
-      hpa_per_m2: 0.7489
-    - campaign: train_103
+      - 0.0147
+      - 0.01549
+      - 0.00688
+      - 0.01427
+      holes: 304
+      hpa_per_m2: 136.5196
+    - campaign: train_123
       tree_id: tree_07
       state: infested
-      lighting: direct_sun
-      density_per_m2: 15.33
-      images: 4
-      frames: 4
-      area_m2: 1.043594
-      frame_area_m2:
-      - 0.245928
-      - 0.210584
-      - 0.293236
-      - 0.293846
-      frame_shadow:
-      - 0.00302
-      - 0.00685
-      - 0.00565
-      - 0.00343
-      holes: 7
-      hpa_per_m2: 6.7076
-    - campaign: train_103
-      tree_id: tree_08
-      state: infested
-      lighting: dappled
-      density_per_m2: 66.82
-      images: 4
-      frames: 4
-      area_m2: 1.42733
-      frame_area_m2:
-      - 0.547494
-      - 0.395536
-      - 0.164717
-      - 0.319583
-      frame_shadow:
-      - 0.0014
-      - 0.00437
-      - 0.0016
-      - 0.0021
-      holes: 22
-      hpa_per_m2: 15.4134
-    - campaign: train_103
-      tree_id: tree_09
-      state: infested
       lighting: overcast
-      density_per_m2: 96.69
+      density_per_m2: 72.99
       images: 4
       frames: 4
-      area_m2: 2.997446
+      area_m2: 1.637653
       frame_area_m2:
-      - 0.395558
-      - 0.933932
-      - 0.689989
-      - 0.977968
+      - 0.463739
+      - 0.339381
+      - 0.513233
+      - 0.3213
       frame_shadow:
-      - 0.00032
-      - 0.0006
-      - 0.0002
-      - 0.00027
-      holes: 3
-      hpa_per_m2: 1.0009
+      - 0.00205
+      - 0.00018
+      - 0.00014
+      - 0.00036
+      holes: 63
+      hpa_per_m2: 38.4697
+    - campaign: train_123
+      tree_id: tree_08
+      state: healthy
+      lighting: direct_sun
+      density_per_m2: 0.0
+      images: 4
+      frames: 4
+      area_m2: 4.143842
+      frame_area_m2:
+      - 1.163254
+      - 0.824176
+      - 0.972064
+      - 1.184348
+      frame_shadow:
+      - 0.01346
+      - 0.01519
+      - 0.00022
+      - 0.00265
+      holes: 78
+      hpa_per_m2: 18.8231
+    - campaign: train_123
+      tree_id: tree_09
+      state: healthy
+      lighting: direct_sun
+      density_per_m2: 0.0
+      images: 4
+      frames: 4
+      area_m2: 3.087491
+      frame_area_m2:
+      - 0.722951
+      - 0.77974
+      - 0.799534
+      - 0.785266
+      frame_shadow:
+      - 0.01028
+      - 0.01969
+      - 0.00023
+      - 0.00542
+      holes: 56
+      hpa_per_m2: 18.1377
     evaluation:
       folded-normal:
         all:
           trees: 20
-          brier: 0.05
-          log_loss: 0.69078
-          auc: 0.95
+          brier: 0.13859
+          log_loss: 0.37322
+          auc: 0.87
           states:
-            infested->healthy: 1
-            healthy->healthy: 10
-            infested->infested: 9
-          wrong: 1
-          unknown: 0
-          reliability:
-          - bin: 0.0-0.2
-            trees: 11
-            mean_cm: 0.0
-            infested_fraction: 0.0909
-          - bin: 0.8-1.0
-            trees: 9
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        dappled:
-          trees: 3
-          brier: 0.0
-          log_loss: 0.0
-          auc: 1.0
-          states:
-            healthy->healthy: 2
-            infested->infested: 1
+            healthy->unknown: 4
+            infested->infested: 5
+            healthy->healthy: 6
+            infested->unknown: 5
           wrong: 0
-          unknown: 0
+          unknown: 9
           reliability:
           - bin: 0.0-0.2
-            trees: 2
+            trees: 6
             mean_cm: 0.0
             infested_fraction: 0.0
-          - bin: 0.8-1.0
-            trees: 1
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        direct_sun:
-          trees: 8
-          brier: 0.0
-          log_loss: 0.0
-          auc: 1.0
-          states:
-            healthy->healthy: 4
-            infested->infested: 4
-          wrong: 0
-          unknown: 0
-          reliability:
-          - bin: 0.0-0.2
+          - bin: 0.2-0.4
             trees: 4
-            mean_cm: 0.0
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
+            mean_cm: 0.3603
+            infested_fraction: 0.75
+          - bin: 0.4-0.6
             trees: 4
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        overcast:
-          trees: 6
-          brier: 0.16667
-          log_loss: 2.30259
-          auc: 0.8333
-          states:
-            infested->healthy: 1
-            healthy->healthy: 3
-            infested->infested: 2
-          wrong: 1
-          unknown: 0
-          reliability:
-          - bin: 0.0-0.2
-            trees: 4
-            mean_cm: 0.0
-            infested_fraction: 0.25
-          - bin: 0.8-1.0
-            trees: 2
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        overexposed:
-          trees: 1
-          brier: 0.0
-          log_loss: 0.0
-          auc: null
-          states:
-            infested->infested: 1
-          wrong: 0
-          unknown: 0
-          reliability:
-          - bin: 0.8-1.0
-            trees: 1
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        underexposed:
-          trees: 2
-          brier: 0.0
-          log_loss: 0.0
-          auc: 1.0
-          states:
-            infested->infested: 1
-            healthy->healthy: 1
-          wrong: 0
-          unknown: 0
-          reliability:
-          - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
-            trees: 1
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        per_tree:
-        - campaign: test_201
-          tree_id: tree_00
-          truth: infested
-          lighting: overcast
-          images: 4
-          holes: 0
-          area_m2: 1.3094
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_01
-          truth: healthy
-          lighting: dappled
-          images: 4
-          holes: 0
-          area_m2: 1.367
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_02
-          truth: infested
-          lighting: underexposed
-          images: 4
-          holes: 29
-          area_m2: 1.3264
-          hpa_per_m2: 21.863
-          p_healthy: 0.0
-          p_infested: 0.004589
-          cm: 1.0
-          state: infested
-        - campaign: test_201
-          tree_id: tree_03
-          truth: healthy
-          lighting: direct_sun
-          images: 4
-          holes: 0
-          area_m2: 1.7845
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_04
-          truth: healthy
-          lighting: overcast
-          images: 4
-          holes: 0
-          area_m2: 1.936
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_05
-          truth: infested
-          lighting: overexposed
-          images: 3
-          holes: 10
-          area_m2: 0.8257
-          hpa_per_m2: 12.111
-          p_healthy: 0.0
-          p_infested: 0.04821
-          cm: 1.0
-          state: infested
-        - campaign: test_201
-          tree_id: tree_06
-          truth: infested
-          lighting: direct_sun
-          images: 4
-          holes: 10
-          area_m2: 2.1165
-          hpa_per_m2: 4.725
-          p_healthy: 0.0
-          p_infested: 0.07379
-          cm: 1.0
-          state: infested
-        - campaign: test_201
-          tree_id: tree_07
-          truth: healthy
-          lighting: overcast
-          images: 4
-          holes: 0
-          area_m2: 1.393
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_08
-          truth: healthy
-          lighting: overcast
-          images: 4
-          holes: 1
-          area_m2: 1.7214
-          hpa_per_m2: 0.581
-          p_healthy: 3.917e-05
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_09
-          truth: infested
-          lighting: dappled
-          images: 4
-          holes: 7
-          area_m2: 1.1115
-          hpa_per_m2: 6.298
-          p_healthy: 0.0
-          p_infested: 0.0722
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_00
-          truth: healthy
-          lighting: direct_sun
-          images: 4
-          holes: 0
-          area_m2: 2.1489
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_202
-          tree_id: tree_01
-          truth: infested
-          lighting: overcast
-          images: 4
-          holes: 16
-          area_m2: 3.2957
-          hpa_per_m2: 4.855
-          p_healthy: 0.0
-          p_infested: 0.07372
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_02
-          truth: infested
-          lighting: direct_sun
-          images: 4
-          holes: 106
-          area_m2: 1.2022
-          hpa_per_m2: 88.168
-          p_healthy: 0.0
-          p_infested: 7.101e-37
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_03
-          truth: infested
-          lighting: direct_sun
-          images: 4
-          holes: 28
-          area_m2: 2.802
-          hpa_per_m2: 9.993
-          p_healthy: 0.0
-          p_infested: 0.0601
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_04
-          truth: infested
-          lighting: overcast
-          images: 4
-          holes: 10
-          area_m2: 1.5549
-          hpa_per_m2: 6.431
-          p_healthy: 0.0
-          p_infested: 0.07198
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_05
-          truth: healthy
-          lighting: direct_sun
-          images: 4
-          holes: 0
-          area_m2: 3.0906
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_202
-          tree_id: tree_06
-          truth: healthy
-          lighting: dappled
-          images: 4
-          holes: 0
-          area_m2: 0.905
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_202
-          tree_id: tree_07
-          truth: healthy
-          lighting: underexposed
-          images: 4
-          holes: 0
-          area_m2: 1.8516
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-        - campaign: test_202
-          tree_id: tree_08
-          truth: infested
-          lighting: direct_sun
-          images: 4
-          holes: 88
-          area_m2: 2.6555
-          hpa_per_m2: 33.139
-          p_healthy: 0.0
-          p_infested: 1.683e-05
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_09
-          truth: healthy
-          lighting: direct_sun
-          images: 4
-          holes: 0
-          area_m2: 1.7725
-          hpa_per_m2: 0.0
-          p_healthy: 6.745
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
-      poisson-gamma:
-        all:
-          trees: 20
-          brier: 0.06359
-          log_loss: 0.20567
-          auc: 0.98
-          states:
-            infested->healthy: 1
-            healthy->healthy: 9
-            infested->infested: 9
-            healthy->unknown: 1
-          wrong: 1
-          unknown: 1
-          reliability:
-          - bin: 0.0-0.2
-            trees: 10
-            mean_cm: 0.0641
-            infested_fraction: 0.1
+            mean_cm: 0.443
+            infested_fraction: 0.5
           - bin: 0.6-0.8
             trees: 1
-            mean_cm: 0.6171
+            mean_cm: 0.6824
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 9
-            mean_cm: 1.0
+            trees: 5
+            mean_cm: 0.9685
             infested_fraction: 1.0
         dappled:
-          trees: 3
-          brier: 0.00548
-          log_loss: 0.0625
+          trees: 5
+          brier: 0.0576
+          log_loss: 0.17273
           auc: 1.0
           states:
-            healthy->healthy: 2
-            infested->infested: 1
-          wrong: 0
-          unknown: 0
-          reliability:
-          - bin: 0.0-0.2
-            trees: 2
-            mean_cm: 0.0894
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
-            trees: 1
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        direct_sun:
-          trees: 8
-          brier: 0.00133
-          log_loss: 0.02603
-          auc: 1.0
-          states:
-            healthy->healthy: 4
-            infested->infested: 4
-          wrong: 0
-          unknown: 0
-          reliability:
-          - bin: 0.0-0.2
-            trees: 4
-            mean_cm: 0.0507
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
-            trees: 4
-            mean_cm: 1.0
-            infested_fraction: 1.0
-        overcast:
-          trees: 6
-          brier: 0.20694
-          log_loss: 0.60993
-          auc: 0.8889
-          states:
-            infested->healthy: 1
-            healthy->healthy: 2
-            healthy->unknown: 1
             infested->infested: 2
-          wrong: 1
+            healthy->healthy: 2
+            infested->unknown: 1
+          wrong: 0
           unknown: 1
           reliability:
           - bin: 0.0-0.2
+            trees: 2
+            mean_cm: 0.0
+            infested_fraction: 0.0
+          - bin: 0.4-0.6
+            trees: 1
+            mean_cm: 0.474
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 2
+            mean_cm: 0.9445
+            infested_fraction: 1.0
+        direct_sun:
+          trees: 6
+          brier: 0.2092
+          log_loss: 0.58322
+          auc: 0.875
+          states:
+            healthy->unknown: 4
+            infested->infested: 1
+            infested->unknown: 1
+          wrong: 0
+          unknown: 5
+          reliability:
+          - bin: 0.2-0.4
+            trees: 1
+            mean_cm: 0.3593
+            infested_fraction: 0.0
+          - bin: 0.4-0.6
             trees: 3
-            mean_cm: 0.0678
+            mean_cm: 0.4326
             infested_fraction: 0.3333
           - bin: 0.6-0.8
             trees: 1
-            mean_cm: 0.6171
+            mean_cm: 0.6824
             infested_fraction: 0.0
           - bin: 0.8-1.0
+            trees: 1
+            mean_cm: 0.9913
+            infested_fraction: 1.0
+        overcast:
+          trees: 3
+          brier: 0.26513
+          log_loss: 0.66413
+          auc: 1.0
+          states:
+            infested->unknown: 2
+            healthy->healthy: 1
+          wrong: 0
+          unknown: 2
+          reliability:
+          - bin: 0.0-0.2
+            trees: 1
+            mean_cm: 0.0
+            infested_fraction: 0.0
+          - bin: 0.2-0.4
             trees: 2
-            mean_cm: 1.0
+            mean_cm: 0.3695
             infested_fraction: 1.0
         overexposed:
-          trees: 1
-          brier: 0.0
-          log_loss: 0.0
-          auc: null
+          trees: 3
+          brier: 0.14441
+          log_loss: 0.36961
+          auc: 1.0
           states:
+            infested->infested: 1
+            healthy->healthy: 1
+            infested->unknown: 1
+          wrong: 0
+          unknown: 1
+          reliability:
+          - bin: 0.0-0.2
+            trees: 1
+            mean_cm: 0.0
+            infested_fraction: 0.0
+          - bin: 0.2-0.4
+            trees: 1
+            mean_cm: 0.3429
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 1
+            mean_cm: 0.9622
+            infested_fraction: 1.0
+        underexposed:
+          trees: 3
+          brier: 0.0
+          log_loss: 7.0e-05
+          auc: 1.0
+          states:
+            healthy->healthy: 2
             infested->infested: 1
           wrong: 0
           unknown: 0
           reliability:
+          - bin: 0.0-0.2
+            trees: 2
+            mean_cm: 0.0
+            infested_fraction: 0.0
           - bin: 0.8-1.0
             trees: 1
-            mean_cm: 1.0
+            mean_cm: 0.9998
             infested_fraction: 1.0
-        underexposed:
-          trees: 2
-          brier: 0.00159
-          log_loss: 0.02903
+        per_tree:
+        - campaign: test_221
+          tree_id: tree_00
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 85
+          area_m2: 1.5948
+          hpa_per_m2: 53.298
+          p_healthy: 0.004635
+          p_infested: 0.00996
+          cm: 0.6824
+          state: unknown
+        - campaign: test_221
+          tree_id: tree_01
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 18
+          area_m2: 1.3193
+          hpa_per_m2: 13.644
+          p_healthy: 0.02534
+          p_infested: 0.01421
+          cm: 0.3593
+          state: unknown
+        - campaign: test_221
+          tree_id: tree_02
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 109
+          area_m2: 0.9871
+          hpa_per_m2: 110.425
+          p_healthy: 1.165e-05
+          p_infested: 0.002438
+          cm: 0.9952
+          state: infested
+        - campaign: test_221
+          tree_id: tree_03
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 82
+          area_m2: 1.0948
+          hpa_per_m2: 74.902
+          p_healthy: 0.0007875
+          p_infested: 0.006623
+          cm: 0.8937
+          state: infested
+        - campaign: test_221
+          tree_id: tree_04
+          truth: healthy
+          lighting: underexposed
+          images: 4
+          holes: 2
+          area_m2: 2.4426
+          hpa_per_m2: 0.819
+          p_healthy: 0.02853
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_221
+          tree_id: tree_05
+          truth: infested
+          lighting: overexposed
+          images: 4
+          holes: 184
+          area_m2: 2.0735
+          hpa_per_m2: 88.74
+          p_healthy: 0.0001849
+          p_infested: 0.004711
+          cm: 0.9622
+          state: infested
+        - campaign: test_221
+          tree_id: tree_06
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 3
+          area_m2: 4.1905
+          hpa_per_m2: 0.716
+          p_healthy: 0.02854
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_221
+          tree_id: tree_07
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 41
+          area_m2: 1.5672
+          hpa_per_m2: 26.162
+          p_healthy: 0.01842
+          p_infested: 0.01342
+          cm: 0.4215
+          state: unknown
+        - campaign: test_221
+          tree_id: tree_08
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 29
+          area_m2: 2.2127
+          hpa_per_m2: 13.106
+          p_healthy: 0.02557
+          p_infested: 0.01423
+          cm: 0.3575
+          state: unknown
+        - campaign: test_221
+          tree_id: tree_09
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 209
+          area_m2: 1.998
+          hpa_per_m2: 104.604
+          p_healthy: 2.596e-05
+          p_infested: 0.002954
+          cm: 0.9913
+          state: infested
+        - campaign: test_222
+          tree_id: tree_00
+          truth: healthy
+          lighting: underexposed
+          images: 4
+          holes: 0
+          area_m2: 1.1206
+          hpa_per_m2: 0.0
+          p_healthy: 0.02855
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_222
+          tree_id: tree_01
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 2
+          area_m2: 1.5829
+          hpa_per_m2: 1.264
+          p_healthy: 0.02852
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_222
+          tree_id: tree_02
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 45
+          area_m2: 1.6814
+          hpa_per_m2: 26.764
+          p_healthy: 0.01805
+          p_infested: 0.01337
+          cm: 0.4255
+          state: unknown
+        - campaign: test_222
+          tree_id: tree_03
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 24
+          area_m2: 1.2595
+          hpa_per_m2: 19.055
+          p_healthy: 0.02263
+          p_infested: 0.01395
+          cm: 0.3814
+          state: unknown
+        - campaign: test_222
+          tree_id: tree_04
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 38
+          area_m2: 1.145
+          hpa_per_m2: 33.188
+          p_healthy: 0.01411
+          p_infested: 0.01271
+          cm: 0.474
+          state: unknown
+        - campaign: test_222
+          tree_id: tree_05
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 6
+          area_m2: 1.8959
+          hpa_per_m2: 3.165
+          p_healthy: 0.02836
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_222
+          tree_id: tree_06
+          truth: infested
+          lighting: overexposed
+          images: 4
+          holes: 9
+          area_m2: 1.1767
+          hpa_per_m2: 7.648
+          p_healthy: 0.0275
+          p_infested: 0.01435
+          cm: 0.3429
+          state: unknown
+        - campaign: test_222
+          tree_id: tree_07
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 2.5163
+          hpa_per_m2: 0.0
+          p_healthy: 0.02855
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_222
+          tree_id: tree_08
+          truth: infested
+          lighting: underexposed
+          images: 4
+          holes: 323
+          area_m2: 2.3556
+          hpa_per_m2: 137.118
+          p_healthy: 1.698e-07
+          p_infested: 0.0008795
+          cm: 0.9998
+          state: infested
+        - campaign: test_222
+          tree_id: tree_09
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 44
+          area_m2: 1.4523
+          hpa_per_m2: 30.296
+          p_healthy: 0.01586
+          p_infested: 0.01302
+          cm: 0.4508
+          state: unknown
+      poisson-gamma:
+        all:
+          trees: 20
+          brier: 0.0596
+          log_loss: 0.20169
           auc: 1.0
           states:
+            healthy->unknown: 5
+            infested->infested: 8
+            healthy->healthy: 5
+            infested->unknown: 2
+          wrong: 0
+          unknown: 7
+          reliability:
+          - bin: 0.0-0.2
+            trees: 5
+            mean_cm: 0.0936
+            infested_fraction: 0.0
+          - bin: 0.2-0.4
+            trees: 1
+            mean_cm: 0.2433
+            infested_fraction: 0.0
+          - bin: 0.4-0.6
+            trees: 4
+            mean_cm: 0.4934
+            infested_fraction: 0.0
+          - bin: 0.6-0.8
+            trees: 2
+            mean_cm: 0.7782
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 8
+            mean_cm: 0.9984
+            infested_fraction: 1.0
+        dappled:
+          trees: 5
+          brier: 0.01533
+          log_loss: 0.08411
+          auc: 1.0
+          states:
+            infested->infested: 3
+            healthy->healthy: 1
+            healthy->unknown: 1
+          wrong: 0
+          unknown: 1
+          reliability:
+          - bin: 0.0-0.2
+            trees: 1
+            mean_cm: 0.1321
+            infested_fraction: 0.0
+          - bin: 0.2-0.4
+            trees: 1
+            mean_cm: 0.2433
+            infested_fraction: 0.0
+          - bin: 0.8-1.0
+            trees: 3
+            mean_cm: 1.0
+            infested_fraction: 1.0
+        direct_sun:
+          trees: 6
+          brier: 0.17269
+          log_loss: 0.49956
+          auc: 1.0
+          states:
+            healthy->unknown: 4
             infested->infested: 1
+            infested->unknown: 1
+          wrong: 0
+          unknown: 5
+          reliability:
+          - bin: 0.4-0.6
+            trees: 4
+            mean_cm: 0.4934
+            infested_fraction: 0.0
+          - bin: 0.6-0.8
+            trees: 1
+            mean_cm: 0.7805
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 1
+            mean_cm: 0.9981
+            infested_fraction: 1.0
+        overcast:
+          trees: 3
+          brier: 0.00147
+          log_loss: 0.02628
+          auc: 1.0
+          states:
+            infested->infested: 2
             healthy->healthy: 1
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
             trees: 1
-            mean_cm: 0.0564
+            mean_cm: 0.0657
+            infested_fraction: 0.0
+          - bin: 0.8-1.0
+            trees: 2
+            mean_cm: 0.9946
+            infested_fraction: 1.0
+        overexposed:
+          trees: 3
+          brier: 0.01909
+          log_loss: 0.11387
+          auc: 1.0
+          states:
+            infested->infested: 1
+            healthy->healthy: 1
+            infested->unknown: 1
+          wrong: 0
+          unknown: 1
+          reliability:
+          - bin: 0.0-0.2
+            trees: 1
+            mean_cm: 0.0842
+            infested_fraction: 0.0
+          - bin: 0.6-0.8
+            trees: 1
+            mean_cm: 0.776
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 1
+            mean_cm: 1.0
+            infested_fraction: 1.0
+        underexposed:
+          trees: 3
+          brier: 0.00581
+          log_loss: 0.06518
+          auc: 1.0
+          states:
+            healthy->healthy: 2
+            infested->infested: 1
+          wrong: 0
+          unknown: 0
+          reliability:
+          - bin: 0.0-0.2
+            trees: 2
+            mean_cm: 0.0931
             infested_fraction: 0.0
           - bin: 0.8-1.0
             trees: 1
             mean_cm: 1.0
             infested_fraction: 1.0
         per_tree:
-        - campaign: test_201
+        - campaign: test_221
           tree_id: tree_00
-          truth: infested
-          lighting: overcast
-          images: 4
-          holes: 0
-          area_m2: 1.3094
-          hpa_per_m2: 0.0
-          p_healthy: 0.9702
-          p_infested: 0.08054
-          cm: 0.0767
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_01
-          truth: healthy
-          lighting: dappled
-          images: 4
-          holes: 0
-          area_m2: 1.367
-          hpa_per_m2: 0.0
-          p_healthy: 0.9668
-          p_infested: 0.07724
-          cm: 0.074
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_02
-          truth: infested
-          lighting: underexposed
-          images: 4
-          holes: 29
-          area_m2: 1.3264
-          hpa_per_m2: 21.863
-          p_healthy: 1.365e-59
-          p_infested: 0.005925
-          cm: 1.0
-          state: infested
-        - campaign: test_201
-          tree_id: tree_03
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 0
-          area_m2: 1.7845
-          hpa_per_m2: 0.0
-          p_healthy: 0.9537
-          p_infested: 0.05938
-          cm: 0.0586
-          state: healthy
-        - campaign: test_201
+          holes: 85
+          area_m2: 1.5948
+          hpa_per_m2: 53.298
+          p_healthy: 0.002855
+          p_infested: 0.003762
+          cm: 0.5686
+          state: unknown
+        - campaign: test_221
+          tree_id: tree_01
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 18
+          area_m2: 1.3193
+          hpa_per_m2: 13.644
+          p_healthy: 0.01767
+          p_infested: 0.01216
+          cm: 0.4076
+          state: unknown
+        - campaign: test_221
+          tree_id: tree_02
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 109
+          area_m2: 0.9871
+          hpa_per_m2: 110.425
+          p_healthy: 9.958e-19
+          p_infested: 0.001837
+          cm: 1.0
+          state: infested
+        - campaign: test_221
+          tree_id: tree_03
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 82
+          area_m2: 1.0948
+          hpa_per_m2: 74.902
+          p_healthy: 8.394e-12
+          p_infested: 0.00344
+          cm: 1.0
+          state: infested
+        - campaign: test_221
           tree_id: tree_04
           truth: healthy
-          lighting: overcast
+          lighting: underexposed
           images: 4
-          holes: 0
-          area_m2: 1.936
-          hpa_per_m2: 0.0
-          p_healthy: 0.957
-          p_infested: 0.05473
-          cm: 0.0541
+          holes: 2
+          area_m2: 2.4426
+          hpa_per_m2: 0.819
+          p_healthy: 0.1218
+          p_infested: 0.01358
+          cm: 0.1003
           state: healthy
-        - campaign: test_201
+        - campaign: test_221
           tree_id: tree_05
           truth: infested
           lighting: overexposed
-          images: 3
-          holes: 10
-          area_m2: 0.8257
-          hpa_per_m2: 12.111
-          p_healthy: 6.231e-22
-          p_infested: 0.03261
-          cm: 1.0
-          state: infested
-        - campaign: test_201
-          tree_id: tree_06
-          truth: infested
-          lighting: direct_sun
           images: 4
-          holes: 10
-          area_m2: 2.1165
-          hpa_per_m2: 4.725
-          p_healthy: 2.283e-17
-          p_infested: 0.03282
+          holes: 184
+          area_m2: 2.0735
+          hpa_per_m2: 88.74
+          p_healthy: 6.961e-24
+          p_infested: 0.001362
           cm: 1.0
           state: infested
-        - campaign: test_201
+        - campaign: test_221
+          tree_id: tree_06
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 3
+          area_m2: 4.1905
+          hpa_per_m2: 0.716
+          p_healthy: 0.08967
+          p_infested: 0.008243
+          cm: 0.0842
+          state: healthy
+        - campaign: test_221
           tree_id: tree_07
           truth: healthy
-          lighting: overcast
+          lighting: direct_sun
           images: 4
-          holes: 0
-          area_m2: 1.393
-          hpa_per_m2: 0.0
-          p_healthy: 0.9685
-          p_infested: 0.07583
-          cm: 0.0726
-          state: healthy
-        - campaign: test_201
-          tree_id: tree_08
-          truth: healthy
-          lighting: overcast
-          images: 4
-          holes: 1
-          area_m2: 1.7214
-          hpa_per_m2: 0.581
-          p_healthy: 0.03796
-          p_infested: 0.06119
-          cm: 0.6171
+          holes: 41
+          area_m2: 1.5672
+          hpa_per_m2: 26.162
+          p_healthy: 0.006552
+          p_infested: 0.007223
+          cm: 0.5244
           state: unknown
-        - campaign: test_201
+        - campaign: test_221
+          tree_id: tree_08
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 29
+          area_m2: 2.2127
+          hpa_per_m2: 13.106
+          p_healthy: 7.635e-05
+          p_infested: 0.007416
+          cm: 0.9898
+          state: infested
+        - campaign: test_221
           tree_id: tree_09
           truth: infested
-          lighting: dappled
+          lighting: direct_sun
           images: 4
-          holes: 7
-          area_m2: 1.1115
-          hpa_per_m2: 6.298
-          p_healthy: 3.992e-14
-          p_infested: 0.04997
-          cm: 1.0
+          holes: 209
+          area_m2: 1.998
+          hpa_per_m2: 104.604
+          p_healthy: 1.948e-06
+          p_infested: 0.00102
+          cm: 0.9981
           state: infested
-        - campaign: test_202
+        - campaign: test_222
           tree_id: tree_00
-          truth: healthy
-          lighting: direct_sun
-          images: 4
-          holes: 0
-          area_m2: 2.1489
-          hpa_per_m2: 0.0
-          p_healthy: 0.9484
-          p_infested: 0.04928
-          cm: 0.0494
-          state: healthy
-        - campaign: test_202
-          tree_id: tree_01
-          truth: infested
-          lighting: overcast
-          images: 4
-          holes: 16
-          area_m2: 3.2957
-          hpa_per_m2: 4.855
-          p_healthy: 2.852e-26
-          p_infested: 0.02107
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_02
-          truth: infested
-          lighting: direct_sun
-          images: 4
-          holes: 106
-          area_m2: 1.2022
-          hpa_per_m2: 88.168
-          p_healthy: 2.504e-226
-          p_infested: 1.195e-06
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_03
-          truth: infested
-          lighting: direct_sun
-          images: 4
-          holes: 28
-          area_m2: 2.802
-          hpa_per_m2: 9.993
-          p_healthy: 2.089e-48
-          p_infested: 0.01295
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_04
-          truth: infested
-          lighting: overcast
-          images: 4
-          holes: 10
-          area_m2: 1.5549
-          hpa_per_m2: 6.431
-          p_healthy: 3.213e-19
-          p_infested: 0.03583
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_05
-          truth: healthy
-          lighting: direct_sun
-          images: 4
-          holes: 0
-          area_m2: 3.0906
-          hpa_per_m2: 0.0
-          p_healthy: 0.9208
-          p_infested: 0.03403
-          cm: 0.0356
-          state: healthy
-        - campaign: test_202
-          tree_id: tree_06
-          truth: healthy
-          lighting: dappled
-          images: 4
-          holes: 0
-          area_m2: 0.905
-          hpa_per_m2: 0.0
-          p_healthy: 0.9785
-          p_infested: 0.1145
-          cm: 0.1047
-          state: healthy
-        - campaign: test_202
-          tree_id: tree_07
           truth: healthy
           lighting: underexposed
           images: 4
           holes: 0
-          area_m2: 1.8516
+          area_m2: 1.1206
           hpa_per_m2: 0.0
-          p_healthy: 0.9573
-          p_infested: 0.05723
-          cm: 0.0564
+          p_healthy: 0.3709
+          p_infested: 0.03485
+          cm: 0.0859
           state: healthy
-        - campaign: test_202
-          tree_id: tree_08
-          truth: infested
-          lighting: direct_sun
+        - campaign: test_222
+          tree_id: tree_01
+          truth: healthy
+          lighting: dappled
           images: 4
-          holes: 88
-          area_m2: 2.6555
-          hpa_per_m2: 33.139
-          p_healthy: 4.237e-155
-          p_infested: 0.0006499
-          cm: 1.0
-          state: infested
-        - campaign: test_202
-          tree_id: tree_09
+          holes: 2
+          area_m2: 1.5829
+          hpa_per_m2: 1.264
+          p_healthy: 0.1257
+          p_infested: 0.01914
+          cm: 0.1321
+          state: healthy
+        - campaign: test_222
+          tree_id: tree_02
           truth: healthy
           lighting: direct_sun
           images: 4
+          holes: 45
+          area_m2: 1.6814
+          hpa_per_m2: 26.764
+          p_healthy: 0.007394
+          p_infested: 0.006634
+          cm: 0.4729
+          state: unknown
+        - campaign: test_222
+          tree_id: tree_03
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 24
+          area_m2: 1.2595
+          hpa_per_m2: 19.055
+          p_healthy: 7.388e-06
+          p_infested: 0.01084
+          cm: 0.9993
+          state: infested
+        - campaign: test_222
+          tree_id: tree_04
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 38
+          area_m2: 1.145
+          hpa_per_m2: 33.188
+          p_healthy: 2.212e-07
+          p_infested: 0.008284
+          cm: 1.0
+          state: infested
+        - campaign: test_222
+          tree_id: tree_05
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 6
+          area_m2: 1.8959
+          hpa_per_m2: 3.165
+          p_healthy: 0.04157
+          p_infested: 0.01337
+          cm: 0.2433
+          state: unknown
+        - campaign: test_222
+          tree_id: tree_06
+          truth: infested
+          lighting: overexposed
+          images: 4
+          holes: 9
+          area_m2: 1.1767
+          hpa_per_m2: 7.648
+          p_healthy: 0.004865
+          p_infested: 0.01685
+          cm: 0.776
+          state: unknown
+        - campaign: test_222
+          tree_id: tree_07
+          truth: healthy
+          lighting: overcast
+          images: 4
           holes: 0
-          area_m2: 1.7725
+          area_m2: 2.5163
           hpa_per_m2: 0.0
-          p_healthy: 0.9517
-          p_infested: 0.05978
-          cm: 0.0591
+          p_healthy: 0.2579
+          p_infested: 0.01813
+          cm: 0.0657
           state: healthy
+        - campaign: test_222
+          tree_id: tree_08
+          truth: infested
+          lighting: underexposed
+          images: 4
+          holes: 323
+          area_m2: 2.3556
+          hpa_per_m2: 137.118
+          p_healthy: 6.996e-34
+          p_infested: 0.0004485
+          cm: 1.0
+          state: infested
+        - campaign: test_222
+          tree_id: tree_09
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 44
+          area_m2: 1.4523
+          hpa_per_m2: 30.296
+          p_healthy: 0.001975
+          p_infested: 0.007023
+          cm: 0.7805
+          state: unknown
