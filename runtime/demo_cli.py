@@ -66,9 +66,10 @@ def run(args) -> int:
         g = got.get(t["tree_id"], {})
         ok = g.get("state") == t["state"]
         right += ok
+        verdict = "ok" if ok else ("undecided" if g.get("state") == "unknown" else "WRONG")
         lights = ",".join(sorted(set(t.get("lighting", []))))
         print(f"  {t['tree_id']}: {t['state']:<8} ({t['density_per_m2']:6.1f} holes/m2, {lights:<24}) "
-              f"-> {g.get('state', '?'):<8} CM {float(g.get('confidence', 'nan')):.3f} {'ok' if ok else 'WRONG'}")
+              f"-> {g.get('state', '?'):<8} CM {float(g.get('confidence', 'nan')):.3f} {verdict}")
     print(f"\n{right}/{len(truth)} trees right; diagnosis {t2 - t1:.1f} s, total {t2 - t0:.1f} s; "
           f"report: {report / 'report.html'}")
     return rc
