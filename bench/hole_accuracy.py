@@ -37,14 +37,19 @@ import numpy as np
 from runtime.holes.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, aggregate, match_holes
 from runtime.holes.geometry import expected_hole_radius_px
 from runtime.holes.mser import MserConfig, MserHoleDetector
+from runtime.holes.yolo import FusionHoleDetector, YoloConfig, YoloHoleDetector
 from runtime.records import Holes, TrunkMask
 
 log = logging.getLogger(__name__)
 
 Detector = Callable[[np.ndarray, TrunkMask, "float | None"], Holes]
 
+YOLO_MODEL = Path(__file__).resolve().parent.parent / "models" / "holes-yolov7-tiny.onnx"
 DETECTORS: dict[str, Callable[[int], Detector]] = {
     "MSER": lambda threads: MserHoleDetector(MserConfig(threads=threads)),
+    "YOLOv7": lambda threads: YoloHoleDetector(YoloConfig(model=YOLO_MODEL, threads=threads)),
+    "YOLOv7+MSER": lambda threads: FusionHoleDetector(YoloConfig(model=YOLO_MODEL, threads=threads),
+                                                      MserHoleDetector(MserConfig(threads=threads))),
 }
 
 DEFAULT_SEED = 500000

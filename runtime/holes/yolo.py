@@ -45,7 +45,8 @@ class YoloConfig:
 
     model: Path = Path("models/holes-yolov7-tiny.onnx")
     threads: int = field(default=2, metadata={"min": 1, "max": 16})
-    conf_threshold: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
+    # 0.4: best F1 on the sim val tiles for the shipped model (detect.py default: 0.25)
+    conf_threshold: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
     iou_threshold: float = field(default=0.45, metadata={"min": 0.0, "max": 1.0})
     # Scale: frames are resized by trained / expected hole diameter, so holes get the size the model
     # was trained at. expected = 2 x the caller's hole radius (physics: 0.5 * 2.5 mm * fx / distance),
