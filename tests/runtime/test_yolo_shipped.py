@@ -1,0 +1,43 @@
+"""The shipped hole model: its contract, and that it finds the holes of a sim frame it never saw."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from runtime.holes.evaluate import match_holes
+from runtime.holes.geometry import expected_hole_radius_px
+from runtime.holes.yolo import YoloConfig, YoloHoleDetector
+from runtime.records import Holes, TrunkMask
+
+MODELS = ("holes-yolov7-tiny.onnx", "holes-yolov7-tiny-int8.onnx")
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_shipped_model_carries_its_contract(project_root, name):
+    det = YoloHoleDetector(YoloConfig(model=project_root / "models" / name))
+    c = det.model.contract
+    assert (c.task, c.output_kind, c.input_hw, c.class_names) == ("holes", "yolov7_grid", (320, 320), ("hole",))
+    assert det.layout.kind == "yolov7_grid" and det.layout.batch is None
+    assert 4.0 < det.layout.hole_px < 8.0
+    assert "SYNTHETIC" in c.training_data
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", MODELS)
+def test_shipped_model_finds_the_holes_of_a_held_out_sim_frame(project_root, name):
+    sim = pytest.importorskip("sim")
+    f = sim.random_frame(500001, state="infested", lighting="overcast")
+    ys, xs = np.nonzero(f.trunk_mask)
+    y0 = int(np.median(ys)) - 300  # a 600-row band of the trunk keeps the test short
+    mask = np.zeros_like(f.trunk_mask)
+    mask[y0:y0 + 600] = f.trunk_mask[y0:y0 + 600]
+    cols = np.nonzero(mask.any(0))[0]
+    trunk = TrunkMask(mask, (int(cols[0]), y0, int(cols[-1]) + 1, y0 + 600), float(len(cols)), 600.0, float(mask.mean()))
+    truth = f.holes[(f.holes[:, 1] >= y0) & (f.holes[:, 1] < y0 + 600)]
+    truth = truth[mask[truth[:, 1].astype(int), truth[:, 0].astype(int)]]
+    assert len(truth) >= 5
+    det = YoloHoleDetector(YoloConfig(model=project_root / "models" / name))
+    found = det(f.rgb, trunk, expected_hole_radius_px(f.camera.fx_px, f.distance_m))
+    counts = match_holes(found, Holes.from_circles(truth, "truth")).counts
+    assert counts.precision >= 0.6 and counts.recall >= 0.6, counts
