@@ -3,8 +3,8 @@
 * ``SimSource``: a FrameSource that renders what the camera would see, from the drone's own
   telemetry (LOCAL_POSITION_NED north) and the same ``World`` the simulated autopilot flies:
   the trunk of the tree in view (sim render, BayerRG8) or, between trees, an empty forest frame.
-* ``sim_pipeline``: the real Pipeline; with ``service.sim.segmenter: truth`` the trunk mask is the
-  simulator's own (for runs before a trunk model is shipped in models/ - say so in reports).
+  The service runs the real ``Pipeline.from_config`` on these frames (shipped trunk model, the
+  configured hole detector, the shipped classifier calibration), exactly as on the camera.
 * ``GroundStation``: a pymavlink endpoint printing what QGroundControl would show.
 
 ``sim`` is imported inside functions only; nothing onboard imports this module's sim parts.
@@ -12,7 +12,6 @@
 
 from __future__ import annotations
 
-import collections
 import dataclasses
 import logging
 import threading
@@ -23,14 +22,19 @@ from typing import Literal
 
 import numpy as np
 
-from .records import Frame, TrunkMask
+from .records import Frame
 
 log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
 class SimSourceConfig:
-    """``service.sim``: the simulated world and camera (must match the autopilot sim's flags)."""
+    """``service.sim``: the simulated world and camera (must match the autopilot sim's flags).
+
+    The defaults are the simulator's own scene: bark with its usual hole-like distractors (resin,
+    lichen dots, cracks, knots), infested trees at the simulator's log-uniform 15-400 holes/m2 and
+    light drawn per frame with the simulator's weights (some frames under- or overexposed, which
+    the quality gates reject). Tests about the loop mechanics pin clear cases instead."""
 
     trees: int = field(default=6, metadata={"min": 1, "max": 200})
     seed: int = 0
@@ -38,10 +42,14 @@ class SimSourceConfig:
     distance_m: float = field(default=1.5, metadata={"min": 0.5, "max": 8.0})
     scale: float = field(default=0.25, metadata={"min": 0.05, "max": 1.0})  # of the 2048x2448 sensor
     frame_rate_hz: float = field(default=8.0, metadata={"min": 0.5, "max": 60.0})
-    lighting: Literal["overcast", "direct_sun", "dappled", "underexposed", "overexposed"] = "overcast"
-    infested_density_per_m2: float = field(default=800.0, metadata={"min": 1.0})  # clear cases: the loop is tested
-    clean_healthy_bark: bool = True
-    segmenter: Literal["model", "truth"] = "model"
+    # "drawn": per frame, with sim.specs.LIGHTING_WEIGHTS; a name pins every frame to that light
+    lighting: Literal["drawn", "overcast", "direct_sun", "dappled", "underexposed", "overexposed"] = "drawn"
+    # null: the simulator's draw per tree (log-uniform 15-400 holes/m2); a number pins every infested tree
+    infested_density_per_m2: float | None = field(default=None, metadata={"min": 1.0})
+    clean_healthy_bark: bool = False  # true: few hole-like distractors on healthy bark (not realistic)
+    # the shipped trunk model (segmentation.model) is the only segmenter; the key stays so that
+    # configs naming it (runtime/default.yml) still load
+    segmenter: Literal["model"] = "model"
 
 
 class SimSource:
@@ -55,7 +63,6 @@ class SimSource:
         self.telemetry = telemetry
         self.stop = stop
         self.name = f"sim:{cfg.trees} trees, seed {cfg.seed}"
-        self.masks: collections.OrderedDict[str, np.ndarray] = collections.OrderedDict()
         self._trees: dict[int, object] = {}
         self._seq = 0
         self._next = 0.0
@@ -70,15 +77,16 @@ class SimSource:
         if k not in self._trees:
             state = "infested" if k in self.world.infested() else "healthy"
             tree = sample_tree(np.random.default_rng([self.cfg.seed, k]), str(k), state)
-            # clear cases: the onboard loop is under test here, not the detector's limits
-            if state == "infested":
+            if state == "infested" and self.cfg.infested_density_per_m2 is not None:
                 tree = dataclasses.replace(tree, density_per_m2=self.cfg.infested_density_per_m2)
-            elif self.cfg.clean_healthy_bark:  # few hole-like distractors (resin, lichen dots, cracks)
+            elif state == "healthy" and self.cfg.clean_healthy_bark:  # few hole-like distractors
                 tree = dataclasses.replace(tree, resin_per_m2=min(tree.resin_per_m2, 3.0),
                                            lichen_dots_per_m2=min(tree.lichen_dots_per_m2, 15.0),
                                            crack_marks_per_m2=min(tree.crack_marks_per_m2, 10.0),
                                            knots_per_m2=min(tree.knots_per_m2, 1.0))
             self._trees[k] = tree
+            log.info("sim tree %d: %s, %.0f holes/m2, diameter %.2f m", k, state, tree.density_per_m2,
+                     tree.diameter_m)
         return self._trees[k]
 
     def grab(self) -> Frame | None:
@@ -97,71 +105,18 @@ class SimSource:
             h, w = round(2448 * self.cfg.scale / 2) * 2, round(2048 * self.cfg.scale / 2) * 2
             rng = np.random.default_rng(self._seq)
             pixels = rng.integers(20, 60, (h, w), dtype=np.uint8)  # dim, empty forest floor
-            mask = np.zeros((h, w), bool)
         else:
             tree = self.tree_spec(k)
-            spec = sample_frame(np.random.default_rng([self.cfg.seed, k, self._seq]), tree, self.cfg.lighting)
+            lighting = None if self.cfg.lighting == "drawn" else self.cfg.lighting
+            spec = sample_frame(np.random.default_rng([self.cfg.seed, k, self._seq]), tree, lighting)
             spec = dataclasses.replace(spec, distance_m=self.world.distance_m, offset_m=0.0)
-            sf = render_frame(tree, spec, scale=self.cfg.scale)
-            pixels, mask = sf.bayer, sf.trunk_mask
-        self.masks[frame_id] = mask
-        while len(self.masks) > 64:
-            self.masks.popitem(last=False)
+            pixels = render_frame(tree, spec, scale=self.cfg.scale).bayer
         self.counters.frames += 1
         return Frame(frame_id=frame_id, tree_id="", pixels=pixels, pixel_format="BayerRG8", capture_time_s=t,
                      source=self.name)
 
     def close(self) -> None:
         pass
-
-
-class TruthSegmenter:
-    """The simulator's own trunk mask for the frame in hand (``current`` = its source frame id)."""
-
-    def __init__(self, source: SimSource) -> None:
-        self.source = source
-        self.current = ""
-
-    def __call__(self, rgb: np.ndarray) -> TrunkMask:
-        mask = self.source.masks.get(self.current)
-        if mask is None or mask.shape != rgb.shape[:2]:
-            mask = np.zeros(rgb.shape[:2], bool)
-        rows, cols = np.flatnonzero(mask.any(axis=1)), np.flatnonzero(mask.any(axis=0))
-        if rows.size == 0:
-            return TrunkMask(mask, (0, 0, 0, 0), 0.0, 0.0, 0.0)
-        height = float(rows.size)  # the same extent convention as runtime.segmentation
-        bbox = (int(cols[0]), int(rows[0]), int(cols[-1]) + 1, int(rows[-1]) + 1)
-        return TrunkMask(mask, bbox, float(np.count_nonzero(mask)) / height, height, float(mask.mean()))
-
-
-class SimPipeline:
-    """The real Pipeline; with a truth segmenter it is told which frame is in hand."""
-
-    def __init__(self, pipe, truth: TruthSegmenter | None) -> None:
-        self.pipe, self.truth = pipe, truth
-
-    def process(self, frame: Frame):
-        if self.truth is not None:
-            self.truth.current = frame.frame_id.split("-", 1)[-1]
-        return self.pipe.process(frame)
-
-    def diagnose(self, tree_id, results):
-        return self.pipe.diagnose(tree_id, results)
-
-
-def sim_pipeline(cfg, source: SimSource):
-    from .diagnosis import load_classifier
-    from .intrinsics import load_calibration
-    from .pipeline import Pipeline, make_detector
-
-    if cfg.service.sim.segmenter == "model":
-        return SimPipeline(Pipeline.from_config(cfg), None)
-    log.warning("fly-sim: trunk masks come from the simulator (service.sim.segmenter: truth), not a model")
-    truth = TruthSegmenter(source)
-    name = cfg.holes.detector
-    pipe = Pipeline(cfg, load_calibration(cfg.intrinsics), truth, make_detector(cfg, name), name,
-                    load_classifier(cfg.classifier, name))
-    return SimPipeline(pipe, truth)
 
 
 # ---------------------------------------------------------------------------- ground station

@@ -33,22 +33,30 @@ def free_udp_port() -> int:
     return port
 
 
-def demo_classifier(path: Path) -> Path:
-    """A Poisson-gamma calibration for sim flights when none is fitted yet (said so in the log)."""
-    path.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 1, "note": "fly-sim demo values",
-                                    "detectors": {d: {"poisson-gamma": {"healthy": {"shape": 2.0, "rate_m2": 0.2},
-                                                                        "infested": {"shape": 1.5, "rate_m2": 0.015}}}
-                                                  for d in ("mser", "yolov7")}}))
-    return path
+def _merged(a: dict, b: dict) -> dict:
+    out = dict(a)
+    for key, value in b.items():
+        out[key] = _merged(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
 
 
 class FlightRig:
-    """Autopilot sim + service processes on free loopback ports, sharing one out folder."""
+    """Autopilot sim + service processes on free loopback ports, sharing one out folder.
 
-    def __init__(self, out: Path, trees: int = 6, seed: int = 0, images: int = 3, segmenter: str = "truth",
+    The service runs the real Pipeline of the embedded default config: its trunk model
+    (segmentation.model), hole detector and classifier calibration, named by absolute path in the
+    written ``flight.yml``; ``classifier`` replaces the calibration file. The sim scene is the
+    simulator's own unless pinned: ``lighting`` ("drawn" = per frame, or one light for every
+    frame) and ``infested_density_per_m2`` (None = the simulator's 15-400 holes/m2 draw)."""
+
+    def __init__(self, out: Path, trees: int = 6, seed: int = 0, images: int = 3,
                  signing: bool = False, garbage: bool = False, armed: bool = True, nack_first: int = 0,
                  classifier: Path | None = None, extra: dict | None = None, hold_s: float = 20.0,
-                 tree_marker: str = "capture") -> None:
+                 tree_marker: str = "capture", lighting: str = "drawn",
+                 infested_density_per_m2: float | None = None) -> None:
+        from .config import DEFAULT_CONFIG, load_config
+
+        base = load_config(None)  # paths resolved against the project root
         self.out = Path(out).resolve()  # the config written here names absolute paths
         self.out.mkdir(parents=True, exist_ok=True)
         self.trees, self.seed, self.images = trees, seed, images
@@ -61,18 +69,24 @@ class FlightRig:
         self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
         cfg = {
-            "intrinsics": str(PROJECT_ROOT / "calib" / "blackfly_s_25mm.yaml"),
-            "classifier": {"calibration": str(classifier or demo_classifier(self.out / "classifier.yaml"))},
+            "intrinsics": str(base.intrinsics),
+            "segmentation": {"model": str(base.segmentation.model)},
+            "holes": {"yolov7": {"model": str(base.holes.yolov7.model)}},
+            "classifier": {"calibration": str(Path(classifier).resolve() if classifier else base.classifier.calibration)},
             "store": {"path": str(self.out / "barkscan.sqlite")},
             "link": {"url": f"udpout:127.0.0.1:{self.companion_port}", "tree_marker": tree_marker,
                      **({"signing_key_file": str(self.key)} if self.key else {})},
             "spray": {"armed": armed, "pulse_s": 0.3, "ack_timeout_s": 0.5},
             "service": {"frame_source": "sim", "run_key": f"flysim-{seed}", "status_interval_s": 1.0,
                         **({"max_images_per_tree": images} if tree_marker == "mission" else {}),
-                        "sim": {"trees": trees, "seed": seed, "segmenter": segmenter}},
+                        "sim": {"trees": trees, "seed": seed, "lighting": lighting,
+                                "infested_density_per_m2": infested_density_per_m2,
+                                "clean_healthy_bark": False, "segmenter": "model"}},
         }
         for section, values in (extra or {}).items():
             cfg.setdefault(section, {}).update(values)
+        # every other key as in the embedded default (the calibration was fitted with its MSER settings)
+        cfg = _merged(yaml.safe_load(DEFAULT_CONFIG.read_text()), cfg)
         self.config.write_text(yaml.safe_dump(cfg, sort_keys=False))
         self.autopilot: subprocess.Popen | None = None
         self.service: subprocess.Popen | None = None
@@ -160,9 +174,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--images", type=int, default=3, help="images per tree")
     parser.add_argument("--out", type=Path, default=Path("out/flight"))
-    parser.add_argument("--segmenter", choices=("model", "truth"), default=None,
-                        help="trunk masks from the shipped model or from the simulator "
-                             "(default: model if one is in models/, else truth, announced)")
+    parser.add_argument("--lighting", default="drawn",
+                        choices=("drawn", "overcast", "direct_sun", "dappled", "underexposed", "overexposed"),
+                        help="sim light: drawn per frame with the simulator's weights (default), or one for all")
+    parser.add_argument("--density", type=float, default=None, metavar="HOLES_PER_M2",
+                        help="pin every infested tree's hole density (default: the simulator's 15-400/m2 draw)")
     parser.add_argument("--signing", action="store_true", help="sign the link with a fresh key")
     parser.add_argument("--garbage", action="store_true", help="the autopilot also sends garbage")
     parser.add_argument("--timeout", type=float, default=300.0)
@@ -174,19 +190,14 @@ def run(args: argparse.Namespace) -> int:
     from .flysim import GroundStation
 
     cfg = load_config(None)
-    segmenter = args.segmenter or ("model" if Path(cfg.segmentation.model).is_file() else "truth")
-    if args.segmenter is None and segmenter == "truth":
-        print(f"fly-sim: no trunk model at {cfg.segmentation.model}: trunk masks come from the simulator "
-              "(--segmenter truth)")
-    calib = Path(cfg.classifier.calibration)
-    if not calib.is_file():
-        print(f"fly-sim: no classifier calibration at {calib}: using fly-sim demo values")
-        calib = None
+    for what, path in (("trunk model", cfg.segmentation.model), ("classifier calibration", cfg.classifier.calibration)):
+        if not Path(path).is_file():
+            raise BarkscanError(f"fly-sim: no {what} at {path} (the service runs the real pipeline)")
     out = args.out
     for name in ("barkscan.sqlite", "barkscan.sqlite-wal", "barkscan.sqlite-shm", "service.log", "autopilot.log"):
         (out / name).unlink(missing_ok=True)
-    rig = FlightRig(out, args.trees, args.seed, args.images, segmenter, args.signing, args.garbage,
-                    classifier=calib)
+    rig = FlightRig(out, args.trees, args.seed, args.images, args.signing, args.garbage,
+                    lighting=args.lighting, infested_density_per_m2=args.density)
     gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key)
     gcs.start()
     print(f"fly-sim: {args.trees} trees, autopilot on udp {rig.companion_port}, ground station on udp {rig.gcs_port}; "
@@ -210,19 +221,26 @@ def run(args: argparse.Namespace) -> int:
             sprayed_on[c["tree"]] = sprayed_on.get(c["tree"], 0) + 1
     print(f"\nflight done in {time.monotonic() - t0:.0f} s: {res['frames']} frames stored, "
           f"{gcs.images} CAMERA_IMAGE_CAPTURED seen by the ground station")
-    print(f"{'tree':>4} {'truth':9} {'diagnosis':9} {'cm':>5} {'img':>3}  spray")
+    from .flysim import SimSource
+
+    sim = SimSource(load_config(rig.config).service.sim, None, None)  # the trees the service saw
+    print(f"{'tree':>4} {'truth':9} {'holes/m2':>8} {'diagnosis':9} {'cm':>5} {'img':>3}  spray")
     rows = []
     for k in range(1, args.trees + 1):
         state, cm, images, _ = res["diagnoses"].get(k, ("-", float("nan"), 0, 0))
         truth = "infested" if k in infested else "healthy"
+        density = sim.tree_spec(k).density_per_m2
         spray = res["sprays"].get(k, "-")
-        print(f"{k:>4} {truth:9} {state:9} {cm:5.2f} {images:>3}  {spray} ({sprayed_on.get(k, 0)} on-commands)")
-        rows.append({"tree": k, "truth": truth, "state": state, "cm": cm, "images": images, "spray": spray,
-                     "spray_on_commands": sprayed_on.get(k, 0)})
+        print(f"{k:>4} {truth:9} {density:8.0f} {state:9} {cm:5.2f} {images:>3}  {spray} "
+              f"({sprayed_on.get(k, 0)} on-commands)")
+        rows.append({"tree": k, "truth": truth, "density_per_m2": density, "state": state, "cm": cm,
+                     "images": images, "spray": spray, "spray_on_commands": sprayed_on.get(k, 0)})
     (out / "report.json").write_text(json.dumps({"trees": rows, "frames": res["frames"],
                                                  "gcs_texts": [t for _, t in gcs.texts]}, indent=1))
-    ok = all(r["state"] == r["truth"] for r in rows) and all(
-        (r["spray_on_commands"] == 1) == (r["truth"] == "infested") for r in rows)
-    print("all trees diagnosed as the truth, infested sprayed once, healthy never" if ok else
-          "some trees differ from the truth (see above)")
+    right = sum(r["state"] == r["truth"] for r in rows)
+    unknown = sum(r["state"] == "unknown" for r in rows)
+    wrong = len(rows) - right - unknown
+    sprays_ok = all((r["spray_on_commands"] == 1) == (r["state"] == "infested") for r in rows)
+    print(f"{right} of {len(rows)} trees diagnosed as the truth, {unknown} unknown (never sprayed), {wrong} wrong; "
+          + ("every infested verdict sprayed once, no other tree" if sprays_ok else "spray commands differ (see above)"))
     return 0

@@ -144,19 +144,22 @@ class Service:
         log.info("service ready: run %s, store %s", self.run_key, path)
 
     def _source_and_processor(self):
+        """The frame source (the GigE camera, or with ``service.frame_source: sim`` the simulator)
+        and the real Pipeline from the config: the same trunk model, detector and calibration."""
         cfg = self.cfg
         if cfg.service.frame_source == "sim":
-            from .flysim import SimSource, sim_pipeline
+            from .flysim import SimSource
 
             source = SimSource(cfg.service.sim, self.telemetry, self._io_stop)
-            return source, self._processor or sim_pipeline(cfg, source)
-        from .camera import AravisCamera
+        else:
+            from .camera import AravisCamera
 
+            source = AravisCamera(cfg.camera, self._io_stop)
         if self._processor is None:
             from .pipeline import Pipeline
 
             self._processor = Pipeline.from_config(cfg)
-        return AravisCamera(cfg.camera, self._io_stop), self._processor
+        return source, self._processor
 
     def _recover(self) -> None:
         for tree_id in self.ledger.close_interrupted():

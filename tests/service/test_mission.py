@@ -1,5 +1,12 @@
 """End to end on loopback: simulated autopilot process + `barkscan serve` process + a pymavlink
-ground station. Sim frames (simulator trunk masks, MSER holes, the real Pipeline and Store)."""
+ground station. Sim frames through the real Pipeline (the shipped trunk model, MSER, the shipped
+calib/classifier.yaml) and the real Store.
+
+These tests are about the loop mechanics (exactly one diagnosis per tree, infested sprayed once,
+never twice after SIGKILL, garbage ignored), so they pin clear cases: every infested tree at a
+dense 300 holes/m2 (the simulator draws 15-400) and every frame in overcast light. Healthy trees
+keep the simulator's normal bark with its hole-like distractors. "Healthy never sprayed" holds
+because only an infested verdict sprays; the tests also require the verdicts to match the truth."""
 
 from __future__ import annotations
 
@@ -15,6 +22,7 @@ from runtime.flysim_cli import FlightRig
 
 pytestmark = pytest.mark.slow
 TREES = 3
+DENSE = 300.0  # holes/m2: a clear infestation (see the module docstring)
 
 
 @pytest.fixture
@@ -23,6 +31,8 @@ def rig_factory(tmp_path):
 
     def make(**kw):
         kw.setdefault("trees", TREES)
+        kw.setdefault("infested_density_per_m2", DENSE)
+        kw.setdefault("lighting", "overcast")
         rig = FlightRig(tmp_path / f"flight{len(made)}", **kw)
         gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key, echo=lambda s: None)
         gcs.start()

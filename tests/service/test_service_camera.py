@@ -13,7 +13,7 @@ import yaml
 from fakecam import free_udp_port, needs_fake_camera
 
 from runtime.config import load_config
-from runtime.diagnosis import GammaRate, PoissonGammaClassifier
+from runtime.diagnosis import load_classifier
 from runtime.intrinsics import load_calibration
 from runtime.link import mavutil
 from runtime.pipeline import Pipeline, make_detector
@@ -26,7 +26,8 @@ mu = mavutil()
 
 
 def whole_frame_trunk(rgb: np.ndarray) -> TrunkMask:
-    """Stand-in trunk stage (no trunk model is needed to test the I/O): the whole frame."""
+    """Stand-in trunk stage: the fake camera shows a test pattern, not a tree, so the shipped trunk
+    model would find none and no frame would reach the hole detector; the I/O is under test here."""
     h, w = rgb.shape[:2]
     return TrunkMask(np.ones((h, w), bool), (0, 0, w, h), float(w), float(h), 1.0)
 
@@ -87,7 +88,7 @@ def test_service_processes_camera_frames_and_rides_out_a_camera_restart(fake_cam
         "store": {"path": str(tmp_path / "s.sqlite")},
         "service": {"run_key": "cam", "notify": False, "status_interval_s": 0.5}})
     pipe = Pipeline(cfg, load_calibration(calib), whole_frame_trunk, make_detector(cfg, "mser"), "mser",
-                    PoissonGammaClassifier(GammaRate(2.0, 0.2), GammaRate(1.5, 0.015)))
+                    load_classifier(cfg.classifier, "mser"))  # the shipped calib/classifier.yaml
     ap = Autopilot(port)
     ap.start()
     svc = Service(cfg, processor=pipe)
