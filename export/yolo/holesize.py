@@ -11,11 +11,9 @@ from __future__ import annotations
 
 import json
 import logging
-from pathlib import Path
-
 import numpy as np
 
-from .dataset import DataSpec, list_images, read_labels
+from .dataset import DataSpec, label_path, list_images, read_labels
 
 log = logging.getLogger(__name__)
 
@@ -24,7 +22,7 @@ def label_box_px(spec: DataSpec, split: str = "train") -> float:
     sizes = []
     for folder in spec.splits[split]:
         for f in list_images(folder):
-            lab = read_labels(Path(str(f).replace("/images/", "/labels/")).with_suffix(".txt"), spec.nc)
+            lab = read_labels(label_path(f), spec.nc)
             if len(lab):
                 import cv2
 
