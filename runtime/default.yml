@@ -62,6 +62,8 @@ holes:
     hist_bins: 256
     dark_ratio: 0.5
     min_score: 0.4
+    isolation_level: 0.3
+    isolation_extent_max: 1.3
     threads: 1
   yolov7:
     model: models/holes-yolov7-tiny.onnx

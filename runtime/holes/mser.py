@@ -2,6 +2,7 @@
 
     RGB -> gray -> (crop to the trunk, resize to the working scale) -> CLAHE -> MSER (dark regions)
         -> circularity filter -> (a) ring contrast, (b) histogram intersection, (c) dark ratio
+        -> (d) isolation (not the end of a longer shadow; blob_filters.grown_extent)
         -> nested duplicates merged -> detections outside the trunk mask dropped -> Holes
 
 Working scale: the expected hole radius in full-frame px comes from physics
@@ -31,6 +32,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..records import Holes, TrunkMask
+from .blob_filters import grown_extent
 from .geometry import (
     IPS_HOLE_DIAMETER_M,
     WorkingScale,
@@ -54,6 +56,10 @@ class MserConfig:
     and the ring's normalised ``hist_bins``-bin histograms is below ``hist_intersection_max``;
     (c) keep if ``mean_blob < dark_ratio x`` the trunk's mean. ``score`` is the mean of the four
     margins (0 at a threshold, 1 far past it); below ``min_score`` a blob is dropped.
+    (d), beyond the thesis (its future work on false holes): grown ``isolation_level`` of the way
+    up to the surrounding bark, the dark set holding the blob must span at most
+    ``isolation_extent_max`` blob diameters; it is a pass/fail test and does not enter the score.
+    Tuned like the rest on seeds 900000..900039 (level 0.3 / extent 1.3).
 
     Defaults: CLAHE 0.8 / 8x8 as in the thesis; the rest tuned (coordinate descent on F1 with a
     penalty for false holes on healthy trees) on sim seeds 900000..900039 (``sim.random_frame``,
@@ -88,6 +94,12 @@ class MserConfig:
     hist_bins: int = field(default=256, metadata={"min": 2, "max": 256})  # thesis: 256; a power of 2
     dark_ratio: float = field(default=0.5, metadata={"min": 0.01, "max": 1.0})  # mean_blob < ratio * trunk mean
     min_score: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
+    # (d) isolation (blob_filters.grown_extent): grown isolation_level of the way from the blob's
+    # mean up to the surrounding bark's median, the dark set holding the blob must stay within
+    # isolation_extent_max blob diameters (a pit stays compact; a crack-shadow end joins its long
+    # shadow). isolation_extent_max >= 10 turns the filter off.
+    isolation_level: float = field(default=0.3, metadata={"min": 0.0, "max": 1.0})
+    isolation_extent_max: float = field(default=1.3, metadata={"min": 0.5, "max": 100.0})
     # speed: MSER windows split over this many threads (OpenCV's own threads: cv2.setNumThreads)
     threads: int = field(default=1, metadata={"min": 1, "max": 16})
 
@@ -323,6 +335,14 @@ class MserHoleDetector:
         inter = float(np.minimum(h_in, h_out).sum())
         if inter >= cfg.hist_intersection_max:
             return None
+        # (d) isolation: a pit, not the end of a longer shadow
+        if cfg.isolation_extent_max < 10.0:
+            vals = t.values(i)
+            seed = xy[int(np.argmin(vals))]
+            ext = grown_extent(work.gray, work.mask, (int(seed[0]), int(seed[1])), (float(t.cx[i]), float(t.cy[i])),
+                               float(t.radius[i]), mean_blob, cfg.isolation_level)
+            if ext > cfg.isolation_extent_max:
+                return None
         margins = (
             (c - cfg.circularity_min) / max(1e-6, 1.0 - cfg.circularity_min),
             (contrast - cfg.ring_contrast_min) / max(1e-6, mean_ring - cfg.ring_contrast_min),

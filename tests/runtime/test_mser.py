@@ -17,6 +17,7 @@ from runtime.holes.geometry import (
     merge_nested,
     region_shape,
 )
+from runtime.holes.blob_filters import grown_extent
 from runtime.holes.mser import MserConfig, MserHoleDetector
 from runtime.records import TrunkMask
 
@@ -95,6 +96,43 @@ def test_finds_dark_discs_and_rejects_lookalikes(kind, found, seed):
     if found:
         assert holes.source == "mser"
         assert 0 < holes.score[0] <= 1 and 2 <= holes.radius_px[0] <= 6
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_crack_shadow_end_is_not_a_hole(seed):
+    """A round near-black spot at the end of a long dark crack shadow (direct sun) passes every
+    thesis filter; the isolation filter sees that, grown a little, it joins the crack."""
+    img = bark(seed)
+    x, y = CENTRE
+    cv2.line(img, (x - 40, y - 25), (x - 4, y - 2), 45, 2)
+    cv2.circle(img, (x, y), 4, 30, -1)
+    rgb = to_rgb(img)
+    assert len(MserHoleDetector(MserConfig(isolation_extent_max=100.0))(rgb, FULL, hole_radius_px=4.0)) == 1
+    assert len(MserHoleDetector()(rgb, FULL, hole_radius_px=4.0)) == 0
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_neighbouring_holes_are_each_isolated(seed):
+    """Holes of a cluster a few px apart are separate pits: both found."""
+    img = bark(seed)
+    x, y = CENTRE
+    cv2.circle(img, (x, y), 4, 35, -1)
+    cv2.circle(img, (x + 12, y + 3), 4, 35, -1)
+    holes = MserHoleDetector()(to_rgb(img), FULL, hole_radius_px=4.0)
+    assert len(holes) == 2, holes.circles
+    d = np.hypot(holes.xy_px[:, None, 0] - [x, x + 12], holes.xy_px[:, None, 1] - [y, y + 3]).min(axis=0)
+    assert np.all(d <= 2), holes.circles
+
+
+def test_grown_extent_of_a_pit_and_of_a_shadow_end():
+    g = np.full((60, 60), 150, np.uint8)
+    mask = np.ones_like(g)
+    cv2.circle(g, (30, 30), 3, 30, -1)
+    r = math.sqrt(np.count_nonzero(g == 30) / math.pi)
+    assert grown_extent(g, mask, (30, 30), (30.0, 30.0), r, 30.0, 0.3) == pytest.approx(1.0, abs=0.15)
+    cv2.line(g, (0, 5), (27, 28), 40, 2)
+    assert grown_extent(g, mask, (30, 30), (30.0, 30.0), r, 30.0, 0.3) > 2.5  # clipped at 3.5 r + 4 px
+    assert grown_extent(g, mask, (30, 30), (30.0, 30.0), r, 30.0, 0.0) == pytest.approx(1.0, abs=0.15)
 
 
 def test_full_frame_coordinates_at_a_reduced_working_scale():
@@ -189,6 +227,7 @@ def test_bad_radius_is_a_clear_error(radius):
         ({"hole_diameter_min_m": 0.004, "hole_diameter_max_m": 0.003}, "must be below hole_diameter_max_m"),
         ({"min_area": 5}, "holes.mser.min_area: unknown key"),
         ({"hist_bins": 12}, "hist_bins must be a power of 2"),
+        ({"isolation_level": 1.5}, "holes.mser.isolation_level: 1.5 is above the maximum 1.0"),
     ],
 )
 def test_config_errors_name_the_key(data, message):

@@ -40,9 +40,10 @@ def test_infested_frame_precision_and_recall_floor(seed, precision_min, recall_m
     "seed, lighting, max_false",
     [
         (3, "overcast", 1),
-        # direct sun is the known weak spot (crack shadows end in round dark spots that pass every
-        # thesis filter); this ceiling only guards against it getting worse
-        (2, "direct_sun", 15),
+        # direct sun is the known weak spot: crack shadows end in round dark spots that pass every
+        # thesis filter. The isolation filter rejects most (this frame: 12 false holes without it,
+        # 3 with it); the ceiling guards against a regression
+        (2, "direct_sun", 5),
     ],
 )
 def test_healthy_frame_false_holes_ceiling(seed, lighting, max_false):
