@@ -221,8 +221,11 @@ def run(args: argparse.Namespace) -> int:
             sprayed_on[c["tree"]] = sprayed_on.get(c["tree"], 0) + 1
     print(f"\nflight done in {time.monotonic() - t0:.0f} s: {res['frames']} frames stored, "
           f"{gcs.images} CAMERA_IMAGE_CAPTURED seen by the ground station")
+    import logging
+
     from .flysim import SimSource
 
+    logging.getLogger("runtime.flysim").setLevel(logging.WARNING)  # the service logged its trees already
     sim = SimSource(load_config(rig.config).service.sim, None, None)  # the trees the service saw
     print(f"{'tree':>4} {'truth':9} {'holes/m2':>8} {'diagnosis':9} {'cm':>5} {'img':>3}  spray")
     rows = []
