@@ -47,6 +47,8 @@ def markdown(res: dict) -> str:
         f"({camp['trees']} trees x {camp['frames_per_tree']}, seed {camp['seed']}), {camp['size_wh'][0]}x"
         f"{camp['size_wh'][1]} {camp['pixel_format']}; {res['settings']['threads']} cores "
         f"(applied: {_applied(res.get('limits_applied'))}).",
+        f"git {((res.get('git') or {}).get('revision'))} ({len((res.get('git') or {}).get('modified') or [])} tracked "
+        "files modified in the working tree). "
         f"Load average at start {_load(res.get('load_at_start'))}, at end {_load(res.get('load_at_end'))} "
         "(the machine is shared; compare configurations by their ratios, all measured in this run).",
         "",

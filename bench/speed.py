@@ -182,7 +182,7 @@ def run_bench(s: Settings) -> dict:
         "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(t0)),
         "machine": {"platform": platform.platform(), "python": platform.python_version(),
                     "processor": platform.processor() or platform.machine(), **_versions()},
-        "load_at_start": load_start,
+        "load_at_start": load_start, "git": _git(),
         "campaign": {"folder": str(folder), "trees": s.trees, "frames_per_tree": s.frames_per_tree, "seed": s.seed,
                      "scale": s.scale, "frames": len(frames), "pixel_format": "BayerRG8",
                      "size_wh": _size_of(folder, frames)},
@@ -230,6 +230,18 @@ def run_bench(s: Settings) -> dict:
     res["wall_s"] = round(time.time() - t0, 1)
     res["checks"] = checks(res)
     return res
+
+
+def _git() -> dict:
+    """The revision the bench ran (the working tree is shared: say which files were modified)."""
+    try:
+        rev = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=PROJECT_ROOT, capture_output=True,
+                             text=True, timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=PROJECT_ROOT,
+                               capture_output=True, text=True, timeout=10).stdout.splitlines()
+    except (OSError, subprocess.SubprocessError):
+        return {"revision": None}
+    return {"revision": rev or None, "modified": sorted(line[3:] for line in dirty)}
 
 
 def _versions() -> dict:
