@@ -50,7 +50,10 @@ class SprayConfig:
 
 
 def decide(diag: TreeDiagnosis, distance_m: float | None, cfg: SprayConfig) -> tuple[bool, str]:
-    """(spray?, why) — pure."""
+    """(spray?, why) — pure. Only an ``infested`` verdict is ever sprayed: a lowered
+    ``threshold_cm`` must not paint a tree the classifier calls unknown or healthy."""
+    if diag.state != "infested":
+        return False, f"state {diag.state}"
     if diag.confidence < cfg.threshold_cm:
         return False, f"cm {diag.confidence:.2f} below {cfg.threshold_cm:.2f}"
     if not cfg.armed:

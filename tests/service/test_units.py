@@ -53,6 +53,14 @@ def test_spray_decision(cm, armed, dist, spray, why):
     assert ok is spray and why in reason
 
 
+def test_spray_never_paints_a_tree_not_called_infested():
+    """A lowered threshold must not spray an unknown (or healthy) verdict, whatever its CM."""
+    cfg = SprayConfig(armed=True, threshold_cm=0.5, max_range_m=4.0)
+    ok, reason = decide(diag(0.7, 10.0, 3, "unknown"), 1.5, cfg)
+    assert not ok and "unknown" in reason
+    assert decide(diag(0.9), 1.5, cfg)[0]
+
+
 def test_actuator_commands_per_config():
     assert actuator_params(SprayConfig(actuator="servo", instance=9), True) == (MAV_CMD_DO_SET_SERVO,
                                                                                 [9, 1900, 0, 0, 0, 0, 0])
