@@ -31,7 +31,6 @@ from typing import Literal, Protocol
 
 import numpy as np
 import yaml
-from scipy import special, stats
 
 from .errors import ConfigError
 from .records import TreeDiagnosis
@@ -68,12 +67,38 @@ class Classifier(Protocol):
     def __call__(self, ev: TreeEvidence) -> Verdict: ...
 
 
+# The onboard evaluation uses closed forms from ``math`` only; SciPy (~70 MiB RSS and most of
+# the runtime's import time) is imported lazily by the fits, which run in calib/, not in flight.
+_LOG_SQRT_2PI = 0.5 * math.log(2.0 * math.pi)
+
+
+def _expit(x: float) -> float:
+    if x >= 0:
+        return 1.0 / (1.0 + math.exp(-x))
+    e = math.exp(x)
+    return e / (1.0 + e)
+
+
+def foldnorm_logpdf(x: float, c: float, loc: float, scale: float) -> float:
+    """log pdf of scipy.stats.foldnorm(c, loc, scale) at x: (phi(y-c) + phi(y+c)) / scale, y >= 0."""
+    y = (x - loc) / scale
+    if y < 0:
+        return -math.inf
+    a, b = -0.5 * (y - c) ** 2, -0.5 * (y + c) ** 2
+    hi = max(a, b)
+    return hi + math.log(math.exp(a - hi) + math.exp(b - hi)) - _LOG_SQRT_2PI - math.log(scale)
+
+
 def _posterior(log_h: float, log_i: float, prior_infested: float) -> float:
     a = log_i + math.log(prior_infested)
     b = log_h + math.log(1.0 - prior_infested)
     if a == -math.inf and b == -math.inf:
         return prior_infested
-    return float(special.expit(a - b))
+    if a == -math.inf or b == math.inf:
+        return 0.0
+    if b == -math.inf or a == math.inf:
+        return 1.0
+    return _expit(a - b)
 
 
 @dataclass(frozen=True)
@@ -85,7 +110,7 @@ class FoldedNormal:
     scale: float
 
     def logpdf(self, hpa: float) -> float:
-        return float(stats.foldnorm.logpdf(hpa, self.c, loc=self.loc, scale=self.scale))
+        return foldnorm_logpdf(float(hpa), self.c, self.loc, self.scale)
 
     @classmethod
     def fit(cls, hpa: np.ndarray, min_scale: float = 0.05) -> "FoldedNormal":
@@ -96,6 +121,8 @@ class FoldedNormal:
             raise ValueError("no trees to fit")
         if x.size < 3 or np.ptp(x) < 1e-9:
             return cls(0.0, float(x.min()) if x.size else 0.0, max(min_scale, float(x.std())))
+        from scipy import stats
+
         c, loc, scale = stats.foldnorm.fit(x)
         return cls(float(c), float(loc), max(min_scale, float(scale)))
 
@@ -116,7 +143,7 @@ class GammaRate:
         a, b = self.shape, self.rate_m2
         if area_m2 <= 0:
             return 0.0 if n == 0 else -math.inf
-        return float(special.gammaln(n + a) - special.gammaln(a) - special.gammaln(n + 1)
+        return float(math.lgamma(n + a) - math.lgamma(a) - math.lgamma(n + 1)
                      + a * (math.log(b) - math.log(b + area_m2)) + n * (math.log(area_m2) - math.log(b + area_m2)))
 
     @classmethod
@@ -126,7 +153,7 @@ class GammaRate:
         on healthy bark) still allows a small false-positive rate instead of rate 0. The shape is
         capped at ``max_shape`` (rates vary by at least ~1/sqrt(20) = 22 % between trees): a few
         training trees that happen to agree must not make the model certain."""
-        from scipy import optimize
+        from scipy import optimize, special
 
         n = np.asarray(counts, float)
         a = np.asarray(areas, float)

@@ -120,3 +120,31 @@ def test_load_classifier_from_yaml_and_errors(tmp_path):
     f.write_text("format: other\n")
     with pytest.raises(ConfigError, match="not a classifier calibration"):
         load_classifier(ClassifierConfig(calibration=f), "mser")
+
+
+# --- the onboard closed forms agree with SciPy (which the runtime no longer imports in flight) ---
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+
+@settings(max_examples=200, derandomize=True, deadline=None)
+@given(x=st.floats(-5, 500), c=st.floats(0, 20), loc=st.floats(-5, 50), scale=st.floats(0.05, 100))
+def test_foldnorm_logpdf_matches_scipy(x, c, loc, scale):
+    from scipy import stats
+
+    from runtime.diagnosis import foldnorm_logpdf
+
+    want = float(stats.foldnorm.logpdf(x, c, loc=loc, scale=scale))
+    got = foldnorm_logpdf(x, c, loc, scale)
+    if want == float("-inf"):  # outside the support, or SciPy's pdf underflowed (ours stays finite)
+        assert got == float("-inf") or got < -700
+    else:
+        assert got == pytest.approx(want, rel=1e-9, abs=1e-9)
+
+
+def test_runtime_diagnosis_does_not_import_scipy():
+    import subprocess
+    import sys
+
+    code = "import sys, runtime.pipeline; print(any(m == 'scipy' or m.startswith('scipy.') for m in sys.modules))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
