@@ -86,24 +86,28 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
         size = (max(8, round(w * scale)), max(8, round(h * scale)))
         rgb = cv2.resize(rgb, size, interpolation=cv2.INTER_AREA)
         mask = cv2.resize(mask.astype(np.uint8), size, interpolation=cv2.INTER_NEAREST).astype(bool)
-    if not mask.any():
+    m8 = mask.astype(np.uint8)
+    n_mask = cv2.countNonZero(m8)
+    if n_mask == 0:
         return ExposureStats(0.0, 0.0, 0.0)
-    px = rgb[mask]
-    clipped = float((px.max(axis=1) >= cfg.clip_level).mean())
+    # masked means through cv2.mean / countNonZero: no boolean gathers (copies) on the hot path
+    brightest = cv2.max(cv2.max(rgb[..., 0], rgb[..., 1]), rgb[..., 2])
+    clipped = cv2.countNonZero(cv2.bitwise_and(m8, (brightest >= cfg.clip_level).view(np.uint8))) / n_mask
     gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.float32)
-    mean_level = float(gray[mask].mean())
-    inner = cv2.erode(mask.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
-    if inner.sum() < 64:
-        inner = mask
+    mean_level = cv2.mean(gray, m8)[0]
+    inner = cv2.erode(m8, np.ones((9, 9), np.uint8))
+    if cv2.countNonZero(inner) < 64:
+        inner = m8
     d2x = np.abs(cv2.filter2D(gray, cv2.CV_32F, np.array([[1.0, -2.0, 1.0]], np.float32)))
     d2y = np.abs(cv2.filter2D(gray, cv2.CV_32F, np.array([[1.0], [-2.0], [1.0]], np.float32)))
-    detail = np.abs(gray - cv2.GaussianBlur(gray, (0, 0), 4.0))
-    denom = float(detail[inner].mean())
+    detail = cv2.absdiff(gray, cv2.GaussianBlur(gray, (0, 0), 4.0))
+    denom = cv2.mean(detail, inner)[0]
     # motion blur smears along one direction: the weaker direction's fine detail decides
-    sharp = float(min(d2x[inner].mean(), d2y[inner].mean()) / denom) if denom > 1e-6 else 0.0
+    sharp = float(min(cv2.mean(d2x, inner)[0], cv2.mean(d2y, inner)[0]) / denom) if denom > 1e-6 else 0.0
     # direct sun casts hard shadows between the bark scales (where a hole detector finds most of
     # its false positives): the share of pixels below half their 6-px neighbourhood mean
-    shadow = float((gray < 0.5 * cv2.GaussianBlur(gray, (0, 0), 6.0))[inner].mean())
+    dark = (gray < 0.5 * cv2.GaussianBlur(gray, (0, 0), 6.0)).view(np.uint8)
+    shadow = cv2.countNonZero(cv2.bitwise_and(dark, inner)) / cv2.countNonZero(inner)
     return ExposureStats(clipped, mean_level, sharp, shadow)
 
 
