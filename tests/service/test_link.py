@@ -98,7 +98,11 @@ def test_telemetry_in_and_garbage_counted(pair):
     peer.write(b"\x00garbage" + os.urandom(200))
     peer.mav.local_position_ned_send(0, float("nan"), 0, 0, 0, 0, 0)  # malformed: dropped
     end = time.monotonic() + 3
-    while time.monotonic() < end and (tel.at(time.monotonic()).pose is None or link.counters.malformed == 0):
+    def settled():  # garbage may swallow the first packets of the stream: wait for all three kinds
+        snap = tel.at(time.monotonic())
+        return snap.pose is not None and snap.distance_m is not None and link.counters.malformed > 0
+
+    while time.monotonic() < end and not settled():
         # a stream, as from an autopilot: garbage may swallow a packet, the next ones get through
         peer.mav.distance_sensor_send(0, 10, 4000, 153, 0, 0, 0, 255)
         peer.mav.local_position_ned_send(0, 12.0, 1.0, -1.5, 0, 0, 0)
