@@ -42,7 +42,7 @@ segmentation:
 
 # hole detectors (runtime/holes/): mser (thesis ch. 4) or yolov7
 holes:
-  detector: mser
+  detector: yolov7
   mser:
     target_radius_px: 3.0
     nominal_hole_radius_px: 3.6
@@ -156,9 +156,8 @@ service:
     seed: 0
     spacing_m: 6.0
     distance_m: 1.5
-    scale: 0.25
+    scale: 0.5
     frame_rate_hz: 8.0
-    lighting: overcast
-    infested_density_per_m2: 800.0
-    clean_healthy_bark: true
-    segmenter: model
+    lighting: drawn
+    infested_density_per_m2: null
+    clean_healthy_bark: false

@@ -11,6 +11,6 @@ from .yolo import YoloConfig
 
 @dataclass(frozen=True)
 class HolesConfig:
-    detector: Literal["mser", "yolov7", "fusion"] = "mser"
+    detector: Literal["mser", "yolov7", "fusion"] = "yolov7"
     mser: MserConfig = field(default_factory=MserConfig)
     yolov7: YoloConfig = field(default_factory=YoloConfig)

@@ -82,7 +82,8 @@ def write_classifier(path: Path, detectors=("mser",)) -> Path:
 
 
 def test_config(tmp_path: Path, **sections):
-    """The embedded default config with the tiny trunk model and the test calibration."""
+    """The embedded default config with the tiny trunk model, the test calibration and the MSER
+    detector (the fixtures draw dark discs on flat bark: MSER's job, calibrated for it)."""
     from runtime.config import load_config
 
     model = tmp_path / "trunk.onnx"
@@ -91,7 +92,8 @@ def test_config(tmp_path: Path, **sections):
     calib = tmp_path / "classifier.yaml"
     if not calib.exists():
         write_classifier(calib)
-    over = {"segmentation": {"model": str(model)}, "classifier": {"calibration": str(calib)}}
+    over = {"segmentation": {"model": str(model)}, "classifier": {"calibration": str(calib)},
+            "holes": {"detector": "mser"}}
     for k, v in sections.items():
         over[k] = {**over.get(k, {}), **v}
     return load_config(None, overrides=over)

@@ -33,7 +33,8 @@ def setup(tmp_path_factory, project_root):
     cfg = d / "config.yml"
     cfg.write_text(yaml.safe_dump({
         "intrinsics": str(project_root / "calib" / "blackfly_s_25mm.yaml"),
-        "segmentation": {"model": str(model)}, "classifier": {"calibration": str(calib)}}))
+        "segmentation": {"model": str(model)}, "classifier": {"calibration": str(calib)},
+        "holes": {"detector": "mser"}}))  # the drawn dark discs and the test calibration are MSER's
     camp = d / "campaign"
     for t, (tree, n) in enumerate(TREES.items()):
         (camp / tree).mkdir(parents=True)
