@@ -40,16 +40,13 @@ class SimSourceConfig:
     seed: int = 0
     spacing_m: float = field(default=6.0, metadata={"min": 1.0})
     distance_m: float = field(default=1.5, metadata={"min": 0.5, "max": 8.0})
-    scale: float = field(default=0.25, metadata={"min": 0.05, "max": 1.0})  # of the 2048x2448 sensor
+    scale: float = field(default=0.5, metadata={"min": 0.05, "max": 1.0})  # of the 2048x2448 sensor
     frame_rate_hz: float = field(default=8.0, metadata={"min": 0.5, "max": 60.0})
     # "drawn": per frame, with sim.specs.LIGHTING_WEIGHTS; a name pins every frame to that light
     lighting: Literal["drawn", "overcast", "direct_sun", "dappled", "underexposed", "overexposed"] = "drawn"
     # null: the simulator's draw per tree (log-uniform 15-400 holes/m2); a number pins every infested tree
     infested_density_per_m2: float | None = field(default=None, metadata={"min": 1.0})
     clean_healthy_bark: bool = False  # true: few hole-like distractors on healthy bark (not realistic)
-    # the shipped trunk model (segmentation.model) is the only segmenter; the key stays so that
-    # configs naming it (runtime/default.yml) still load
-    segmenter: Literal["model"] = "model"
 
 
 class SimSource:

@@ -81,7 +81,7 @@ class FlightRig:
                         **({"max_images_per_tree": images} if tree_marker == "mission" else {}),
                         "sim": {"trees": trees, "seed": seed, "lighting": lighting,
                                 "infested_density_per_m2": infested_density_per_m2,
-                                "clean_healthy_bark": False, "segmenter": "model"}},
+                                "clean_healthy_bark": False}},
         }
         for section, values in (extra or {}).items():
             cfg.setdefault(section, {}).update(values)

@@ -23,7 +23,7 @@ def test_flight_config_names_the_shipped_model_and_calibration_and_a_realistic_s
     assert (sim.lighting, sim.infested_density_per_m2, sim.clean_healthy_bark) == ("drawn", None, False)
     assert not list(rig.out.glob("classifier*.yaml"))  # no demo calibration written
     pipe = Pipeline.from_config(cfg)
-    assert isinstance(pipe.segmenter, TrunkSegmenter) and pipe.detector_name == "mser"
+    assert isinstance(pipe.segmenter, TrunkSegmenter) and pipe.detector_name == default.holes.detector
 
 
 def test_default_sim_trees_keep_the_simulators_draw(tmp_path):
