@@ -68,7 +68,7 @@ holes:
   yolov7:
     model: models/holes-yolov7-tiny.onnx
     threads: 2
-    conf_threshold: 0.25
+    conf_threshold: 0.4
     iou_threshold: 0.45
     expected_hole_px: 0.0
     model_hole_px: 0.0

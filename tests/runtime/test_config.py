@@ -4,6 +4,7 @@ import pytest
 
 from runtime.config import Config, load_config
 from runtime.errors import ConfigError
+from runtime.config import PROJECT_ROOT as ROOT
 
 
 def test_default_config_loads_and_resolves_paths(project_root):
@@ -62,3 +63,19 @@ def test_wrong_key_in_a_core_section_lists_allowed_keys(tmp_path):
     f.write_text("quality:\n  max_clipped_fraction: 2\n")
     with pytest.raises(ConfigError, match="quality.max_clipped_fraction: 2.0 is above the maximum 1"):
         load_config(f)
+
+
+def test_embedded_default_yaml_agrees_with_the_dataclass_defaults():
+    """runtime/default.yml documents every key; it must not drift from the sections' own defaults
+    (a changed default in code would otherwise silently differ from what the YAML says)."""
+    from runtime.configschema import to_plain
+
+    def rel(value):
+        return str(value).replace(str(ROOT) + "/", "") if isinstance(value, str) else value
+
+    def walk(a, b, key=""):
+        if isinstance(a, dict):
+            return [d for k in a for d in walk(a[k], b.get(k), f"{key}.{k}")]
+        return [] if rel(a) == rel(b) or key == ".source_file" else [f"{key}: yml {a!r} vs code {b!r}"]
+
+    assert walk(to_plain(load_config(None)), to_plain(Config())) == []
