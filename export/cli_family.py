@@ -1,0 +1,30 @@
+"""`barkscan train|export segmentation|holes ...`: dispatch to the model family's own CLI module.
+
+Each family module provides ``add_<verb>_arguments(parser)`` and ``run_<verb>(args)`` and keeps
+torch imports inside them, so building the parser stays cheap.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+FAMILIES = {
+    "segmentation": "export.segmentation.cli",
+    "holes": "export.yolo.cli",
+}
+
+
+def family_command(verb: str):
+    """(add_arguments, run) for the ``verb`` subcommand ("train" or "export")."""
+
+    def add_arguments(parser) -> None:
+        sub = parser.add_subparsers(dest="family", metavar="FAMILY", parser_class=type(parser))
+        sub.required = True
+        for name, module in FAMILIES.items():
+            p = sub.add_parser(name, help=f"{verb} the {name} model")
+            getattr(importlib.import_module(module), f"add_{verb}_arguments")(p)
+
+    def run(args) -> int:
+        return getattr(importlib.import_module(FAMILIES[args.family]), f"run_{verb}")(args)
+
+    return add_arguments, run
