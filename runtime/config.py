@@ -17,16 +17,14 @@ from .configschema import build
 from .errors import ConfigError
 from .frames import FramesConfig
 from .holes.config import HolesConfig
-from .sections import (
-    CameraConfig,
-    ClassifierConfig,
-    LinkConfig,
-    QualityConfig,
-    SegmentationConfig,
-    ServiceConfig,
-    SprayConfig,
-    StoreConfig,
-)
+from .camera import CameraConfig
+from .diagnosis import ClassifierConfig
+from .link.connection import LinkConfig
+from .quality import QualityConfig
+from .segmentation import SegmentationConfig
+from .service import ServiceConfig
+from .spray import SprayConfig
+from .store import StoreConfig
 
 DEFAULT_CONFIG = Path(__file__).with_name("default.yml")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
