@@ -28,24 +28,23 @@ def _count(text: str) -> int:
     return value
 
 
-def _scale(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not 0.05 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"must be within 0.05..1, got {value}")
-    return value
+def _float_within(lo: float, hi: float):
+    """An argparse type: a number within [lo, hi]."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"must be within {lo:g}..{hi:g}, got {value}")
+        return value
+
+    return parse
 
 
-def _fraction(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"must be within 0..1, got {value}")
-    return value
+_scale = _float_within(0.05, 1.0)
+_fraction = _float_within(0.0, 1.0)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
