@@ -14,10 +14,9 @@ from __future__ import annotations
 
 import math
 
+from .holes import geometry
+from .holes.geometry import IPS_HOLE_DIAMETER_M
 from .records import Intrinsics
-
-# Ips typographus entrance holes are 2-3 mm across; 2.5 mm is the design value.
-IPS_HOLE_DIAMETER_M = 2.5e-3
 
 
 def bark_area_m2(distance_m: float, width_px: float, height_px: float, intr: Intrinsics) -> float:
@@ -42,5 +41,4 @@ def expected_hole_radius_px(distance_m: float, intr: Intrinsics, diameter_m: flo
     parallel; the geometric mean of fx and fy for non-square pixels)."""
     if distance_m <= 0 or not math.isfinite(distance_m):
         raise ValueError(f"distance must be a positive finite number of metres, got {distance_m}")
-    f = math.sqrt(intr.fx_px * intr.fy_px)
-    return 0.5 * diameter_m * f / distance_m
+    return geometry.expected_hole_radius_px(math.sqrt(intr.fx_px * intr.fy_px), distance_m, diameter_m)

@@ -108,9 +108,14 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
     red, blue = 1.0 + 0.32 * (hue - 0.4), 1.0 - 0.3 * (hue - 0.4)
     planes = [bright * red, bright, bright * blue, height]
     level0 = np.dstack([np.clip(p * 255.0 / (TILE_ALBEDO_SCALE if k < 3 else 1.0), 0, 255) for k, p in enumerate(planes)])
-    level0 = level0.astype(np.uint8)
+    return _mip_levels(level0.astype(np.uint8), 4)
+
+
+
+def _mip_levels(level0: np.ndarray, n: int) -> tuple[np.ndarray, ...]:
+    """``level0`` and ``n`` successive 2x INTER_AREA reductions, all read-only (shared caches)."""
     levels = [level0]
-    for _ in range(4):
+    for _ in range(n):
         prev = levels[-1]
         levels.append(cv2.resize(prev, (prev.shape[1] // 2, prev.shape[0] // 2), interpolation=cv2.INTER_AREA))
     for lv in levels:
@@ -129,14 +134,7 @@ def grain_tile_levels() -> tuple[np.ndarray, ...]:
     rng = np.random.default_rng([_TILE_SALT, 99])
     g = 0.6 * periodic_noise(rng, GRAIN_PX, beta=0.8, lo_cut=6.0, y_stretch=2.5)
     g += 0.4 * periodic_noise(rng, GRAIN_PX, beta=0.2, lo_cut=60.0)
-    g = np.clip(128.0 + 42.0 * g, 0, 255).astype(np.uint8)
-    levels = [g]
-    for _ in range(3):
-        prev = levels[-1]
-        levels.append(cv2.resize(prev, (prev.shape[1] // 2, prev.shape[0] // 2), interpolation=cv2.INTER_AREA))
-    for lv in levels:
-        lv.setflags(write=False)
-    return tuple(levels)
+    return _mip_levels(np.clip(128.0 + 42.0 * g, 0, 255).astype(np.uint8), 3)
 
 
 @lru_cache(maxsize=2)
