@@ -19,7 +19,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import sys
 
-    from calib.fit_classifier import run_fit, summary
+    from calib.fit_classifier import per_tree_table, run_fit, summary
 
     n = [0]
 
@@ -41,5 +41,8 @@ def run(args) -> int:
           f"infested rate {pg['infested']['mean_per_m2']:.3g}/m2 (shape {pg['infested']['shape']:.3g})")
     if res["evaluation"]:
         print(summary(res["evaluation"]))
+        for model in res["evaluation"]:
+            print()
+            print(per_tree_table(res["evaluation"], model))
     print("wrote " + ", ".join(str(f) for f in res["files"]))
     return 0

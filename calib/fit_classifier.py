@@ -282,6 +282,24 @@ def summary(evaluation: dict) -> str:
     return "\n".join(lines)
 
 
+def per_tree_table(evaluation: dict, model: str) -> str:
+    """Held-out trees of one model, thesis table 5.1 style, with whether each meets the aim:
+    an infested tree CM >= 0.8, a healthy one CM <= 0.2."""
+    lines = [f"{model}: held-out trees",
+             f"{'campaign':<12} {'tree':<8} {'truth':<9} {'lighting':<13} {'images':>6} {'holes':>5} {'area_m2':>7} "
+             f"{'hpa':>7} {'CM':>6} {'state':<9} aim"]
+    met = 0
+    rows = evaluation[model]["per_tree"]
+    for r in rows:
+        ok = r["cm"] >= 0.8 if r["truth"] == "infested" else r["cm"] <= 0.2
+        met += ok
+        hpa = "-" if r["hpa_per_m2"] is None else f"{r['hpa_per_m2']:.2f}"
+        lines.append(f"{r['campaign']:<12} {r['tree_id']:<8} {r['truth']:<9} {r['lighting']:<13} {r['images']:>6} "
+                     f"{r['holes']:>5} {r['area_m2']:>7.3f} {hpa:>7} {r['cm']:>6.3f} {r['state']:<9} {'yes' if ok else 'NO'}")
+    lines.append(f"aim met by {met} of {len(rows)} trees")
+    return "\n".join(lines)
+
+
 def fit_and_evaluate(train: list[dict], test: list[dict], ccfg):
     """Choose the score cut (unless configured), fit both models, score them on ``test``."""
     if ccfg.min_hole_score is not None:
@@ -316,4 +334,4 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
     return {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
 
 
-__all__ = ["run_fit", "fit", "evaluate", "score", "auc", "collect", "read_truth", "summary", "math"]
+__all__ = ["run_fit", "fit", "evaluate", "score", "auc", "collect", "read_truth", "summary", "per_tree_table", "math"]

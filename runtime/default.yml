@@ -44,26 +44,30 @@ segmentation:
 holes:
   detector: yolov7
   mser:
-    target_radius_px: 3.0
+    target_radius_px: 4.0
     nominal_hole_radius_px: 3.6
     hole_diameter_min_m: 0.0015
     hole_diameter_max_m: 0.003
     clahe_clip_limit: 0.8
     clahe_tile: 8
-    delta: 4
+    delta: 2
     min_area_px: 5
     max_area_px: 2000
     max_variation: 0.5
     min_diversity: 0.1
-    circularity_min: 0.5
-    ring_inflation_px: 2.0
+    circularity_min: 0.4
+    circularity_supersample: 4
+    ring_inflation_px: 1.5
     ring_contrast_min: 20.0
-    hist_intersection_max: 0.05
+    hist_intersection_max: 0.2
     hist_bins: 256
     dark_ratio: 0.5
+    dark_reference: trunk
     min_score: 0.4
-    isolation_level: 0.3
+    isolation_level: 0.5
     isolation_extent_max: 1.3
+    bark_plane_shape: true
+    view_cos_min: 0.25
     threads: 1
   yolov7:
     model: models/holes-yolov7-tiny.onnx

@@ -17,7 +17,7 @@ import numpy as np
 
 
 def grown_extent(gray: np.ndarray, mask: np.ndarray, seed_xy: tuple[int, int], centre_xy: tuple[float, float],
-                 radius: float, blob_mean: float, level: float) -> float:
+                 radius: float, blob_mean: float, level: float, cos_view: float = 1.0) -> float:
     """Extent of the blob grown ``level`` of the way up to the surrounding bark, in blob diameters.
 
     The bark's level is the median of the trunk pixels in an annulus of 1.5..2.5 blob radii
@@ -26,7 +26,9 @@ def grown_extent(gray: np.ndarray, mask: np.ndarray, seed_xy: tuple[int, int], c
     (inside the trunk) that contains ``seed_xy`` (the blob's darkest pixel), looked at within
     ``3.5 r + 4`` px of the centre; its extent is the larger side of its pixel-centre bbox over
     the blob's equivalent diameter ``2 r``. A set that reaches the window's edge is clipped there
-    (already far above any threshold worth using)."""
+    (already far above any threshold worth using). ``cos_view`` < 1 (the bark seen obliquely,
+    ``geometry.BarkView``) measures both on the bark: widths across the trunk (x) are divided by
+    it, and ``r`` by its square root."""
     cx, cy = centre_xy
     h, w = gray.shape
     reach = int(math.ceil(3.5 * radius + 4))
@@ -48,4 +50,5 @@ def grown_extent(gray: np.ndarray, mask: np.ndarray, seed_xy: tuple[int, int], c
         return 0.0
     _, labels, stats, _ = cv2.connectedComponentsWithStats(dark, connectivity=8)
     _, _, bw, bh, _ = stats[labels[sy, sx]]
-    return (max(bw, bh) - 1) / (2.0 * radius)
+    c = min(1.0, max(float(cos_view), 1e-3))
+    return max((bw - 1) / c, bh - 1) / (2.0 * radius / math.sqrt(c))

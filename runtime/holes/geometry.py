@@ -130,3 +130,76 @@ def merge_nested(xy: np.ndarray, radius: np.ndarray, score: np.ndarray) -> np.nd
                 continue
         kept.append(int(i))
     return np.asarray(sorted(kept), dtype=np.int64)
+
+
+@dataclass(frozen=True)
+class BarkView:
+    """How obliquely each image point of the trunk is seen, from the trunk mask alone.
+
+    The trunk is a cylinder: a point at lateral offset ``u`` (in trunk half-widths) from its axis
+    is seen at ``cos(view angle) = sqrt(1 - u^2)``, and a round hole there images as an ellipse
+    squashed across the trunk by that factor (the sim draws holes exactly so). Per mask row, the
+    axis is the middle of the row's first and last trunk pixel, the half-width half their span.
+    Where the trunk runs off the image on one side (``cut_left`` / ``cut_right``: the mask's edge
+    there is the image's, not the silhouette), the other edge and ``width_px / 2`` place the axis;
+    cut on both sides, the row is taken as seen face-on. ``cos`` is floored at ``cos_min``.
+    """
+
+    centre: np.ndarray  # per row: x of the trunk's axis (NaN: no trunk in that row)
+    half_width: np.ndarray  # per row, px
+    cos_min: float
+
+    @classmethod
+    def of_mask(cls, mask: np.ndarray, width_px: float, cos_min: float, cut_left: bool = False,
+                cut_right: bool = False) -> "BarkView":
+        m = np.asarray(mask) > 0
+        h, w = m.shape
+        has = m.any(axis=1)
+        left = np.argmax(m, axis=1).astype(np.float64)
+        right = (w - 1 - np.argmax(m[:, ::-1], axis=1)).astype(np.float64)
+        half = (right - left + 1) / 2
+        centre = (left + right) / 2
+        at_left, at_right = cut_left & (left <= 0), cut_right & (right >= w - 1)
+        hw = max(float(width_px) / 2, 0.5)
+        centre = np.where(at_left & ~at_right, right + 0.5 - hw, centre)
+        centre = np.where(at_right & ~at_left, left - 0.5 + hw, centre)
+        half = np.where(at_left ^ at_right, hw, half)
+        half = np.where(at_left & at_right, np.inf, half)  # face-on
+        centre = np.where(has, centre, np.nan)
+        return cls(centre, np.maximum(half, 0.5), float(cos_min))
+
+    def cos_view(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """cos of the view angle at image points (x, y) (1 where the row has no trunk)."""
+        x, y = np.asarray(x, np.float64), np.asarray(y, np.float64)
+        row = np.clip(np.round(y).astype(np.int64), 0, len(self.centre) - 1)
+        c, hw = self.centre[row], self.half_width[row]
+        u = np.where(np.isnan(c), 0.0, (x - np.nan_to_num(c)) / hw)
+        return np.sqrt(np.clip(1.0 - u * u, self.cos_min**2, 1.0))
+
+
+def bark_radii(blob: np.ndarray, cos_view: float = 1.0, supersample: int = 1) -> tuple[float, float]:
+    """(r_inscribed, r_enclosing) of a 0/1 region patch (with a background border of >= 1 px) as
+    it lies on the bark: stretched across the trunk (x) by ``1 / cos_view`` and measured on a
+    ``supersample``-times finer grid, in the patch's row pixels.
+
+    With ``supersample`` 1 and a face-on view this is ``inscribed_enclosing``. A finer grid
+    treats the region as the union of its pixel squares instead of its pixel centres: the
+    inscribed circle may then sit on a pixel corner and the enclosing one holds whole pixels, so
+    the few-pixel regions of small holes (a 2x2 block: 0.41 on pixel centres) are not judged
+    on the grid's quantisation (0.64 at 4x; a digital disk stays close to 1, a line close to 0).
+    """
+    s = max(1, int(supersample))
+    k = 1.0 / max(float(cos_view), 1e-3)
+    if k < 1.02 and s == 1:
+        return inscribed_enclosing(blob, cv2.findNonZero(blob))
+    h, w = blob.shape
+    size = (max(1, round(w * s * (k if k >= 1.02 else 1.0))), h * s)
+    if k < 1.02:
+        fine = cv2.resize(blob, size, interpolation=cv2.INTER_NEAREST)
+    else:  # stretched: area-true linear interpolation of the 0/1 patch, cut at one half
+        fine = (cv2.resize(blob * np.uint8(255), size, interpolation=cv2.INTER_LINEAR) >= 128).view(np.uint8)
+    pts = cv2.findNonZero(fine)
+    if pts is None:
+        return 0.0, 1.0
+    r_in, r_enc = inscribed_enclosing(fine, pts)
+    return r_in / s, r_enc / s

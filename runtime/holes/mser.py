@@ -26,6 +26,7 @@ import logging
 import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from typing import Literal
 
 import cv2
 import numpy as np
@@ -35,6 +36,8 @@ from ..records import Holes, TrunkMask
 from .blob_filters import grown_extent
 from .geometry import (
     IPS_HOLE_DIAMETER_M,
+    BarkView,
+    bark_radii,
     WorkingScale,
     choose_working_scale,
     circularity_upper_bound,
@@ -59,18 +62,20 @@ class MserConfig:
     (d), beyond the thesis (its future work on false holes): grown ``isolation_level`` of the way
     up to the surrounding bark, the dark set holding the blob must span at most
     ``isolation_extent_max`` blob diameters; it is a pass/fail test and does not enter the score.
-    Tuned like the rest on seeds 900000..900039 (level 0.3 / extent 1.3).
+    Tuned like the rest on seeds 900000..900039 (level 0.5 / extent 1.3).
 
-    Defaults: CLAHE 0.8 / 8x8 as in the thesis; the rest tuned (coordinate descent on F1 with a
-    penalty for false holes on healthy trees) on sim seeds 900000..900039 (``sim.random_frame``,
-    frame i lighting ``LIGHTINGS[i % 5]``, every third tree healthy), never on the bench's test
-    seeds. The thesis' 15 px ring and 0.3 dark ratio are at its own scale and for clean lab logs;
+    Defaults: CLAHE 0.8 / 8x8 as in the thesis; the rest tuned by ``python -m calib.tune_mser``
+    (coordinate descent on F1 minus 0.02 x false holes per healthy frame) on sim seeds
+    900000..900039 (``sim.random_frame``, frame i lighting ``LIGHTINGS[i % 5]``, every third tree
+    healthy), never on the bench's test seeds. Shapes are measured on the bark (foreshortening
+    undone, ``bark_plane_shape``) and on a 4x finer grid (``circularity_supersample``), which is
+    what lets the circularity threshold sit at 0.4 without admitting cracks. The thesis' 15 px ring and 0.3 dark ratio are at its own scale and for clean lab logs;
     here holes are 2-6 px in radius and blurred, so their darkest MSER region has a mean of
     0.2-0.5 x the trunk's. With 256 bins filter (b) barely acts on blobs of ~10-30 pixels.
     """
 
     # working scale
-    target_radius_px: float = field(default=3.0, metadata={"min": 1.5, "max": 20.0})  # expected hole radius after downsampling
+    target_radius_px: float = field(default=4.0, metadata={"min": 1.5, "max": 20.0})  # expected hole radius after downsampling
     nominal_hole_radius_px: float = field(default=3.6, metadata={"min": 0.5, "max": 200.0})  # full-frame, distance unknown
     # accepted equivalent diameter of a blob (Ips typographus: 2-3 mm; a blurred hole's darkest
     # MSER region is smaller); sets MSER's area bounds at the working scale
@@ -80,26 +85,38 @@ class MserConfig:
     clahe_clip_limit: float = field(default=0.8, metadata={"min": 0.0, "max": 40.0})
     clahe_tile: int = field(default=8, metadata={"min": 1, "max": 64})  # tiles across the FULL frame, each way
     # MSER
-    delta: int = field(default=4, metadata={"min": 1, "max": 64})
+    delta: int = field(default=2, metadata={"min": 1, "max": 64})
     min_area_px: int = field(default=5, metadata={"min": 1, "max": 10000})  # floor under the physics bound
     max_area_px: int = field(default=2000, metadata={"min": 2, "max": 1000000})  # ceiling over it
     max_variation: float = field(default=0.5, metadata={"min": 0.0, "max": 10.0})
     min_diversity: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})  # applied by us (OpenCV ignores it on gray)
     # circularity c = r_inscribed / r_enclosing
-    circularity_min: float = field(default=0.5, metadata={"min": 0.0, "max": 1.0})
+    circularity_min: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
+    # measure r_inscribed / r_enclosing on a grid this many times finer (the region as pixel
+    # squares, not pixel centres: geometry.bark_radii); 1 = on pixel centres
+    circularity_supersample: int = field(default=4, metadata={"min": 1, "max": 8})
     # intensity filters
-    ring_inflation_px: float = field(default=2.0, metadata={"min": 1.0, "max": 100.0})  # thesis: 15 px at its scale
+    ring_inflation_px: float = field(default=1.5, metadata={"min": 1.0, "max": 100.0})  # thesis: 15 px at its scale
     ring_contrast_min: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})  # mean_ring - mean_blob
-    hist_intersection_max: float = field(default=0.05, metadata={"min": 0.0, "max": 1.0})
+    hist_intersection_max: float = field(default=0.2, metadata={"min": 0.0, "max": 1.0})
     hist_bins: int = field(default=256, metadata={"min": 2, "max": 256})  # thesis: 256; a power of 2
-    dark_ratio: float = field(default=0.5, metadata={"min": 0.01, "max": 1.0})  # mean_blob < ratio * trunk mean
+    dark_ratio: float = field(default=0.5, metadata={"min": 0.01, "max": 1.0})  # mean_blob < ratio * reference
+    # (c)'s reference level: "trunk" (thesis: the trunk's mean) or "ring" (the mean of (a)'s ring:
+    # dark against the bark around it, whatever the light falling on that patch of bark)
+    dark_reference: Literal["trunk", "ring"] = "trunk"
     min_score: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
     # (d) isolation (blob_filters.grown_extent): grown isolation_level of the way from the blob's
     # mean up to the surrounding bark's median, the dark set holding the blob must stay within
     # isolation_extent_max blob diameters (a pit stays compact; a crack-shadow end joins its long
     # shadow). isolation_extent_max >= 10 turns the filter off.
-    isolation_level: float = field(default=0.3, metadata={"min": 0.0, "max": 1.0})
+    isolation_level: float = field(default=0.5, metadata={"min": 0.0, "max": 1.0})
     isolation_extent_max: float = field(default=1.3, metadata={"min": 0.5, "max": 100.0})
+    # bark-plane shape: a round hole near the trunk's sides images as an ellipse squashed across
+    # the trunk by cos(view angle) (geometry.BarkView, from the trunk mask); circularity, MSER's
+    # lower area bound and the isolation extent are measured on the bark (unsquashed) when on.
+    # view_cos_min floors the cos (holes seen more obliquely are slivers nobody can judge).
+    bark_plane_shape: bool = True
+    view_cos_min: float = field(default=0.25, metadata={"min": 0.05, "max": 1.0})
     # speed: MSER windows split over this many threads (OpenCV's own threads: cv2.setNumThreads)
     threads: int = field(default=1, metadata={"min": 1, "max": 16})
 
@@ -125,6 +142,13 @@ class _Work:
     scale: WorkingScale
     factor_xy: tuple[float, float]  # working px per full-frame px, as resized (close to scale.scale)
     trunk_mean: float
+    bright: np.ndarray  # gray's maximum over `reach` px around each pixel (MserHoleDetector._reach)
+    view: BarkView | None  # None: shapes measured in the image (bark_plane_shape off)
+
+    def cos_view(self, x, y) -> np.ndarray:
+        if self.view is None:
+            return np.ones(np.broadcast(np.asarray(x), np.asarray(y)).shape)
+        return self.view.cos_view(x, y)
 
 
 class MserHoleDetector:
@@ -181,11 +205,22 @@ class MserHoleDetector:
         fh, fw = rgb.shape[:2]
         grid = (max(1, round(cfg.clahe_tile * (x1 - x0) / fw)), max(1, round(cfg.clahe_tile * (y1 - y0) / fh)))
         gray = cv2.createCLAHE(clipLimit=cfg.clahe_clip_limit, tileGridSize=grid).apply(gray)
-        return _Work(gray, mask, (x0, y0), ws, factor, float(cv2.mean(gray, mask)[0]))
+        view = None
+        if cfg.bark_plane_shape:
+            view = BarkView.of_mask(mask, trunk.width_px * factor[0], cfg.view_cos_min, cut_left=x0 == 0, cut_right=x1 == fw)
+        bright = cv2.dilate(gray, _box(self._reach(ws)))
+        return _Work(gray, mask, (x0, y0), ws, factor, float(cv2.mean(gray, mask)[0]), bright, view)
+
+    def _reach(self, ws: WorkingScale) -> int:
+        """How far from a region's darkest pixel its ring can reach (px at the working scale)."""
+        return math.ceil(3 * ws.radius_max_px + self.config.ring_inflation_px + 2)
 
     def _mser(self, ws: WorkingScale) -> "cv2.MSER":
         cfg = self.config
-        a_min = max(cfg.min_area_px, math.floor(ws.area_min_px))
+        # a hole seen obliquely covers cos(view) of its face-on area: the lower bound allows the
+        # most oblique view; the bark-plane area is checked per region in _filter
+        squash = cfg.view_cos_min if cfg.bark_plane_shape else 1.0
+        a_min = max(cfg.min_area_px, math.floor(ws.area_min_px * squash))
         a_max = min(cfg.max_area_px, max(a_min + 1, math.ceil(ws.area_max_px)))
         mser = cv2.MSER_create(
             delta=cfg.delta,
@@ -206,15 +241,17 @@ class MserHoleDetector:
         g = work.gray
         # seeds: the darkest pixel of every region that can survive. It is a 3x3 local minimum
         # (the region is a connected component of a level set); (c) puts it below dark_ratio x the
-        # trunk mean; (a) below the ring's mean - ring_contrast_min, and the ring lies within
-        # `reach` px of it, so below the local maximum over that reach - ring_contrast_min.
+        # trunk mean (or x the ring's mean, which is at most the local maximum `bright`); (a) below
+        # the ring's mean - ring_contrast_min, and the ring lies within `reach` px of it, so below
+        # the local maximum over that reach - ring_contrast_min.
         r_max = work.scale.radius_max_px
-        reach = math.ceil(3 * r_max + cfg.ring_inflation_px + 2)
-        box = lambda r: cv2.getStructuringElement(cv2.MORPH_RECT, (2 * r + 1, 2 * r + 1))  # noqa: E731
-        local_max = cv2.subtract(cv2.dilate(g, box(reach)), int(cfg.ring_contrast_min))
-        seeds = cv2.compare(g, local_max, cv2.CMP_LT)
+        box = _box
+        seeds = cv2.compare(g, cv2.subtract(work.bright, int(cfg.ring_contrast_min)), cv2.CMP_LT)
         seeds &= cv2.compare(g, cv2.erode(g, box(1)), cv2.CMP_LE)
-        seeds &= cv2.threshold(g, math.ceil(cfg.dark_ratio * work.trunk_mean) - 1, 255, cv2.THRESH_BINARY_INV)[1]
+        if cfg.dark_reference == "trunk":
+            seeds &= cv2.threshold(g, math.ceil(cfg.dark_ratio * work.trunk_mean) - 1, 255, cv2.THRESH_BINARY_INV)[1]
+        else:
+            seeds &= cv2.compare(g, cv2.convertScaleAbs(work.bright, alpha=cfg.dark_ratio), cv2.CMP_LT)
         seeds &= work.mask * np.uint8(255)
         if not cv2.countNonZero(seeds):
             return []
@@ -245,11 +282,21 @@ class MserHoleDetector:
         if not regions:
             return Holes.empty(self.source)
         t = _RegionTable.of(regions, work.gray)
-        dark_thr = cfg.dark_ratio * work.trunk_mean
+        if cfg.dark_reference == "trunk":
+            dark_thr = np.full(len(t.area), cfg.dark_ratio * work.trunk_mean)
+        else:  # an upper bound here (the ring's mean is at most `bright`); exact in _judge
+            ix = np.clip(np.round(t.cx).astype(int), 0, work.gray.shape[1] - 1)
+            iy = np.clip(np.round(t.cy).astype(int), 0, work.gray.shape[0] - 1)
+            dark_thr = cfg.dark_ratio * work.bright[iy, ix].astype(np.float64)
         # cheap, vectorised: (c) the dark ratio, and an upper bound of the circularity (never drops
         # a region that the exact circularity filter would keep)
-        c_bound = circularity_upper_bound(t.area, t.extent)
-        ok = (t.mean < dark_thr) & (c_bound >= cfg.circularity_min)
+        cos = work.cos_view(t.cx, t.cy)
+        k = 1.0 / cos  # across-trunk stretch to the bark plane
+        bw, bh = t.bbox[:, 2] - t.bbox[:, 0], t.bbox[:, 3] - t.bbox[:, 1]
+        extent = np.where(k > 1.02, np.maximum((bw + 1) * k - 1, bh), t.extent)
+        c_bound = circularity_upper_bound(t.area * k, extent) * np.where(k > 1.02, 1.1, 1.0)  # slack: rasterising
+        area_min = max(cfg.min_area_px, math.floor(work.scale.area_min_px)) if cfg.bark_plane_shape else 0
+        ok = (t.mean < dark_thr) & (c_bound >= cfg.circularity_min) & (t.area * k >= area_min)
         cand = np.flatnonzero(ok)
         # a region seen in two overlapping windows is one region
         key = np.column_stack([t.area[cand], np.round(t.cx[cand] * 16), np.round(t.cy[cand] * 16)])
@@ -274,7 +321,7 @@ class MserHoleDetector:
                     ratio = np.maximum(done_area[:n_done], t.area[i]) / np.minimum(done_area[:n_done], t.area[i])
                     if np.any(near & (done_ok[:n_done] | (ratio < 1.0 + cfg.min_diversity))):
                         continue
-            row = self._judge(work, t, i, dark_thr)
+            row = self._judge(work, t, i, float(dark_thr[i]), float(cos[i]))
             done_xy[n_done] = t.cx[i], t.cy[i]
             done_r[n_done], done_area[n_done] = t.radius[i], t.area[i]
             done_ok[n_done] = row is not None and row[3] >= cfg.min_score
@@ -293,9 +340,10 @@ class MserHoleDetector:
         r = arr[:, 2] * 2 / (fx + fy)
         return Holes(xy.astype(np.float32), r.astype(np.float32), arr[:, 3].astype(np.float32), self.source)
 
-    def _judge(self, work: _Work, t: "_RegionTable", i: int, dark_thr: float):
+    def _judge(self, work: _Work, t: "_RegionTable", i: int, dark_thr: float, cos_view: float = 1.0):
         """Circularity and intensity filters (a), (b) for region ``i``; (x, y, r, score) in working
-        px of the crop, or None when it fails."""
+        px of the crop, or None when it fails. Shapes are measured on the bark: stretched across
+        the trunk by ``1 / cos_view``."""
         cfg = self.config
         xy = t.points(i)
         gh, gw = work.gray.shape
@@ -303,9 +351,12 @@ class MserHoleDetector:
         pad = int(math.ceil(cfg.ring_inflation_px + t.semi_axes[i].max())) + 2
         px0, py0, px1, py1 = max(0, x0 - pad), max(0, y0 - pad), min(gw, x1 + pad + 1), min(gh, y1 + pad + 1)
         lx, ly = xy[:, 0] - px0, xy[:, 1] - py0
-        blob = np.zeros((py1 - py0 + 2, px1 - px0 + 2), np.uint8)  # +1 px border for the distance map
-        blob[ly + 1, lx + 1] = 1
-        r_in, r_enc = inscribed_enclosing(blob, xy)
+        blob = np.zeros((y1 - y0 + 3, x1 - x0 + 3), np.uint8)  # the region's bbox, +1 px border for the distance map
+        blob[xy[:, 1] - (y0 - 1), xy[:, 0] - (x0 - 1)] = 1
+        if cos_view < 0.98 or cfg.circularity_supersample > 1:
+            r_in, r_enc = bark_radii(blob, cos_view, cfg.circularity_supersample)
+        else:
+            r_in, r_enc = inscribed_enclosing(blob, xy)
         c = r_in / r_enc
         if c < cfg.circularity_min:
             return None
@@ -322,6 +373,10 @@ class MserHoleDetector:
             return None
         mean_blob = float(t.mean[i])
         mean_ring = float(ring_vals.mean())
+        if cfg.dark_reference == "ring":
+            dark_thr = cfg.dark_ratio * mean_ring
+            if mean_blob >= dark_thr:
+                return None
         contrast = mean_ring - mean_blob
         if contrast <= cfg.ring_contrast_min:
             return None
@@ -340,7 +395,7 @@ class MserHoleDetector:
             vals = t.values(i)
             seed = xy[int(np.argmin(vals))]
             ext = grown_extent(work.gray, work.mask, (int(seed[0]), int(seed[1])), (float(t.cx[i]), float(t.cy[i])),
-                               float(t.radius[i]), mean_blob, cfg.isolation_level)
+                               float(t.radius[i]), mean_blob, cfg.isolation_level, cos_view)
             if ext > cfg.isolation_extent_max:
                 return None
         margins = (
@@ -409,6 +464,10 @@ class _RegionTable:
 
     def values(self, i: int) -> np.ndarray:
         return self.vals[self.start[i] : self.start[i] + self.area[i]]
+
+
+def _box(r: int) -> np.ndarray:
+    return cv2.getStructuringElement(cv2.MORPH_RECT, (2 * r + 1, 2 * r + 1))
 
 
 def _bbox(trunk: TrunkMask) -> tuple[int, int, int, int]:

@@ -5,7 +5,9 @@ import numpy as np
 import pytest
 import yaml
 
-from calib.fit_classifier import at_score, auc, choose_min_score, fit, fit_and_evaluate, score, summary, write
+from calib.fit_classifier import (
+    at_score, auc, choose_min_score, fit, fit_and_evaluate, per_tree_table, score, summary, write,
+)
 from runtime.diagnosis import ClassifierConfig, load_classifier
 
 
@@ -52,6 +54,12 @@ def test_fit_evaluate_write_and_load(tmp_path):
     assert pg["auc"] > 0.9 and pg["brier"] < 0.1 and pg["wrong"] == 0
     assert {"auc", "brier", "log_loss", "reliability"} <= set(fn)
     assert "poisson-gamma" in summary(ev)
+    table = per_tree_table(ev, "poisson-gamma").splitlines()
+    per = ev["poisson-gamma"]["per_tree"]
+    assert len(table) == len(per) + 3
+    met = sum((r["cm"] >= 0.8) if r["truth"] == "infested" else (r["cm"] <= 0.2) for r in per)
+    assert table[-1] == f"aim met by {met} of {len(per)} trees"
+    assert sum(line.endswith(" NO") for line in table) == len(per) - met
     out = tmp_path / "classifier.yaml"
     files = write(out, "mser", fits, train, ev, {"test": True})
     write(out, "yolov7", fits, train, None, {"test": True})  # a second detector keeps the first

@@ -41,9 +41,12 @@ def test_infested_frame_precision_and_recall_floor(seed, precision_min, recall_m
     [
         (3, "overcast", 1),
         # direct sun is the known weak spot: crack shadows end in round dark spots that pass every
-        # thesis filter. The isolation filter rejects most (this frame: 12 false holes without it,
-        # 3 with it); the ceiling guards against a regression
-        (2, "direct_sun", 5),
+        # thesis filter. The isolation filter rejects most (this frame: 12 false holes without it).
+        # At half resolution holes are ~1.8 px in radius, below the 4 px the defaults are tuned
+        # for: shapes measured on the bark and on a finer grid doubled half-resolution recall
+        # (0.17 -> 0.33 on 20 tuning frames) and this frame went from 3 false holes to 6, all
+        # scored < 0.5. The ceiling guards against a regression beyond that
+        (2, "direct_sun", 6),
     ],
 )
 def test_healthy_frame_false_holes_ceiling(seed, lighting, max_false):
