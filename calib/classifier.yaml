@@ -5,26 +5,26 @@ format: barkscan-classifier
 version: 1
 detectors:
   mser:
-    min_hole_score: 0.4
+    min_hole_score: 0.6
     folded-normal:
       healthy:
-        c: 0.04455423880465936
-        loc: -3.183208561189913e-10
-        scale: 10.393708178281216
+        c: 0.0013785739578863936
+        loc: -2.561203980359203e-12
+        scale: 0.5351897279710836
       infested:
-        c: 0.0018358169952270849
-        loc: 4.827899999976962
-        scale: 48.56832800452109
+        c: 0.04323370175713137
+        loc: 0.4827999999342764
+        scale: 15.234368783294515
     poisson-gamma:
       healthy:
-        shape: 1.1009464306219297
-        rate_m2: 1.2308955655953688
-        mean_per_m2: 0.8944271645738
+        shape: 4.999999999999999
+        rate_m2: 1107.5737531472537
+        mean_per_m2: 0.004514372054946341
       infested:
-        shape: 0.8410635452275729
-        rate_m2: 0.021877010308795745
-        mean_per_m2: 38.44508611349969
-      sun_gain: 1.5
+        shape: 0.5795958553144221
+        rate_m2: 0.06506445003626178
+        mean_per_m2: 8.908026656513675
+      sun_gain: 2.0
     fitted:
       date: '2026-12-12'
       detector: mser
@@ -36,15 +36,17 @@ detectors:
       heldout_campaigns:
       - test_221
       - test_222
+      - test_223
+      - test_224
       min_hole_score_loo_log_loss:
-        '0.0': 0.18684
-        '0.3': 0.18684
-        '0.35': 0.18684
-        '0.4': 0.18684
-        '0.45': 0.1922
-        '0.5': 0.18833
-        '0.55': 0.36658
-        '0.6': 0.44726
+        '0.0': 0.21963
+        '0.3': 0.21963
+        '0.35': 0.21963
+        '0.4': 0.21963
+        '0.45': 0.17628
+        '0.5': 0.17692
+        '0.55': 0.12727
+        '0.6': 0.11909
       train_trees:
         healthy: 15
         infested: 15
@@ -67,8 +69,8 @@ detectors:
       - 8.0e-05
       - 5.0e-05
       - 0.00011
-      holes: 3
-      hpa_per_m2: 0.8298
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_121
       tree_id: tree_01
       state: infested
@@ -87,8 +89,8 @@ detectors:
       - 0.00014
       - 0.00046
       - 0.0004
-      holes: 25
-      hpa_per_m2: 18.4505
+      holes: 1
+      hpa_per_m2: 0.738
     - campaign: train_121
       tree_id: tree_02
       state: healthy
@@ -107,8 +109,8 @@ detectors:
       - 0.00897
       - 0.01216
       - 0.00641
-      holes: 12
-      hpa_per_m2: 10.167
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_121
       tree_id: tree_03
       state: infested
@@ -127,8 +129,8 @@ detectors:
       - 0.00193
       - 0.00075
       - 0.00062
-      holes: 83
-      hpa_per_m2: 29.0596
+      holes: 17
+      hpa_per_m2: 5.952
     - campaign: train_121
       tree_id: tree_04
       state: infested
@@ -147,8 +149,8 @@ detectors:
       - 0.01375
       - 0.01134
       - 0.01488
-      holes: 43
-      hpa_per_m2: 25.3237
+      holes: 5
+      hpa_per_m2: 2.9446
     - campaign: train_121
       tree_id: tree_05
       state: infested
@@ -167,8 +169,8 @@ detectors:
       - 0.00088
       - 0.00071
       - 0.00429
-      holes: 10
-      hpa_per_m2: 4.8279
+      holes: 1
+      hpa_per_m2: 0.4828
     - campaign: train_121
       tree_id: tree_06
       state: healthy
@@ -187,8 +189,8 @@ detectors:
       - 0.00013
       - 5.0e-05
       - 3.0e-05
-      holes: 2
-      hpa_per_m2: 0.9926
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_121
       tree_id: tree_07
       state: healthy
@@ -227,8 +229,8 @@ detectors:
       - 0.00096
       - 0.002
       - 0.0008
-      holes: 51
-      hpa_per_m2: 23.8171
+      holes: 10
+      hpa_per_m2: 4.67
     - campaign: train_121
       tree_id: tree_09
       state: healthy
@@ -247,8 +249,8 @@ detectors:
       - 0.0333
       - 0.01412
       - 0.00776
-      holes: 32
-      hpa_per_m2: 32.3272
+      holes: 2
+      hpa_per_m2: 2.0204
     - campaign: train_122
       tree_id: tree_00
       state: healthy
@@ -267,8 +269,8 @@ detectors:
       - 0.00576
       - 0.01023
       - 0.00612
-      holes: 31
-      hpa_per_m2: 16.7986
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_122
       tree_id: tree_01
       state: infested
@@ -287,8 +289,8 @@ detectors:
       - 1.0e-05
       - 0.00018
       - 0.00029
-      holes: 33
-      hpa_per_m2: 16.8649
+      holes: 8
+      hpa_per_m2: 4.0885
     - campaign: train_122
       tree_id: tree_02
       state: infested
@@ -307,8 +309,8 @@ detectors:
       - 0.00096
       - 0.00065
       - 0.00092
-      holes: 96
-      hpa_per_m2: 85.595
+      holes: 36
+      hpa_per_m2: 32.0981
     - campaign: train_122
       tree_id: tree_03
       state: healthy
@@ -327,8 +329,8 @@ detectors:
       - 0.00125
       - 0.0001
       - 0.00087
-      holes: 3
-      hpa_per_m2: 1.1969
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_122
       tree_id: tree_04
       state: infested
@@ -347,8 +349,8 @@ detectors:
       - 0.001
       - 0.00057
       - 0.00183
-      holes: 83
-      hpa_per_m2: 42.2686
+      holes: 11
+      hpa_per_m2: 5.6019
     - campaign: train_122
       tree_id: tree_05
       state: infested
@@ -367,8 +369,8 @@ detectors:
       - 0.00181
       - 0.00071
       - 0.00011
-      holes: 81
-      hpa_per_m2: 45.7158
+      holes: 6
+      hpa_per_m2: 3.3864
     - campaign: train_122
       tree_id: tree_06
       state: healthy
@@ -387,8 +389,8 @@ detectors:
       - 0.00089
       - 0.00225
       - 0.00047
-      holes: 1
-      hpa_per_m2: 0.5662
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_122
       tree_id: tree_07
       state: healthy
@@ -427,8 +429,8 @@ detectors:
       - 0.00211
       - 0.00175
       - 0.00148
-      holes: 1
-      hpa_per_m2: 0.3254
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_122
       tree_id: tree_09
       state: infested
@@ -447,8 +449,8 @@ detectors:
       - 0.01246
       - 0.01716
       - 0.02025
-      holes: 189
-      hpa_per_m2: 99.669
+      holes: 47
+      hpa_per_m2: 24.7854
     - campaign: train_123
       tree_id: tree_00
       state: infested
@@ -467,8 +469,8 @@ detectors:
       - 7.0e-05
       - 0.00076
       - 0.00022
-      holes: 87
-      hpa_per_m2: 37.739
+      holes: 5
+      hpa_per_m2: 2.1689
     - campaign: train_123
       tree_id: tree_01
       state: healthy
@@ -487,8 +489,8 @@ detectors:
       - 0.00332
       - 0.00048
       - 0.00071
-      holes: 1
-      hpa_per_m2: 0.6351
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_123
       tree_id: tree_02
       state: infested
@@ -507,8 +509,8 @@ detectors:
       - 0.0001
       - 3.0e-05
       - 6.0e-05
-      holes: 21
-      hpa_per_m2: 5.7711
+      holes: 2
+      hpa_per_m2: 0.5496
     - campaign: train_123
       tree_id: tree_03
       state: healthy
@@ -527,8 +529,8 @@ detectors:
       - 0.01774
       - 0.0076
       - 0.01457
-      holes: 21
-      hpa_per_m2: 9.724
+      holes: 1
+      hpa_per_m2: 0.463
     - campaign: train_123
       tree_id: tree_04
       state: healthy
@@ -547,8 +549,8 @@ detectors:
       - 6.0e-05
       - 7.0e-05
       - 0.00041
-      holes: 2
-      hpa_per_m2: 1.4053
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_123
       tree_id: tree_05
       state: infested
@@ -567,8 +569,8 @@ detectors:
       - 0.00227
       - 0.00191
       - 0.00101
-      holes: 41
-      hpa_per_m2: 26.0173
+      holes: 18
+      hpa_per_m2: 11.4222
     - campaign: train_123
       tree_id: tree_06
       state: infested
@@ -587,8 +589,8 @@ detectors:
       - 0.01549
       - 0.00688
       - 0.01427
-      holes: 259
-      hpa_per_m2: 116.3111
+      holes: 92
+      hpa_per_m2: 41.3151
     - campaign: train_123
       tree_id: tree_07
       state: infested
@@ -607,8 +609,8 @@ detectors:
       - 0.00018
       - 0.00014
       - 0.00036
-      holes: 63
-      hpa_per_m2: 38.4697
+      holes: 5
+      hpa_per_m2: 3.0531
     - campaign: train_123
       tree_id: tree_08
       state: healthy
@@ -627,8 +629,8 @@ detectors:
       - 0.01519
       - 0.00022
       - 0.00265
-      holes: 23
-      hpa_per_m2: 5.5504
+      holes: 0
+      hpa_per_m2: 0.0
     - campaign: train_123
       tree_id: tree_09
       state: healthy
@@ -647,130 +649,117 @@ detectors:
       - 0.01969
       - 0.00023
       - 0.00542
-      holes: 24
-      hpa_per_m2: 7.7733
+      holes: 0
+      hpa_per_m2: 0.0
     evaluation:
       folded-normal:
         all:
-          trees: 20
-          brier: 0.12292
-          log_loss: 0.89603
-          auc: 0.905
+          trees: 40
+          brier: 0.07453
+          log_loss: 0.21257
+          auc: 1.0
           states:
-            healthy->unknown: 3
-            healthy->healthy: 7
+            healthy->healthy: 20
+            infested->infested: 16
+            infested->healthy: 3
+            infested->unknown: 1
+          wrong: 3
+          unknown: 1
+          reliability:
+          - bin: 0.0-0.2
+            trees: 23
+            mean_cm: 0.0128
+            infested_fraction: 0.1304
+          - bin: 0.2-0.4
+            trees: 1
+            mean_cm: 0.2827
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 16
+            mean_cm: 0.99
+            infested_fraction: 1.0
+        dappled:
+          trees: 8
+          brier: 0.0
+          log_loss: 0.0
+          auc: 1.0
+          states:
+            infested->infested: 4
+            healthy->healthy: 4
+          wrong: 0
+          unknown: 0
+          reliability:
+          - bin: 0.0-0.2
+            trees: 4
+            mean_cm: 0.0
+            infested_fraction: 0.0
+          - bin: 0.8-1.0
+            trees: 4
+            mean_cm: 1.0
+            infested_fraction: 1.0
+        direct_sun:
+          trees: 14
+          brier: 0.11323
+          log_loss: 0.31892
+          auc: 1.0
+          states:
+            healthy->healthy: 6
             infested->infested: 6
-            infested->unknown: 3
-            infested->healthy: 1
-          wrong: 1
-          unknown: 6
+            infested->healthy: 2
+          wrong: 2
+          unknown: 0
           reliability:
           - bin: 0.0-0.2
             trees: 8
-            mean_cm: 0.0
-            infested_fraction: 0.125
-          - bin: 0.2-0.4
-            trees: 3
-            mean_cm: 0.2562
-            infested_fraction: 0.3333
-          - bin: 0.4-0.6
-            trees: 3
-            mean_cm: 0.502
-            infested_fraction: 0.6667
+            mean_cm: 0.0275
+            infested_fraction: 0.25
           - bin: 0.8-1.0
             trees: 6
-            mean_cm: 0.9888
-            infested_fraction: 1.0
-        dappled:
-          trees: 5
-          brier: 0.0009
-          log_loss: 0.01385
-          auc: 1.0
-          states:
-            infested->infested: 3
-            healthy->healthy: 2
-          wrong: 0
-          unknown: 0
-          reliability:
-          - bin: 0.0-0.2
-            trees: 2
-            mean_cm: 0.0
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
-            trees: 3
-            mean_cm: 0.9777
-            infested_fraction: 1.0
-        direct_sun:
-          trees: 6
-          brier: 0.11415
-          log_loss: 0.34544
-          auc: 0.875
-          states:
-            healthy->unknown: 3
-            healthy->healthy: 1
-            infested->infested: 1
-            infested->unknown: 1
-          wrong: 0
-          unknown: 4
-          reliability:
-          - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0
-            infested_fraction: 0.0
-          - bin: 0.2-0.4
-            trees: 2
-            mean_cm: 0.2411
-            infested_fraction: 0.0
-          - bin: 0.4-0.6
-            trees: 2
-            mean_cm: 0.5078
-            infested_fraction: 0.5
-          - bin: 0.8-1.0
-            trees: 1
             mean_cm: 1.0
             infested_fraction: 1.0
         overcast:
-          trees: 3
-          brier: 0.25635
-          log_loss: 0.6544
+          trees: 8
+          brier: 0.10715
+          log_loss: 0.32566
           auc: 1.0
           states:
-            infested->unknown: 2
-            healthy->healthy: 1
-          wrong: 0
-          unknown: 2
-          reliability:
-          - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0
-            infested_fraction: 0.0
-          - bin: 0.2-0.4
-            trees: 1
-            mean_cm: 0.2864
-            infested_fraction: 1.0
-          - bin: 0.4-0.6
-            trees: 1
-            mean_cm: 0.4903
-            infested_fraction: 1.0
-        overexposed:
-          trees: 3
-          brier: 0.33333
-          log_loss: 4.60517
-          auc: 0.75
-          states:
-            infested->infested: 1
-            healthy->healthy: 1
+            infested->infested: 3
+            healthy->healthy: 4
             infested->healthy: 1
           wrong: 1
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 2
-            mean_cm: 0.0
-            infested_fraction: 0.5
+            trees: 5
+            mean_cm: 0.0148
+            infested_fraction: 0.2
           - bin: 0.8-1.0
+            trees: 3
+            mean_cm: 0.9987
+            infested_fraction: 1.0
+        overexposed:
+          trees: 7
+          brier: 0.07697
+          log_loss: 0.20468
+          auc: 1.0
+          states:
+            infested->infested: 2
+            healthy->healthy: 4
+            infested->unknown: 1
+          wrong: 0
+          unknown: 1
+          reliability:
+          - bin: 0.0-0.2
+            trees: 4
+            mean_cm: 0.0
+            infested_fraction: 0.0
+          - bin: 0.2-0.4
             trees: 1
-            mean_cm: 1.0
+            mean_cm: 0.2827
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 2
+            mean_cm: 0.9221
             infested_fraction: 1.0
         underexposed:
           trees: 3
@@ -797,22 +786,22 @@ detectors:
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 31
+          holes: 0
           area_m2: 1.5948
-          hpa_per_m2: 19.438
-          p_healthy: 0.01339
-          p_infested: 0.0157
-          cm: 0.5397
-          state: unknown
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
         - campaign: test_221
           tree_id: tree_01
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 4
+          holes: 0
           area_m2: 1.3193
-          hpa_per_m2: 3.032
-          p_healthy: 0.0735
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
           p_infested: 0.0
           cm: 0.0
           state: healthy
@@ -821,11 +810,11 @@ detectors:
           truth: infested
           lighting: dappled
           images: 4
-          holes: 104
+          holes: 43
           area_m2: 0.9871
-          hpa_per_m2: 105.36
-          p_healthy: 4.114e-24
-          p_infested: 0.001928
+          hpa_per_m2: 43.562
+          p_healthy: 0.0
+          p_infested: 0.0009673
           cm: 1.0
           state: infested
         - campaign: test_221
@@ -833,11 +822,11 @@ detectors:
           truth: infested
           lighting: dappled
           images: 4
-          holes: 81
+          holes: 18
           area_m2: 1.0948
-          hpa_per_m2: 73.988
-          p_healthy: 7.99e-13
-          p_infested: 0.00596
+          hpa_per_m2: 16.442
+          p_healthy: 1.693e-205
+          p_infested: 0.03026
           cm: 1.0
           state: infested
         - campaign: test_221
@@ -845,10 +834,10 @@ detectors:
           truth: healthy
           lighting: underexposed
           images: 4
-          holes: 2
+          holes: 0
           area_m2: 2.4426
-          hpa_per_m2: 0.819
-          p_healthy: 0.07645
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
           p_infested: 0.0
           cm: 0.0
           state: healthy
@@ -857,11 +846,11 @@ detectors:
           truth: infested
           lighting: overexposed
           images: 4
-          holes: 181
+          holes: 12
           area_m2: 2.0735
-          hpa_per_m2: 87.293
-          p_healthy: 3.958e-17
-          p_infested: 0.003887
+          hpa_per_m2: 5.787
+          p_healthy: 6.039e-26
+          p_infested: 0.04925
           cm: 1.0
           state: infested
         - campaign: test_221
@@ -869,10 +858,10 @@ detectors:
           truth: healthy
           lighting: overexposed
           images: 4
-          holes: 1
+          holes: 0
           area_m2: 4.1905
-          hpa_per_m2: 0.239
-          p_healthy: 0.07667
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
           p_infested: 0.0
           cm: 0.0
           state: healthy
@@ -881,35 +870,35 @@ detectors:
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 10
+          holes: 0
           area_m2: 1.5672
-          hpa_per_m2: 6.381
-          p_healthy: 0.06354
-          p_infested: 0.01642
-          cm: 0.2053
-          state: unknown
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
         - campaign: test_221
           tree_id: tree_08
           truth: infested
           lighting: overcast
           images: 4
-          holes: 26
+          holes: 5
           area_m2: 2.2127
-          hpa_per_m2: 11.751
-          p_healthy: 0.04053
-          p_infested: 0.01626
-          cm: 0.2864
-          state: unknown
+          hpa_per_m2: 2.26
+          p_healthy: 0.0002006
+          p_infested: 0.05197
+          cm: 0.9962
+          state: infested
         - campaign: test_221
           tree_id: tree_09
           truth: infested
           lighting: direct_sun
           images: 4
-          holes: 189
+          holes: 38
           area_m2: 1.998
-          hpa_per_m2: 94.594
-          p_healthy: 8.578e-20
-          p_infested: 0.002977
+          hpa_per_m2: 19.019
+          p_healthy: 8.918e-275
+          p_infested: 0.02499
           cm: 1.0
           state: infested
         - campaign: test_222
@@ -920,7 +909,7 @@ detectors:
           holes: 0
           area_m2: 1.1206
           hpa_per_m2: 0.0
-          p_healthy: 0.07669
+          p_healthy: 1.491
           p_infested: 0.0
           cm: 0.0
           state: healthy
@@ -929,10 +918,10 @@ detectors:
           truth: healthy
           lighting: dappled
           images: 4
-          holes: 1
+          holes: 0
           area_m2: 1.5829
-          hpa_per_m2: 0.632
-          p_healthy: 0.07655
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
           p_infested: 0.0
           cm: 0.0
           state: healthy
@@ -941,46 +930,46 @@ detectors:
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 19
+          holes: 0
           area_m2: 1.6814
-          hpa_per_m2: 11.3
-          p_healthy: 0.04252
-          p_infested: 0.01628
-          cm: 0.2769
-          state: unknown
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
         - campaign: test_222
           tree_id: tree_03
           truth: infested
           lighting: overcast
           images: 4
-          holes: 23
+          holes: 4
           area_m2: 1.2595
-          hpa_per_m2: 18.261
-          p_healthy: 0.01644
-          p_infested: 0.01581
-          cm: 0.4903
-          state: unknown
+          hpa_per_m2: 3.176
+          p_healthy: 3.367e-08
+          p_infested: 0.05152
+          cm: 1.0
+          state: infested
         - campaign: test_222
           tree_id: tree_04
           truth: infested
           lighting: dappled
           images: 4
-          holes: 35
+          holes: 11
           area_m2: 1.145
-          hpa_per_m2: 30.568
-          p_healthy: 0.001024
-          p_infested: 0.01428
-          cm: 0.9331
+          hpa_per_m2: 9.607
+          p_healthy: 1.591e-70
+          p_infested: 0.04375
+          cm: 1.0
           state: infested
         - campaign: test_222
           tree_id: tree_05
           truth: healthy
           lighting: dappled
           images: 4
-          holes: 4
+          holes: 0
           area_m2: 1.8959
-          hpa_per_m2: 2.11
-          p_healthy: 0.07513
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
           p_infested: 0.0
           cm: 0.0
           state: healthy
@@ -989,13 +978,13 @@ detectors:
           truth: infested
           lighting: overexposed
           images: 4
-          holes: 4
+          holes: 2
           area_m2: 1.1767
-          hpa_per_m2: 3.399
-          p_healthy: 0.0727
-          p_infested: 0.0
-          cm: 0.0
-          state: healthy
+          hpa_per_m2: 1.7
+          p_healthy: 0.009627
+          p_infested: 0.05216
+          cm: 0.8442
+          state: infested
         - campaign: test_222
           tree_id: tree_07
           truth: healthy
@@ -1004,7 +993,7 @@ detectors:
           holes: 0
           area_m2: 2.5163
           hpa_per_m2: 0.0
-          p_healthy: 0.07669
+          p_healthy: 1.491
           p_infested: 0.0
           cm: 0.0
           state: healthy
@@ -1013,11 +1002,11 @@ detectors:
           truth: infested
           lighting: underexposed
           images: 4
-          holes: 319
+          holes: 24
           area_m2: 2.3556
-          hpa_per_m2: 135.42
-          p_healthy: 1.237e-38
-          p_infested: 0.0004422
+          hpa_per_m2: 10.188
+          p_healthy: 3.016e-79
+          p_infested: 0.04273
           cm: 1.0
           state: infested
         - campaign: test_222
@@ -1025,132 +1014,363 @@ detectors:
           truth: infested
           lighting: direct_sun
           images: 4
-          holes: 26
+          holes: 6
           area_m2: 1.4523
-          hpa_per_m2: 17.902
-          p_healthy: 0.01745
-          p_infested: 0.01584
-          cm: 0.4759
+          hpa_per_m2: 4.131
+          p_healthy: 1.714e-13
+          p_infested: 0.05085
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 9
+          area_m2: 1.1858
+          hpa_per_m2: 7.59
+          p_healthy: 3.193e-44
+          p_infested: 0.04694
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_01
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 77
+          area_m2: 0.9816
+          hpa_per_m2: 78.441
+          p_healthy: 0.0
+          p_infested: 1.104e-07
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_02
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 2.9176
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_03
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.93
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_04
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 1.7926
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_05
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 34
+          area_m2: 2.657
+          hpa_per_m2: 12.796
+          p_healthy: 1.074e-124
+          p_infested: 0.03777
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_06
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 3.2569
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_07
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 22
+          area_m2: 1.6118
+          hpa_per_m2: 13.649
+          p_healthy: 8.491e-142
+          p_infested: 0.03604
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_08
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 0
+          area_m2: 1.933
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_09
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 44
+          area_m2: 1.8602
+          hpa_per_m2: 23.654
+          p_healthy: 0.0
+          p_infested: 0.01649
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 2
+          area_m2: 2.1642
+          hpa_per_m2: 0.924
+          p_healthy: 0.3358
+          p_infested: 0.0523
+          cm: 0.1348
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_01
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 1
+          area_m2: 1.4544
+          hpa_per_m2: 0.688
+          p_healthy: 0.6531
+          p_infested: 0.05232
+          cm: 0.0742
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_02
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 0
+          area_m2: 1.9919
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_03
+          truth: infested
+          lighting: overexposed
+          images: 4
+          holes: 4
+          area_m2: 3.3976
+          hpa_per_m2: 1.177
+          p_healthy: 0.1326
+          p_infested: 0.05227
+          cm: 0.2827
           state: unknown
+        - campaign: test_224
+          tree_id: tree_04
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 79
+          area_m2: 2.2774
+          hpa_per_m2: 34.688
+          p_healthy: 0.0
+          p_infested: 0.004227
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_05
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 3.033
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_06
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 0
+          area_m2: 2.3774
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_07
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.6845
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_08
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 1
+          area_m2: 1.3358
+          hpa_per_m2: 0.749
+          p_healthy: 0.5605
+          p_infested: 0.05232
+          cm: 0.0854
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_09
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 0
+          area_m2: 1.9245
+          hpa_per_m2: 0.0
+          p_healthy: 1.491
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
       poisson-gamma:
         all:
-          trees: 20
-          brier: 0.05213
-          log_loss: 0.17676
-          auc: 0.99
-          states:
-            healthy->unknown: 4
-            infested->infested: 9
-            healthy->healthy: 6
-            infested->unknown: 1
-          wrong: 0
-          unknown: 5
-          reliability:
-          - bin: 0.0-0.2
-            trees: 6
-            mean_cm: 0.0938
-            infested_fraction: 0.0
-          - bin: 0.2-0.4
-            trees: 4
-            mean_cm: 0.322
-            infested_fraction: 0.25
-          - bin: 0.4-0.6
-            trees: 1
-            mean_cm: 0.5655
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
-            trees: 9
-            mean_cm: 0.9903
-            infested_fraction: 1.0
-        dappled:
-          trees: 5
-          brier: 0.00891
-          log_loss: 0.06158
+          trees: 40
+          brier: 0.01846
+          log_loss: 0.09926
           auc: 1.0
           states:
-            infested->infested: 3
-            healthy->healthy: 2
+            healthy->healthy: 20
+            infested->infested: 18
+            infested->unknown: 2
+          wrong: 0
+          unknown: 2
+          reliability:
+          - bin: 0.0-0.2
+            trees: 20
+            mean_cm: 0.1262
+            infested_fraction: 0.0
+          - bin: 0.4-0.6
+            trees: 2
+            mean_cm: 0.5508
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 18
+            mean_cm: 0.9961
+            infested_fraction: 1.0
+        dappled:
+          trees: 8
+          brier: 0.00751
+          log_loss: 0.06521
+          auc: 1.0
+          states:
+            infested->infested: 4
+            healthy->healthy: 4
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 2
-            mean_cm: 0.1413
+            trees: 4
+            mean_cm: 0.1222
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 3
+            trees: 4
             mean_cm: 1.0
             infested_fraction: 1.0
         direct_sun:
-          trees: 6
-          brier: 0.10153
-          log_loss: 0.33361
+          trees: 14
+          brier: 0.03876
+          log_loss: 0.15567
           auc: 1.0
           states:
-            healthy->unknown: 4
-            infested->infested: 2
+            healthy->healthy: 6
+            infested->infested: 6
+            infested->unknown: 2
           wrong: 0
-          unknown: 4
+          unknown: 2
           reliability:
-          - bin: 0.2-0.4
-            trees: 3
-            mean_cm: 0.2983
+          - bin: 0.0-0.2
+            trees: 6
+            mean_cm: 0.1514
             infested_fraction: 0.0
           - bin: 0.4-0.6
-            trees: 1
-            mean_cm: 0.5655
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
             trees: 2
-            mean_cm: 0.9567
+            mean_cm: 0.5508
+            infested_fraction: 1.0
+          - bin: 0.8-1.0
+            trees: 6
+            mean_cm: 1.0
             infested_fraction: 1.0
         overcast:
-          trees: 3
-          brier: 0.00118
-          log_loss: 0.02073
+          trees: 8
+          brier: 0.00637
+          log_loss: 0.06548
           auc: 1.0
           states:
-            infested->infested: 2
-            healthy->healthy: 1
+            infested->infested: 4
+            healthy->healthy: 4
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0596
+            trees: 4
+            mean_cm: 0.1067
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 2
-            mean_cm: 0.9996
+            trees: 4
+            mean_cm: 0.9826
             infested_fraction: 1.0
         overexposed:
-          trees: 3
-          brier: 0.12395
-          log_loss: 0.33111
+          trees: 7
+          brier: 0.00688
+          log_loss: 0.06552
           auc: 1.0
           states:
-            infested->infested: 1
-            healthy->healthy: 1
-            infested->unknown: 1
+            infested->infested: 3
+            healthy->healthy: 4
           wrong: 0
-          unknown: 1
+          unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0574
+            trees: 4
+            mean_cm: 0.1081
             infested_fraction: 0.0
-          - bin: 0.2-0.4
-            trees: 1
-            mean_cm: 0.3929
-            infested_fraction: 1.0
           - bin: 0.8-1.0
-            trees: 1
-            mean_cm: 1.0
+            trees: 3
+            mean_cm: 0.9999
             infested_fraction: 1.0
         underexposed:
           trees: 3
-          brier: 0.00446
-          log_loss: 0.05674
+          brier: 0.01224
+          log_loss: 0.09563
           auc: 1.0
           states:
             healthy->healthy: 2
@@ -1160,7 +1380,7 @@ detectors:
           reliability:
           - bin: 0.0-0.2
             trees: 2
-            mean_cm: 0.0816
+            mean_cm: 0.1333
             infested_fraction: 0.0
           - bin: 0.8-1.0
             trees: 1
@@ -1172,35 +1392,35 @@ detectors:
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 31
+          holes: 0
           area_m2: 1.5948
-          hpa_per_m2: 19.438
-          p_healthy: 0.006965
-          p_infested: 0.009064
-          cm: 0.5655
-          state: unknown
+          hpa_per_m2: 0.0
+          p_healthy: 0.8694
+          p_infested: 0.153
+          cm: 0.1496
+          state: healthy
         - campaign: test_221
           tree_id: tree_01
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 4
+          holes: 0
           area_m2: 1.3193
-          hpa_per_m2: 3.032
-          p_healthy: 0.08252
-          p_infested: 0.02068
-          cm: 0.2004
-          state: unknown
+          hpa_per_m2: 0.0
+          p_healthy: 0.954
+          p_infested: 0.17
+          cm: 0.1512
+          state: healthy
         - campaign: test_221
           tree_id: tree_02
           truth: infested
           lighting: dappled
           images: 4
-          holes: 104
+          holes: 43
           area_m2: 0.9871
-          hpa_per_m2: 105.36
-          p_healthy: 3.273e-29
-          p_infested: 0.001738
+          hpa_per_m2: 43.562
+          p_healthy: 1.068e-117
+          p_infested: 0.001708
           cm: 1.0
           state: infested
         - campaign: test_221
@@ -1208,11 +1428,11 @@ detectors:
           truth: infested
           lighting: dappled
           images: 4
-          holes: 81
+          holes: 18
           area_m2: 1.0948
-          hpa_per_m2: 73.988
-          p_healthy: 5.795e-20
-          p_infested: 0.003267
+          hpa_per_m2: 16.442
+          p_healthy: 6.874e-46
+          p_infested: 0.01276
           cm: 1.0
           state: infested
         - campaign: test_221
@@ -1220,23 +1440,23 @@ detectors:
           truth: healthy
           lighting: underexposed
           images: 4
-          holes: 2
+          holes: 0
           area_m2: 2.4426
-          hpa_per_m2: 0.819
-          p_healthy: 0.149
-          p_infested: 0.0143
-          cm: 0.0876
+          hpa_per_m2: 0.0
+          p_healthy: 0.9853
+          p_infested: 0.1204
+          cm: 0.1089
           state: healthy
         - campaign: test_221
           tree_id: tree_05
           truth: infested
           lighting: overexposed
           images: 4
-          holes: 181
+          holes: 12
           area_m2: 2.0735
-          hpa_per_m2: 87.293
-          p_healthy: 1.647e-36
-          p_infested: 0.001259
+          hpa_per_m2: 5.787
+          p_healthy: 5.941e-30
+          p_infested: 0.02065
           cm: 1.0
           state: infested
         - campaign: test_221
@@ -1244,47 +1464,47 @@ detectors:
           truth: healthy
           lighting: overexposed
           images: 4
-          holes: 1
+          holes: 0
           area_m2: 4.1905
-          hpa_per_m2: 0.239
-          p_healthy: 0.1645
-          p_infested: 0.01003
-          cm: 0.0574
+          hpa_per_m2: 0.0
+          p_healthy: 0.9809
+          p_infested: 0.08865
+          cm: 0.0829
           state: healthy
         - campaign: test_221
           tree_id: tree_07
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 10
+          holes: 0
           area_m2: 1.5672
-          hpa_per_m2: 6.381
-          p_healthy: 0.02943
-          p_infested: 0.01455
-          cm: 0.3309
-          state: unknown
+          hpa_per_m2: 0.0
+          p_healthy: 0.7214
+          p_infested: 0.1545
+          cm: 0.1764
+          state: healthy
         - campaign: test_221
           tree_id: tree_08
           truth: infested
           lighting: overcast
           images: 4
-          holes: 26
+          holes: 5
           area_m2: 2.2127
-          hpa_per_m2: 11.751
-          p_healthy: 6.192e-06
-          p_infested: 0.008383
-          cm: 0.9993
+          hpa_per_m2: 2.26
+          p_healthy: 4.818e-12
+          p_infested: 0.03555
+          cm: 1.0
           state: infested
         - campaign: test_221
           tree_id: tree_09
           truth: infested
           lighting: direct_sun
           images: 4
-          holes: 189
+          holes: 38
           area_m2: 1.998
-          hpa_per_m2: 94.594
-          p_healthy: 1.58e-12
-          p_infested: 0.0011
+          hpa_per_m2: 19.019
+          p_healthy: 3.61e-67
+          p_infested: 0.005605
           cm: 1.0
           state: infested
         - campaign: test_222
@@ -1295,44 +1515,44 @@ detectors:
           holes: 0
           area_m2: 1.1206
           hpa_per_m2: 0.0
-          p_healthy: 0.4394
-          p_infested: 0.03591
-          cm: 0.0755
+          p_healthy: 0.9934
+          p_infested: 0.1859
+          cm: 0.1577
           state: healthy
         - campaign: test_222
           tree_id: tree_01
           truth: healthy
           lighting: dappled
           images: 4
-          holes: 1
+          holes: 0
           area_m2: 1.5829
-          hpa_per_m2: 0.632
-          p_healthy: 0.2174
-          p_infested: 0.02238
-          cm: 0.0933
+          hpa_per_m2: 0.0
+          p_healthy: 0.9866
+          p_infested: 0.1536
+          cm: 0.1347
           state: healthy
         - campaign: test_222
           tree_id: tree_02
           truth: healthy
           lighting: direct_sun
           images: 4
-          holes: 19
+          holes: 0
           area_m2: 1.6814
-          hpa_per_m2: 11.3
-          p_healthy: 0.01955
-          p_infested: 0.01117
-          cm: 0.3637
-          state: unknown
+          hpa_per_m2: 0.0
+          p_healthy: 0.824
+          p_infested: 0.1485
+          cm: 0.1527
+          state: healthy
         - campaign: test_222
           tree_id: tree_03
           truth: infested
           lighting: overcast
           images: 4
-          holes: 23
+          holes: 4
           area_m2: 1.2595
-          hpa_per_m2: 18.261
-          p_healthy: 1.249e-07
-          p_infested: 0.01186
+          hpa_per_m2: 3.176
+          p_healthy: 1.273e-10
+          p_infested: 0.05021
           cm: 1.0
           state: infested
         - campaign: test_222
@@ -1340,11 +1560,11 @@ detectors:
           truth: infested
           lighting: dappled
           images: 4
-          holes: 35
+          holes: 11
           area_m2: 1.145
-          hpa_per_m2: 30.568
-          p_healthy: 3.788e-10
-          p_infested: 0.009202
+          hpa_per_m2: 9.607
+          p_healthy: 8.151e-29
+          p_infested: 0.02348
           cm: 1.0
           state: infested
         - campaign: test_222
@@ -1352,25 +1572,25 @@ detectors:
           truth: healthy
           lighting: dappled
           images: 4
-          holes: 4
+          holes: 0
           area_m2: 1.8959
-          hpa_per_m2: 2.11
-          p_healthy: 0.06687
-          p_infested: 0.01562
-          cm: 0.1893
+          hpa_per_m2: 0.0
+          p_healthy: 0.9896
+          p_infested: 0.1389
+          cm: 0.1231
           state: healthy
         - campaign: test_222
           tree_id: tree_06
           truth: infested
           lighting: overexposed
           images: 4
-          holes: 4
+          holes: 2
           area_m2: 1.1767
-          hpa_per_m2: 3.399
-          p_healthy: 0.03485
-          p_infested: 0.02256
-          cm: 0.3929
-          state: unknown
+          hpa_per_m2: 1.7
+          p_healthy: 1.812e-05
+          p_infested: 0.07441
+          cm: 0.9998
+          state: infested
         - campaign: test_222
           tree_id: tree_07
           truth: healthy
@@ -1379,20 +1599,20 @@ detectors:
           holes: 0
           area_m2: 2.5163
           hpa_per_m2: 0.0
-          p_healthy: 0.2896
-          p_infested: 0.01835
-          cm: 0.0596
+          p_healthy: 0.9884
+          p_infested: 0.1184
+          cm: 0.107
           state: healthy
         - campaign: test_222
           tree_id: tree_08
           truth: infested
           lighting: underexposed
           images: 4
-          holes: 319
+          holes: 24
           area_m2: 2.3556
-          hpa_per_m2: 135.42
-          p_healthy: 2.499e-54
-          p_infested: 0.0003623
+          hpa_per_m2: 10.188
+          p_healthy: 4.388e-59
+          p_infested: 0.01087
           cm: 1.0
           state: infested
         - campaign: test_222
@@ -1400,13 +1620,253 @@ detectors:
           truth: infested
           lighting: direct_sun
           images: 4
-          holes: 26
+          holes: 6
           area_m2: 1.4523
-          hpa_per_m2: 17.902
-          p_healthy: 0.0009876
-          p_infested: 0.01041
-          cm: 0.9134
+          hpa_per_m2: 4.131
+          p_healthy: 4.631e-11
+          p_infested: 0.03717
+          cm: 1.0
           state: infested
+        - campaign: test_223
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 9
+          area_m2: 1.1858
+          hpa_per_m2: 7.59
+          p_healthy: 9.517e-12
+          p_infested: 0.02839
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_01
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 77
+          area_m2: 0.9816
+          hpa_per_m2: 78.441
+          p_healthy: 2.408e-138
+          p_infested: 0.0001492
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_02
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 2.9176
+          hpa_per_m2: 0.0
+          p_healthy: 0.9861
+          p_infested: 0.1089
+          cm: 0.0995
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_03
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.93
+          hpa_per_m2: 0.0
+          p_healthy: 0.9912
+          p_infested: 0.1375
+          cm: 0.1218
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_04
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 1.7926
+          hpa_per_m2: 0.0
+          p_healthy: 0.9919
+          p_infested: 0.1433
+          cm: 0.1263
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_05
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 34
+          area_m2: 2.657
+          hpa_per_m2: 12.796
+          p_healthy: 2.018e-42
+          p_infested: 0.007423
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_06
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 3.2569
+          hpa_per_m2: 0.0
+          p_healthy: 0.9847
+          p_infested: 0.1023
+          cm: 0.0941
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_07
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 22
+          area_m2: 1.6118
+          hpa_per_m2: 13.649
+          p_healthy: 4.037e-58
+          p_infested: 0.01123
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_08
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 0
+          area_m2: 1.933
+          hpa_per_m2: 0.0
+          p_healthy: 0.8496
+          p_infested: 0.1374
+          cm: 0.1392
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_09
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 44
+          area_m2: 1.8602
+          hpa_per_m2: 23.654
+          p_healthy: 9.424e-51
+          p_infested: 0.004086
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 2
+          area_m2: 2.1642
+          hpa_per_m2: 0.924
+          p_healthy: 0.04838
+          p_infested: 0.05563
+          cm: 0.5348
+          state: unknown
+        - campaign: test_224
+          tree_id: tree_01
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 1
+          area_m2: 1.4544
+          hpa_per_m2: 0.688
+          p_healthy: 0.006676
+          p_infested: 0.08934
+          cm: 0.9305
+          state: infested
+        - campaign: test_224
+          tree_id: tree_02
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 0
+          area_m2: 1.9919
+          hpa_per_m2: 0.0
+          p_healthy: 0.9861
+          p_infested: 0.1351
+          cm: 0.1205
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_03
+          truth: infested
+          lighting: overexposed
+          images: 4
+          holes: 4
+          area_m2: 3.3976
+          hpa_per_m2: 1.177
+          p_healthy: 6.41e-09
+          p_infested: 0.03262
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_04
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 79
+          area_m2: 2.2774
+          hpa_per_m2: 34.688
+          p_healthy: 4.276e-188
+          p_infested: 0.0014
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_05
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 3.033
+          hpa_per_m2: 0.0
+          p_healthy: 0.9862
+          p_infested: 0.1066
+          cm: 0.0975
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_06
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 0
+          area_m2: 2.3774
+          hpa_per_m2: 0.0
+          p_healthy: 0.9836
+          p_infested: 0.1223
+          cm: 0.1106
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_07
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.6845
+          hpa_per_m2: 0.0
+          p_healthy: 0.9922
+          p_infested: 0.1484
+          cm: 0.1301
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_08
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 1
+          area_m2: 1.3358
+          hpa_per_m2: 0.749
+          p_healthy: 0.07132
+          p_infested: 0.09329
+          cm: 0.5667
+          state: unknown
+        - campaign: test_224
+          tree_id: tree_09
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 0
+          area_m2: 1.9245
+          hpa_per_m2: 0.0
+          p_healthy: 0.851
+          p_infested: 0.1377
+          cm: 0.1393
+          state: healthy
   yolov7:
     min_hole_score: 0.55
     folded-normal:
@@ -1439,10 +1899,12 @@ detectors:
       heldout_campaigns:
       - test_221
       - test_222
+      - test_223
+      - test_224
       min_hole_score_loo_log_loss:
-        '0.0': 0.30341
-        '0.3': 0.21954
-        '0.35': 0.14425
+        '0.0': 0.11498
+        '0.3': 0.11498
+        '0.35': 0.11498
         '0.4': 0.11498
         '0.45': 0.09338
         '0.5': 0.11202
@@ -2055,19 +2517,19 @@ detectors:
     evaluation:
       folded-normal:
         all:
-          trees: 20
-          brier: 0.00616
-          log_loss: 0.02642
+          trees: 40
+          brier: 0.00308
+          log_loss: 0.01321
           auc: 1.0
           states:
             healthy->unknown: 1
-            healthy->healthy: 9
-            infested->infested: 10
+            healthy->healthy: 19
+            infested->infested: 20
           wrong: 0
           unknown: 1
           reliability:
           - bin: 0.0-0.2
-            trees: 9
+            trees: 19
             mean_cm: 0.0
             infested_fraction: 0.0
           - bin: 0.2-0.4
@@ -2075,42 +2537,42 @@ detectors:
             mean_cm: 0.3295
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 10
-            mean_cm: 0.9879
+            trees: 20
+            mean_cm: 0.994
             infested_fraction: 1.0
         dappled:
-          trees: 5
+          trees: 8
           brier: 0.0
           log_loss: 0.0
           auc: 1.0
           states:
-            infested->infested: 3
-            healthy->healthy: 2
+            infested->infested: 4
+            healthy->healthy: 4
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 2
+            trees: 4
             mean_cm: 0.0
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 3
+            trees: 4
             mean_cm: 1.0
             infested_fraction: 1.0
         direct_sun:
-          trees: 6
-          brier: 0.01809
-          log_loss: 0.06661
+          trees: 14
+          brier: 0.00775
+          log_loss: 0.02855
           auc: 1.0
           states:
             healthy->unknown: 1
-            healthy->healthy: 3
-            infested->infested: 2
+            healthy->healthy: 5
+            infested->infested: 8
           wrong: 0
           unknown: 1
           reliability:
           - bin: 0.0-0.2
-            trees: 3
+            trees: 5
             mean_cm: 0.0
             infested_fraction: 0.0
           - bin: 0.2-0.4
@@ -2118,46 +2580,46 @@ detectors:
             mean_cm: 0.3295
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 2
+            trees: 8
             mean_cm: 1.0
             infested_fraction: 1.0
         overcast:
-          trees: 3
+          trees: 8
           brier: 0.0
           log_loss: 0.0
           auc: 1.0
           states:
-            infested->infested: 2
-            healthy->healthy: 1
+            infested->infested: 4
+            healthy->healthy: 4
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 1
+            trees: 4
             mean_cm: 0.0
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 2
+            trees: 4
             mean_cm: 1.0
             infested_fraction: 1.0
         overexposed:
-          trees: 3
-          brier: 0.00486
-          log_loss: 0.0429
+          trees: 7
+          brier: 0.00208
+          log_loss: 0.01839
           auc: 1.0
           states:
-            infested->infested: 2
-            healthy->healthy: 1
+            infested->infested: 3
+            healthy->healthy: 4
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 1
+            trees: 4
             mean_cm: 0.0
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 2
-            mean_cm: 0.9396
+            trees: 3
+            mean_cm: 0.9597
             infested_fraction: 1.0
         underexposed:
           trees: 3
@@ -2419,116 +2881,364 @@ detectors:
           p_infested: 0.01525
           cm: 1.0
           state: infested
+        - campaign: test_223
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 26
+          area_m2: 1.1858
+          hpa_per_m2: 21.926
+          p_healthy: 1.868e-108
+          p_infested: 0.01464
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_01
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 256
+          area_m2: 0.9816
+          hpa_per_m2: 260.789
+          p_healthy: 0.0
+          p_infested: 2.828e-08
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_02
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 2.9176
+          hpa_per_m2: 0.0
+          p_healthy: 0.8073
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_03
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.93
+          hpa_per_m2: 0.0
+          p_healthy: 0.8073
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_04
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 1.7926
+          hpa_per_m2: 0.0
+          p_healthy: 0.8073
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_05
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 112
+          area_m2: 2.657
+          hpa_per_m2: 42.153
+          p_healthy: 0.0
+          p_infested: 0.01152
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_06
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 3.2569
+          hpa_per_m2: 0.0
+          p_healthy: 0.8073
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_07
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 124
+          area_m2: 1.6118
+          hpa_per_m2: 76.933
+          p_healthy: 0.0
+          p_infested: 0.005227
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_08
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 2
+          area_m2: 1.933
+          hpa_per_m2: 1.035
+          p_healthy: 0.4667
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_09
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 112
+          area_m2: 1.8602
+          hpa_per_m2: 60.209
+          p_healthy: 0.0
+          p_infested: 0.008111
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 21
+          area_m2: 2.1642
+          hpa_per_m2: 9.703
+          p_healthy: 8.282e-22
+          p_infested: 0.01566
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_01
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 8
+          area_m2: 1.4544
+          hpa_per_m2: 5.501
+          p_healthy: 1.493e-07
+          p_infested: 0.0158
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_02
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 1
+          area_m2: 1.9919
+          hpa_per_m2: 0.502
+          p_healthy: 0.7096
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_03
+          truth: infested
+          lighting: overexposed
+          images: 4
+          holes: 68
+          area_m2: 3.3976
+          hpa_per_m2: 20.014
+          p_healthy: 1.846e-90
+          p_infested: 0.01486
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_04
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 507
+          area_m2: 2.2774
+          hpa_per_m2: 222.621
+          p_healthy: 0.0
+          p_infested: 1.056e-06
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_05
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 3.033
+          hpa_per_m2: 0.0
+          p_healthy: 0.8073
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_06
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 3
+          area_m2: 2.3774
+          hpa_per_m2: 1.262
+          p_healthy: 0.3573
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_07
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.6845
+          hpa_per_m2: 0.0
+          p_healthy: 0.8073
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_08
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 26
+          area_m2: 1.3358
+          hpa_per_m2: 19.463
+          p_healthy: 1.408e-85
+          p_infested: 0.01491
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_09
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 3
+          area_m2: 1.9245
+          hpa_per_m2: 1.559
+          p_healthy: 0.2327
+          p_infested: 0.0
+          cm: 0.0
+          state: healthy
       poisson-gamma:
         all:
-          trees: 20
-          brier: 0.01389
-          log_loss: 0.07192
+          trees: 40
+          brier: 0.0132
+          log_loss: 0.06835
           auc: 1.0
           states:
+            healthy->unknown: 4
+            healthy->healthy: 16
+            infested->infested: 20
+          wrong: 0
+          unknown: 4
+          reliability:
+          - bin: 0.0-0.2
+            trees: 16
+            mean_cm: 0.0661
+            infested_fraction: 0.0
+          - bin: 0.2-0.4
+            trees: 3
+            mean_cm: 0.2971
+            infested_fraction: 0.0
+          - bin: 0.4-0.6
+            trees: 1
+            mean_cm: 0.4064
+            infested_fraction: 0.0
+          - bin: 0.8-1.0
+            trees: 20
+            mean_cm: 0.9981
+            infested_fraction: 1.0
+        dappled:
+          trees: 8
+          brier: 0.03579
+          log_loss: 0.13531
+          auc: 1.0
+          states:
+            infested->infested: 4
             healthy->unknown: 2
-            healthy->healthy: 8
-            infested->infested: 10
+            healthy->healthy: 2
           wrong: 0
           unknown: 2
           reliability:
           - bin: 0.0-0.2
-            trees: 8
-            mean_cm: 0.0687
-            infested_fraction: 0.0
-          - bin: 0.2-0.4
             trees: 2
-            mean_cm: 0.3422
-            infested_fraction: 0.0
-          - bin: 0.8-1.0
-            trees: 10
-            mean_cm: 0.9973
-            infested_fraction: 1.0
-        dappled:
-          trees: 5
-          brier: 0.02186
-          log_loss: 0.08913
-          auc: 1.0
-          states:
-            infested->infested: 3
-            healthy->unknown: 1
-            healthy->healthy: 1
-          wrong: 0
-          unknown: 1
-          reliability:
-          - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0483
+            mean_cm: 0.0786
             infested_fraction: 0.0
           - bin: 0.2-0.4
             trees: 1
             mean_cm: 0.3271
             infested_fraction: 0.0
+          - bin: 0.4-0.6
+            trees: 1
+            mean_cm: 0.4064
+            infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 3
+            trees: 4
             mean_cm: 1.0
             infested_fraction: 1.0
         direct_sun:
-          trees: 6
-          brier: 0.02542
-          log_loss: 0.12091
+          trees: 14
+          brier: 0.01529
+          log_loss: 0.07965
           auc: 1.0
           states:
-            healthy->unknown: 1
-            healthy->healthy: 3
-            infested->infested: 2
+            healthy->unknown: 2
+            healthy->healthy: 4
+            infested->infested: 8
           wrong: 0
-          unknown: 1
+          unknown: 2
           reliability:
           - bin: 0.0-0.2
-            trees: 3
-            mean_cm: 0.0901
+            trees: 4
+            mean_cm: 0.1017
             infested_fraction: 0.0
           - bin: 0.2-0.4
-            trees: 1
-            mean_cm: 0.3572
+            trees: 2
+            mean_cm: 0.2821
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 2
-            mean_cm: 1.0
+            trees: 8
+            mean_cm: 0.9986
             infested_fraction: 1.0
         overcast:
-          trees: 3
-          brier: 0.00059
-          log_loss: 0.01434
+          trees: 8
+          brier: 0.0009
+          log_loss: 0.02162
           auc: 1.0
           states:
-            infested->infested: 2
-            healthy->healthy: 1
+            infested->infested: 4
+            healthy->healthy: 4
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0421
+            trees: 4
+            mean_cm: 0.0423
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 2
+            trees: 4
             mean_cm: 1.0
             infested_fraction: 1.0
         overexposed:
-          trees: 3
-          brier: 0.00067
-          log_loss: 0.02133
+          trees: 7
+          brier: 0.00118
+          log_loss: 0.02905
           auc: 1.0
           states:
-            infested->infested: 2
-            healthy->healthy: 1
+            infested->infested: 3
+            healthy->healthy: 4
           wrong: 0
           unknown: 0
           reliability:
           - bin: 0.0-0.2
-            trees: 1
-            mean_cm: 0.0355
+            trees: 4
+            mean_cm: 0.0429
             infested_fraction: 0.0
           - bin: 0.8-1.0
-            trees: 2
-            mean_cm: 0.9863
+            trees: 3
+            mean_cm: 0.9908
             infested_fraction: 1.0
         underexposed:
           trees: 3
@@ -2790,3 +3500,243 @@ detectors:
           p_infested: 0.01062
           cm: 1.0
           state: infested
+        - campaign: test_223
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 26
+          area_m2: 1.1858
+          hpa_per_m2: 21.926
+          p_healthy: 9.255e-09
+          p_infested: 0.01054
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_01
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 256
+          area_m2: 0.9816
+          hpa_per_m2: 260.789
+          p_healthy: 8.709e-107
+          p_infested: 6.673e-05
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_02
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 2.9176
+          hpa_per_m2: 0.0
+          p_healthy: 0.6601
+          p_infested: 0.02756
+          cm: 0.0401
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_03
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.93
+          hpa_per_m2: 0.0
+          p_healthy: 0.75
+          p_infested: 0.03693
+          cm: 0.0469
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_04
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 1.7926
+          hpa_per_m2: 0.0
+          p_healthy: 0.764
+          p_infested: 0.03891
+          cm: 0.0485
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_05
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 112
+          area_m2: 2.657
+          hpa_per_m2: 42.153
+          p_healthy: 7.605e-23
+          p_infested: 0.002669
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_06
+          truth: healthy
+          lighting: overcast
+          images: 4
+          holes: 0
+          area_m2: 3.2569
+          hpa_per_m2: 0.0
+          p_healthy: 0.6367
+          p_infested: 0.02549
+          cm: 0.0385
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_07
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 124
+          area_m2: 1.6118
+          hpa_per_m2: 76.933
+          p_healthy: 6.515e-81
+          p_infested: 0.001904
+          cm: 1.0
+          state: infested
+        - campaign: test_223
+          tree_id: tree_08
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 2
+          area_m2: 1.933
+          hpa_per_m2: 1.035
+          p_healthy: 0.1401
+          p_infested: 0.02213
+          cm: 0.1365
+          state: healthy
+        - campaign: test_223
+          tree_id: tree_09
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 112
+          area_m2: 1.8602
+          hpa_per_m2: 60.209
+          p_healthy: 6.735e-23
+          p_infested: 0.002436
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_00
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 21
+          area_m2: 2.1642
+          hpa_per_m2: 9.703
+          p_healthy: 0.0001021
+          p_infested: 0.009236
+          cm: 0.9891
+          state: infested
+        - campaign: test_224
+          tree_id: tree_01
+          truth: infested
+          lighting: overcast
+          images: 4
+          holes: 8
+          area_m2: 1.4544
+          hpa_per_m2: 5.501
+          p_healthy: 2.27e-06
+          p_infested: 0.01733
+          cm: 0.9999
+          state: infested
+        - campaign: test_224
+          tree_id: tree_02
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 1
+          area_m2: 1.9919
+          hpa_per_m2: 0.502
+          p_healthy: 0.209
+          p_infested: 0.02554
+          cm: 0.1089
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_03
+          truth: infested
+          lighting: overexposed
+          images: 4
+          holes: 68
+          area_m2: 3.3976
+          hpa_per_m2: 20.014
+          p_healthy: 4.04e-30
+          p_infested: 0.003947
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_04
+          truth: infested
+          lighting: dappled
+          images: 4
+          holes: 507
+          area_m2: 2.2774
+          hpa_per_m2: 222.621
+          p_healthy: 6.062e-239
+          p_infested: 6.126e-05
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_05
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 3.033
+          hpa_per_m2: 0.0
+          p_healthy: 0.6562
+          p_infested: 0.02681
+          cm: 0.0393
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_06
+          truth: healthy
+          lighting: dappled
+          images: 4
+          holes: 3
+          area_m2: 2.3774
+          hpa_per_m2: 1.262
+          p_healthy: 0.02516
+          p_infested: 0.01722
+          cm: 0.4064
+          state: unknown
+        - campaign: test_224
+          tree_id: tree_07
+          truth: healthy
+          lighting: overexposed
+          images: 4
+          holes: 0
+          area_m2: 1.6845
+          hpa_per_m2: 0.0
+          p_healthy: 0.7735
+          p_infested: 0.04066
+          cm: 0.0499
+          state: healthy
+        - campaign: test_224
+          tree_id: tree_08
+          truth: infested
+          lighting: direct_sun
+          images: 4
+          holes: 26
+          area_m2: 1.3358
+          hpa_per_m2: 19.463
+          p_healthy: 8.548e-11
+          p_infested: 0.01015
+          cm: 1.0
+          state: infested
+        - campaign: test_224
+          tree_id: tree_09
+          truth: healthy
+          lighting: direct_sun
+          images: 4
+          holes: 3
+          area_m2: 1.9245
+          hpa_per_m2: 1.559
+          p_healthy: 0.07618
+          p_infested: 0.01989
+          cm: 0.207
+          state: unknown
