@@ -44,20 +44,26 @@ def write_trunk_model(path: Path, hw: tuple[int, int] = (96, 80)) -> Path:
 def trunk_frame(n_holes: int, seed: int = 0, distance_m: float = 0.6, w: int = W, h: int = H,
                 trunk_frac: float = 0.5, level: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
     """An RGB frame: green background, a vertical reddish-brown trunk with fine bark noise and
-    ``n_holes`` dark round holes of the Ips size at ``distance_m``; returns (rgb, hole xy)."""
+    ``n_holes`` dark round holes of the Ips size at ``distance_m``; returns (rgb, hole xy).
+
+    The holes lie on the middle 70 % of the trunk's width: a trunk is a cylinder, and the detector
+    measures shapes on the bark, so a hole drawn round near the silhouette (where the cylinder is
+    seen at a grazing angle) would be a long slot on the bark. There the view is within 45 deg of
+    face-on (cos >= 0.71) and a round drawing is close to what a camera sees."""
     rng = np.random.default_rng(seed)
     img = np.empty((h, w, 3), np.float32)
     img[:] = (60, 120, 50)
     x0, x1 = int(w * (0.5 - trunk_frac / 2)), int(w * (0.5 + trunk_frac / 2))
     bark = np.array([150, 95, 60], np.float32) + rng.normal(0, 8, (h, x1 - x0, 1)).astype(np.float32)
     img[:, x0:x1] = bark
+    xc, half = (x0 + x1) / 2, (x1 - x0) / 2
     fx = FX * w / W
     r = 0.5 * 2.5e-3 * fx / distance_m
     xy = []
     k = int(math.ceil(r)) + 1
     yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
     while len(xy) < n_holes:
-        c = (rng.uniform(x0 + 12, x1 - 12), rng.uniform(12, h - 12))
+        c = (rng.uniform(xc - 0.7 * half, xc + 0.7 * half), rng.uniform(12, h - 12))
         if all(math.hypot(c[0] - a, c[1] - b) > 6 * r for a, b in xy):
             xy.append(c)
             cx, cy = int(round(c[0])), int(round(c[1]))
