@@ -68,7 +68,7 @@ holes:
     isolation_extent_max: 1.3
     bark_plane_shape: true
     view_cos_min: 0.25
-    threads: 1
+    threads: 2
   yolov7:
     model: models/holes-yolov7-tiny.onnx
     threads: 2

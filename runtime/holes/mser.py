@@ -117,8 +117,9 @@ class MserConfig:
     # view_cos_min floors the cos (holes seen more obliquely are slivers nobody can judge).
     bark_plane_shape: bool = True
     view_cos_min: float = field(default=0.25, metadata={"min": 0.05, "max": 1.0})
-    # speed: MSER windows split over this many threads (OpenCV's own threads: cv2.setNumThreads)
-    threads: int = field(default=1, metadata={"min": 1, "max": 16})
+    # speed: MSER windows split over this many threads (OpenCV's own threads: cv2.setNumThreads);
+    # 2, the companion computer's cores: the MSER stage 102 -> 73 ms per frame, same detections
+    threads: int = field(default=2, metadata={"min": 1, "max": 16})
 
     def __post_init__(self) -> None:
         if self.hole_diameter_min_m >= self.hole_diameter_max_m:
