@@ -40,12 +40,24 @@ def _merged(a: dict, b: dict) -> dict:
     return out
 
 
+# classifier calibrations fitted on sim campaigns rendered at these fractions of the sensor's size
+CALIBRATION_BY_SCALE = {0.5: PROJECT_ROOT / "calib" / "classifier_half.yaml"}
+
+
+def calibration_for_scale(scale: float, default: Path) -> Path:
+    """The shipped calibration fitted at ``scale`` of the sensor, else ``default`` (full size)."""
+    path = CALIBRATION_BY_SCALE.get(round(float(scale), 3))
+    return path if path is not None and path.is_file() else Path(default)
+
+
 class FlightRig:
     """Autopilot sim + service processes on free loopback ports, sharing one out folder.
 
     The service runs the real Pipeline of the embedded default config: its trunk model
     (segmentation.model), hole detector and classifier calibration, named by absolute path in the
-    written ``flight.yml``; ``classifier`` replaces the calibration file. The sim scene is the
+    written ``flight.yml``; ``classifier`` replaces the calibration file. By default the calibration
+    is the one fitted at the sim camera's resolution (``CALIBRATION_BY_SCALE``: detectors see
+    fewer, smaller holes at half resolution, so the full-resolution fit would misread them). The sim scene is the
     simulator's own unless pinned: ``lighting`` ("drawn" = per frame, or one light for every
     frame) and ``infested_density_per_m2`` (None = the simulator's 15-400 holes/m2 draw)."""
 
@@ -68,11 +80,13 @@ class FlightRig:
         self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
         self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
+        sim_scale = ((extra or {}).get("service") or {}).get("sim", {}).get("scale", base.service.sim.scale)
         cfg = {
             "intrinsics": str(base.intrinsics),
             "segmentation": {"model": str(base.segmentation.model)},
             "holes": {"yolov7": {"model": str(base.holes.yolov7.model)}},
-            "classifier": {"calibration": str(Path(classifier).resolve() if classifier else base.classifier.calibration)},
+            "classifier": {"calibration": str(Path(classifier).resolve() if classifier
+                                              else calibration_for_scale(sim_scale, base.classifier.calibration))},
             "store": {"path": str(self.out / "barkscan.sqlite")},
             "link": {"url": f"udpout:127.0.0.1:{self.companion_port}", "tree_marker": tree_marker,
                      **({"signing_key_file": str(self.key)} if self.key else {})},

@@ -17,7 +17,9 @@ def test_flight_config_names_the_shipped_model_and_calibration_and_a_realistic_s
     cfg = load_config(rig.config)
     default = load_config(None)
     assert cfg.segmentation.model == PROJECT_ROOT / "models" / "trunk-lraspp-mnv3.onnx"
-    assert cfg.classifier.calibration == PROJECT_ROOT / "calib" / "classifier.yaml"
+    # the sim camera renders at half the sensor's size: the calibration fitted at that size
+    assert cfg.service.sim.scale == 0.5
+    assert cfg.classifier.calibration == PROJECT_ROOT / "calib" / "classifier_half.yaml"
     assert cfg.holes == default.holes and cfg.quality == default.quality  # as the calibration was fitted
     sim = cfg.service.sim
     assert (sim.lighting, sim.infested_density_per_m2, sim.clean_healthy_bark) == ("drawn", None, False)
@@ -37,3 +39,14 @@ def test_default_sim_trees_keep_the_simulators_draw(tmp_path):
     healthy = [specs[k] for k in specs if k not in infested]
     assert all(t.density_per_m2 == 0.0 for t in healthy)
     assert np.mean([t.lichen_dots_per_m2 for t in healthy]) > 15.0  # not the clean-bark cap
+
+
+def test_calibration_follows_the_sim_cameras_scale(tmp_path):
+    full = FlightRig(tmp_path / "full", extra={"service": {"sim": {"scale": 1.0}}})
+    assert load_config(full.config).classifier.calibration == PROJECT_ROOT / "calib" / "classifier.yaml"
+    own = tmp_path / "mine.yaml"
+    own.write_text((PROJECT_ROOT / "calib" / "classifier.yaml").read_text())
+    assert load_config(FlightRig(tmp_path / "own", classifier=own).config).classifier.calibration == own
+    half = load_config(FlightRig(tmp_path / "half").config)
+    for detector in ("yolov7", "mser"):  # both detectors are fitted at half size
+        assert Pipeline.from_config(half, detector).detector_name == detector
