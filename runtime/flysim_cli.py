@@ -40,24 +40,15 @@ def _merged(a: dict, b: dict) -> dict:
     return out
 
 
-# classifier calibrations fitted on sim campaigns rendered at these fractions of the sensor's size
-CALIBRATION_BY_SCALE = {0.5: PROJECT_ROOT / "calib" / "classifier_half.yaml"}
-
-
-def calibration_for_scale(scale: float, default: Path) -> Path:
-    """The shipped calibration fitted at ``scale`` of the sensor, else ``default`` (full size)."""
-    path = CALIBRATION_BY_SCALE.get(round(float(scale), 3))
-    return path if path is not None and path.is_file() else Path(default)
-
-
 class FlightRig:
     """Autopilot sim + service processes on free loopback ports, sharing one out folder.
 
     The service runs the real Pipeline of the embedded default config: its trunk model
     (segmentation.model), hole detector and classifier calibration, named by absolute path in the
-    written ``flight.yml``; ``classifier`` replaces the calibration file. By default the calibration
-    is the one fitted at the sim camera's resolution (``CALIBRATION_BY_SCALE``: detectors see
-    fewer, smaller holes at half resolution, so the full-resolution fit would misread them). The sim scene is the
+    written ``flight.yml``; ``classifier`` replaces the calibration file. The shipped calibration
+    is fitted on full-size frames while the sim camera renders at half size: a fit on half-size
+    frames (60 training trees) measured worse on 40 held-out half-size trees (YOLOv7 Brier 0.139
+    vs 0.121), so the flight keeps the shipped one. The sim scene is the
     simulator's own unless pinned: ``lighting`` ("drawn" = per frame, or one light for every
     frame) and ``infested_density_per_m2`` (None = the simulator's 15-400 holes/m2 draw)."""
 
@@ -80,13 +71,12 @@ class FlightRig:
         self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
         self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
-        sim_scale = ((extra or {}).get("service") or {}).get("sim", {}).get("scale", base.service.sim.scale)
         cfg = {
             "intrinsics": str(base.intrinsics),
             "segmentation": {"model": str(base.segmentation.model)},
             "holes": {"yolov7": {"model": str(base.holes.yolov7.model)}},
             "classifier": {"calibration": str(Path(classifier).resolve() if classifier
-                                              else calibration_for_scale(sim_scale, base.classifier.calibration))},
+                                              else base.classifier.calibration)},
             "store": {"path": str(self.out / "barkscan.sqlite")},
             "link": {"url": f"udpout:127.0.0.1:{self.companion_port}", "tree_marker": tree_marker,
                      **({"signing_key_file": str(self.key)} if self.key else {})},
@@ -195,6 +185,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="pin every infested tree's hole density (default: the simulator's 15-400/m2 draw)")
     parser.add_argument("--signing", action="store_true", help="sign the link with a fresh key")
     parser.add_argument("--garbage", action="store_true", help="the autopilot also sends garbage")
+    parser.add_argument("--classifier", type=Path, default=None, metavar="FILE",
+                        help="classifier calibration (default: the shipped calib/classifier.yaml)")
     parser.add_argument("--timeout", type=float, default=300.0)
 
 
@@ -204,14 +196,15 @@ def run(args: argparse.Namespace) -> int:
     from .flysim import GroundStation
 
     cfg = load_config(None)
-    for what, path in (("trunk model", cfg.segmentation.model), ("classifier calibration", cfg.classifier.calibration)):
+    calibration = args.classifier or cfg.classifier.calibration
+    for what, path in (("trunk model", cfg.segmentation.model), ("classifier calibration", calibration)):
         if not Path(path).is_file():
             raise BarkscanError(f"fly-sim: no {what} at {path} (the service runs the real pipeline)")
     out = args.out
     for name in ("barkscan.sqlite", "barkscan.sqlite-wal", "barkscan.sqlite-shm", "service.log", "autopilot.log"):
         (out / name).unlink(missing_ok=True)
     rig = FlightRig(out, args.trees, args.seed, args.images, args.signing, args.garbage,
-                    lighting=args.lighting, infested_density_per_m2=args.density)
+                    lighting=args.lighting, infested_density_per_m2=args.density, classifier=args.classifier)
     gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key)
     gcs.start()
     print(f"fly-sim: {args.trees} trees, autopilot on udp {rig.companion_port}, ground station on udp {rig.gcs_port}; "

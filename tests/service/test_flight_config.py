@@ -17,9 +17,7 @@ def test_flight_config_names_the_shipped_model_and_calibration_and_a_realistic_s
     cfg = load_config(rig.config)
     default = load_config(None)
     assert cfg.segmentation.model == PROJECT_ROOT / "models" / "trunk-lraspp-mnv3.onnx"
-    # the sim camera renders at half the sensor's size: the calibration fitted at that size
-    assert cfg.service.sim.scale == 0.5
-    assert cfg.classifier.calibration == PROJECT_ROOT / "calib" / "classifier_half.yaml"
+    assert cfg.classifier.calibration == PROJECT_ROOT / "calib" / "classifier.yaml"
     assert cfg.holes == default.holes and cfg.quality == default.quality  # as the calibration was fitted
     sim = cfg.service.sim
     assert (sim.lighting, sim.infested_density_per_m2, sim.clean_healthy_bark) == ("drawn", None, False)
@@ -41,12 +39,15 @@ def test_default_sim_trees_keep_the_simulators_draw(tmp_path):
     assert np.mean([t.lichen_dots_per_m2 for t in healthy]) > 15.0  # not the clean-bark cap
 
 
-def test_calibration_follows_the_sim_cameras_scale(tmp_path):
-    full = FlightRig(tmp_path / "full", extra={"service": {"sim": {"scale": 1.0}}})
-    assert load_config(full.config).classifier.calibration == PROJECT_ROOT / "calib" / "classifier.yaml"
+def test_another_calibration_can_be_flown(tmp_path):
+    import argparse
+
+    from runtime.flysim_cli import add_arguments
+
     own = tmp_path / "mine.yaml"
     own.write_text((PROJECT_ROOT / "calib" / "classifier.yaml").read_text())
-    assert load_config(FlightRig(tmp_path / "own", classifier=own).config).classifier.calibration == own
-    half = load_config(FlightRig(tmp_path / "half").config)
-    for detector in ("yolov7", "mser"):  # both detectors are fitted at half size
-        assert Pipeline.from_config(half, detector).detector_name == detector
+    parser = argparse.ArgumentParser()
+    add_arguments(parser)
+    args = parser.parse_args(["--classifier", str(own)])
+    rig = FlightRig(tmp_path / "flight", classifier=args.classifier)
+    assert load_config(rig.config).classifier.calibration == own
