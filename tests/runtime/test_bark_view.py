@@ -112,3 +112,26 @@ def test_finds_a_hole_near_the_trunk_side_only_when_measured_on_the_bark(seed):
     near = lambda holes: np.hypot(holes.xy_px[:, 0] - x, holes.xy_px[:, 1] - 80) <= 4  # noqa: E731
     assert near(on).sum() == 1 and len(on) == 1, on.circles
     assert near(off).sum() == 0, off.circles
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_dark_against_the_bark_around_it_in_a_sunlit_patch(seed):
+    """A hole in a sunlit patch is darker than the bark around it but not than half the trunk's
+    mean (most of the trunk is in shade): only the "ring" reference finds it."""
+    img = bark(seed)
+    img[:, :100] -= 70  # shaded half: ~60
+    img[:, 100:] += 60  # sunlit half: ~190
+    plain = img.copy()
+    cv2.circle(img, (150, 80), 4, 70, -1)  # dark against its sunlit ring, not against the trunk's mean
+    cv2.circle(plain, (150, 80), 4, 50, -1)  # dark against both
+    rgb = to_rgb(img)
+    full = TrunkMask(np.ones(img.shape, bool), (0, 0, img.shape[1], img.shape[0]), float(img.shape[1]),
+                     float(img.shape[0]), 1.0)
+    trunk_ref = MserHoleDetector(MserConfig(bark_plane_shape=False))(rgb, full, hole_radius_px=4.0)
+    ring_ref = MserHoleDetector(MserConfig(bark_plane_shape=False, dark_reference="ring"))(rgb, full, hole_radius_px=4.0)
+    near = lambda holes: np.hypot(holes.xy_px[:, 0] - 150, holes.xy_px[:, 1] - 80) <= 4  # noqa: E731
+    assert near(trunk_ref).sum() == 0, trunk_ref.circles
+    assert near(ring_ref).sum() == 1 and len(ring_ref) == 1, ring_ref.circles
+    for ref in ("trunk", "ring"):
+        holes = MserHoleDetector(MserConfig(bark_plane_shape=False, dark_reference=ref))(to_rgb(plain), full, hole_radius_px=4.0)
+        assert near(holes).sum() == 1 and len(holes) == 1, (ref, holes.circles)

@@ -11,17 +11,11 @@ import uuid
 
 import pytest
 
+from runtime.flysim_cli import free_udp_port  # noqa: F401  (re-exported for the service tests)
+
 FAKE_CAMERA = shutil.which("arv-fake-gv-camera-0.8")
 needs_fake_camera = pytest.mark.skipif(FAKE_CAMERA is None, reason="arv-fake-gv-camera-0.8 not installed")
 GVCP_PORT = 3956  # fixed by the GigE Vision standard: one fake camera per address at a time
-
-
-def free_udp_port() -> int:
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def gvcp_port_free(address: str = "127.0.0.1") -> bool:
