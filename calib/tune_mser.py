@@ -18,9 +18,10 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import multiprocessing as mp
 import sys
-from dataclasses import asdict, replace
+from dataclasses import asdict
 from pathlib import Path
 
 import yaml
@@ -56,7 +57,7 @@ def score(cfg: MserConfig, fp_penalty: float) -> tuple[float, float, float]:
     """(objective, F1, false holes per healthy frame) of ``cfg`` on the loaded frames."""
     r = run_detector("MSER", MserHoleDetector(cfg), _FRAMES, DEFAULT_TOLERANCE_PX, 1)
     f1 = r.by_lighting["all"].f1
-    fp = r.fp_per_healthy_frame if r.fp_per_healthy_frame == r.fp_per_healthy_frame else 0.0
+    fp = 0.0 if math.isnan(r.fp_per_healthy_frame) else r.fp_per_healthy_frame  # NaN: no healthy frame
     return f1 - fp_penalty * fp, f1, fp
 
 

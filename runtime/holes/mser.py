@@ -41,7 +41,6 @@ from .geometry import (
     WorkingScale,
     choose_working_scale,
     circularity_upper_bound,
-    inscribed_enclosing,
     merge_nested,
 )
 
@@ -69,8 +68,8 @@ class MserConfig:
     900000..900039 (``sim.random_frame``, frame i lighting ``LIGHTINGS[i % 5]``, every third tree
     healthy), never on the bench's test seeds. Shapes are measured on the bark (foreshortening
     undone, ``bark_plane_shape``) and on a 4x finer grid (``circularity_supersample``), which is
-    what lets the circularity threshold sit at 0.4 without admitting cracks. The thesis' 15 px ring and 0.3 dark ratio are at its own scale and for clean lab logs;
-    here holes are 2-6 px in radius and blurred, so their darkest MSER region has a mean of
+    what lets the circularity threshold sit at 0.4 without admitting cracks. The thesis' 15 px
+    ring and 0.3 dark ratio are at its own scale and for clean lab logs; here holes are 2-6 px in radius and blurred, so their darkest MSER region has a mean of
     0.2-0.5 x the trunk's. With 256 bins filter (b) barely acts on blobs of ~10-30 pixels.
     """
 
@@ -246,18 +245,18 @@ class MserHoleDetector:
         # the ring's mean - ring_contrast_min, and the ring lies within `reach` px of it, so below
         # the local maximum over that reach - ring_contrast_min.
         r_max = work.scale.radius_max_px
-        box = _box
         seeds = cv2.compare(g, cv2.subtract(work.bright, int(cfg.ring_contrast_min)), cv2.CMP_LT)
-        seeds &= cv2.compare(g, cv2.erode(g, box(1)), cv2.CMP_LE)
+        seeds &= cv2.compare(g, cv2.erode(g, _box(1)), cv2.CMP_LE)
         if cfg.dark_reference == "trunk":
             seeds &= cv2.threshold(g, math.ceil(cfg.dark_ratio * work.trunk_mean) - 1, 255, cv2.THRESH_BINARY_INV)[1]
         else:
-            seeds &= cv2.compare(g, cv2.convertScaleAbs(work.bright, alpha=cfg.dark_ratio), cv2.CMP_LT)
+            # + 1: convertScaleAbs rounds, and the seeds must stay a superset of the darkest pixels
+            seeds &= cv2.compare(g, cv2.convertScaleAbs(work.bright, alpha=cfg.dark_ratio, beta=1.0), cv2.CMP_LT)
         seeds &= work.mask * np.uint8(255)
         if not cv2.countNonZero(seeds):
             return []
         half = math.ceil(2 * r_max) + 2
-        grown = cv2.dilate(seeds, box(half))
+        grown = cv2.dilate(seeds, _box(half))
         n, _, stats, _ = cv2.connectedComponentsWithStats(grown, connectivity=8)
         boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n)]
         if stats[1:, 2].astype(np.int64) @ stats[1:, 3] > 0.5 * g.size:
@@ -360,10 +359,7 @@ class MserHoleDetector:
         lx, ly = xy[:, 0] - px0, xy[:, 1] - py0
         blob = np.zeros((y1 - y0 + 3, x1 - x0 + 3), np.uint8)  # the region's bbox, +1 px border for the distance map
         blob[xy[:, 1] - (y0 - 1), xy[:, 0] - (x0 - 1)] = 1
-        if cos_view < 0.98 or cfg.circularity_supersample > 1:
-            r_in, r_enc = bark_radii(blob, cos_view, cfg.circularity_supersample)
-        else:
-            r_in, r_enc = inscribed_enclosing(blob, xy)
+        r_in, r_enc = bark_radii(blob, cos_view, cfg.circularity_supersample)
         c = r_in / r_enc
         if c < cfg.circularity_min:
             return None
