@@ -37,7 +37,8 @@ import numpy as np
 from runtime.holes.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, aggregate, match_holes
 from runtime.holes.geometry import expected_hole_radius_px
 from runtime.holes.mser import MserConfig, MserHoleDetector
-from runtime.holes.yolo import FusionHoleDetector, YoloConfig, YoloHoleDetector
+from runtime.holes.fusion import FusionHoleDetector
+from runtime.holes.yolo import YoloConfig, YoloHoleDetector
 from runtime.records import Holes, TrunkMask
 
 log = logging.getLogger(__name__)

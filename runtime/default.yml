@@ -81,7 +81,8 @@ holes:
     tile_px: 320
     overlap_px: 32
     batch: 4
-    fusion_low: 0.1
+    fusion_rule: agree
+    fusion_low: 0.25
     fusion_confirm_px: 3.0
 
 # frame gates (runtime/quality.py): a failed gate keeps the frame with its reason, not counted

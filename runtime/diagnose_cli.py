@@ -68,14 +68,24 @@ class Progress:
 
 def run_key_for(campaign_root: Path, cfg, detector: str) -> str:
     """Campaign folder + detector + a digest of what frame results depend on: the config's
-    frame, segmentation, holes and quality sections and the model files (size, mtime)."""
+    frame, segmentation and quality sections, the detector's own part of ``holes`` and the model
+    files (size, mtime). Settings of a detector that does not run do not change the key."""
     from .configschema import to_plain
 
     plain = to_plain(cfg)
     for section in ("source_file", "classifier", "store", "link", "spray", "service", "camera"):
         plain.pop(section, None)  # frame results do not depend on these (diagnoses are recomputed)
+    holes = plain.get("holes", {})
+    holes.pop("detector", None)  # the key names the detector that ran
+    uses = {"mser": ("mser",), "yolov7": ("yolov7",), "fusion": ("mser", "yolov7")}.get(detector, ("mser", "yolov7"))
+    for name in ("mser", "yolov7"):
+        if name not in uses:
+            holes.pop(name, None)
+    if detector == "yolov7" and isinstance(holes.get("yolov7"), dict):
+        for k in [k for k in holes["yolov7"] if k.startswith("fusion_")]:
+            del holes["yolov7"][k]
     h = hashlib.sha256(json.dumps(plain, sort_keys=True, default=str).encode())
-    for path in (cfg.segmentation.model, cfg.holes.yolov7.model if detector == "yolov7" else None):
+    for path in (cfg.segmentation.model, cfg.holes.yolov7.model if detector in ("yolov7", "fusion") else None):
         if path is not None and Path(path).is_file():
             st = Path(path).stat()
             h.update(f"{path}:{st.st_size}:{st.st_mtime_ns}".encode())

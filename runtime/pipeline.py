@@ -48,17 +48,15 @@ def make_detector(cfg: Config, name: str) -> HoleDetector:
         from .holes.mser import MserHoleDetector
 
         return MserHoleDetector(cfg.holes.mser)
-    if name in ("yolov7", "fusion"):
-        from .holes import yolo
+    if name == "yolov7":
+        from .holes.yolo import YoloHoleDetector
 
-        cls = getattr(yolo, "YoloHoleDetector" if name == "yolov7" else "FusionHoleDetector", None)
-        if cls is None:
-            raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available in this build yet; allowed: 'mser'")
-        if name == "yolov7":
-            return cls(cfg.holes.yolov7)
+        return YoloHoleDetector(cfg.holes.yolov7)
+    if name == "fusion":
+        from .holes.fusion import FusionHoleDetector
         from .holes.mser import MserHoleDetector
 
-        return cls(cfg.holes.yolov7, MserHoleDetector(cfg.holes.mser))
+        return FusionHoleDetector(cfg.holes.yolov7, MserHoleDetector(cfg.holes.mser))
     raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available; allowed: 'mser', 'yolov7', 'fusion'")
 
 

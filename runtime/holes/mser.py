@@ -166,9 +166,30 @@ class MserHoleDetector:
         work = self._prepare(rgb, trunk, hole_radius_px)
         if work is None:
             return Holes.empty(self.source)
-        regions = self._regions(work)
-        holes = self._filter(work, regions)
-        return holes
+        return self._filter(work, self._regions(work))
+
+    def near(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None, points: Holes, reach_px: float) -> Holes:
+        """The holes this detector finds whose centre can lie within ``max(r, reach_px)`` of one of
+        ``points`` (full-frame px; r: the point's radius), looking only there: MSER runs in windows
+        around the dark seeds near the points instead of all of the trunk's. A hole found this way
+        is found by ``__call__`` too; the fusion (``runtime/holes/fusion.py``) pairs them."""
+        _check_inputs(rgb, trunk, hole_radius_px)
+        if not len(points):
+            return Holes.empty(self.source)
+        work = self._prepare(rgb, trunk, hole_radius_px)
+        if work is None:
+            return Holes.empty(self.source)
+        fx, fy = work.factor_xy
+        ox, oy = work.origin_xy
+        f = (fx + fy) / 2
+        xy = np.column_stack([(points.xy_px[:, 0] - ox + 0.5) * fx - 0.5, (points.xy_px[:, 1] - oy + 0.5) * fy - 0.5])
+        # a hole pairs when its centre is within max(r, r_hole, reach_px) of the point, and its
+        # darkest pixel (its seed) lies within its radius of that centre
+        reach = np.maximum(np.asarray(points.radius_px, np.float64), reach_px) * f + 2 * work.scale.radius_max_px + 2
+        allowed = np.zeros_like(work.mask)
+        for (x, y), r in zip(xy, reach):
+            cv2.circle(allowed, (int(round(x)), int(round(y))), int(math.ceil(r)), 1, -1)
+        return self._filter(work, self._regions(work, allowed))
 
     # -- stages ---------------------------------------------------------------------------------
 
@@ -232,9 +253,10 @@ class MserHoleDetector:
         mser.setPass2Only(True)  # one pass over the inverted image: dark regions only
         return mser
 
-    def _regions(self, work: _Work) -> list[tuple[tuple, int, int]]:
-        """MSER regions in windows around dark seeds: per window, (regions in window coords, x, y
-        of the window in the crop)."""
+    def _regions(self, work: _Work, allowed: np.ndarray | None = None) -> list[tuple[tuple, int, int]]:
+        """MSER regions in windows around dark seeds (only those where ``allowed``, uint8 0/1 at the
+        working scale, is set): per window, (regions in window coords, x, y of the window in the
+        crop)."""
         cfg = self.config
         inv = 255 - work.gray
         inv[work.mask == 0] = 0  # never part of a dark region before the very last level
@@ -253,6 +275,8 @@ class MserHoleDetector:
             # + 1: convertScaleAbs rounds, and the seeds must stay a superset of the darkest pixels
             seeds &= cv2.compare(g, cv2.convertScaleAbs(work.bright, alpha=cfg.dark_ratio, beta=1.0), cv2.CMP_LT)
         seeds &= work.mask * np.uint8(255)
+        if allowed is not None:
+            seeds &= allowed * np.uint8(255)
         if not cv2.countNonZero(seeds):
             return []
         half = math.ceil(2 * r_max) + 2

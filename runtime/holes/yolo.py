@@ -16,12 +16,12 @@ Score: raw/grid as detect.py (one class: obj; else obj x best cls); end2end: the
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -59,9 +59,12 @@ class YoloConfig:
     tile_px: int = field(default=320, metadata={"min": 32, "max": 4096})  # input size of dynamic-shape files
     overlap_px: int = field(default=32, metadata={"min": 0, "max": 1024})  # in model-input px, >= hole size
     batch: int = field(default=4, metadata={"min": 1, "max": 64})  # tiles per run where the batch is dynamic
-    # fusion (holes.detector: fusion): YOLOv7 candidates down to fusion_low are kept when confident
-    # (>= conf_threshold) or confirmed by an MSER hole within max(radius, fusion_confirm_px)
-    fusion_low: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})
+    # fusion (holes.detector: fusion): YOLOv7 runs down to fusion_low and is paired with MSER's holes
+    # within max(radius, fusion_confirm_px). fusion_rule "agree": only holes both detectors found are
+    # kept (score: noisy-OR of the two); "confirm": a confident YOLOv7 hole (>= conf_threshold) is kept
+    # alone and a weaker one when MSER confirms it.
+    fusion_rule: Literal["agree", "confirm"] = "agree"
+    fusion_low: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
     fusion_confirm_px: float = field(default=3.0, metadata={"min": 0.0, "max": 100.0})
 
     def __post_init__(self) -> None:
@@ -332,36 +335,3 @@ class YoloHoleDetector:
         order = np.argsort(-score[inside], kind="stable")
         return Holes(np.column_stack((cx, cy))[inside][order].astype(np.float32),
                      radius[inside][order].astype(np.float32), score[inside][order], self.source)
-
-
-class FusionHoleDetector:
-    """Thesis future work (ch. 6.1): YOLOv7 candidates confirmed by the MSER blob filters.
-
-    YOLOv7 runs down to ``fusion_low``; a candidate at or above ``conf_threshold`` is kept as is, a
-    weaker one only when the MSER detector (CLAHE, circularity and intensity filters) found a hole
-    within ``max(radius, fusion_confirm_px)`` of it; confirmed scores are fused as a noisy-OR.
-    """
-
-    source = "fusion"
-
-    def __init__(self, config: YoloConfig, mser) -> None:
-        self.config = config
-        self.yolo = YoloHoleDetector(dataclasses.replace(config, conf_threshold=min(config.fusion_low,
-                                                                                     config.conf_threshold)))
-        self.mser = mser
-
-    def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
-        cand = self.yolo(rgb, trunk, hole_radius_px)
-        if not len(cand):
-            return Holes.empty(self.source)
-        blobs = self.mser(rgb, trunk, hole_radius_px)
-        score = cand.score.copy()
-        keep = score >= self.config.conf_threshold
-        if len(blobs):
-            d = np.linalg.norm(cand.xy_px[:, None, :] - blobs.xy_px[None, :, :], axis=2)
-            near = d <= np.maximum(cand.radius_px, self.config.fusion_confirm_px)[:, None]
-            confirmed = near.any(1)
-            best = np.where(near, blobs.score[None, :], 0.0).max(1)
-            score = np.where(confirmed, 1 - (1 - score) * (1 - best), score).astype(np.float32)
-            keep |= confirmed
-        return Holes(cand.xy_px[keep], cand.radius_px[keep], score[keep], self.source)

@@ -169,3 +169,27 @@ def test_bad_input_is_one_clear_line(setup, tmp_path, case):
         assert e in err[0]
     if case == "wrong_key":
         assert str(c) in err[0]
+
+
+def test_run_key_changes_only_with_what_the_detector_uses(tmp_path):
+    """A stored frame result is reused while nothing it depends on changed: MSER results survive a
+    change of YOLOv7's threshold, YOLOv7's survive a change of the fusion's settings."""
+    from pathlib import Path
+
+    from runtime.config import load_config
+    from runtime.diagnose_cli import run_key_for
+
+    root = Path(tmp_path)
+    base = load_config(None)
+
+    def key(det, **holes):
+        return run_key_for(root, load_config(None, {"holes": holes}) if holes else base, det)
+
+    assert key("mser", yolov7={"conf_threshold": 0.3}) == key("mser")
+    assert key("mser", mser={"delta": 3}) != key("mser")
+    assert key("yolov7", yolov7={"fusion_low": 0.1}) == key("yolov7")
+    assert key("yolov7", yolov7={"conf_threshold": 0.3}) != key("yolov7")
+    assert key("fusion", yolov7={"fusion_low": 0.1}) != key("fusion")
+    assert key("fusion", mser={"delta": 3}) != key("fusion")
+    assert key("mser", detector="yolov7") == key("mser")
+    assert len({key("mser"), key("yolov7"), key("fusion")}) == 3

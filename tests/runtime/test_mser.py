@@ -185,6 +185,25 @@ def test_many_holes_none_doubled():
     assert len(set(d.argmin(axis=1))) == len(pts)
 
 
+def test_near_looks_only_around_the_given_points_and_finds_the_same_holes_there():
+    from runtime.records import Holes
+
+    img = bark(6, 300, 300)
+    pts = [(40 + 55 * i, 40 + 55 * j) for i in range(5) for j in range(5)]
+    for p in pts:
+        cv2.circle(img, p, 4, 35, -1)
+    rgb, tr, det = to_rgb(img), trunk(np.ones((300, 300), bool)), MserHoleDetector()
+    everywhere = det(rgb, tr, 4.0)
+    asked = np.asarray([(p[0] + 1.5, p[1] - 1.0) for p in pts[::3]], np.float32)  # every third hole, a bit off
+    got = det.near(rgb, tr, 4.0, Holes(asked, np.full(len(asked), 4.0, np.float32), np.ones(len(asked), np.float32), "yolov7"), 3.0)
+    assert len(got) == len(asked)
+    for xy, s in zip(got.xy_px, got.score):  # the very holes (and scores) the full search finds there
+        k = np.argmin(np.hypot(*(everywhere.xy_px - xy).T))
+        assert np.allclose(everywhere.xy_px[k], xy, atol=1e-3) and everywhere.score[k] == pytest.approx(s, abs=1e-5)
+    assert np.hypot(got.xy_px[:, None, 0] - asked[None, :, 0], got.xy_px[:, None, 1] - asked[None, :, 1]).min(1).max() <= 4
+    assert len(det.near(rgb, tr, 4.0, Holes.empty("yolov7"), 3.0)) == 0
+
+
 def test_unknown_distance_uses_the_nominal_radius():
     img = bark(7)
     draw("dark disc", img)

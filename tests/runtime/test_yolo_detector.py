@@ -199,14 +199,14 @@ class _Blobs:
 
 
 def test_fusion_keeps_confident_yolo_holes_and_weak_ones_only_when_mser_confirms(squares_model):
-    from runtime.holes.yolo import FusionHoleDetector
+    from runtime.holes.fusion import FusionHoleDetector
 
     h, w = 120, 160
     img = _frame(h, w, [(20, 20)])  # a 10 px square: score 1.0
     img[70:78, 100:108] = 30  # an 8 px square: score 64/81, a weak candidate
     img[70:78, 30:38] = 30  # another weak one, that MSER does not confirm
     cfg = YoloConfig(model=squares_model, conf_threshold=0.9, fusion_low=0.75, overlap_px=16, model_hole_px=HOLE,
-                     expected_hole_px=HOLE)
+                     expected_hole_px=HOLE, fusion_rule="confirm")
     trunk = _trunk(np.ones((h, w), bool))
     fused = FusionHoleDetector(cfg, _Blobs([(104.5, 74.0, 4.0)]))(img, trunk)
     assert fused.source == "fusion"
@@ -216,3 +216,21 @@ def test_fusion_keeps_confident_yolo_holes_and_weak_ones_only_when_mser_confirms
     assert weak == pytest.approx(1 - (1 - 64 / 81) * 0.5, abs=0.02)
     alone = FusionHoleDetector(cfg, _Blobs([]))(img, trunk)
     assert len(alone) == 1
+
+
+def test_fusion_agree_keeps_only_holes_both_detectors_found(squares_model):
+    from runtime.holes.fusion import FusionHoleDetector
+
+    h, w = 120, 160
+    img = _frame(h, w, [(20, 20)])  # a 10 px square: YOLOv7 score 1.0, but MSER does not see it
+    img[70:78, 100:108] = 30  # a weak YOLOv7 candidate that MSER also found
+    img[70:78, 30:38] = 30  # a weak one that MSER did not find
+    cfg = YoloConfig(model=squares_model, conf_threshold=0.9, fusion_low=0.75, overlap_px=16, model_hole_px=HOLE,
+                     expected_hole_px=HOLE, fusion_rule="agree")
+    trunk = _trunk(np.ones((h, w), bool))
+    # MSER: the weak square (2 px off centre) and a blob YOLOv7 does not see at all
+    fused = FusionHoleDetector(cfg, _Blobs([(106.0, 75.0, 4.0), (140.0, 100.0, 4.0)]))(img, trunk)
+    assert fused.source == "fusion" and len(fused) == 1
+    assert tuple(fused.xy_px[0].round()) == pytest.approx((104, 74), abs=1)  # YOLOv7's position
+    assert fused.score[0] == pytest.approx(1 - (1 - 64 / 81) * 0.5, abs=0.02)
+    assert len(FusionHoleDetector(cfg, _Blobs([]))(img, trunk)) == 0
