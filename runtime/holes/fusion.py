@@ -28,8 +28,8 @@ from .yolo import YoloConfig, YoloHoleDetector
 
 def pair_holes(a: Holes, b: Holes, min_px: float) -> tuple[np.ndarray, np.ndarray]:
     """One-to-one pairs (indices into ``a``, into ``b``) of holes whose centres lie within
-    ``max(r_a, r_b, min_px)`` of each other; closest pairs first, ties broken by position, so the
-    result does not depend on the order of either list."""
+    ``max(r_a, r_b, min_px)`` of each other; closest pairs first, ties broken by position and
+    radius, so the result does not depend on the order of either list."""
     if not len(a) or not len(b):
         return np.zeros(0, np.int64), np.zeros(0, np.int64)
     axy, bxy = np.asarray(a.xy_px, np.float64), np.asarray(b.xy_px, np.float64)
@@ -37,7 +37,8 @@ def pair_holes(a: Holes, b: Holes, min_px: float) -> tuple[np.ndarray, np.ndarra
     limit = np.maximum(np.maximum(np.asarray(a.radius_px, np.float64)[:, None],
                                   np.asarray(b.radius_px, np.float64)[None, :]), min_px)
     ia, ib = np.nonzero(d <= limit)
-    order = np.lexsort((bxy[ib, 1], bxy[ib, 0], axy[ia, 1], axy[ia, 0], d[ia, ib]))
+    ar, br = np.asarray(a.radius_px, np.float64), np.asarray(b.radius_px, np.float64)
+    order = np.lexsort((br[ib], bxy[ib, 1], bxy[ib, 0], ar[ia], axy[ia, 1], axy[ia, 0], d[ia, ib]))
     used_a, used_b = np.zeros(len(a), bool), np.zeros(len(b), bool)
     out_a, out_b = [], []
     for i, j in zip(ia[order], ib[order]):
