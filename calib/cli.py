@@ -38,7 +38,8 @@ def run(args) -> int:
     print(f"folded-normal  healthy c={fn['healthy']['c']:.3g} loc={fn['healthy']['loc']:.3g} scale={fn['healthy']['scale']:.3g}; "
           f"infested c={fn['infested']['c']:.3g} loc={fn['infested']['loc']:.3g} scale={fn['infested']['scale']:.3g}")
     print(f"poisson-gamma  healthy rate {pg['healthy']['mean_per_m2']:.3g}/m2 (shape {pg['healthy']['shape']:.3g}); "
-          f"infested rate {pg['infested']['mean_per_m2']:.3g}/m2 (shape {pg['infested']['shape']:.3g})")
+          f"infested rate {pg['infested']['mean_per_m2']:.3g}/m2 (shape {pg['infested']['shape']:.3g}); "
+          f"hard light: healthy rate x exp({pg.get('sun_gain', 0.0):.3g} x min(shadow%, {pg.get('sun_cap_pct', 3.0):.3g}))")
     if res["evaluation"]:
         print(summary(res["evaluation"]))
         for model in res["evaluation"]:

@@ -40,9 +40,10 @@ from runtime.diagnosis import (
     diagnose,
     fit_sun_gain,
     fits_to_plain,
+    load_yaml,
 )
 from runtime.errors import InputError
-from runtime.tree import TreeEvidence
+from runtime.tree import SHADOW_CAP_PCT, TreeEvidence
 
 log = logging.getLogger(__name__)
 
@@ -123,8 +124,8 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
         for k in range(len(ts)):
             rest = ts[:k] + ts[k + 1:]
             try:
-                gh, gi, gain = fit_gamma(rest)
-                clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain)
+                gh, gi, gain, cap = fit_gamma(rest)
+                clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain, cap)
             except InputError:
                 continue
             t = ts[k]
@@ -145,20 +146,21 @@ def _classes(trees: list[dict]) -> tuple[list[dict], list[dict]]:
     return h, i
 
 
-def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate, float]:
-    """(healthy, infested, sun_gain): healthy with the hard-light term, infested on plain area."""
+def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate, float, float]:
+    """(healthy, infested, sun_gain, sun_cap_pct): healthy with the hard-light term, infested on
+    plain area."""
     h, i = _classes(trees)
-    gh, gain = fit_sun_gain([t["holes"] for t in h],
-                            [list(zip(t.get("frame_area_m2", [t["area_m2"]]), t.get("frame_shadow", [0.0]))) for t in h])
+    gh, gain, cap = fit_sun_gain([t["holes"] for t in h],
+                                 [list(zip(t.get("frame_area_m2", [t["area_m2"]]), t.get("frame_shadow", [0.0]))) for t in h])
     gi = GammaRate.fit(np.array([t["holes"] for t in i]), np.array([t["area_m2"] for t in i]))
-    return gh, gi, gain
+    return gh, gi, gain, cap
 
 
 def fit(trees: list[dict]) -> dict:
     h, i = _classes(trees)
     fn = (FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in h])), FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in i])))
-    gh, gi, gain = fit_gamma(trees)
-    return fits_to_plain(fn, (gh, gi), gain)
+    gh, gi, gain, cap = fit_gamma(trees)
+    return fits_to_plain(fn, (gh, gi), gain, cap)
 
 
 def _evidence(t: dict) -> TreeEvidence:
@@ -172,7 +174,8 @@ def classifiers(fits: dict, prior: float = 0.5):
         "folded-normal": FoldedNormalClassifier(FoldedNormal(**fn["healthy"]), FoldedNormal(**fn["infested"]), prior),
         "poisson-gamma": PoissonGammaClassifier(GammaRate(pg["healthy"]["shape"], pg["healthy"]["rate_m2"]),
                                                 GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]), prior,
-                                                fits.get("min_hole_score", 0.0), pg.get("sun_gain", 0.0)),
+                                                fits.get("min_hole_score", 0.0), pg.get("sun_gain", 0.0),
+                                                pg.get("sun_cap_pct", SHADOW_CAP_PCT)),
     }
 
 
@@ -240,7 +243,7 @@ def write(out: Path, detector: str, fits: dict, train: list[dict], evaluation: d
     out = Path(out)
     data = {}
     if out.is_file():
-        old = yaml.safe_load(out.read_text(encoding="utf-8")) or {}
+        old = load_yaml(out.read_text(encoding="utf-8")) or {}
         if isinstance(old, dict) and old.get("format") == CALIBRATION_FORMAT:
             data = old
     data.update({"format": CALIBRATION_FORMAT, "version": 1})

@@ -163,10 +163,11 @@ def report_plots(pipe, run: CampaignRun) -> list:
     import yaml
 
     from .charts import Marks, classifier_plot
+    from .diagnosis import load_yaml
     from .report import STATE_BGR
 
     try:
-        data = yaml.safe_load(Path(pipe.cfg.classifier.calibration).read_text(encoding="utf-8"))
+        data = load_yaml(Path(pipe.cfg.classifier.calibration).read_text(encoding="utf-8"))
         fits = data["detectors"][pipe.detector_name]
     except (OSError, KeyError, TypeError, yaml.YAMLError):
         return []

@@ -14,8 +14,10 @@ YAML (``calib/classifier.yaml``), one fit per hole detector:
   Little bark seen gives likelihoods close to each other, so CM stays near the prior: unknown.
   The healthy class' rate *is* the detector's false-positive rate on healthy bark, so a stray
   detection on a large healthy trunk is expected and does not flip the verdict; that rate grows
-  with hard light (direct sun, the thesis' failure case) as exp(sun_gain * shadow%) per frame,
-  the frame's shadow share measured by the quality stage, with sun_gain fitted (0 = none).
+  with hard light (direct sun, the thesis' failure case) as exp(sun_gain * min(shadow%, sun_cap_pct))
+  per frame, the frame's shadow share measured by the quality stage, with sun_gain (0 = none) and
+  the cap fitted. The cap matters: the shadow share of a sunlit frame (0.5-3 %) says little about
+  how many false holes it holds, so a low cap (hard light or not) beats an exponential ramp.
 
 State: infested if CM >= cm_infested; healthy if CM <= cm_healthy and the tree has at least
 ``min_images`` usable frames and ``min_area_m2`` of bark; otherwise unknown.
@@ -34,7 +36,7 @@ import yaml
 
 from .errors import ConfigError
 from .records import TreeDiagnosis
-from .tree import TreeEvidence
+from .tree import SHADOW_CAP_PCT, TreeEvidence
 
 CALIBRATION_FORMAT = "barkscan-classifier"
 KINDS = ("poisson-gamma", "folded-normal")
@@ -205,22 +207,26 @@ class FoldedNormalClassifier:
         return Verdict(math.exp(lh), math.exp(li), _posterior(lh, li, self.prior_infested))
 
 
-def fit_sun_gain(counts, trees_area_shadow, gains=(0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)) -> tuple[GammaRate, float]:
-    """Healthy class with a hard-light term: its false-positive rate on a frame is
-    lambda * exp(gain * shadow%), so the tree's count is NB over the sun-weighted area. The gain is
-    the grid value of largest likelihood (0 = light does not matter)."""
-    from .tree import SHADOW_CAP_PCT
+SUN_GAINS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
+SUN_CAPS_PCT = (0.5, 1.0, 2.0, 3.0)
 
+
+def fit_sun_gain(counts, trees_area_shadow, gains=SUN_GAINS, caps=SUN_CAPS_PCT) -> tuple[GammaRate, float, float]:
+    """Healthy class with a hard-light term: its false-positive rate on a frame is
+    lambda * exp(gain * min(shadow%, cap)), so the tree's count is NB over the sun-weighted area.
+    (gain, cap) is the grid point of largest likelihood (gain 0: light does not matter); returns
+    (fit, gain, cap)."""
     counts = np.asarray(counts, float)
     best = None
     for g in gains:
-        exp_area = np.array([sum(a * math.exp(g * min(100.0 * z, SHADOW_CAP_PCT)) for a, z in tz)
-                             for tz in trees_area_shadow])
-        fit = GammaRate.fit(counts, exp_area)
-        ll = sum(fit.logpmf(int(n), float(e)) for n, e in zip(counts, exp_area))
-        if best is None or ll > best[0] + 1e-9:
-            best = (ll, fit, g)
-    return best[1], float(best[2])
+        for cap in caps[:1] if g == 0.0 else caps:
+            exp_area = np.array([sum(a * math.exp(g * min(100.0 * z, cap)) for a, z in tz)
+                                 for tz in trees_area_shadow])
+            fit = GammaRate.fit(counts, exp_area)
+            ll = sum(fit.logpmf(int(n), float(e)) for n, e in zip(counts, exp_area))
+            if best is None or ll > best[0] + 1e-9:
+                best = (ll, fit, g, cap)
+    return best[1], float(best[2]), float(best[3])
 
 
 @dataclass(frozen=True)
@@ -229,11 +235,12 @@ class PoissonGammaClassifier:
     infested: GammaRate
     prior_infested: float = 0.5
     min_hole_score: float = 0.0
-    sun_gain: float = 0.0  # healthy false positives grow as exp(sun_gain * shadow%) in hard light
+    sun_gain: float = 0.0  # healthy false positives grow as exp(sun_gain * min(shadow%, cap)) in hard light
+    sun_cap_pct: float = SHADOW_CAP_PCT
     name: str = "poisson-gamma"
 
     def __call__(self, ev: TreeEvidence) -> Verdict:
-        lh = self.healthy.logpmf(ev.holes_total, ev.exposure_m2(self.sun_gain))
+        lh = self.healthy.logpmf(ev.holes_total, ev.exposure_m2(self.sun_gain, self.sun_cap_pct))
         li = self.infested.logpmf(ev.holes_total, ev.area_m2)
         return Verdict(math.exp(lh), math.exp(li), _posterior(lh, li, self.prior_infested))
 
@@ -269,7 +276,7 @@ def diagnose(ev: TreeEvidence, classifier: Classifier, cfg: ClassifierConfig) ->
 
 
 def fits_to_plain(folded: tuple[FoldedNormal, FoldedNormal], gamma: tuple[GammaRate, GammaRate],
-                  sun_gain: float = 0.0) -> dict:
+                  sun_gain: float = 0.0, sun_cap_pct: float = SHADOW_CAP_PCT) -> dict:
     h, i = folded
     gh, gi = gamma
     return {
@@ -277,8 +284,15 @@ def fits_to_plain(folded: tuple[FoldedNormal, FoldedNormal], gamma: tuple[GammaR
                           "infested": {"c": i.c, "loc": i.loc, "scale": i.scale}},
         "poisson-gamma": {"healthy": {"shape": gh.shape, "rate_m2": gh.rate_m2, "mean_per_m2": gh.mean_per_m2},
                           "infested": {"shape": gi.shape, "rate_m2": gi.rate_m2, "mean_per_m2": gi.mean_per_m2},
-                          "sun_gain": sun_gain},
+                          "sun_gain": sun_gain, "sun_cap_pct": sun_cap_pct},
     }
+
+
+def load_yaml(text: str):
+    """``yaml.safe_load`` with libyaml's C parser where PyYAML has it: the calibration file holds
+    every training tree (~13 000 lines, 1.1 s in pure Python, 0.09 s in C), and the service loads
+    it at start-up, while the drone may already be at its first tree."""
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506 (a safe loader)
 
 
 def _num(d: dict, key: str, where: str) -> float:
@@ -292,7 +306,7 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
     """The configured classifier with its fit for ``detector`` from ``cfg.calibration``."""
     path = os.fspath(cfg.calibration)
     try:
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+        data = load_yaml(Path(path).read_text(encoding="utf-8"))
     except FileNotFoundError as err:
         raise ConfigError(f"{path}: classifier calibration not found (fit one: barkscan calib classifier)") from err
     except (OSError, yaml.YAMLError) as err:
@@ -318,4 +332,7 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
     h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}"), _num(model.get(k), "rate_m2", f"{where}.{k}"))
             for k in ("healthy", "infested"))
     gain = _num(model, "sun_gain", where) if "sun_gain" in model else 0.0
-    return PoissonGammaClassifier(h, i, cfg.prior_infested, score, gain)
+    cap = _num(model, "sun_cap_pct", where) if "sun_cap_pct" in model else SHADOW_CAP_PCT
+    if cap <= 0:
+        raise ConfigError(f"{where}.sun_cap_pct: must be above 0, got {cap}")
+    return PoissonGammaClassifier(h, i, cfg.prior_infested, score, gain, cap)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from .records import FrameResult, Pose
 
 EARTH_RADIUS_M = 6_371_000.0
-SHADOW_CAP_PCT = 3.0  # hard-light measure is clipped at 3 % shadow pixels
+SHADOW_CAP_PCT = 3.0  # hard-light measure clipped at 3 % shadow pixels (calibrations before sun_cap_pct)
 
 
 @dataclass(frozen=True)
@@ -34,12 +34,13 @@ class TreeEvidence:
     frame_area_m2: tuple[float, ...] = ()  # usable frames, in order
     frame_shadow: tuple[float, ...] = ()  # their hard-light measure (quality shadow_fraction)
 
-    def exposure_m2(self, sun_gain: float) -> float:
-        """Bark area weighted by how much hard light each frame had: sum A_f * exp(gain * 100 * shadow_f).
-        The detector's false positives on healthy bark scale with it (direct sun: hard shadows)."""
+    def exposure_m2(self, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
+        """Bark area weighted by how much hard light each frame had:
+        sum A_f * exp(gain * min(100 * shadow_f, cap_pct)). The detector's false positives on
+        healthy bark scale with it (direct sun: hard shadows)."""
         if not self.frame_area_m2 or sun_gain == 0.0:
             return self.area_m2
-        return float(sum(a * math.exp(sun_gain * min(100.0 * z, SHADOW_CAP_PCT))
+        return float(sum(a * math.exp(sun_gain * min(100.0 * z, cap_pct))
                          for a, z in zip(self.frame_area_m2, self.frame_shadow)))
 
 

@@ -86,6 +86,36 @@ def test_gamma_fit_recovers_rates_and_floors_a_perfect_detector():
     assert 0 < zero.mean_per_m2 < 0.1
 
 
+def test_hard_light_term_is_fitted_with_its_cap_and_read_back(tmp_path):
+    """Healthy trees whose false-positive rate is 40x higher on frames in hard light, whatever
+    their shadow share (0.5-3 %): the fit finds a low cap (a switch, not a ramp) and a gain worth
+    about that factor; the calibration file carries both to the onboard classifier."""
+    from runtime.diagnosis import fit_sun_gain
+
+    rng = np.random.default_rng(3)
+    counts, frames = [], []
+    for _ in range(120):
+        sunny = rng.random() < 0.5
+        tz = [(float(rng.uniform(0.3, 0.8)), float(rng.uniform(0.005, 0.03)) if sunny else 0.0) for _ in range(4)]
+        lam = rng.gamma(3.0, 0.05 / 3.0)  # mean 0.05 false holes per m2 in soft light
+        counts.append(rng.poisson(lam * sum(a * (40.0 if z > 0 else 1.0) for a, z in tz)))
+        frames.append(tz)
+    fit, gain, cap = fit_sun_gain(counts, frames)
+    assert cap <= 1.0 and 10.0 < np.exp(gain * cap) < 160.0
+    # the grid's factors near 40 are 20 and 55: the soft rate takes up the difference
+    assert 0.02 < fit.mean_per_m2 < 0.125 and fit.mean_per_m2 * np.exp(gain * cap) == pytest.approx(2.0, rel=0.35)
+    flat, g0, _ = fit_sun_gain(counts, frames, gains=(0.0,))
+    assert g0 == 0.0 and flat.mean_per_m2 > 5 * fit.mean_per_m2  # without the term the soft rate is inflated
+    f = tmp_path / "c.yaml"
+    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 1,
+                                 "detectors": {"mser": fits_to_plain((FN.healthy, FN.infested), (fit, INFESTED), gain, cap)}}))
+    pg = load_classifier(ClassifierConfig(calibration=f), "mser")
+    assert (pg.sun_gain, pg.sun_cap_pct) == (gain, cap)
+    sunny = TreeEvidence("t", 2, 2, 3, 1.0, 3.0, (), "mser", None, (0.5, 0.5), (0.02, 0.01))
+    shade = TreeEvidence("t", 2, 2, 3, 1.0, 3.0, (), "mser", None, (0.5, 0.5), (0.0, 0.0))
+    assert pg(sunny).confidence < pg(shade).confidence  # 3 holes in hard light are likelier false
+
+
 def test_folded_normal_fit_and_degenerate_sample():
     rng = np.random.default_rng(2)
     x = np.abs(rng.normal(5.0, 2.0, 500))
