@@ -59,7 +59,9 @@ def _nice_ticks(lo: float, hi: float, n: int = 5) -> list[float]:
 def chart(title: str, xlabel: str, ylabel: str, x_range: tuple[float, float], series: Sequence[Series] = (),
           hists: Sequence[Histogram] = (), marks: Marks | None = None, bins: int = 20,
           y_range: tuple[float, float] | None = None, size: tuple[int, int] = (720, 420),
-          diagonal: bool = False) -> np.ndarray:
+          diagonal: bool = False, x_ticks: Sequence[tuple[float, str]] | None = None) -> np.ndarray:
+    """``x_ticks``: (position, label) pairs for an axis drawn in a transformed unit (default:
+    round numbers of the x range)."""
     w, h = size
     left, right, top, bottom = 70, 20, 40, 55
     img = np.full((h, w, 3), 255, np.uint8)
@@ -107,10 +109,10 @@ def chart(title: str, xlabel: str, ylabel: str, x_range: tuple[float, float], se
             cv2.line(img, (int(u), h - bottom), (int(u), h - bottom - 18), c, 2)
     # axes, ticks, labels
     cv2.rectangle(img, (left, top), (w - right, h - bottom), BLACK, 1)
-    for t in _nice_ticks(x0, x1):
+    for t, text in x_ticks if x_ticks is not None else [(t, f"{t:g}") for t in _nice_ticks(x0, x1)]:
         u, _ = px(t, y0)
         cv2.line(img, (int(u), h - bottom), (int(u), h - bottom + 5), BLACK, 1)
-        cv2.putText(img, f"{t:g}", (int(u) - 12, h - bottom + 20), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
+        cv2.putText(img, text, (int(u) - 12, h - bottom + 20), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
     for t in _nice_ticks(y0, y1):
         _, v = px(x0, t)
         cv2.line(img, (left - 5, int(v)), (left, int(v)), BLACK, 1)
@@ -118,11 +120,20 @@ def chart(title: str, xlabel: str, ylabel: str, x_range: tuple[float, float], se
     cv2.putText(img, xlabel, (left + 5, h - 12), FONT, 0.45, BLACK, 1, cv2.LINE_AA)
     cv2.putText(img, ylabel, (5, top - 10), FONT, 0.45, BLACK, 1, cv2.LINE_AA)
     cv2.putText(img, title, (left + 120, 22), FONT, 0.5, BLACK, 1, cv2.LINE_AA)
-    legend = [(hg.label, hg.color) for hg in hists] + [(s.label, s.color) for s in series]
-    for k, (label, color) in enumerate(legend):
+    legend = [(hg.label, hg.color, "box") for hg in hists] + [(s.label, s.color, "dots" if s.dashed else "line") for s in series]
+    for k, (label, color, kind) in enumerate(legend):
         y = top + 18 + 18 * k
-        cv2.rectangle(img, (w - right - 230, y - 9), (w - right - 216, y + 1), color, -1)
-        cv2.putText(img, label, (w - right - 210, y), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
+        a, b = w - right - 232, w - right - 214
+        if kind == "box":
+            overlay = img.copy()
+            cv2.rectangle(overlay, (a, y - 9), (b, y + 1), color, -1)
+            img = cv2.addWeighted(overlay, 0.35, img, 0.65, 0)
+        elif kind == "dots":
+            for xx in (a + 2, a + 9, a + 16):
+                cv2.circle(img, (xx, y - 4), 2, color, -1, cv2.LINE_AA)
+        else:
+            cv2.line(img, (a, y - 4), (b, y - 4), color, 2, cv2.LINE_AA)
+        cv2.putText(img, label, (w - right - 208, y), FONT, 0.4, BLACK, 1, cv2.LINE_AA)
     return img
 
 
@@ -137,6 +148,10 @@ def classifier_plot(fits: dict, trees: Sequence[dict], marks: Marks | None = Non
     """Thesis Fig. 5.1: normalised hpa histograms of the healthy and infested training trees with
     the fitted folded-normal pdfs (solid) and the poisson-gamma rate densities (dotted).
 
+    The x axis is log10(1 + hpa), labelled in hpa: healthy trees sit near 0 and infested ones
+    spread over two decades, which a linear axis squeezes into its first bin. Densities are per
+    unit of that axis (pdf(hpa) x ln 10 x (1 + hpa)), so areas still read as probabilities.
+
     ``fits`` is one detector's entry of calib/classifier.yaml; ``trees`` its training trees
     (dicts with ``state`` and ``hpa_per_m2``)."""
     from scipy import stats
@@ -144,31 +159,37 @@ def classifier_plot(fits: dict, trees: Sequence[dict], marks: Marks | None = Non
     hpa_h = np.array([t["hpa_per_m2"] for t in trees if t.get("state") == "healthy" and t.get("hpa_per_m2") is not None])
     hpa_i = np.array([t["hpa_per_m2"] for t in trees if t.get("state") == "infested" and t.get("hpa_per_m2") is not None])
     top = max([1.0] + list(hpa_h) + list(hpa_i) + ([float(np.max(marks.x))] if marks is not None and len(marks.x) else []))
-    x1 = float(top) * 1.15
-    x = np.linspace(0.0, x1, 300)
+    u1 = math.log10(1.0 + float(top)) * 1.05
+    u = np.linspace(0.0, u1, 300)
+    x = 10.0**u - 1.0
+    jac = math.log(10.0) * (1.0 + x)
     series = []
     fn = fits.get("folded-normal") or {}
     pg = fits.get("poisson-gamma") or {}
     for cls, color in (("healthy", GREEN), ("infested", RED)):
         if cls in fn:
             p = fn[cls]
-            series.append(Series(f"{cls}: folded normal", x, stats.foldnorm.pdf(x, p["c"], loc=p["loc"], scale=p["scale"]), color))
+            series.append(Series(f"{cls}: folded normal", u, stats.foldnorm.pdf(x, p["c"], loc=p["loc"], scale=p["scale"]) * jac, color))
         if cls in pg:
             p = pg[cls]
-            series.append(Series(f"{cls}: gamma rate", x[::6], stats.gamma.pdf(x[::6], p["shape"], scale=1.0 / p["rate_m2"]),
+            series.append(Series(f"{cls}: gamma rate", u[::6], stats.gamma.pdf(x[::6], p["shape"], scale=1.0 / p["rate_m2"]) * jac[::6],
                                  color, dashed=True))
-    hists = [Histogram(f"healthy trees ({len(hpa_h)})", hpa_h, GREEN), Histogram(f"infested trees ({len(hpa_i)})", hpa_i, RED)]
+    uh, ui = np.log10(1.0 + hpa_h), np.log10(1.0 + hpa_i)
+    hists = [Histogram(f"healthy trees ({len(hpa_h)})", uh, GREEN), Histogram(f"infested trees ({len(hpa_i)})", ui, RED)]
     # the y range follows the histograms and folded normals; a gamma density with shape < 1
     # diverges at 0 and is clipped at the top
     ys = [float(np.max(s.y[np.isfinite(s.y)])) for s in series if not s.dashed and np.isfinite(s.y).any()]
     ymax = max(ys + [1e-6])
-    edges = np.linspace(0, x1, 21)
-    for v in (hpa_h, hpa_i):
+    edges = np.linspace(0, u1, 21)
+    for v in (uh, ui):
         if v.size:
-            cnt, _ = np.histogram(np.clip(v, 0, x1), edges)
+            cnt, _ = np.histogram(np.clip(v, 0, u1), edges)
             ymax = max(ymax, float((cnt / cnt.sum() / (edges[1] - edges[0])).max()))
-    return chart(title or "holes per area of training trees", "holes per m2 of bark", "density", (0.0, x1),
-                 series, hists, marks, bins=20, y_range=(0.0, ymax * 1.1))
+    ticks = [(math.log10(1.0 + t), f"{t:g}") for t in (0, 1, 3, 10, 30, 100, 300, 1000, 3000) if math.log10(1.0 + t) <= u1]
+    if marks is not None:
+        marks = Marks(np.log10(1.0 + np.maximum(np.asarray(marks.x, float), 0.0)), marks.colors)
+    return chart(title or "holes per area of training trees", "holes per m2 of bark (log scale: log10(1 + hpa))",
+                 "density", (0.0, u1), series, hists, marks, bins=20, y_range=(0.0, ymax * 1.1), x_ticks=ticks)
 
 
 def reliability_plot(rows: Sequence[tuple[str, np.ndarray, np.ndarray, tuple[int, int, int]]], bins: int = 5) -> np.ndarray:
