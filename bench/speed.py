@@ -37,6 +37,8 @@ CONFIGS = (
     ("mser", "ours: edge trunk model (ORT) + MSER at working scale", "ort", "mser", "edge"),
     ("yolov7-fp32", "ours: edge trunk model (ORT) + YOLOv7-tiny fp32 (ORT), tiled", "ort", "yolov7", "edge"),
     ("yolov7-int8", "ours: edge trunk model (ORT) + YOLOv7-tiny int8 (ORT), tiled", "ort", "yolov7-int8", "edge"),
+    ("fusion", "ours: edge trunk model + YOLOv7-tiny fp32 + MSER only where YOLOv7 saw a candidate (agreement)",
+     "ort", "fusion", "edge"),
     ("deeplabv3-ort", "thesis' DeepLabV3-ResNet50 @520 as segmenter (ORT) + our MSER", "ort", "mser", "thesis"),
     ("thesis-torch", "BASELINE thesis-style: DeepLabV3-ResNet50 @520 in PyTorch eager + full-res MSER",
      "torch", "mser-thesis", "thesis"),
@@ -52,6 +54,7 @@ PAIRS = (
     ("mser", "mser-torch", "our edge trunk model: ONNX Runtime vs PyTorch eager"),
     ("yolov7-fp32", "yolov7-torch", "our models (edge trunk + YOLOv7-tiny): ONNX Runtime vs PyTorch eager"),
     ("yolov7-int8", "yolov7-fp32", "YOLOv7-tiny int8 vs fp32"),
+    ("fusion", "yolov7-fp32", "YOLOv7+MSER agreement fusion vs YOLOv7 alone"),
     ("mser", "deeplabv3-ort", "edge trunk model vs DeepLabV3-R50, both ORT"),
 )
 
@@ -157,7 +160,7 @@ def _model_specs(cache: Path, kind: str, detector: str, engine: str, tiny: bool 
         spec.update(seg_arch="deeplabv3" if kind == "thesis" else "lraspp", seg_input_hw=list(hw),
                     seg_weights="random", truth_mask=True)
         notes.append(f"segmenter in torch eager, random weights at {hw[0]}x{hw[1]} (speed does not depend on weights)")
-    if detector.startswith("yolov7"):
+    if detector.startswith("yolov7") or detector == "fusion":
         yolo = yolo_file(cache, "int8" if detector.endswith("int8") else "fp32")
         if yolo.path is None:
             return spec, notes, f"YOLOv7 int8 model: {yolo.note}" if detector.endswith("int8") else yolo.note

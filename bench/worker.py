@@ -100,7 +100,8 @@ def build(spec: dict, campaign):
     from runtime.pipeline import Pipeline
 
     notes = []
-    detector_name = "yolov7" if spec["detector"].startswith("yolov7") else "mser"
+    detector_name = ("fusion" if spec["detector"] == "fusion" else
+                     "yolov7" if spec["detector"].startswith("yolov7") else "mser")
     cfg = load_config(None, overrides={
         "segmentation": {"model": spec.get("seg_model") or "models/none.onnx", "threads": spec["threads"]},
         "holes": {"detector": detector_name, "yolov7": {"model": spec.get("yolo_model") or "models/none.onnx",
@@ -111,7 +112,7 @@ def build(spec: dict, campaign):
     except ConfigError:
         classifier = PoissonGammaClassifier(GammaRate(0.5, 20.0), GammaRate(2.0, 0.02))
         notes.append("no classifier calibration shipped: a fixed poisson-gamma stand-in classifies (same cost)")
-    if spec["engine"] == "ort" and spec["detector"] in ("mser", "yolov7", "yolov7-int8"):
+    if spec["engine"] == "ort" and spec["detector"] in ("mser", "yolov7", "yolov7-int8", "fusion"):
         pipe = Pipeline.from_config(cfg, detector=detector_name, classifier=classifier)
         seg = pipe.segmenter
     else:
