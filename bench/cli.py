@@ -22,7 +22,9 @@ from runtime.errors import InputError
 
 log = logging.getLogger(__name__)
 
-CONFIG_NAMES = ("mser", "yolov7-fp32", "yolov7-int8", "deeplabv3-ort", "thesis-torch", "mser-torch", "yolov7-torch")
+# the names of bench.speed.CONFIGS (repeated here: parsing the command line must not import it)
+CONFIG_NAMES = ("mser", "yolov7-fp32", "yolov7-int8", "fusion", "deeplabv3-ort", "thesis-torch", "mser-torch",
+                "yolov7-torch")
 
 
 def _positive(text: str) -> int:

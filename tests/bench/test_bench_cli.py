@@ -88,3 +88,11 @@ def test_bad_compare_file_is_one_clear_line(tmp_path):
     assert proc.returncode == 2
     assert "not a barkscan bench result" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+
+def test_cli_knows_every_configuration_the_bench_runs():
+    from bench.cli import CONFIG_NAMES
+    from bench.speed import CONFIGS as RUN
+
+    assert CONFIG_NAMES == tuple(c[0] for c in RUN) and set(CONFIG_NAMES) == set(CONFIGS)
