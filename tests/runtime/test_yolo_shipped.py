@@ -41,3 +41,31 @@ def test_shipped_model_finds_the_holes_of_a_held_out_sim_frame(project_root, nam
     found = det(f.rgb, trunk, expected_hole_radius_px(f.camera.fx_px, f.distance_m))
     counts = match_holes(found, Holes.from_circles(truth, "truth")).counts
     assert counts.precision >= 0.6 and counts.recall >= 0.6, counts
+
+
+@pytest.mark.slow
+def test_shipped_fusion_keeps_only_true_holes_on_a_held_out_sim_frame(project_root):
+    """The agreement rule with the shipped model and MSER defaults, as the pipeline builds it
+    (holes.detector: fusion): on held-out frames its detections are nearly all true holes."""
+    sim = pytest.importorskip("sim")
+    from runtime.config import load_config
+    from runtime.pipeline import make_detector
+
+    det = make_detector(load_config(None), "fusion")
+    assert det.source == "fusion" and det.config.fusion_rule == "agree"
+    tp = fp = n = 0
+    for seed, lighting in ((500001, "direct_sun"), (500004, "overexposed")):
+        f = sim.random_frame(seed, state="infested", lighting=lighting)
+        ys, xs = np.nonzero(f.trunk_mask)
+        y0 = int(np.median(ys)) - 300
+        mask = np.zeros_like(f.trunk_mask)
+        mask[y0:y0 + 600] = f.trunk_mask[y0:y0 + 600]
+        cols = np.nonzero(mask.any(0))[0]
+        trunk = TrunkMask(mask, (int(cols[0]), y0, int(cols[-1]) + 1, y0 + 600), float(len(cols)), 600.0, float(mask.mean()))
+        truth = f.holes[(f.holes[:, 1] >= y0) & (f.holes[:, 1] < y0 + 600)]
+        truth = truth[mask[truth[:, 1].astype(int), truth[:, 0].astype(int)]]
+        found = det(f.rgb, trunk, expected_hole_radius_px(f.camera.fx_px, f.distance_m))
+        c = match_holes(found, Holes.from_circles(truth, "truth")).counts
+        tp, fp, n = tp + c.tp, fp + c.fp, n + len(truth)
+    print("fusion on two held-out frames: tp, fp, true holes", tp, fp, n)
+    assert n >= 10 and tp >= 0.4 * n and fp <= max(1, 0.05 * (tp + fp)), (tp, fp, n)
