@@ -23,23 +23,28 @@ def test_shipped_model_carries_its_contract(project_root, name):
     assert "SYNTHETIC" in c.training_data
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", MODELS)
-def test_shipped_model_finds_the_holes_of_a_held_out_sim_frame(project_root, name):
-    sim = pytest.importorskip("sim")
-    f = sim.random_frame(500001, state="infested", lighting="overcast")
-    ys, xs = np.nonzero(f.trunk_mask)
-    y0 = int(np.median(ys)) - 300  # a 600-row band of the trunk keeps the test short
+def _band(f) -> tuple[TrunkMask, Holes]:
+    """A 600-row band of a sim frame's trunk (keeps the tests short) and its true holes."""
+    ys, _ = np.nonzero(f.trunk_mask)
+    y0 = int(np.median(ys)) - 300
     mask = np.zeros_like(f.trunk_mask)
     mask[y0:y0 + 600] = f.trunk_mask[y0:y0 + 600]
     cols = np.nonzero(mask.any(0))[0]
     trunk = TrunkMask(mask, (int(cols[0]), y0, int(cols[-1]) + 1, y0 + 600), float(len(cols)), 600.0, float(mask.mean()))
     truth = f.holes[(f.holes[:, 1] >= y0) & (f.holes[:, 1] < y0 + 600)]
-    truth = truth[mask[truth[:, 1].astype(int), truth[:, 0].astype(int)]]
+    return trunk, Holes.from_circles(truth[mask[truth[:, 1].astype(int), truth[:, 0].astype(int)]], "truth")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", MODELS)
+def test_shipped_model_finds_the_holes_of_a_held_out_sim_frame(project_root, name):
+    sim = pytest.importorskip("sim")
+    f = sim.random_frame(500001, state="infested", lighting="overcast")
+    trunk, truth = _band(f)
     assert len(truth) >= 5
     det = YoloHoleDetector(YoloConfig(model=project_root / "models" / name))
     found = det(f.rgb, trunk, expected_hole_radius_px(f.camera.fx_px, f.distance_m))
-    counts = match_holes(found, Holes.from_circles(truth, "truth")).counts
+    counts = match_holes(found, truth).counts
     assert counts.precision >= 0.6 and counts.recall >= 0.6, counts
 
 
@@ -56,16 +61,9 @@ def test_shipped_fusion_keeps_only_true_holes_on_a_held_out_sim_frame(project_ro
     tp = fp = n = 0
     for seed, lighting in ((500001, "direct_sun"), (500004, "overexposed")):
         f = sim.random_frame(seed, state="infested", lighting=lighting)
-        ys, xs = np.nonzero(f.trunk_mask)
-        y0 = int(np.median(ys)) - 300
-        mask = np.zeros_like(f.trunk_mask)
-        mask[y0:y0 + 600] = f.trunk_mask[y0:y0 + 600]
-        cols = np.nonzero(mask.any(0))[0]
-        trunk = TrunkMask(mask, (int(cols[0]), y0, int(cols[-1]) + 1, y0 + 600), float(len(cols)), 600.0, float(mask.mean()))
-        truth = f.holes[(f.holes[:, 1] >= y0) & (f.holes[:, 1] < y0 + 600)]
-        truth = truth[mask[truth[:, 1].astype(int), truth[:, 0].astype(int)]]
+        trunk, truth = _band(f)
         found = det(f.rgb, trunk, expected_hole_radius_px(f.camera.fx_px, f.distance_m))
-        c = match_holes(found, Holes.from_circles(truth, "truth")).counts
+        c = match_holes(found, truth).counts
         tp, fp, n = tp + c.tp, fp + c.fp, n + len(truth)
     print("fusion on two held-out frames: tp, fp, true holes", tp, fp, n)
     assert n >= 10 and tp >= 0.4 * n and fp <= max(1, 0.05 * (tp + fp)), (tp, fp, n)
