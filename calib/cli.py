@@ -1,5 +1,6 @@
 """``barkscan calib classifier --campaign DIR... --out calib/classifier.yaml``: fit (and, with
-``--heldout``, score) the tree classifiers; see calib/fit_classifier.py."""
+``--heldout``, score) the tree classifiers; ``barkscan calib score --heldout DIR...``: score a
+calibration file as it is on more labelled campaigns, without refitting; see calib/fit_classifier.py."""
 
 from __future__ import annotations
 
@@ -14,6 +15,11 @@ def add_arguments(parser) -> None:
     p.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded default)")
     p.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
     p.add_argument("--store", metavar="FILE", help="frame-result cache (default out/calib/frames.sqlite)")
+    q = sub.add_parser("score", help="score a calibration file, unchanged, on labelled held-out campaigns")
+    q.add_argument("--heldout", nargs="+", required=True, metavar="DIR", help="labelled campaigns (with truth/)")
+    q.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded default; names the calibration)")
+    q.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
+    q.add_argument("--store", metavar="FILE", help="frame-result cache (default out/calib/frames.sqlite)")
 
 
 def run(args) -> int:
@@ -29,6 +35,19 @@ def run(args) -> int:
             sys.stderr.write(f"\r{n[0]} frames  {label[:40]:<40}")
             sys.stderr.flush()
 
+    if args.what == "score":
+        from calib.fit_classifier import run_score
+
+        res = run_score(args.heldout, args.config, args.detector, args.store, progress)
+        if sys.stderr.isatty():
+            sys.stderr.write("\n")
+        print(f"{res['calibration']}: detector {res['detector']}, {len(res['test'])} held-out trees, "
+              f"fits unchanged (min_hole_score {res['fits']['min_hole_score']})")
+        print(summary(res["evaluation"]))
+        for model in res["evaluation"]:
+            print()
+            print(per_tree_table(res["evaluation"], model))
+        return 0
     res = run_fit(args.campaign, args.heldout, args.out, args.config, args.detector, args.store, progress)
     if sys.stderr.isatty():
         sys.stderr.write("\n")

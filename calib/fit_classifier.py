@@ -337,4 +337,31 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
     return {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
 
 
-__all__ = ["run_fit", "fit", "evaluate", "score", "auc", "collect", "read_truth", "summary", "per_tree_table", "math"]
+def run_score(heldout, config=None, detector=None, store_path=None, progress=None) -> dict:
+    """Score the configured calibration file's fits for ``detector``, unchanged, on labelled
+    ``heldout`` campaigns (frames from the store where it has them)."""
+    from runtime.config import load_config
+    from runtime.errors import ConfigError
+    from runtime.pipeline import Pipeline
+    from runtime.store import Store
+
+    cfg = load_config(config)
+    name = detector or cfg.holes.detector
+    path = Path(cfg.classifier.calibration)
+    try:
+        data = load_yaml(path.read_text(encoding="utf-8"))
+    except OSError as err:
+        raise ConfigError(f"{path}: classifier calibration not readable ({err.strerror})") from err
+    fits = ((data or {}).get("detectors") or {}).get(name)
+    if not isinstance(fits, dict) or "poisson-gamma" not in fits or "folded-normal" not in fits:
+        raise ConfigError(f"{path}: detectors.{name}: no fit for this detector (fit one: barkscan calib classifier --detector {name})")
+    pipe = Pipeline.from_config(cfg, name, classifier=_Undecided())  # models load once the fits are known good
+    with Store.open(Path(store_path or "out/calib/frames.sqlite")) as store:
+        test = collect(heldout, pipe, store, progress)
+    cut = cfg.classifier.min_hole_score if cfg.classifier.min_hole_score is not None else fits.get("min_hole_score", 0.0)
+    test = at_score(test, cut)
+    return {"calibration": str(path), "detector": pipe.detector_name, "fits": {**fits, "min_hole_score": cut},
+            "test": test, "evaluation": evaluate({**fits, "min_hole_score": cut}, test, cfg.classifier)}
+
+
+__all__ = ["run_fit", "run_score", "fit", "evaluate", "score", "auc", "collect", "read_truth", "summary", "per_tree_table", "math"]

@@ -41,3 +41,35 @@ def test_thesis_model_cannot_tell_a_glimpse_from_much_bark(cfg):
     a, b = fn(ev(0, 0.05)), fn(ev(0, 2.0))
     assert a.confidence == pytest.approx(b.confidence)
     assert isinstance(fn_cfg, ClassifierConfig)
+
+
+def test_calib_score_scores_the_shipped_fits_unchanged(project_root, tmp_path):
+    """`barkscan calib score`: the calibration file as it is, on a labelled campaign it never saw;
+    the file is not rewritten, and a detector it has no fit for is one clear line."""
+    import hashlib
+    import os
+    import subprocess
+    import sys
+
+    import sim
+
+    camp = sim.write_campaign(tmp_path / "camp", trees=2, frames=1, seed=245, scale=0.5, infested_fraction=0.5)
+    cal = project_root / "calib" / "classifier.yaml"
+    before = hashlib.sha256(cal.read_bytes()).hexdigest()
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    run = [sys.executable, "-m", "runtime.cli", "calib", "score", "--heldout", str(camp), "--detector", "mser",
+           "--store", str(tmp_path / "frames.sqlite")]
+    proc = subprocess.run(run, capture_output=True, text=True, timeout=300, cwd=project_root, env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert "detector mser, 2 held-out trees, fits unchanged" in proc.stdout
+    assert sum(line.startswith("camp ") for line in proc.stdout.splitlines()) == 4  # 2 trees x 2 models
+    assert hashlib.sha256(cal.read_bytes()).hexdigest() == before
+    other = tmp_path / "other.yaml"
+    other.write_text("format: barkscan-classifier\nversion: 1\ndetectors: {}\n")
+    cfg = tmp_path / "cfg.yml"
+    cfg.write_text(f"intrinsics: {project_root / 'calib' / 'blackfly_s_25mm.yaml'}\n"
+                   f"segmentation:\n  model: {project_root / 'models' / 'trunk-lraspp-mnv3.onnx'}\n"
+                   f"classifier:\n  calibration: {other}\n")
+    proc = subprocess.run([*run, "--config", str(cfg)], capture_output=True, text=True, timeout=300, cwd=project_root, env=env)
+    assert proc.returncode != 0 and "detectors.mser: no fit for this detector" in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
