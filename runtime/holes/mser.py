@@ -284,10 +284,12 @@ class MserHoleDetector:
         n, _, stats, _ = cv2.connectedComponentsWithStats(grown, connectivity=8)
         boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n)]
         if stats[1:, 2].astype(np.int64) @ stats[1:, 3] > 0.5 * g.size:
-            # the windows would cover most of the crop: one MSER over it, in horizontal bands (one
-            # per thread) that overlap by more than any accepted region
+            # the windows would cover most of the crop: one MSER over it, in horizontal bands that
+            # overlap by more than any accepted region; at least one per thread, and at most
+            # BAND_PX pixels each: OpenCV's MSER holds ~50 bytes per pixel of its input, so a 2.7 MP
+            # crop in one piece raised the process' peak memory by ~150 MB
             h, w = g.shape
-            k = max(1, min(self._threads, h // (8 * half)))
+            k = max(1, min(max(self._threads, math.ceil(h * w / BAND_PX)), h // (8 * half)))
             edges = [round(i * h / k) for i in range(k + 1)]
             boxes = [(0, max(0, a - 2 * half), w, min(h, b + 2 * half) - max(0, a - 2 * half)) for a, b in zip(edges, edges[1:])]
 
@@ -492,6 +494,9 @@ class _RegionTable:
 
     def values(self, i: int) -> np.ndarray:
         return self.vals[self.start[i] : self.start[i] + self.area[i]]
+
+
+BAND_PX = 400_000  # most pixels in one MSER call of the whole-crop fallback (see MserHoleDetector._regions)
 
 
 def _box(r: int) -> np.ndarray:

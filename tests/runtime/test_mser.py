@@ -204,6 +204,35 @@ def test_near_looks_only_around_the_given_points_and_finds_the_same_holes_there(
     assert len(det.near(rgb, tr, 4.0, Holes.empty("yolov7"), 3.0)) == 0
 
 
+def test_whole_crop_fallback_finds_the_same_holes_in_small_bands(monkeypatch):
+    """Where dark seeds are everywhere MSER runs over the whole crop in overlapping bands; bands
+    of at most BAND_PX pixels (bounding OpenCV's per-pixel memory) find exactly what one band does."""
+    import runtime.holes.mser as mser_mod
+
+    img = bark(8, 600, 400)
+    rng = np.random.default_rng(8)
+    for _ in range(60):
+        cv2.circle(img, (int(rng.integers(10, 390)), int(rng.integers(10, 590))), 4, 35, -1)
+    rgb, tr = to_rgb(img), trunk(np.ones((600, 400), bool))
+    cfg = MserConfig(ring_contrast_min=0.0, dark_ratio=1.0, threads=1)  # seeds everywhere: the fallback
+    parts = []
+    real = mser_mod.MserHoleDetector._regions
+
+    def spy(self, work, allowed=None):
+        out = real(self, work, allowed)
+        parts.append(len(out))
+        return out
+
+    monkeypatch.setattr(mser_mod.MserHoleDetector, "_regions", spy)
+    monkeypatch.setattr(mser_mod, "BAND_PX", 10**9)
+    one = MserHoleDetector(cfg)(rgb, tr, 4.0)
+    monkeypatch.setattr(mser_mod, "BAND_PX", 30_000)
+    many = MserHoleDetector(cfg)(rgb, tr, 4.0)
+    assert parts[0] == 1 and parts[1] >= 6  # one band over the crop (the fallback), then small ones
+    assert len(one) >= 40 and np.array_equal(one.xy_px, many.xy_px)
+    assert np.allclose(one.score, many.score, atol=1e-5)
+
+
 def test_unknown_distance_uses_the_nominal_radius():
     img = bark(7)
     draw("dark disc", img)
