@@ -340,21 +340,19 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
 def run_score(heldout, config=None, detector=None, store_path=None, progress=None) -> dict:
     """Score the configured calibration file's fits for ``detector``, unchanged, on labelled
     ``heldout`` campaigns (frames from the store where it has them)."""
+    import dataclasses
+
     from runtime.config import load_config
-    from runtime.errors import ConfigError
+    from runtime.diagnosis import KINDS, load_classifier
     from runtime.pipeline import Pipeline
     from runtime.store import Store
 
     cfg = load_config(config)
     name = detector or cfg.holes.detector
+    for kind in KINDS:  # the runtime's own checks of the file: format, detector, every number of both fits
+        load_classifier(dataclasses.replace(cfg.classifier, kind=kind), name)
     path = Path(cfg.classifier.calibration)
-    try:
-        data = load_yaml(path.read_text(encoding="utf-8"))
-    except OSError as err:
-        raise ConfigError(f"{path}: classifier calibration not readable ({err.strerror})") from err
-    fits = ((data or {}).get("detectors") or {}).get(name)
-    if not isinstance(fits, dict) or "poisson-gamma" not in fits or "folded-normal" not in fits:
-        raise ConfigError(f"{path}: detectors.{name}: no fit for this detector (fit one: barkscan calib classifier --detector {name})")
+    fits = load_yaml(path.read_text(encoding="utf-8"))["detectors"][name]
     pipe = Pipeline.from_config(cfg, name, classifier=_Undecided())  # models load once the fits are known good
     with Store.open(Path(store_path or "out/calib/frames.sqlite")) as store:
         test = collect(heldout, pipe, store, progress)

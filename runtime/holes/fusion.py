@@ -8,7 +8,7 @@ fusion_confirm_px)`` of them. ``fusion_rule``:
   scored by the noisy-OR ``1 - (1 - s_yolo)(1 - s_mser)``, at YOLOv7's position and size. The two
   detectors' false positives rarely coincide (a YOLOv7 texture false alarm is seldom round and dark
   enough for MSER's filters, MSER's sunlit shadow pits seldom look like a hole to YOLOv7), so the
-  kept holes are nearly all true: on the 25 held-out bench frames precision 1.00 at recall 0.61, no
+  kept holes are nearly all true: on the 25 held-out bench frames precision 1.00 at recall 0.65, no
   false hole on a healthy frame, and the best direct-sun F1 of the three (see
   ``models/holes-yolov7-tiny.md``). That purity is what the tree classifier needs.
 * ``confirm``: a YOLOv7 candidate at or above ``conf_threshold`` is kept alone, a weaker one only
