@@ -2,6 +2,7 @@
 
     barkscan sim campaign --trees 12 --frames 6 --seed 1 --out DIR [--format bayer|rgb] [--scale S]
     barkscan sim dataset --kind segmentation|holes --count N --out DIR [--seed S]
+                         [--lightings direct_sun,dappled] [--healthy-fraction F] [--tiles-per-render N]
 
 Bad arguments give one line on stderr and exit status 2 (sim imports nothing of the runtime).
 """
@@ -28,6 +29,13 @@ def _count(text: str) -> int:
     return value
 
 
+def _at_least_one(text: str) -> int:
+    value = _count(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
 def _float_within(lo: float, hi: float):
     """An argparse type: a number within [lo, hi]."""
 
@@ -41,6 +49,16 @@ def _float_within(lo: float, hi: float):
         return value
 
     return parse
+
+
+def _lightings(text: str) -> tuple[str, ...]:
+    from sim.camera import LIGHTINGS
+
+    names = tuple(name.strip() for name in text.split(",") if name.strip())
+    unknown = [name for name in names if name not in LIGHTINGS]
+    if not names or unknown:
+        raise argparse.ArgumentTypeError(f"expected some of {','.join(LIGHTINGS)}, got {text!r}")
+    return names
 
 
 _scale = _float_within(0.05, 1.0)
@@ -67,6 +85,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     d.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     d.add_argument("--scale", type=_scale, default=0.25, help="segmentation image scale (default 0.25)")
     d.add_argument("--tile-px", type=int, default=640, help="hole tile size in pixels (default 640)")
+    d.add_argument("--lightings", type=_lightings, default=None,
+                   help="holes: comma-separated lightings to render (default all five)")
+    d.add_argument("--healthy-fraction", type=_fraction, default=0.3,
+                   help="holes: share of healthy trees, the hard negatives (default 0.3)")
+    d.add_argument("--tiles-per-render", type=_at_least_one, default=16,
+                   help="holes: at most this many tiles from one render (default 16)")
 
 
 def _error(message: str) -> int:
@@ -105,7 +129,9 @@ def run(args: argparse.Namespace) -> int:
             sim.write_segmentation_dataset(args.out, args.count, args.seed, scale=args.scale)
             log.info("segmentation dataset of %d images in %s (%.1f s)", args.count, args.out, time.perf_counter() - t0)
         else:
-            sim.write_hole_dataset(args.out, args.count, args.seed, tile_px=args.tile_px)
+            sim.write_hole_dataset(args.out, args.count, args.seed, tile_px=args.tile_px,
+                                   lightings=args.lightings or sim.LIGHTINGS,
+                                   healthy_fraction=args.healthy_fraction, tiles_per_render=args.tiles_per_render)
             log.info("hole dataset of %d tiles in %s (%.1f s)", args.count, args.out, time.perf_counter() - t0)
     except ValueError as err:
         return _error(str(err))

@@ -126,28 +126,45 @@ def _tile_origins(f: SimFrame, rng: np.random.Generator, n: int, tile: int) -> l
     return origins
 
 
-def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640) -> Path:
-    """``count`` tiles of ``tile_px`` from full-resolution renders, with YOLO hole labels."""
+def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
+                       lightings: tuple[str, ...] = LIGHTINGS, healthy_fraction: float = 0.3,
+                       tiles_per_render: int = 16) -> Path:
+    """``count`` tiles of ``tile_px`` from full-resolution renders, with YOLO hole labels.
+
+    ``lightings`` cycles over the renders (all five by default; e.g. only ``direct_sun`` and
+    ``dappled`` to add the hard-light cases a detector misses), ``healthy_fraction`` is the share of
+    healthy trees (their tiles are the hard negatives: bark, cracks, resin, lichen and no hole),
+    ``tiles_per_render`` caps the tiles cut from one render (fewer = more trees per tile).
+    """
     out = Path(out)
     if count < 0:
         raise ValueError(f"count must be >= 0, got {count}")
     cam = SimCamera()
     if not 32 <= tile_px <= min(cam.width_px, cam.height_px):
         raise ValueError(f"tile_px must be within 32..{min(cam.width_px, cam.height_px)}, got {tile_px}")
+    lightings = tuple(lightings)
+    unknown = [name for name in lightings if name not in LIGHTINGS]
+    if not lightings or unknown:
+        raise ValueError(f"lightings must be some of {', '.join(LIGHTINGS)}, got {', '.join(lightings) or 'none'}")
+    if not 0.0 <= healthy_fraction <= 1.0:
+        raise ValueError(f"healthy_fraction must be within 0..1, got {healthy_fraction}")
+    if tiles_per_render < 1:
+        raise ValueError(f"tiles_per_render must be >= 1, got {tiles_per_render}")
     for split in SPLITS:
         (out / "images" / split).mkdir(parents=True, exist_ok=True)
         (out / "labels" / split).mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng([seed, 0x401E])
     splits = _split_names(count, rng)
     # a few tiles per render (more when they are small): a full-res render costs ~0.4 s
-    tiles_per_frame = int(np.clip(round(0.25 * cam.width_px * cam.height_px / tile_px**2), 4, 16))
+    tiles_per_frame = int(np.clip(round(0.25 * cam.width_px * cam.height_px / tile_px**2), 1, 16))
+    tiles_per_frame = max(min(tiles_per_frame, tiles_per_render), min(4, tiles_per_render))
     truth = []
     i = 0
     frame_no = 0
     while i < count:
-        state = "healthy" if rng.random() < 0.3 else "infested"
+        state = "healthy" if rng.random() < healthy_fraction else "infested"
         tree = sample_tree(rng, f"holes_{frame_no:05d}", state)
-        frame = sample_frame(rng, tree, LIGHTINGS[frame_no % len(LIGHTINGS)])
+        frame = sample_frame(rng, tree, lightings[frame_no % len(lightings)])
         # 1.1-2.9 m: holes 2-3 mm come out 5-20 px across at full resolution
         frame = dataclasses.replace(frame, distance_m=round(float(np.interp(frame.distance_m, [1.0, 4.0], [1.1, 2.9])), 4))
         f = render_frame(tree, frame, cam, scale=1.0)
@@ -175,5 +192,6 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640) -> 
     (out / "data.yaml").write_text(
         f"path: {out.resolve()}\ntrain: images/train\nval: images/val\ntest: images/test\nnc: 1\nnames: ['hole']\n"
     )
-    (out / "truth.json").write_text(json.dumps({"seed": seed, "tile_px": tile_px, "tiles": truth}, indent=1))
+    (out / "truth.json").write_text(json.dumps({"seed": seed, "tile_px": tile_px, "lightings": list(lightings),
+                                                "healthy_fraction": healthy_fraction, "tiles": truth}, indent=1))
     return out

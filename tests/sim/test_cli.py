@@ -38,6 +38,9 @@ def test_dataset_command(tmp_path):
     (["campaign", "--frames", "many"], "--frames"),
     (["campaign", "--scale", "3"], "--scale"),
     (["campaign", "--format", "jpeg"], "--format"),
+    (["dataset", "--kind", "holes", "--count", "3", "--lightings", "direct_sun,moonlight"], "--lightings"),
+    (["dataset", "--kind", "holes", "--count", "3", "--tiles-per-render", "0"], "--tiles-per-render"),
+    (["dataset", "--kind", "holes", "--count", "3", "--healthy-fraction", "1.5"], "--healthy-fraction"),
 ])
 def test_bad_arguments_give_one_line(tmp_path, args, says):
     res = _barkscan(*args, "--out", str(tmp_path / "o"))

@@ -143,3 +143,30 @@ def test_yolo_hole_dataset(tmp_path):
                 n_boxes += 1
     assert n_boxes > 0
     assert {t["state"] for t in truth.values()} <= {"healthy", "infested"}
+
+
+def test_hole_dataset_for_hard_light_and_hard_negatives(tmp_path):
+    """The options that add what a detector misses: only the lightings asked for, the share of
+    healthy trees asked for (their tiles have no hole label), and at most N tiles per render."""
+    out = write_hole_dataset(tmp_path / "sun", count=9, seed=5, tile_px=320, lightings=("direct_sun",),
+                             healthy_fraction=1.0, tiles_per_render=3)
+    tiles = json.loads((out / "truth.json").read_text())["tiles"]
+    assert len(tiles) == 9
+    assert {t["lighting"] for t in tiles} == {"direct_sun"} and {t["state"] for t in tiles} == {"healthy"}
+    assert all(t["holes"] == 0 for t in tiles)
+    assert all((out / t["file"].replace("images/", "labels/", 1)).with_suffix(".txt").read_text() == "" for t in tiles)
+    assert len({t["tree_seed"] for t in tiles}) == 3  # 3 tiles from each of 3 renders
+    sick = json.loads((write_hole_dataset(tmp_path / "sick", count=4, seed=5, tile_px=320, healthy_fraction=0.0,
+                                          tiles_per_render=4) / "truth.json").read_text())["tiles"]
+    assert {t["state"] for t in sick} == {"infested"}
+
+
+@pytest.mark.parametrize("kwargs, says", [
+    ({"lightings": ("moonlight",)}, "lightings"),
+    ({"lightings": ()}, "lightings"),
+    ({"healthy_fraction": -0.1}, "healthy_fraction"),
+    ({"tiles_per_render": 0}, "tiles_per_render"),
+])
+def test_hole_dataset_rejects_bad_options(tmp_path, kwargs, says):
+    with pytest.raises(ValueError, match=says):
+        write_hole_dataset(tmp_path, count=2, seed=1, tile_px=320, **kwargs)
