@@ -120,14 +120,23 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
     losses = {}
     for cut in SCORE_CANDIDATES:
         ts = [t for t in at_score(trees, cut) if t["area_m2"] > 0]
+        h, i = [t for t in ts if t["state"] == "healthy"], [t for t in ts if t["state"] == "infested"]
+        if not h or not i:
+            losses[cut] = math.inf
+            continue
+        # leaving one tree out changes only its own class' fit: fit the other class once
+        full_h, full_i = (fit_healthy(h) if len(i) > 1 else None), (fit_infested(i) if len(h) > 1 else None)
         ll = []
         for k in range(len(ts)):
             rest = ts[:k] + ts[k + 1:]
-            try:
-                gh, gi, gain, cap = fit_gamma(rest)
-                clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain, cap)
-            except InputError:
+            left_healthy = ts[k]["state"] == "healthy"
+            rest_h = [t for t in rest if t["state"] == "healthy"]
+            rest_i = [t for t in rest if t["state"] == "infested"]
+            if not rest_h or not rest_i:
                 continue
+            gh, gain, cap = fit_healthy(rest_h) if left_healthy else full_h
+            gi = full_i if left_healthy else fit_infested(rest_i)
+            clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain, cap)
             t = ts[k]
             cm = min(max(clf(_evidence(t)).confidence, 1e-6), 1 - 1e-6)
             ll.append(-math.log(cm if t["state"] == "infested" else 1 - cm))
@@ -146,14 +155,23 @@ def _classes(trees: list[dict]) -> tuple[list[dict], list[dict]]:
     return h, i
 
 
+def fit_healthy(h: list[dict]) -> tuple[GammaRate, float, float]:
+    """The healthy class with its hard-light term: (fit, sun_gain, sun_cap_pct)."""
+    return fit_sun_gain([t["holes"] for t in h],
+                        [list(zip(t.get("frame_area_m2", [t["area_m2"]]), t.get("frame_shadow", [0.0]))) for t in h])
+
+
+def fit_infested(i: list[dict]) -> GammaRate:
+    """The infested class on plain bark area."""
+    return GammaRate.fit(np.array([t["holes"] for t in i]), np.array([t["area_m2"] for t in i]))
+
+
 def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate, float, float]:
     """(healthy, infested, sun_gain, sun_cap_pct): healthy with the hard-light term, infested on
     plain area."""
     h, i = _classes(trees)
-    gh, gain, cap = fit_sun_gain([t["holes"] for t in h],
-                                 [list(zip(t.get("frame_area_m2", [t["area_m2"]]), t.get("frame_shadow", [0.0]))) for t in h])
-    gi = GammaRate.fit(np.array([t["holes"] for t in i]), np.array([t["area_m2"] for t in i]))
-    return gh, gi, gain, cap
+    gh, gain, cap = fit_healthy(h)
+    return gh, fit_infested(i), gain, cap
 
 
 def fit(trees: list[dict]) -> dict:

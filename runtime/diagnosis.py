@@ -36,7 +36,7 @@ import yaml
 
 from .errors import ConfigError
 from .records import TreeDiagnosis
-from .tree import SHADOW_CAP_PCT, TreeEvidence
+from .tree import SHADOW_CAP_PCT, TreeEvidence, sun_exposure_m2
 
 CALIBRATION_FORMAT = "barkscan-classifier"
 KINDS = ("poisson-gamma", "folded-normal")
@@ -220,8 +220,7 @@ def fit_sun_gain(counts, trees_area_shadow, gains=SUN_GAINS, caps=SUN_CAPS_PCT) 
     best = None
     for g in gains:
         for cap in caps[:1] if g == 0.0 else caps:
-            exp_area = np.array([sum(a * math.exp(g * min(100.0 * z, cap)) for a, z in tz)
-                                 for tz in trees_area_shadow])
+            exp_area = np.array([sun_exposure_m2(tz, g, cap) for tz in trees_area_shadow])
             fit = GammaRate.fit(counts, exp_area)
             ll = sum(fit.logpmf(int(n), float(e)) for n, e in zip(counts, exp_area))
             if best is None or ll > best[0] + 1e-9:

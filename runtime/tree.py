@@ -35,13 +35,17 @@ class TreeEvidence:
     frame_shadow: tuple[float, ...] = ()  # their hard-light measure (quality shadow_fraction)
 
     def exposure_m2(self, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
-        """Bark area weighted by how much hard light each frame had:
-        sum A_f * exp(gain * min(100 * shadow_f, cap_pct)). The detector's false positives on
-        healthy bark scale with it (direct sun: hard shadows)."""
+        """Bark area weighted by how much hard light each frame had (``sun_exposure_m2``). The
+        detector's false positives on healthy bark scale with it (direct sun: hard shadows)."""
         if not self.frame_area_m2 or sun_gain == 0.0:
             return self.area_m2
-        return float(sum(a * math.exp(sun_gain * min(100.0 * z, cap_pct))
-                         for a, z in zip(self.frame_area_m2, self.frame_shadow)))
+        return sun_exposure_m2(zip(self.frame_area_m2, self.frame_shadow), sun_gain, cap_pct)
+
+
+def sun_exposure_m2(area_shadow, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
+    """sum A_f * exp(gain * min(100 * shadow_f, cap_pct)) over a tree's frames, given as pairs
+    (bark area in m2, shadow fraction): the one place the hard-light exposure is defined."""
+    return float(sum(a * math.exp(sun_gain * min(100.0 * z, cap_pct)) for a, z in area_shadow))
 
 
 def _target(r: FrameResult) -> Pose | None:
