@@ -14,6 +14,8 @@ STAGE_TITLES = {
     "hole_detection.preprocess": "  - tiles + letterbox",
     "hole_detection.infer": "  - model run (all tiles)",
     "hole_detection.postprocess": "  - merge + NMS",
+    "hole_detection.mser": "  - MSER near YOLOv7's candidates (fusion)",
+    "hole_detection.pair": "  - pairing + fused score (fusion)",
     "area_gates": "area + quality gates",
     "classification": "classification (tree diagnosis)",
     "store": "store (SQLite, committed)",
@@ -22,7 +24,7 @@ STAGE_TITLES = {
 }
 ROWS = ("debayer", "segmentation", "segmentation.preprocess", "segmentation.infer", "segmentation.postprocess",
         "hole_detection", "hole_detection.preprocess", "hole_detection.infer", "hole_detection.postprocess",
-        "area_gates", "classification", "store", "other", "e2e")
+        "hole_detection.mser", "hole_detection.pair", "area_gates", "classification", "store", "other", "e2e")
 
 
 def _stat(cfg: dict, row: str) -> dict | None:

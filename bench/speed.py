@@ -276,8 +276,10 @@ def analyse(out: dict) -> dict:
         sub[f"segmentation.{k}"] = summarise([st[k] for st in out.get("segmenter_steps", [])])
     det_steps = out.get("detector_steps") or []
     if det_steps:
-        for k, name in (("preprocess_ms", "preprocess"), ("infer_ms", "infer"), ("postprocess_ms", "postprocess")):
-            sub[f"hole_detection.{name}"] = summarise([st.get(k) for st in det_steps])
+        for k, name in (("preprocess_ms", "preprocess"), ("infer_ms", "infer"), ("postprocess_ms", "postprocess"),
+                        ("mser_ms", "mser"), ("pair_ms", "pair")):
+            if any(k in st for st in det_steps):  # mser, pair: the fusion only
+                sub[f"hole_detection.{name}"] = summarise([st.get(k) for st in det_steps])
         sub["hole_detection.tiles"] = {"median": statistics.median([st.get("n_tiles", 0) for st in det_steps]),
                                        "mean": round(float(np.mean([st.get("n_tiles", 0) for st in det_steps])), 2)}
     cpu = {k: summarise([(r.get("cpu_ms") or {}).get(k) for r in (full if k == "e2e" else runs)])

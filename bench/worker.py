@@ -77,7 +77,8 @@ class TruthTrunk:
 
 
 class DetectorSteps:
-    """Records YoloHoleDetector.run's own step milliseconds (tiles, preprocess, infer, post)."""
+    """Records the detector's own step milliseconds (``run``: YOLOv7's tiles, preprocess, infer,
+    postprocess; the fusion adds its MSER and pairing)."""
 
     def __init__(self, inner) -> None:
         self.inner = inner
@@ -137,7 +138,7 @@ def build(spec: dict, campaign):
         else:
             raise ValueError(f"unknown detector {spec['detector']!r}")
         pipe = Pipeline(cfg, load_calibration(cfg.intrinsics), seg, det, detector_name, classifier)
-    if detector_name == "yolov7":
+    if detector_name in ("yolov7", "fusion"):
         pipe = dataclasses.replace(pipe, detector=DetectorSteps(pipe.detector))
     if spec.get("truth_mask"):
         pipe = dataclasses.replace(pipe, segmenter=TruthTrunk(pipe.segmenter))

@@ -19,6 +19,7 @@ fusion_confirm_px)`` of them. ``fusion_rule``:
 from __future__ import annotations
 
 import dataclasses
+import time
 
 import numpy as np
 
@@ -65,15 +66,26 @@ class FusionHoleDetector:
         self.mser = mser
 
     def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
-        cand = self.yolo(rgb, trunk, hole_radius_px)
+        return self.run(rgb, trunk, hole_radius_px)[0]
+
+    def run(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> tuple[Holes, dict]:
+        """Holes and per-step milliseconds: YOLOv7's own steps (tiles, preprocess, infer,
+        postprocess), then ``mser_ms`` and ``pair_ms``; ``total_ms`` covers all of them."""
+        t0 = time.perf_counter()
+        cand, timings = self.yolo.run(rgb, trunk, hole_radius_px)
+        timings = {**timings, "mser_ms": 0.0, "pair_ms": 0.0}
         if not len(cand):
-            return Holes.empty(self.source)
-        if self.config.fusion_rule == "agree":
-            near = getattr(self.mser, "near", None)  # MSER only where YOLOv7 saw something
+            holes = Holes.empty(self.source)
+        else:
+            t1 = time.perf_counter()
+            near = getattr(self.mser, "near", None) if self.config.fusion_rule == "agree" else None
             blobs = (near(rgb, trunk, hole_radius_px, cand, self.config.fusion_confirm_px) if near is not None
-                     else self.mser(rgb, trunk, hole_radius_px))
-            return self._agree(cand, blobs)
-        return self._confirm(cand, self.mser(rgb, trunk, hole_radius_px))
+                     else self.mser(rgb, trunk, hole_radius_px))  # agree: MSER only where YOLOv7 saw something
+            t2 = time.perf_counter()
+            holes = self._agree(cand, blobs) if self.config.fusion_rule == "agree" else self._confirm(cand, blobs)
+            timings["mser_ms"], timings["pair_ms"] = (t2 - t1) * 1e3, (time.perf_counter() - t2) * 1e3
+        timings["total_ms"] = (time.perf_counter() - t0) * 1e3
+        return holes, timings
 
     def _agree(self, cand: Holes, blobs: Holes) -> Holes:
         iy, im = pair_holes(cand, blobs, self.config.fusion_confirm_px)

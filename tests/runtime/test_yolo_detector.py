@@ -234,3 +234,8 @@ def test_fusion_agree_keeps_only_holes_both_detectors_found(squares_model):
     assert tuple(fused.xy_px[0].round()) == pytest.approx((104, 74), abs=1)  # YOLOv7's position
     assert fused.score[0] == pytest.approx(1 - (1 - 64 / 81) * 0.5, abs=0.02)
     assert len(FusionHoleDetector(cfg, _Blobs([]))(img, trunk)) == 0
+    again, steps = FusionHoleDetector(cfg, _Blobs([(106.0, 75.0, 4.0), (140.0, 100.0, 4.0)])).run(img, trunk)
+    assert np.array_equal(again.xy_px, fused.xy_px) and np.array_equal(again.score, fused.score)
+    # the bench's breakdown: YOLOv7's own steps, then the MSER and the pairing, inside the total
+    assert steps["n_tiles"] >= 1 and min(steps["infer_ms"], steps["mser_ms"], steps["pair_ms"]) >= 0
+    assert steps["total_ms"] >= steps["preprocess_ms"] + steps["infer_ms"] + steps["mser_ms"] + steps["pair_ms"]
