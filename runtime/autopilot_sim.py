@@ -184,7 +184,8 @@ class Autopilot:
             self.gcs.write(msg.get_msgbuf())  # route to the ground station, signature and all
         comp = msg.get_srcComponent()
         if mtype == "HEARTBEAT" and comp == 100:
-            self.camera_seen = time.monotonic()
+            if msg.system_status == self.m.MAV_STATE_ACTIVE:  # a booting camera is not up yet
+                self.camera_seen = time.monotonic()
         elif mtype == "COMMAND_ACK" and comp == 100:
             self.acks[msg.command] = msg.result
         elif mtype == "CAMERA_IMAGE_CAPTURED":

@@ -140,6 +140,7 @@ class Service:
             if self.stop.is_set():
                 return
         self._recover()
+        self.link.set_active()  # heartbeats: MAV_STATE_BOOT until here, so no mission starts against a booting service
         self.notifier.ready(f"up: run {self.run_key}, link {cfg.link.url}, {self.source.name}")
         log.info("service ready: run %s, store %s", self.run_key, path)
 

@@ -106,6 +106,12 @@ class Link:
         self.conn = None
         self.mav = None
         self.last_autopilot_heartbeat_s: float | None = None
+        self.active = False  # heartbeats say MAV_STATE_BOOT until the owner calls set_active()
+
+    def set_active(self, active: bool = True) -> None:
+        """Heartbeats from now on say MAV_STATE_ACTIVE (models loaded, camera open): an autopilot
+        or ground station must not start the camera protocol against a component still booting."""
+        self.active = active
 
     def on(self, msg_type: str, handler: Handler) -> None:
         self._handlers.setdefault(msg_type, []).append(handler)
@@ -154,10 +160,10 @@ class Link:
 
     def heartbeat(self) -> None:
         m = self.mav
-        self.send(m.MAVLink_heartbeat_message(m.MAV_TYPE_ONBOARD_CONTROLLER, m.MAV_AUTOPILOT_INVALID, 0, 0,
-                                              m.MAV_STATE_ACTIVE, 3))
-        self.send(m.MAVLink_heartbeat_message(m.MAV_TYPE_CAMERA, m.MAV_AUTOPILOT_INVALID, 0, 0,
-                                              m.MAV_STATE_ACTIVE, 3), component=self.config.camera_component_id)
+        state = m.MAV_STATE_ACTIVE if self.active else m.MAV_STATE_BOOT
+        self.send(m.MAVLink_heartbeat_message(m.MAV_TYPE_ONBOARD_CONTROLLER, m.MAV_AUTOPILOT_INVALID, 0, 0, state, 3))
+        self.send(m.MAVLink_heartbeat_message(m.MAV_TYPE_CAMERA, m.MAV_AUTOPILOT_INVALID, 0, 0, state, 3),
+                  component=self.config.camera_component_id)
 
     def _run(self) -> None:
         period = 1.0 / self.config.heartbeat_hz

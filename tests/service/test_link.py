@@ -69,6 +69,19 @@ def test_heartbeats_as_onboard_computer_and_camera(pair):
     assert os.environ["MAVLINK20"] == "1" and m.WIRE_PROTOCOL_VERSION == "2.0"
 
 
+def test_heartbeats_say_boot_until_the_owner_is_ready(pair):
+    """An autopilot must not start the camera protocol against a service still loading its models."""
+    link, peer, _, _ = pair()
+    hb = expect(peer, lambda g: g.get_type() == "HEARTBEAT" and g.get_srcComponent() == 100)
+    assert hb is not None and hb.system_status == m.MAV_STATE_BOOT
+    link.set_active()
+    hb = expect(peer, lambda g: g.get_type() == "HEARTBEAT" and g.get_srcComponent() == 100
+                and g.system_status == m.MAV_STATE_ACTIVE)
+    assert hb is not None
+    onboard = expect(peer, lambda g: g.get_type() == "HEARTBEAT" and g.get_srcComponent() == 191)
+    assert onboard is not None and onboard.system_status == m.MAV_STATE_ACTIVE
+
+
 def test_camera_protocol(pair):
     link, peer, cam, tel = pair()
     peer.mav.mission_current_send(4, 10)

@@ -57,7 +57,7 @@ class Autopilot(threading.Thread):
             if msg is None:
                 continue
             t = msg.get_type()
-            if t == "HEARTBEAT" and msg.get_srcComponent() == 100:
+            if t == "HEARTBEAT" and msg.get_srcComponent() == 100 and msg.system_status == mu.mavlink.MAV_STATE_ACTIVE:
                 self.camera_up.set()
             elif t == "CAMERA_IMAGE_CAPTURED":
                 self.images += 1
