@@ -46,11 +46,11 @@ log = logging.getLogger(__name__)
 Detector = Callable[[np.ndarray, TrunkMask, "float | None"], Holes]
 
 YOLO_MODEL = Path(__file__).resolve().parent.parent / "models" / "holes-yolov7-tiny.onnx"
-DETECTORS: dict[str, Callable[[int], Detector]] = {
-    "MSER": lambda threads: MserHoleDetector(MserConfig(threads=threads)),
-    "YOLOv7": lambda threads: YoloHoleDetector(YoloConfig(model=YOLO_MODEL, threads=threads)),
-    "YOLOv7+MSER": lambda threads: FusionHoleDetector(YoloConfig(model=YOLO_MODEL, threads=threads),
-                                                      MserHoleDetector(MserConfig(threads=threads))),
+DETECTORS: dict[str, Callable[[int, Path], Detector]] = {  # (threads, YOLOv7 model) -> detector
+    "MSER": lambda threads, model: MserHoleDetector(MserConfig(threads=threads)),
+    "YOLOv7": lambda threads, model: YoloHoleDetector(YoloConfig(model=model, threads=threads)),
+    "YOLOv7+MSER": lambda threads, model: FusionHoleDetector(YoloConfig(model=model, threads=threads),
+                                                             MserHoleDetector(MserConfig(threads=threads))),
 }
 
 DEFAULT_SEED = 500000
@@ -178,6 +178,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--repeats", type=int, default=3, help="detector calls per frame, for the median time (default 3)")
     p.add_argument("--cache", type=Path, help="folder to keep rendered frames in (.npz), reused on the next run")
     p.add_argument("--json", type=Path, help="also write the results to this JSON file")
+    p.add_argument("--yolo-model", type=Path, default=YOLO_MODEL,
+                   help="YOLOv7 hole model to score, e.g. a retrained candidate (default: the shipped one)")
     args = p.parse_args(argv)
     if args.count < 1 or args.threads < 1 or args.repeats < 1:
         p.error("--count, --threads and --repeats must be >= 1")
@@ -187,12 +189,15 @@ def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
     cv2.setNumThreads(args.threads)
     frames = load_frames(args.seed, args.count, args.cache)
-    results = [run_detector(n, DETECTORS[n](args.threads), frames, args.tolerance_px, args.repeats)
+    if not args.yolo_model.is_file() and any(d.startswith("YOLOv7") for d in args.detectors.split(",")):
+        p.error(f"--yolo-model {args.yolo_model}: no such file")
+    results = [run_detector(n, DETECTORS[n](args.threads, args.yolo_model), frames, args.tolerance_px, args.repeats)
                for n in args.detectors.split(",")]
     print(markdown(results, frames, args.threads))
     if args.json:
         args.json.write_text(json.dumps({
             "seed": args.seed, "count": args.count, "threads": args.threads, "tolerance_px": args.tolerance_px,
+            "yolo_model": str(args.yolo_model),
             "detectors": {r.name: {
                 "ms_median": r.ms_median, "fp_per_healthy_frame": r.fp_per_healthy_frame,
                 "by_lighting": {g: {"tp": c.tp, "fp": c.fp, "fn": c.fn, "precision": c.precision, "recall": c.recall,
