@@ -149,10 +149,12 @@ class GammaRate:
                      + a * (math.log(b) - math.log(b + area_m2)) + n * (math.log(area_m2) - math.log(b + area_m2)))
 
     @classmethod
-    def fit(cls, counts: np.ndarray, areas: np.ndarray, pseudo_holes: float = 0.5, max_shape: float = 5.0) -> "GammaRate":
+    def fit(cls, counts: np.ndarray, areas: np.ndarray, pseudo_holes: float = 0.5, max_shape: float = 5.0,
+            floor_area_m2: float | None = None) -> "GammaRate":
         """Maximum likelihood over trees (count, area), with ``pseudo_holes`` spread over the
-        class' total area as a floor, so that a class never seen with a hole (a perfect detector
-        on healthy bark) still allows a small false-positive rate instead of rate 0. The shape is
+        class' total area (``floor_area_m2``, default the sum of ``areas``) as a floor, so that a
+        class never seen with a hole (a perfect detector on healthy bark) still allows a small
+        false-positive rate instead of rate 0. The shape is
         capped at ``max_shape`` (rates vary by at least ~1/sqrt(20) = 22 % between trees): a few
         training trees that happen to agree must not make the model certain."""
         from scipy import optimize, special
@@ -164,7 +166,7 @@ class GammaRate:
         if n.size == 0:
             raise ValueError("no trees with bark area to fit")
         n_fit = np.append(n, pseudo_holes)
-        a_fit = np.append(a, a.sum())
+        a_fit = np.append(a, a.sum() if floor_area_m2 is None else max(float(floor_area_m2), 1e-9))
 
         lo, hi = math.log(0.05), math.log(max_shape)
 
@@ -211,20 +213,29 @@ SUN_GAINS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 SUN_CAPS_PCT = (0.5, 1.0, 2.0, 3.0)
 
 
+SUN_TERM_PENALTY = 2.0  # log-likelihood a hard-light term must earn: AIC's 1 per parameter (gain, cap)
+
+
 def fit_sun_gain(counts, trees_area_shadow, gains=SUN_GAINS, caps=SUN_CAPS_PCT) -> tuple[GammaRate, float, float]:
     """Healthy class with a hard-light term: its false-positive rate on a frame is
     lambda * exp(gain * min(shadow%, cap)), so the tree's count is NB over the sun-weighted area.
-    (gain, cap) is the grid point of largest likelihood (gain 0: light does not matter); returns
-    (fit, gain, cap)."""
+    (gain, cap) is the grid point of largest likelihood, less ``SUN_TERM_PENALTY`` for a non-zero
+    gain (AIC: a light term must earn its two parameters; one false hole in the sun does not). The
+    fit's pseudo-count floor is spread over the trees' plain bark area, not the sun-weighted
+    exposure: over the exposure a large gain shrinks the floor, and healthy trees with no false
+    hole at all would pick the largest gain and a soft-light rate of ~0, so that one false hole
+    onboard reads infested. Returns (fit, gain, cap)."""
     counts = np.asarray(counts, float)
+    bark_m2 = sum(sun_exposure_m2(tz, 0.0) for tz in trees_area_shadow)
     best = None
     for g in gains:
         for cap in caps[:1] if g == 0.0 else caps:
             exp_area = np.array([sun_exposure_m2(tz, g, cap) for tz in trees_area_shadow])
-            fit = GammaRate.fit(counts, exp_area)
+            fit = GammaRate.fit(counts, exp_area, floor_area_m2=bark_m2)
             ll = sum(fit.logpmf(int(n), float(e)) for n, e in zip(counts, exp_area))
-            if best is None or ll > best[0] + 1e-9:
-                best = (ll, fit, g, cap)
+            score = ll - (SUN_TERM_PENALTY if g != 0.0 else 0.0)
+            if best is None or score > best[0] + 1e-9:
+                best = (score, fit, g, cap)
     return best[1], float(best[2]), float(best[3])
 
 

@@ -86,6 +86,20 @@ def test_gamma_fit_recovers_rates_and_floors_a_perfect_detector():
     assert 0 < zero.mean_per_m2 < 0.1
 
 
+def test_no_hard_light_term_without_false_holes_to_support_it():
+    """Healthy training trees with no false hole at all (a precise detector) say nothing about
+    hard light: the fit keeps gain 0 and a soft-light rate from its floor, instead of the largest
+    gain, which would shrink that floor to ~0 and turn one false hole into an infested verdict."""
+    from runtime.diagnosis import fit_sun_gain
+
+    rng = np.random.default_rng(4)
+    frames = [[(float(rng.uniform(0.3, 0.8)), float(rng.choice([0.0, 0.02]))) for _ in range(4)] for _ in range(50)]
+    fit, gain, _ = fit_sun_gain(np.zeros(50), frames)
+    assert gain == 0.0 and 1e-3 < fit.mean_per_m2 < 0.1
+    one = [1] + [0] * 49  # one false hole, in whatever light: still no evidence for a light term
+    assert fit_sun_gain(np.array(one), frames)[1] == 0.0
+
+
 def test_hard_light_term_is_fitted_with_its_cap_and_read_back(tmp_path):
     """Healthy trees whose false-positive rate is 40x higher on frames in hard light, whatever
     their shadow share (0.5-3 %): the fit finds a low cap (a switch, not a ramp) and a gain worth
