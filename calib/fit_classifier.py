@@ -111,7 +111,7 @@ def at_score(trees: list[dict], min_score: float) -> list[dict]:
     return out
 
 
-SCORE_CANDIDATES = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6)
+SCORE_CANDIDATES = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9)
 
 
 def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict]:
