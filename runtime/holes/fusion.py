@@ -8,8 +8,8 @@ fusion_confirm_px)`` of them. ``fusion_rule``:
   scored by the noisy-OR ``1 - (1 - s_yolo)(1 - s_mser)``, at YOLOv7's position and size. The two
   detectors' false positives rarely coincide (a YOLOv7 texture false alarm is seldom round and dark
   enough for MSER's filters, MSER's sunlit shadow pits seldom look like a hole to YOLOv7), so the
-  kept holes are nearly all true: on the 25 held-out bench frames precision 1.00 at recall 0.65, no
-  false hole on a healthy frame, and the best direct-sun F1 of the three (see
+  kept holes are nearly all true: on the 25 held-out bench frames precision 1.00 at recall 0.70 with
+  the retrained YOLOv7 (F1 0.82 against YOLOv7's 0.84), no false hole on a healthy frame (see
   ``models/holes-yolov7-tiny.md``). That purity is what the tree classifier needs.
 * ``confirm``: a YOLOv7 candidate at or above ``conf_threshold`` is kept alone, a weaker one only
   when an MSER hole confirms it (noisy-OR with the best such hole). It adds MSER-confirmed weak holes
