@@ -76,6 +76,7 @@ holes:
     iou_threshold: 0.45
     expected_hole_px: 0.0
     model_hole_px: 0.0
+    working_hole_px: 0.0  # > 0: scale holes to this size instead of the model's trained size (speed knob)
     min_scale: 0.25
     max_scale: 4.0
     tile_px: 320

@@ -54,6 +54,9 @@ class YoloConfig:
     # run at native resolution (scale 1).
     expected_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
     model_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
+    # > 0: bring holes to this size instead of the trained one (a speed knob: the shipped model at
+    # 5.84 px instead of its trained 6.9 px runs about 30 % fewer tiles for about 0.01 F1)
+    working_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
     min_scale: float = field(default=0.25, metadata={"min": 0.01, "max": 16.0})
     max_scale: float = field(default=4.0, metadata={"min": 0.01, "max": 16.0})
     tile_px: int = field(default=320, metadata={"min": 32, "max": 4096})  # input size of dynamic-shape files
@@ -233,7 +236,8 @@ class YoloHoleDetector:
         """Scale and tiles for one frame (pure)."""
         cfg, lay = self.config, self.layout
         expected = 2.0 * hole_radius_px if hole_radius_px else cfg.expected_hole_px
-        scale = hole_scale(expected, lay.hole_px, cfg.min_scale, cfg.max_scale) if expected > 0 and lay.hole_px > 0 else 1.0
+        target = cfg.working_hole_px or lay.hole_px
+        scale = hole_scale(expected, target, cfg.min_scale, cfg.max_scale) if expected > 0 and target > 0 else 1.0
         tile = source_tile_px(min(lay.input_hw), scale)
         overlap = min(int(np.ceil(cfg.overlap_px / scale)), tile - 1)
         # widen the box by half the overlap so that a hole centred on the trunk's edge is seen whole

@@ -113,6 +113,14 @@ def test_scale_follows_the_expected_hole_size(squares_model):
     assert holes.radius_px[0] == pytest.approx(10.0, abs=1.0)
     scale, tiles = det.plan((w, h), (0, 0, w, h), 10.0)
     assert scale == 0.5 and tiles[0].width_px == 128
+    # working_hole_px: scale to another hole size than the trained one (fewer tiles when smaller)
+    small = _detector(squares_model, working_hole_px=HOLE * 0.8)
+    s2, tiles2 = small.plan((w, h), (0, 0, w, h), 10.0)
+    assert s2 == pytest.approx(0.4) and tiles2[0].width_px == 160
+    big = (1000, 800)
+    assert len(small.plan(big, (0, 0, *big), 10.0)[1]) < len(det.plan(big, (0, 0, *big), 10.0)[1])
+    # (the hand-built model finds only its own 10 px squares: at 8 px this hole is not one)
+    assert len(small(img, _trunk(np.ones((h, w), bool)), hole_radius_px=10.0)) == 0
 
 
 def _trt_plugin_file(path):
