@@ -125,19 +125,16 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
             losses[cut] = math.inf
             continue
         # leaving one tree out changes only its own class' fit: fit the other class once
-        full_h, full_i = (fit_healthy(h) if len(i) > 1 else None), (fit_infested(i) if len(h) > 1 else None)
+        full_h, full_i = fit_healthy(h), fit_infested(i)
         ll = []
-        for k in range(len(ts)):
-            rest = ts[:k] + ts[k + 1:]
-            left_healthy = ts[k]["state"] == "healthy"
-            rest_h = [t for t in rest if t["state"] == "healthy"]
-            rest_i = [t for t in rest if t["state"] == "infested"]
-            if not rest_h or not rest_i:
+        for t in ts:
+            own = h if t["state"] == "healthy" else i
+            rest = [u for u in own if u is not t]
+            if not rest:
                 continue
-            gh, gain, cap = fit_healthy(rest_h) if left_healthy else full_h
-            gi = full_i if left_healthy else fit_infested(rest_i)
+            gh, gain, cap = fit_healthy(rest) if own is h else full_h
+            gi = fit_infested(rest) if own is i else full_i
             clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain, cap)
-            t = ts[k]
             cm = min(max(clf(_evidence(t)).confidence, 1e-6), 1 - 1e-6)
             ll.append(-math.log(cm if t["state"] == "infested" else 1 - cm))
         losses[cut] = round(float(np.mean(ll)), 5) if ll else math.inf

@@ -211,8 +211,6 @@ class FoldedNormalClassifier:
 
 SUN_GAINS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 SUN_CAPS_PCT = (0.5, 1.0, 2.0, 3.0)
-
-
 SUN_TERM_PENALTY = 2.0  # log-likelihood a hard-light term must earn: AIC's 1 per parameter (gain, cap)
 
 

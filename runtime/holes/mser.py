@@ -69,8 +69,8 @@ class MserConfig:
     healthy), never on the bench's test seeds. Shapes are measured on the bark (foreshortening
     undone, ``bark_plane_shape``) and on a 4x finer grid (``circularity_supersample``), which is
     what lets the circularity threshold sit at 0.4 without admitting cracks. The thesis' 15 px
-    ring and 0.3 dark ratio are at its own scale and for clean lab logs; here holes are 2-6 px in radius and blurred, so their darkest MSER region has a mean of
-    0.2-0.5 x the trunk's. With 256 bins filter (b) barely acts on blobs of ~10-30 pixels.
+    ring and 0.3 dark ratio are at its own scale and for clean lab logs; here holes are 2-6 px in
+    radius and blurred, so their darkest MSER region has a mean of 0.2-0.5 x the trunk's. With 256 bins filter (b) barely acts on blobs of ~10-30 pixels.
     """
 
     # working scale
