@@ -9,7 +9,6 @@ APT_PKGS := aravis-tools gir1.2-aravis-0.8 libgirepository1.0-dev libcairo2-dev 
 DEMO_DIR ?= out/demo
 # Pin BLAS / OpenMP / OpenCV to the two cores of the companion computer.
 export OMP_NUM_THREADS ?= 2
-export MAVLINK20 := 1
 
 .PHONY: setup apt venv demo demo-flight test test-fast bench clean
 

@@ -2,7 +2,7 @@
 
 ``ensure_campaign(cache, trees, frames, seed, scale)`` writes ``sim.write_campaign`` (BayerRG8, as
 from the camera) into ``cache/campaign-<key>/`` once, then reads every frame back through the
-runtime's own reader (``runtime.frames.open_campaign``) and stores it as a raw ``.npy`` Bayer
+runtime's own reader (``runtime.edges.frames.open_campaign``) and stores it as a raw ``.npy`` Bayer
 array beside a ``frames.json`` index (distance, pose-free metadata, truth-mask file). Workers
 load one frame at a time from these arrays (memory-mapped), so PNG decoding is never timed and
 never inflates a configuration's peak RSS.
@@ -46,7 +46,7 @@ def ensure_campaign(cache: Path, trees: int, frames: int, seed: int, scale: floa
     if index.is_file():
         data = json.loads(index.read_text())
         return folder, [CachedFrame(**f) for f in data["frames"]]
-    from runtime.frames import open_campaign
+    from runtime.edges.frames import open_campaign
     from sim.campaign import write_campaign
 
     tmp = folder.with_name(folder.name + ".partial")

@@ -6,7 +6,7 @@ Frame ``i`` is ``sim.random_frame(seed + i)`` at full resolution, with lighting
 ``LIGHTINGS[i % 5]`` and every third frame a healthy tree (the rest infested), so each lighting
 gets its share and precision is also judged on trees that have no holes at all. The detectors get
 the TRUE trunk mask and the true distance (hole radius from physics), so this measures the hole
-detector alone. Matching: ``runtime.holes.evaluate`` (one-to-one, greedy by score, a detection
+detector alone. Matching: ``offline.evaluate`` (one-to-one, greedy by score, a detection
 matches a true hole when its centre lies within max(r_true, 3 px)).
 
 Held out: the MSER defaults were tuned on seeds 900000..900039 (the same plan, ``--seed 900000
@@ -34,11 +34,11 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from runtime.holes.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, aggregate, match_holes
-from runtime.holes.geometry import expected_hole_radius_px
-from runtime.holes.mser import MserConfig, MserHoleDetector
-from runtime.holes.fusion import FusionHoleDetector
-from runtime.holes.yolo import YoloConfig, YoloHoleDetector
+from offline.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, aggregate, match_holes
+from runtime.stages.holes.geometry import expected_hole_radius_px
+from runtime.stages.holes.mser import MserConfig, MserHoleDetector
+from runtime.stages.holes.fusion import FusionHoleDetector
+from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 from runtime.records import Holes, TrunkMask
 
 log = logging.getLogger(__name__)

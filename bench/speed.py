@@ -395,7 +395,7 @@ def _torch_twin(res: dict, cfg: dict) -> str | None:
 
 
 def _flops_input(path: str, s: Settings) -> tuple[tuple[int, int]]:
-    from runtime.onnx_session import open_session
+    from runtime.inference.session import open_session
 
     m = open_session(path, threads=1)
     if m.contract is not None and m.contract.input_hw:

@@ -1,7 +1,7 @@
 """Our models and the thesis' model run in PyTorch eager (torch CPU) instead of ONNX Runtime, with
 the runtime's own pre- and post-processing, so only the inference engine differs.
 
-* ``TorchSegmenter``: ``runtime.segmentation.preprocess`` -> torch module -> ``postprocess``;
+* ``TorchSegmenter``: ``runtime.stages.segmentation.preprocess`` -> torch module -> ``postprocess``;
   records its own preprocess / infer / postprocess milliseconds per call.
 * ``torch_yolo_detector``: the runtime's ``YoloHoleDetector`` (tiling, letterbox, decoding, NMS)
   whose session is replaced by a torch module wrapped in the ONNX file's layout.
@@ -19,7 +19,7 @@ import numpy as np
 import torch
 
 from runtime.records import TrunkMask
-from runtime.segmentation import Preprocessing, SegmentationConfig, check_rgb, postprocess, preprocess
+from runtime.stages.segmentation import Preprocessing, SegmentationConfig, check_rgb, postprocess, preprocess
 
 
 class TorchSegmenter:
@@ -64,7 +64,7 @@ class _TorchSession:
 def torch_yolo_detector(onnx_path: str, config):
     """A YoloHoleDetector for ``onnx_path`` (its layout, tiling, decoding) inferring in torch."""
     from export.yolo.decode import End2EndExport, GridExport, RawExport
-    from runtime.holes.yolo import YoloHoleDetector
+    from runtime.stages.holes.yolo import YoloHoleDetector
 
     from .models_cache import random_yolo
 

@@ -95,9 +95,9 @@ def build(spec: dict, campaign):
     import dataclasses
 
     from runtime.config import load_config
-    from runtime.diagnosis import GammaRate, PoissonGammaClassifier, load_classifier
+    from runtime.stages.diagnosis import GammaRate, PoissonGammaClassifier, load_classifier
     from runtime.errors import ConfigError
-    from runtime.holes.mser import MserHoleDetector
+    from runtime.stages.holes.mser import MserHoleDetector
     from runtime.pipeline import Pipeline
 
     notes = []
@@ -122,7 +122,7 @@ def build(spec: dict, campaign):
         from .torch_models import TorchSegmenter, torch_yolo_detector
 
         if spec["engine"] == "ort":  # an ORT segmenter with another detector (the thesis' MSER)
-            from runtime.segmentation import TrunkSegmenter
+            from runtime.stages.segmentation import TrunkSegmenter
 
             seg = TrunkSegmenter(cfg.segmentation)
         else:
@@ -178,13 +178,13 @@ def main(spec_path: str) -> int:
     from pathlib import Path
 
     import runtime.config  # noqa: F401  (imports count as start-up imports, not model loading)
-    import runtime.holes.mser  # noqa: F401
-    import runtime.holes.yolo  # noqa: F401
+    import runtime.stages.holes.mser  # noqa: F401
+    import runtime.stages.holes.yolo  # noqa: F401
     import runtime.pipeline  # noqa: F401
-    from runtime.frames import open_campaign
+    from runtime.edges.frames import open_campaign
     from runtime.records import Frame, TrunkMask
-    from runtime.segmentation import trunk_extent
-    from runtime.store import Store
+    from runtime.stages.segmentation import trunk_extent
+    from runtime.edges.store import Store
 
     from .campaign_cache import CachedFrame, load_raw, load_truth_mask
 
@@ -286,8 +286,8 @@ def segmenter_breakdown(seg, folder, frames, spec, first: int = 0) -> list[dict]
     timed ones; for torch segmenters the timed passes already recorded them)."""
     import numpy as np
 
-    from runtime.debayer import to_rgb
-    from runtime.segmentation import postprocess, preprocess
+    from runtime.stages.debayer import to_rgb
+    from runtime.stages.segmentation import postprocess, preprocess
 
     from .campaign_cache import load_raw
 

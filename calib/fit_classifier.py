@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from runtime.diagnosis import (
+from runtime.stages.diagnosis import (
     CALIBRATION_FORMAT,
     FoldedNormal,
     FoldedNormalClassifier,
@@ -43,7 +43,7 @@ from runtime.diagnosis import (
     load_yaml,
 )
 from runtime.errors import InputError
-from runtime.tree import SHADOW_CAP_PCT, TreeEvidence
+from runtime.stages.tree import SHADOW_CAP_PCT, TreeEvidence
 
 log = logging.getLogger(__name__)
 
@@ -73,8 +73,8 @@ def read_truth(campaign: Path) -> dict[str, dict]:
 
 def collect(campaigns, pipe, store, progress=None) -> list[dict]:
     """Per tree of every campaign: evidence from the pipeline + the truth label."""
-    from runtime.diagnose_cli import diagnose_campaign, run_key_for
-    from runtime.frames import open_campaign
+    from offline.diagnose import diagnose_campaign, run_key_for
+    from runtime.edges.frames import open_campaign
 
     trees = []
     for root in campaigns:
@@ -253,7 +253,7 @@ def _score_rows(rows) -> dict:
 
 def write(out: Path, detector: str, fits: dict, train: list[dict], evaluation: dict | None, meta: dict) -> list[Path]:
     """Merge this detector's fits into ``out`` (other detectors kept) and draw the plots."""
-    from runtime.charts import BLUE, RED, classifier_plot, reliability_plot
+    from offline.charts import BLUE, RED, classifier_plot, reliability_plot
 
     out = Path(out)
     data = {}
@@ -333,7 +333,7 @@ def fit_and_evaluate(train: list[dict], test: list[dict], ccfg):
 def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None, progress=None) -> dict:
     from runtime.config import load_config
     from runtime.pipeline import Pipeline
-    from runtime.store import Store
+    from runtime.edges.store import Store
 
     cfg = load_config(config)
     pipe = Pipeline.from_config(cfg, detector, classifier=_Undecided())
@@ -358,9 +358,9 @@ def run_score(heldout, config=None, detector=None, store_path=None, progress=Non
     import dataclasses
 
     from runtime.config import load_config
-    from runtime.diagnosis import KINDS, load_classifier
+    from runtime.stages.diagnosis import KINDS, load_classifier
     from runtime.pipeline import Pipeline
-    from runtime.store import Store
+    from runtime.edges.store import Store
 
     cfg = load_config(config)
     name = detector or cfg.holes.detector

@@ -27,8 +27,8 @@ from pathlib import Path
 import yaml
 
 from bench.hole_accuracy import TUNING_SEEDS, TestFrame, load_frames, run_detector
-from runtime.holes.evaluate import DEFAULT_TOLERANCE_PX
-from runtime.holes.mser import MserConfig, MserHoleDetector
+from offline.evaluate import DEFAULT_TOLERANCE_PX
+from runtime.stages.holes.mser import MserConfig, MserHoleDetector
 
 log = logging.getLogger(__name__)
 

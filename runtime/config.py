@@ -15,16 +15,16 @@ import yaml
 
 from .configschema import build
 from .errors import ConfigError
-from .frames import FramesConfig
-from .holes.config import HolesConfig
-from .camera import CameraConfig
-from .diagnosis import ClassifierConfig
-from .link.connection import LinkConfig
-from .quality import QualityConfig
-from .segmentation import SegmentationConfig
+from runtime.edges.frames import FramesConfig
+from runtime.stages.holes.config import HolesConfig
+from runtime.edges.camera import CameraConfig
+from runtime.stages.diagnosis import ClassifierConfig
+from runtime.edges.link.connection import LinkConfig
+from runtime.stages.quality import QualityConfig
+from runtime.stages.segmentation import SegmentationConfig
 from .service import ServiceConfig
-from .spray import SprayConfig
-from .store import StoreConfig
+from runtime.edges.spray import SprayConfig
+from runtime.edges.store import StoreConfig
 
 DEFAULT_CONFIG = Path(__file__).with_name("default.yml")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent

@@ -5,7 +5,7 @@
 # camera calibration (calib/*.yaml), scaled to each frame; a campaign.json camera block overrides it
 intrinsics: calib/blackfly_s_25mm.yaml
 
-# GigE camera (runtime/camera.py)
+# GigE camera (runtime/edges/camera.py)
 camera:
   device_id: null
   pixel_format: BayerRG8
@@ -24,13 +24,13 @@ camera:
   reconnect_min_s: 0.5
   reconnect_max_s: 8.0
 
-# frame folders (runtime/frames.py): pixel_format null = RGB8 for 3-channel files, else campaign/calibration Bayer pattern; fixed_distance_m when no sidecar distance
+# frame folders (runtime/edges/frames.py): pixel_format null = RGB8 for 3-channel files, else campaign/calibration Bayer pattern; fixed_distance_m when no sidecar distance
 frames:
   pixel_format: null
   fixed_distance_m: null
   sidecar: frames.csv
 
-# trunk model (runtime/segmentation.py); preprocessing comes from the model contract
+# trunk model (runtime/stages/segmentation.py); preprocessing comes from the model contract
 segmentation:
   model: models/trunk-lraspp-mnv3.onnx
   threads: 2
@@ -40,7 +40,7 @@ segmentation:
   fill_holes: true
   input_hw: null
 
-# hole detectors (runtime/holes/): mser (thesis ch. 4) or yolov7
+# hole detectors (runtime/stages/holes/): mser (thesis ch. 4) or yolov7
 holes:
   detector: yolov7
   mser:
@@ -86,7 +86,7 @@ holes:
     fusion_low: 0.25
     fusion_confirm_px: 3.0
 
-# frame gates (runtime/quality.py): a failed gate keeps the frame with its reason, not counted
+# frame gates (runtime/stages/quality.py): a failed gate keeps the frame with its reason, not counted
 quality:
   max_distance_age_s: 0.5
   min_distance_m: 0.3
@@ -101,7 +101,7 @@ quality:
   min_sharpness: 0.45
   sample_width_px: 512
 
-# tree classifier (runtime/diagnosis.py): poisson-gamma (area-aware, default) or folded-normal (thesis); calibration from calib/fit_classifier.py
+# tree classifier (runtime/stages/diagnosis.py): poisson-gamma (area-aware, default) or folded-normal (thesis); calibration from calib/fit_classifier.py
 classifier:
   kind: poisson-gamma
   calibration: calib/classifier.yaml
@@ -112,12 +112,12 @@ classifier:
   min_area_m2: 0.1
   min_hole_score: null
 
-# SQLite result store (runtime/store.py); path null = REPORT_DIR/barkscan.sqlite for diagnose
+# SQLite result store (runtime/edges/store.py); path null = REPORT_DIR/barkscan.sqlite for diagnose
 store:
   path: null
   busy_timeout_s: 10.0
 
-# MAVLink (runtime/link/)
+# MAVLink (runtime/edges/link/)
 link:
   url: udpout:127.0.0.1:14550
   baud: 921600
@@ -134,7 +134,7 @@ link:
   camera_vendor: FLIR
   camera_model: Blackfly S barkscan
 
-# paint spray (runtime/spray.py)
+# paint spray (runtime/edges/spray.py)
 spray:
   armed: false
   threshold_cm: 0.8
@@ -151,19 +151,8 @@ spray:
 # onboard service (runtime/service.py)
 service:
   notify: true
-  frame_source: camera
   run_key: ''
   buffer_frames: 2
   status_interval_s: 2.0
   max_images_per_tree: 0
   mission_range_m: 8.0
-  sim:
-    trees: 6
-    seed: 0
-    spacing_m: 6.0
-    distance_m: 1.5
-    scale: 0.5
-    frame_rate_hz: 8.0
-    lighting: drawn
-    infested_density_per_m2: null
-    clean_healthy_bark: false

@@ -25,16 +25,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .area import bark_area_m2, expected_hole_radius_px, holes_per_area
+from runtime.stages.area import bark_area_m2, expected_hole_radius_px, holes_per_area
 from .config import Config
-from .debayer import to_rgb
-from .diagnosis import Classifier, diagnose, load_classifier
+from runtime.stages.debayer import to_rgb
+from runtime.stages.diagnosis import Classifier, diagnose, load_classifier
 from .errors import BarkscanError, ConfigError
-from .frames import SkippedFrame
+from runtime.edges.frames import SkippedFrame
 from .intrinsics import CameraCalibration, for_frame, load_calibration
-from .quality import check_distance, check_exposure, check_trunk, measure_exposure
+from runtime.stages.quality import check_distance, check_exposure, check_trunk, measure_exposure
 from .records import Frame, FrameResult, Holes, Intrinsics, TreeDiagnosis, TrunkMask
-from .tree import pool
+from runtime.stages.tree import pool
 
 log = logging.getLogger(__name__)
 
@@ -45,16 +45,16 @@ Segmenter = Callable[[np.ndarray], TrunkMask]
 def make_detector(cfg: Config, name: str) -> HoleDetector:
     """The configured hole detector; ConfigError when it is not available in this build."""
     if name == "mser":
-        from .holes.mser import MserHoleDetector
+        from runtime.stages.holes.mser import MserHoleDetector
 
         return MserHoleDetector(cfg.holes.mser)
     if name == "yolov7":
-        from .holes.yolo import YoloHoleDetector
+        from runtime.stages.holes.yolo import YoloHoleDetector
 
         return YoloHoleDetector(cfg.holes.yolov7)
     if name == "fusion":
-        from .holes.fusion import FusionHoleDetector
-        from .holes.mser import MserHoleDetector
+        from runtime.stages.holes.fusion import FusionHoleDetector
+        from runtime.stages.holes.mser import MserHoleDetector
 
         return FusionHoleDetector(cfg.holes.yolov7, MserHoleDetector(cfg.holes.mser))
     raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available; allowed: 'mser', 'yolov7', 'fusion'")
@@ -75,7 +75,7 @@ class Pipeline:
         ``holes.detector``) and the classifier with its calibration for that detector (unless
         ``classifier`` is given, e.g. while fitting one). ConfigError / ModelError naming the
         file on any problem."""
-        from .segmentation import SegmentationConfig, TrunkSegmenter
+        from runtime.stages.segmentation import SegmentationConfig, TrunkSegmenter
 
         name = detector or cfg.holes.detector
         calibration = load_calibration(cfg.intrinsics)

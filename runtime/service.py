@@ -20,25 +20,33 @@ import threading
 import time
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
+from collections.abc import Callable
 from pathlib import Path
-from typing import Literal
+from typing import Any
 
-from .acquisition import AcquisitionThread, NewestBuffer
-from .flysim import SimSourceConfig
+from runtime.edges.acquisition import AcquisitionThread, NewestBuffer
 
 log = logging.getLogger(__name__)
+
+
+def camera_source(cfg, telemetry, stop: threading.Event):
+    """The default frame source: the configured GigE camera (Aravis)."""
+    from runtime.edges.camera import AravisCamera
+
+    return AravisCamera(cfg.camera, stop)
+
+
+SourceFactory = Callable[[Any, Any, threading.Event], Any]  # (Config, Telemetry, stop) -> FrameSource
 
 
 @dataclass(frozen=True)
 class ServiceConfig:
     notify: bool = True  # sd_notify when $NOTIFY_SOCKET is set
-    frame_source: Literal["camera", "sim"] = "camera"  # sim: dev/test only (fly-sim)
     run_key: str = ""  # names the flight in the store; "" = today's UTC date (a restart resumes it)
     buffer_frames: int = field(default=2, metadata={"min": 1, "max": 16})
     status_interval_s: float = field(default=2.0, metadata={"min": 0.1})
     max_images_per_tree: int = field(default=0, metadata={"min": 0})  # 0 = until STOP_CAPTURE
     mission_range_m: float = field(default=8.0, metadata={"min": 0.1})  # tree_marker mission: frames count nearer
-    sim: SimSourceConfig = field(default_factory=SimSourceConfig)
 
 
 @dataclass
@@ -83,10 +91,13 @@ class TreeLedger:
 
 
 class Service:
-    def __init__(self, cfg, stop: threading.Event | None = None, notifier=None, processor=None) -> None:
+    def __init__(self, cfg, stop: threading.Event | None = None, notifier=None, processor=None,
+                 source_factory: SourceFactory | None = None) -> None:
         """``processor`` (anything with ``process(frame)`` and ``diagnose(tree_id, results)``)
-        replaces ``Pipeline.from_config(cfg)``, e.g. a Pipeline built from other parts."""
-        from .notify import Notifier
+        replaces ``Pipeline.from_config(cfg)``, e.g. a Pipeline built from other parts.
+        ``source_factory(cfg, telemetry, stop)`` replaces the GigE camera as the frame source
+        (``devtools.sim_service`` passes the simulator's)."""
+        from runtime.edges.notify import Notifier
 
         self.cfg = cfg
         self.stop = stop or threading.Event()  # set by SIGTERM: finish the frame in hand
@@ -95,6 +106,7 @@ class Service:
         self.run_key = cfg.service.run_key or datetime.now(timezone.utc).strftime("%Y%m%d")
         self.boot = datetime.now(timezone.utc).strftime("%H%M%S") + f"{time.time_ns() % 1000:03d}"
         self._processor = processor
+        self._source_factory = source_factory or camera_source
         self.current: Inspection | None = None
         self.last_text = "none yet"
         self.processed = 0
@@ -110,10 +122,10 @@ class Service:
 
     # ------------------------------------------------------------------ start-up
     def start(self) -> None:
-        from .link import CameraComponent, Link, Reporter, Telemetry
-        from .notify import watchdog_interval_s
-        from .spray import SprayLedger, Sprayer
-        from .store import Store
+        from runtime.edges.link import CameraComponent, Link, Reporter, Telemetry
+        from runtime.edges.notify import watchdog_interval_s
+        from runtime.edges.spray import SprayLedger, Sprayer
+        from runtime.edges.store import Store
 
         cfg = self.cfg
         path = cfg.store.path or Path("out/barkscan.sqlite")
@@ -145,21 +157,13 @@ class Service:
         log.info("service ready: run %s, store %s", self.run_key, path)
 
     def _source_and_processor(self):
-        """The frame source (the GigE camera, or with ``service.frame_source: sim`` the simulator)
-        and the real Pipeline from the config: the same trunk model, detector and calibration."""
-        cfg = self.cfg
-        if cfg.service.frame_source == "sim":
-            from .flysim import SimSource
-
-            source = SimSource(cfg.service.sim, self.telemetry, self._io_stop)
-        else:
-            from .camera import AravisCamera
-
-            source = AravisCamera(cfg.camera, self._io_stop)
+        """The frame source (the GigE camera unless a ``source_factory`` was given) and the real
+        Pipeline from the config: the same trunk model, detector and calibration."""
+        source = self._source_factory(self.cfg, self.telemetry, self._io_stop)
         if self._processor is None:
-            from .pipeline import Pipeline
+            from runtime.pipeline import Pipeline
 
-            self._processor = Pipeline.from_config(cfg)
+            self._processor = Pipeline.from_config(self.cfg)
         return source, self._processor
 
     def _recover(self) -> None:
@@ -267,7 +271,7 @@ class Service:
         self.current = Inspection(number, tree_id, interval_s, total, results)
 
     def _close(self) -> None:
-        from .link import diagnosis_text
+        from runtime.edges.link import diagnosis_text
 
         insp, self.current = self.current, None
         if insp is None:

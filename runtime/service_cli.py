@@ -18,7 +18,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--config", required=True, type=Path, help="the barkscan YAML config")
 
 
-def _log_to_stdout() -> None:
+def log_to_stdout() -> None:
     root = logging.getLogger()
     level = root.level
     for h in list(root.handlers):
@@ -31,12 +31,17 @@ def _log_to_stdout() -> None:
 
 def run(args: argparse.Namespace) -> int:
     from .config import load_config
+
+    log_to_stdout()
+    return serve(load_config(args.config))
+
+
+def serve(cfg, source_factory=None) -> int:
+    """Run the service until SIGTERM/SIGINT; ``source_factory`` as for ``Service`` (None: the camera)."""
     from .service import Service
 
-    _log_to_stdout()
     faulthandler.register(signal.SIGUSR1)  # `kill -USR1 PID` prints every thread's stack to the log
-    cfg = load_config(args.config)
-    service = Service(cfg)
+    service = Service(cfg, source_factory=source_factory)
 
     def on_signal(signum, _frame):
         logging.getLogger(__name__).info("signal %d: stopping after the frame in hand", signum)

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import pytest
 
-os.environ.setdefault("MAVLINK20", "1")
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import cv2
 
-from runtime.model_contract import ModelContract
-from runtime.onnx_session import open_session
+from runtime.inference.contract import ModelContract
+from runtime.inference.session import open_session
 
 from .coco import Sample, read_rgb
 from .evaluate import Scores, evaluate_onnx, latency_ms, size_table, stage_latency_ms
@@ -71,7 +71,7 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
         "H/W are dynamic in the graph, the runtime feeds the trained size.",
         f"- Output `{contract.output_name}`: logits [B,1,H,W] (`binary_logits`); class {list(contract.class_names)}.",
         "- Contract (all of the above) in the ONNX `metadata_props` (`barkscan.*`), checked by "
-        "`runtime.segmentation.TrunkSegmenter` at load.",
+        "`runtime.stages.segmentation.TrunkSegmenter` at load.",
         f"- Training data: {contract.training_data}.",
         f"- Training: {len(hist)} epochs, batch {cfg.get('batch')}, AdamW lr {cfg.get('lr')} one-cycle, "
         f"seed {info.get('seed')}, {_init_text(cfg.get('init'))}; "

@@ -1,6 +1,6 @@
 """Scoring an exported trunk model as the runtime runs it: ONNX Runtime, full resolution.
 
-``evaluate_onnx`` runs ``runtime.segmentation.TrunkSegmenter`` (preprocess, model, choice of the
+``evaluate_onnx`` runs ``runtime.stages.segmentation.TrunkSegmenter`` (preprocess, model, choice of the
 main component, hole filling, upsampling) on each image of a COCO split and compares the mask
 with the truth at the image's full resolution: mIoU as the thesis (mean over images of the
 trunk IoU), overall and per lighting tag. ``latency_ms`` times the bare model on 2 threads.
@@ -16,8 +16,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from runtime.onnx_session import open_session
-from runtime.segmentation import SegmentationConfig, TrunkSegmenter
+from runtime.inference.session import open_session
+from runtime.stages.segmentation import SegmentationConfig, TrunkSegmenter
 
 from .coco import Sample, decode_mask, read_rgb
 

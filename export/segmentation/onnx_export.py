@@ -21,9 +21,9 @@ import onnx
 import torch
 
 from runtime.errors import ModelError
-from runtime.model_contract import ModelContract
-from runtime.onnx_session import open_session
-from runtime.segmentation import Preprocessing, preprocess
+from runtime.inference.contract import ModelContract
+from runtime.inference.session import open_session
+from runtime.stages.segmentation import Preprocessing, preprocess
 
 from .models import ARCHS, LogitsOnly, arch_of_state_dict, build_model, load_weights
 from .train import CHECKPOINT_FORMAT, IMAGENET_MEAN, IMAGENET_STD, iou, load_checkpoint
@@ -124,7 +124,7 @@ def to_onnx(model: torch.nn.Module, path: Path, input_hw: tuple[int, int], opset
 
 @torch.no_grad()
 def check_parity(model: torch.nn.Module, onnx_path: Path, images: list[np.ndarray], prep: Preprocessing) -> Parity:
-    """torch vs ONNX Runtime on the same preprocessed images (runtime.segmentation.preprocess)."""
+    """torch vs ONNX Runtime on the same preprocessed images (runtime.stages.segmentation.preprocess)."""
     loaded = open_session(onnx_path, threads=2)
     diffs, ious = [], []
     for rgb in images:

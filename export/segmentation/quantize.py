@@ -18,8 +18,8 @@ from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantTy
 from onnxruntime.quantization.shape_inference import quant_pre_process
 
 from runtime.errors import ModelError
-from runtime.model_contract import ModelContract
-from runtime.segmentation import Preprocessing, preprocess
+from runtime.inference.contract import ModelContract
+from runtime.stages.segmentation import Preprocessing, preprocess
 
 from .onnx_export import write_metadata
 

@@ -23,7 +23,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from runtime.errors import InputError, ModelError
-from runtime.segmentation import Preprocessing, preprocess
+from runtime.stages.segmentation import Preprocessing, preprocess
 
 from .augment import AugmentConfig, augment
 from .coco import load_datasets, split_samples

@@ -3,7 +3,7 @@
     python -m export.yolo.evaluate --model models/holes-yolov7-tiny.onnx --data DATA.yaml --split test \\
         [--frames 3] [--threads 2]
 
-* tiles of a YOLO split, each a whole-tile trunk, matched with ``runtime.holes.evaluate`` (centre within
+* tiles of a YOLO split, each a whole-tile trunk, matched with ``offline.evaluate`` (centre within
   max(r_true, 3 px)); P/R/F1 overall and by lighting when the split's ``truth.json`` records it;
 * ``--frames N``: median ms per full 5 MP sim frame (true trunk mask, physics hole radius), tiled.
 """
@@ -20,8 +20,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from runtime.holes.evaluate import MatchCounts, match_holes
-from runtime.holes.yolo import YoloConfig, YoloHoleDetector
+from offline.evaluate import MatchCounts, match_holes
+from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 from runtime.records import Holes, TrunkMask
 
 from .dataset import label_path, list_images, load_data_yaml, read_labels
@@ -50,7 +50,7 @@ def evaluate_tiles(model: Path, data: str | Path, split: str = "test", threads: 
     try:
         from sim import SimCamera
 
-        from runtime.holes.geometry import expected_hole_radius_px
+        from runtime.stages.holes.geometry import expected_hole_radius_px
 
         fx = SimCamera().fx_px
     except ImportError:  # pragma: no cover
@@ -82,7 +82,7 @@ def frame_latency(model: Path, frames: int = 3, threads: int = 2, seed: int = 70
     """Median ms per full-resolution sim frame, tiled over the true trunk (after one warm-up call)."""
     from sim import random_frame
 
-    from runtime.holes.geometry import expected_hole_radius_px
+    from runtime.stages.holes.geometry import expected_hole_radius_px
 
     det = YoloHoleDetector(YoloConfig(model=model, threads=threads))
     times, tiles = [], []

@@ -37,7 +37,7 @@ def physics_hole_px(spec: DataSpec, split: str = "train") -> float | None:
     try:
         from sim import SimCamera
 
-        from runtime.holes.geometry import expected_hole_radius_px
+        from runtime.stages.holes.geometry import expected_hole_radius_px
     except ImportError:  # pragma: no cover - sim is part of this repository
         return None
     fx = SimCamera().fx_px

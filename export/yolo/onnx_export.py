@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from runtime.model_contract import ModelContract
+from runtime.inference.contract import ModelContract
 
 from .decode import End2EndExport, GridExport, RawExport
 

@@ -22,7 +22,7 @@ STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classifica
 
 def _bench(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    return subprocess.run([sys.executable, "-m", "runtime.cli", "bench", *args], cwd=ROOT, env=env,
+    return subprocess.run([sys.executable, "-m", "barkscan", "bench", *args], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=timeout)
 
 

@@ -8,7 +8,7 @@ import yaml
 from calib.fit_classifier import (
     at_score, auc, choose_min_score, fit, fit_and_evaluate, per_tree_table, score, summary, write,
 )
-from runtime.diagnosis import ClassifierConfig, load_classifier
+from runtime.stages.diagnosis import ClassifierConfig, load_classifier
 
 
 def _trees(seed: int, n: int = 16):

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from runtime.config import load_config
-from runtime.diagnosis import ClassifierConfig, diagnose, load_classifier
-from runtime.tree import TreeEvidence
+from runtime.stages.diagnosis import ClassifierConfig, diagnose, load_classifier
+from runtime.stages.tree import TreeEvidence
 
 
 @pytest.fixture(scope="module")
@@ -57,7 +57,7 @@ def test_calib_score_scores_the_shipped_fits_unchanged(project_root, tmp_path):
     cal = project_root / "calib" / "classifier.yaml"
     before = hashlib.sha256(cal.read_bytes()).hexdigest()
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    run = [sys.executable, "-m", "runtime.cli", "calib", "score", "--heldout", str(camp), "--detector", "mser",
+    run = [sys.executable, "-m", "barkscan", "calib", "score", "--heldout", str(camp), "--detector", "mser",
            "--store", str(tmp_path / "frames.sqlite")]
     proc = subprocess.run(run, capture_output=True, text=True, timeout=300, cwd=project_root, env=env)
     assert proc.returncode == 0, proc.stderr

@@ -14,7 +14,7 @@ from test_mser import FULL, bark, to_rgb  # noqa: E402
 
 from bench import hole_accuracy  # noqa: E402
 from calib import tune_mser  # noqa: E402
-from runtime.holes.mser import MserConfig  # noqa: E402
+from runtime.stages.holes.mser import MserConfig  # noqa: E402
 from runtime.records import Holes  # noqa: E402
 
 

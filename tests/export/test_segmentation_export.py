@@ -23,8 +23,8 @@ from export.segmentation.coco import load_coco, read_rgb  # noqa: E402
 from export.segmentation.models import build_model  # noqa: E402
 from export.segmentation.onnx_export import model_from_checkpoint, parity_gate  # noqa: E402
 from runtime.errors import InputError, ModelError  # noqa: E402
-from runtime.onnx_session import open_session  # noqa: E402
-from runtime.segmentation import Preprocessing, SegmentationConfig, TrunkSegmenter  # noqa: E402
+from runtime.inference.session import open_session  # noqa: E402
+from runtime.stages.segmentation import Preprocessing, SegmentationConfig, TrunkSegmenter  # noqa: E402
 
 pytestmark = pytest.mark.torch
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from runtime.model_contract import ModelContract
+from runtime.inference.contract import ModelContract
 
 # A 1/4-scale Blackfly S frame (the calibration is 2048 x 2448).
 W, H = 512, 612
@@ -78,7 +78,7 @@ def write_classifier(path: Path, detectors=("mser",)) -> Path:
     """A calibration file: healthy ~1 false positive per m2, infested ~40 detected holes per m2."""
     import yaml
 
-    from runtime.diagnosis import FoldedNormal, GammaRate, fits_to_plain
+    from runtime.stages.diagnosis import FoldedNormal, GammaRate, fits_to_plain
 
     fits = fits_to_plain((FoldedNormal(0.5, 0.0, 1.5), FoldedNormal(1.0, 10.0, 20.0)),
                          (GammaRate(2.0, 2.0), GammaRate(3.0, 3.0 / 40.0)))

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from runtime.area import bark_area_m2, expected_hole_radius_px, holes_per_area
+from runtime.stages.area import bark_area_m2, expected_hole_radius_px, holes_per_area
 from runtime.intrinsics import for_frame
 from runtime.records import Intrinsics
 

@@ -10,9 +10,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from runtime.holes.blob_filters import grown_extent
-from runtime.holes.geometry import BarkView, bark_radii, inscribed_enclosing
-from runtime.holes.mser import MserConfig, MserHoleDetector
+from runtime.stages.holes.blob_filters import grown_extent
+from runtime.stages.holes.geometry import BarkView, bark_radii, inscribed_enclosing
+from runtime.stages.holes.mser import MserConfig, MserHoleDetector
 from runtime.records import TrunkMask
 
 from test_mser import bark, to_rgb

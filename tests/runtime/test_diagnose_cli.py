@@ -21,7 +21,7 @@ TREES = {"tree_00": 14, "tree_01": 0, "tree_02": 10}  # holes per frame
 
 def barkscan(*args, cwd=None, timeout=120):
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    return subprocess.run([sys.executable, "-m", "runtime.cli", *map(str, args)], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "barkscan", *map(str, args)], capture_output=True, text=True,
                           timeout=timeout, cwd=cwd, env=env)
 
 
@@ -103,7 +103,7 @@ def test_killed_run_loses_nothing_and_rerun_completes(setup):
     d, cfg, camp = setup
     out = d / "report3"
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    proc = subprocess.Popen([sys.executable, "-m", "runtime.cli", "diagnose", str(camp), "--out", str(out),
+    proc = subprocess.Popen([sys.executable, "-m", "barkscan", "diagnose", str(camp), "--out", str(out),
                              "--config", str(cfg)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
     db_path = out / "barkscan.sqlite"
     stored = 0
@@ -177,7 +177,7 @@ def test_run_key_changes_only_with_what_the_detector_uses(tmp_path):
     from pathlib import Path
 
     from runtime.config import load_config
-    from runtime.diagnose_cli import run_key_for
+    from offline.diagnose import run_key_for
 
     root = Path(tmp_path)
     base = load_config(None)

@@ -35,7 +35,7 @@ def campaign(tmp_path_factory):
 def test_diagnose_sim_campaign_matches_truth(campaign, tmp_path):
     report = tmp_path / "report"
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    p = subprocess.run([sys.executable, "-m", "runtime.cli", "diagnose", str(campaign), "--out", str(report)],
+    p = subprocess.run([sys.executable, "-m", "barkscan", "diagnose", str(campaign), "--out", str(report)],
                        capture_output=True, text=True, timeout=600, cwd=ROOT, env=env)
     assert p.returncode == 0, p.stderr
     truth = {t["tree_id"]: t for t in json.loads((campaign / "truth" / "trees.json").read_text())["trees"]}

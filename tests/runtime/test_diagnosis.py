@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from runtime.diagnosis import (
+from runtime.stages.diagnosis import (
     ClassifierConfig,
     FoldedNormal,
     FoldedNormalClassifier,
@@ -16,7 +16,7 @@ from runtime.diagnosis import (
 )
 from runtime.errors import ConfigError
 from runtime.records import FrameResult, Holes
-from runtime.tree import TreeEvidence, pool
+from runtime.stages.tree import TreeEvidence, pool
 
 # healthy bark: the detector's false positives, ~1 per m2; infested: ~40 detected holes per m2
 HEALTHY = GammaRate(shape=2.0, rate_m2=2.0)
@@ -90,7 +90,7 @@ def test_no_hard_light_term_without_false_holes_to_support_it():
     """Healthy training trees with no false hole at all (a precise detector) say nothing about
     hard light: the fit keeps gain 0 and a soft-light rate from its floor, instead of the largest
     gain, which would shrink that floor to ~0 and turn one false hole into an infested verdict."""
-    from runtime.diagnosis import fit_sun_gain
+    from runtime.stages.diagnosis import fit_sun_gain
 
     rng = np.random.default_rng(4)
     frames = [[(float(rng.uniform(0.3, 0.8)), float(rng.choice([0.0, 0.02]))) for _ in range(4)] for _ in range(50)]
@@ -104,7 +104,7 @@ def test_hard_light_term_is_fitted_with_its_cap_and_read_back(tmp_path):
     """Healthy trees whose false-positive rate is 40x higher on frames in hard light, whatever
     their shadow share (0.5-3 %): the fit finds a low cap (a switch, not a ramp) and a gain worth
     about that factor; the calibration file carries both to the onboard classifier."""
-    from runtime.diagnosis import fit_sun_gain
+    from runtime.stages.diagnosis import fit_sun_gain
 
     rng = np.random.default_rng(3)
     counts, frames = [], []
@@ -175,7 +175,7 @@ from hypothesis import given, settings, strategies as st  # noqa: E402
 def test_foldnorm_logpdf_matches_scipy(x, c, loc, scale):
     from scipy import stats
 
-    from runtime.diagnosis import foldnorm_logpdf
+    from runtime.stages.diagnosis import foldnorm_logpdf
 
     want = float(stats.foldnorm.logpdf(x, c, loc=loc, scale=scale))
     got = foldnorm_logpdf(x, c, loc, scale)

@@ -10,9 +10,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from runtime.debayer import mosaic
+from runtime.stages.debayer import mosaic
 from runtime.errors import InputError
-from runtime.frames import FLOAT_COLUMNS, FolderSource, FramesConfig, SkippedFrame, open_campaign, parse_sidecar
+from runtime.edges.frames import FLOAT_COLUMNS, FolderSource, FramesConfig, SkippedFrame, open_campaign, parse_sidecar
 from runtime.records import Frame
 
 HEADER = ["file", "timestamp_s", "distance_m", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad",

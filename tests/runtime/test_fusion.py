@@ -1,10 +1,10 @@
-"""Pairing of two detectors' holes for the agreement fusion (runtime/holes/fusion.py)."""
+"""Pairing of two detectors' holes for the agreement fusion (runtime/stages/holes/fusion.py)."""
 
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from runtime.holes.fusion import noisy_or, pair_holes
+from runtime.stages.holes.fusion import noisy_or, pair_holes
 from runtime.records import Holes
 
 coord = st.floats(0, 60, allow_nan=False, width=32)

@@ -1,4 +1,4 @@
-"""Hole matching (runtime.holes.evaluate): properties that must hold for any detections and truth."""
+"""Hole matching (offline.evaluate): properties that must hold for any detections and truth."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from runtime.holes.evaluate import MatchCounts, aggregate, match_holes
+from offline.evaluate import MatchCounts, aggregate, match_holes
 from runtime.records import Holes
 
 coord = st.floats(0, 200, allow_nan=False, width=32)

@@ -10,15 +10,15 @@ import pytest
 
 from runtime.configschema import build
 from runtime.errors import ConfigError, InputError
-from runtime.holes.geometry import (
+from runtime.stages.holes.geometry import (
     choose_working_scale,
     circularity_upper_bound,
     expected_hole_radius_px,
     merge_nested,
     region_shape,
 )
-from runtime.holes.blob_filters import grown_extent
-from runtime.holes.mser import MserConfig, MserHoleDetector
+from runtime.stages.holes.blob_filters import grown_extent
+from runtime.stages.holes.mser import MserConfig, MserHoleDetector
 from runtime.records import TrunkMask
 
 H, W = 160, 200
@@ -207,7 +207,7 @@ def test_near_looks_only_around_the_given_points_and_finds_the_same_holes_there(
 def test_whole_crop_fallback_finds_the_same_holes_in_small_bands(monkeypatch):
     """Where dark seeds are everywhere MSER runs over the whole crop in overlapping bands; bands
     of at most BAND_PX pixels (bounding OpenCV's per-pixel memory) find exactly what one band does."""
-    import runtime.holes.mser as mser_mod
+    import runtime.stages.holes.mser as mser_mod
 
     img = bark(8, 600, 400)
     rng = np.random.default_rng(8)

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from bench.hole_accuracy import trunk_from_mask
-from runtime.holes.evaluate import match_holes
-from runtime.holes.geometry import expected_hole_radius_px
-from runtime.holes.mser import MserHoleDetector
+from offline.evaluate import match_holes
+from runtime.stages.holes.geometry import expected_hole_radius_px
+from runtime.stages.holes.mser import MserHoleDetector
 from runtime.records import Holes
 
 sim = pytest.importorskip("sim")

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from pipeline_fixtures import FX, H, W, test_config, trunk_frame
 
-from runtime.debayer import mosaic
+from runtime.stages.debayer import mosaic
 from runtime.errors import ModelError
-from runtime.frames import SkippedFrame
+from runtime.edges.frames import SkippedFrame
 from runtime.pipeline import Pipeline
 from runtime.records import Frame
 

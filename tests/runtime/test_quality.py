@@ -6,7 +6,7 @@ import cv2
 import numpy as np
 import pytest
 
-from runtime.quality import QualityConfig, check_exposure, measure_exposure
+from runtime.stages.quality import QualityConfig, check_exposure, measure_exposure
 
 sim = pytest.importorskip("sim")
 

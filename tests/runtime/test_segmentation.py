@@ -13,8 +13,8 @@ import pytest
 
 from runtime.config import load_config
 from runtime.errors import ConfigError, FrameError, ModelError
-from runtime.model_contract import ModelContract
-from runtime.segmentation import (
+from runtime.inference.contract import ModelContract
+from runtime.stages.segmentation import (
     Preprocessing,
     SegmentationConfig,
     TrunkSegmenter,

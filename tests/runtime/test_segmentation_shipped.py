@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from runtime.config import load_config
-from runtime.segmentation import SegmentationConfig, TrunkSegmenter
+from runtime.stages.segmentation import SegmentationConfig, TrunkSegmenter
 from sim import random_frame
 
 

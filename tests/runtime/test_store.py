@@ -11,7 +11,7 @@ import pytest
 
 from runtime.errors import StoreError
 from runtime.records import FrameResult, Holes, Pose, TreeDiagnosis
-from runtime.store import Store
+from runtime.edges.store import Store
 
 
 def _result(tree="t0", frame="f0", n=3, usable=True, t=0.0):
@@ -101,7 +101,7 @@ def test_killed_writer_loses_nothing_committed(tmp_path, project_root):
         sys.path.insert(0, {str(project_root)!r})
         sys.path.insert(0, {os.path.dirname(__file__)!r})
         from test_store import _result
-        from runtime.store import Store
+        from runtime.edges.store import Store
         s = Store.open({str(path)!r})
         for i in range(200):
             s.record_frame("run", _result(frame=f"f{{i:03d}}", t=float(i)))

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from runtime.holes.tiling import (
+from runtime.stages.holes.tiling import (
     axis_starts,
     hole_scale,
     letterbox,

@@ -10,7 +10,7 @@ onnx = pytest.importorskip("onnx")
 from onnx import TensorProto, helper, numpy_helper  # noqa: E402
 
 from runtime.errors import InputError, ModelError  # noqa: E402
-from runtime.holes.yolo import YoloConfig, YoloHoleDetector  # noqa: E402
+from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector  # noqa: E402
 from runtime.records import TrunkMask  # noqa: E402
 
 SIZE = 64
@@ -207,7 +207,7 @@ class _Blobs:
 
 
 def test_fusion_keeps_confident_yolo_holes_and_weak_ones_only_when_mser_confirms(squares_model):
-    from runtime.holes.fusion import FusionHoleDetector
+    from runtime.stages.holes.fusion import FusionHoleDetector
 
     h, w = 120, 160
     img = _frame(h, w, [(20, 20)])  # a 10 px square: score 1.0
@@ -227,7 +227,7 @@ def test_fusion_keeps_confident_yolo_holes_and_weak_ones_only_when_mser_confirms
 
 
 def test_fusion_agree_keeps_only_holes_both_detectors_found(squares_model):
-    from runtime.holes.fusion import FusionHoleDetector
+    from runtime.stages.holes.fusion import FusionHoleDetector
 
     h, w = 120, 160
     img = _frame(h, w, [(20, 20)])  # a 10 px square: YOLOv7 score 1.0, but MSER does not see it

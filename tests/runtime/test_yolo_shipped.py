@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runtime.holes.evaluate import match_holes
-from runtime.holes.geometry import expected_hole_radius_px
-from runtime.holes.yolo import YoloConfig, YoloHoleDetector
+from offline.evaluate import match_holes
+from runtime.stages.holes.geometry import expected_hole_radius_px
+from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 from runtime.records import Holes, TrunkMask
 
 MODELS = ("holes-yolov7-tiny.onnx", "holes-yolov7-tiny-int8.onnx")

@@ -11,7 +11,7 @@ import uuid
 
 import pytest
 
-from runtime.flysim_cli import free_udp_port  # noqa: F401  (re-exported for the service tests)
+from devtools.rig import free_udp_port  # noqa: F401  (re-exported for the service tests)
 
 FAKE_CAMERA = shutil.which("arv-fake-gv-camera-0.8")
 needs_fake_camera = pytest.mark.skipif(FAKE_CAMERA is None, reason="arv-fake-gv-camera-0.8 not installed")

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from fakecam import needs_fake_camera
 
-from runtime.acquisition import AcquisitionThread, NewestBuffer
-from runtime.camera import AravisCamera, CameraConfig
+from runtime.edges.acquisition import AcquisitionThread, NewestBuffer
+from runtime.edges.camera import AravisCamera, CameraConfig
 
 pytestmark = [pytest.mark.aravis, needs_fake_camera]
 

@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 
 from runtime.config import PROJECT_ROOT, load_config
-from runtime.flysim import SimSource
-from runtime.flysim_cli import FlightRig
+from devtools.sim_source import SimSource, load_world
+from devtools.rig import FlightRig
 from runtime.pipeline import Pipeline
-from runtime.segmentation import TrunkSegmenter
+from runtime.stages.segmentation import TrunkSegmenter
 
 
 def test_flight_config_names_the_shipped_model_and_calibration_and_a_realistic_scene(tmp_path):
@@ -19,7 +19,7 @@ def test_flight_config_names_the_shipped_model_and_calibration_and_a_realistic_s
     assert cfg.segmentation.model == PROJECT_ROOT / "models" / "trunk-lraspp-mnv3.onnx"
     assert cfg.classifier.calibration == PROJECT_ROOT / "calib" / "classifier.yaml"
     assert cfg.holes == default.holes and cfg.quality == default.quality  # as the calibration was fitted
-    sim = cfg.service.sim
+    sim = load_world(rig.world)
     assert (sim.lighting, sim.infested_density_per_m2, sim.clean_healthy_bark) == ("drawn", None, False)
     assert not list(rig.out.glob("classifier*.yaml"))  # no demo calibration written
     pipe = Pipeline.from_config(cfg)
@@ -29,7 +29,7 @@ def test_flight_config_names_the_shipped_model_and_calibration_and_a_realistic_s
 def test_default_sim_trees_keep_the_simulators_draw(tmp_path):
     """Infested densities vary within the simulator's 15-400 holes/m2; healthy bark keeps its distractors."""
     rig = FlightRig(tmp_path / "flight", trees=8, seed=3)
-    source = SimSource(load_config(rig.config).service.sim, None, None)
+    source = SimSource(load_world(rig.world), None, None)
     infested = set(source.world.infested())
     specs = {k: source.tree_spec(k) for k in range(1, source.cfg.trees + 1)}
     dens = [specs[k].density_per_m2 for k in infested]
@@ -42,7 +42,7 @@ def test_default_sim_trees_keep_the_simulators_draw(tmp_path):
 def test_another_calibration_can_be_flown(tmp_path):
     import argparse
 
-    from runtime.flysim_cli import add_arguments
+    from devtools.fly_sim import add_arguments
 
     own = tmp_path / "mine.yaml"
     own.write_text((PROJECT_ROOT / "calib" / "classifier.yaml").read_text())

@@ -9,8 +9,8 @@ import time
 import pytest
 from fakecam import free_udp_port
 
-from runtime.link import CameraComponent, Link, LinkConfig, Telemetry, mavutil
-from runtime.spray import CommandSender
+from runtime.edges.link import CameraComponent, Link, LinkConfig, Telemetry, mavutil
+from runtime.edges.spray import CommandSender
 
 mu = mavutil()
 m = mu.mavlink

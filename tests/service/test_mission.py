@@ -17,8 +17,8 @@ import time
 
 import pytest
 
-from runtime.flysim import GroundStation
-from runtime.flysim_cli import FlightRig
+from devtools.ground_station import GroundStation
+from devtools.rig import FlightRig
 
 pytestmark = pytest.mark.slow
 TREES = 3

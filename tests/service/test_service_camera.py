@@ -13,13 +13,13 @@ import yaml
 from fakecam import free_udp_port, needs_fake_camera
 
 from runtime.config import load_config
-from runtime.diagnosis import load_classifier
+from runtime.stages.diagnosis import load_classifier
 from runtime.intrinsics import load_calibration
-from runtime.link import mavutil
+from runtime.edges.link import mavutil
 from runtime.pipeline import Pipeline, make_detector
 from runtime.records import TrunkMask
 from runtime.service import Service
-from runtime.store import Store
+from runtime.edges.store import Store
 
 pytestmark = [pytest.mark.aravis, pytest.mark.slow, needs_fake_camera]
 mu = mavutil()

@@ -12,13 +12,13 @@ from pathlib import Path
 
 import pytest
 
-from runtime.link.report import STATUSTEXT_MAX, diagnosis_text
-from runtime.link.telemetry import Telemetry
-from runtime.notify import Notifier, watchdog_interval_s
+from runtime.edges.link.report import STATUSTEXT_MAX, diagnosis_text
+from runtime.edges.link.telemetry import Telemetry
+from runtime.edges.notify import Notifier, watchdog_interval_s
 from runtime.records import TreeDiagnosis
-from runtime.spray import (MAV_CMD_DO_SET_ACTUATOR, MAV_CMD_DO_SET_RELAY, MAV_CMD_DO_SET_SERVO, SprayConfig,
+from runtime.edges.spray import (MAV_CMD_DO_SET_ACTUATOR, MAV_CMD_DO_SET_RELAY, MAV_CMD_DO_SET_SERVO, SprayConfig,
                            SprayLedger, actuator_params, decide)
-from runtime.store import Store
+from runtime.edges.store import Store
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -193,8 +193,8 @@ def test_deploy_config_loads():
 def test_spray_is_skipped_when_the_drone_left_range_before_the_command(tmp_path):
     import threading
 
-    from runtime.link import Link, LinkConfig
-    from runtime.spray import Sprayer
+    from runtime.edges.link import Link, LinkConfig
+    from runtime.edges.spray import Sprayer
 
     store = Store.open(tmp_path / "s.sqlite")
     texts = []

@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def _barkscan(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "runtime.cli", "sim", *args], cwd=ROOT, capture_output=True,
+    return subprocess.run([sys.executable, "-m", "barkscan", "sim", *args], cwd=ROOT, capture_output=True,
                           text=True, timeout=120)
 
 

@@ -1,0 +1,153 @@
+"""Telemetry from the autopilot, kept with receive times, looked up nearest in time per frame.
+
+DISTANCE_SENSOR (forward-facing only, cm -> m), LOCAL_POSITION_NED, GLOBAL_POSITION_INT,
+ATTITUDE and MISSION_CURRENT are kept in short time-ordered histories. ``at(t)`` gives the
+sample of each kind nearest to ``t`` (a frame's capture time, ``time.monotonic()``) with its age;
+a sample older than the configured limit is *stale*: reported as such and not used (None).
+Messages that make no sense (NaN, a distance outside the sensor's own range) are counted as
+malformed and dropped.
+"""
+
+from __future__ import annotations
+
+import bisect
+import collections
+import threading
+from dataclasses import dataclass
+
+from runtime.records import Pose
+from runtime.edges.link.connection import Link, finite
+
+HISTORY = 256
+MAV_SENSOR_ROTATION_NONE = 0  # forward
+
+
+@dataclass(frozen=True)
+class TelemetrySnapshot:
+    """What a frame gets: the values nearest its capture time, or None where stale/missing."""
+
+    distance_m: float | None
+    distance_age_s: float | None  # age of the nearest distance sample (also when stale)
+    distance_stale: bool
+    pose: Pose | None
+    pose_age_s: float | None
+    pose_stale: bool
+    mission_seq: int | None  # the mission item in effect at that time
+
+
+class _History:
+    def __init__(self) -> None:
+        self.times: collections.deque[float] = collections.deque(maxlen=HISTORY)
+        self.values: collections.deque = collections.deque(maxlen=HISTORY)
+
+    def add(self, t: float, value) -> None:
+        if self.times and t < self.times[-1]:
+            t = self.times[-1]
+        self.times.append(t)
+        self.values.append(value)
+
+    def nearest(self, t: float):
+        if not self.times:
+            return None, None
+        times = list(self.times)
+        i = bisect.bisect_left(times, t)
+        best = min((j for j in (i - 1, i) if 0 <= j < len(times)), key=lambda j: abs(times[j] - t))
+        return self.values[best], abs(times[best] - t)
+
+    def in_effect(self, t: float):
+        """The last value received at or before ``t`` (for states such as the mission item)."""
+        if not self.times:
+            return None
+        i = bisect.bisect_right(list(self.times), t)
+        return self.values[i - 1] if i > 0 else None
+
+    def latest(self):
+        return (self.values[-1], self.times[-1]) if self.times else (None, None)
+
+
+class Telemetry:
+    """Thread-safe: the link thread adds, the processing thread looks up."""
+
+    def __init__(self, distance_max_age_s: float = 0.5, pose_max_age_s: float = 1.0) -> None:
+        self.distance_max_age_s = distance_max_age_s
+        self.pose_max_age_s = pose_max_age_s
+        self._lock = threading.Lock()
+        self._h = {k: _History() for k in ("distance", "local", "global", "attitude", "mission")}
+        self.malformed = 0
+
+    def attach(self, link: Link) -> None:
+        def only_autopilot(fn):
+            return lambda msg, t: fn(msg, t) if link.from_autopilot(msg) else None
+
+        link.on("DISTANCE_SENSOR", only_autopilot(self.on_distance))
+        link.on("LOCAL_POSITION_NED", only_autopilot(self.on_local))
+        link.on("GLOBAL_POSITION_INT", only_autopilot(self.on_global))
+        link.on("ATTITUDE", only_autopilot(self.on_attitude))
+        link.on("MISSION_CURRENT", only_autopilot(self.on_mission))
+
+    def _add(self, kind: str, t: float, value) -> None:
+        with self._lock:
+            self._h[kind].add(t, value)
+
+    def _bad(self, what: str) -> None:
+        self.malformed += 1
+        raise ValueError(what)
+
+    def on_distance(self, msg, t: float) -> None:
+        if msg.orientation != MAV_SENSOR_ROTATION_NONE:
+            return  # not the forward LiDAR
+        if not (msg.min_distance <= msg.current_distance <= msg.max_distance) or msg.max_distance == 0:
+            self._bad(f"distance {msg.current_distance} cm outside the sensor range "
+                      f"[{msg.min_distance}, {msg.max_distance}]")
+        self._add("distance", t, msg.current_distance / 100.0)
+
+    def on_local(self, msg, t: float) -> None:
+        if not finite(msg.x, msg.y, msg.z):
+            self._bad("LOCAL_POSITION_NED with non-finite position")
+        self._add("local", t, (float(msg.x), float(msg.y), float(msg.z)))
+
+    def on_global(self, msg, t: float) -> None:
+        if not (-90e7 <= msg.lat <= 90e7 and -180e7 <= msg.lon <= 180e7):
+            self._bad(f"GLOBAL_POSITION_INT lat/lon out of range: {msg.lat}, {msg.lon}")
+        self._add("global", t, (msg.lat / 1e7, msg.lon / 1e7, msg.alt / 1000.0))
+
+    def on_attitude(self, msg, t: float) -> None:
+        if not finite(msg.roll, msg.pitch, msg.yaw):
+            self._bad("ATTITUDE with non-finite angles")
+        self._add("attitude", t, (float(msg.roll), float(msg.pitch), float(msg.yaw)))
+
+    def on_mission(self, msg, t: float) -> None:
+        self._add("mission", t, int(msg.seq))
+
+    def at(self, t: float) -> TelemetrySnapshot:
+        with self._lock:
+            dist, dist_age = self._h["distance"].nearest(t)
+            local, local_age = self._h["local"].nearest(t)
+            att, att_age = self._h["attitude"].nearest(t)
+            glob, glob_age = self._h["global"].nearest(t)
+            mission = self._h["mission"].in_effect(t)
+        d_stale = dist is None or dist_age > self.distance_max_age_s
+        p_stale = local is None or att is None or max(local_age, att_age) > self.pose_max_age_s
+        pose = None
+        if not p_stale:
+            g_ok = glob is not None and glob_age <= self.pose_max_age_s
+            pose = Pose(north_m=local[0], east_m=local[1], down_m=local[2],
+                        roll_rad=att[0], pitch_rad=att[1], yaw_rad=att[2],
+                        lat_deg=glob[0] if g_ok else None, lon_deg=glob[1] if g_ok else None,
+                        alt_m=glob[2] if g_ok else None)
+        return TelemetrySnapshot(
+            distance_m=None if d_stale else dist,
+            distance_age_s=dist_age,
+            distance_stale=d_stale,
+            pose=pose,
+            pose_age_s=None if local_age is None or att_age is None else max(local_age, att_age),
+            pose_stale=p_stale,
+            mission_seq=mission,
+        )
+
+    def latest_distance(self, now: float) -> float | None:
+        return self.at(now).distance_m
+
+    def mission_seq(self) -> int | None:
+        with self._lock:
+            return self._h["mission"].latest()[0]

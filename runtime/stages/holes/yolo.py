@@ -1,0 +1,341 @@
+"""YOLOv7 ONNX hole detector: tiles over the trunk, ONNX Runtime, NMS across tiles -> ``Holes``.
+
+Runs files exported by barkscan (``export/yolo``, with a contract in the metadata) and files
+exported by the official WongKinYiu/yolov7 ``export.py`` unchanged. The layout is recognised
+from the file's outputs (interop.md section 1):
+
+* raw (default export): three [B,3,ny,nx,5+nc] logit maps; decoded here with the anchors
+  (contract ``extra.anchors``, else the official yolov7-tiny anchors);
+* grid (``--grid``): ``output`` [B,N,5+nc], cx,cy,w,h letterboxed px, obj and cls sigmoids;
+* end2end (``--grid --end2end --max-wh N``): ``output`` [num_det,7] after ONNX NonMaxSuppression.
+
+TensorRT-plugin files (``EfficientNMS_TRT`` nodes or the outputs ``num_dets, det_boxes,
+det_scores, det_classes``) cannot run in ONNX Runtime and are refused with the flags to use.
+Score: raw/grid as detect.py (one class: obj; else obj x best cls); end2end: the file's score.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+
+from runtime.errors import InputError, ModelError
+from runtime.inference.session import LoadedModel, open_session
+from runtime.records import Holes, TrunkMask
+from runtime.stages.holes.tiling import Letterbox, hole_scale, letterbox, source_tile_px, tile_grid, undo_letterbox
+
+log = logging.getLogger(__name__)
+
+OFFICIAL_TINY_ANCHORS = ((10, 13, 16, 30, 33, 23), (30, 61, 62, 45, 59, 119), (116, 90, 156, 198, 373, 326))
+TRT_OUTPUTS = ("num_dets", "det_boxes", "det_scores", "det_classes")
+TRT_MESSAGE = ("is a TensorRT-plugin export (EfficientNMS_TRT; outputs num_dets/det_boxes/det_scores/det_classes) "
+               "that ONNX Runtime cannot run; re-export with the official export.py using `--grid` "
+               "or `--grid --end2end --max-wh 640`")
+
+
+@dataclass(frozen=True)
+class YoloConfig:
+    """YOLOv7 hole detector settings (section ``holes.yolov7``)."""
+
+    model: Path = Path("models/holes-yolov7-tiny.onnx")
+    threads: int = field(default=2, metadata={"min": 1, "max": 16})
+    # 0.4: best F1 on the sim val tiles for the shipped model (detect.py default: 0.25)
+    conf_threshold: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
+    iou_threshold: float = field(default=0.45, metadata={"min": 0.0, "max": 1.0})
+    # Scale: frames are resized by trained / expected hole diameter, so holes get the size the model
+    # was trained at. expected = 2 x the caller's hole radius (physics: 0.5 * 2.5 mm * fx / distance),
+    # else this value; trained = the file's barkscan.extra.hole_px, else model_hole_px. 0 = unknown:
+    # run at native resolution (scale 1).
+    expected_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
+    model_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
+    # > 0: bring holes to this size instead of the trained one (a speed knob: the shipped model at
+    # 5.84 px instead of its trained 6.9 px runs about 30 % fewer tiles for about 0.01 F1)
+    working_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
+    min_scale: float = field(default=0.25, metadata={"min": 0.01, "max": 16.0})
+    max_scale: float = field(default=4.0, metadata={"min": 0.01, "max": 16.0})
+    tile_px: int = field(default=320, metadata={"min": 32, "max": 4096})  # input size of dynamic-shape files
+    overlap_px: int = field(default=32, metadata={"min": 0, "max": 1024})  # in model-input px, >= hole size
+    batch: int = field(default=4, metadata={"min": 1, "max": 64})  # tiles per run where the batch is dynamic
+    # fusion (holes.detector: fusion): YOLOv7 runs down to fusion_low and is paired with MSER's holes
+    # within max(radius, fusion_confirm_px). fusion_rule "agree": only holes both detectors found are
+    # kept (score: noisy-OR of the two); "confirm": a confident YOLOv7 hole (>= conf_threshold) is kept
+    # alone and a weaker one when MSER confirms it.
+    fusion_rule: Literal["agree", "confirm"] = "agree"
+    fusion_low: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
+    fusion_confirm_px: float = field(default=3.0, metadata={"min": 0.0, "max": 100.0})
+
+    def __post_init__(self) -> None:
+        if self.tile_px % 32:
+            raise ValueError(f"tile_px {self.tile_px} must be a multiple of 32")
+        if self.overlap_px >= self.tile_px:
+            raise ValueError(f"overlap_px {self.overlap_px} must be below tile_px {self.tile_px}")
+        if self.min_scale > self.max_scale:
+            raise ValueError(f"min_scale {self.min_scale} must not exceed max_scale {self.max_scale}")
+
+
+@dataclass(frozen=True)
+class YoloLayout:
+    kind: str  # yolov7_raw | yolov7_grid | yolov7_end2end
+    input_name: str
+    input_hw: tuple[int, int]
+    batch: int | None  # None = dynamic
+    outputs: tuple[str, ...]  # the outputs to fetch, raw ones P3 first
+    anchors: np.ndarray  # [3, na, 2] px (raw only)
+    hole_px: float
+    color: str
+    scale: float
+    mean: np.ndarray
+    std: np.ndarray
+
+
+def _dim(d) -> int | None:
+    return d if isinstance(d, int) and d > 0 else None
+
+
+def _refuse_trt(path: Path) -> None:
+    try:
+        blob = path.read_bytes()
+    except OSError as err:
+        raise ModelError(f"model file not readable: {path} ({err.strerror})") from err
+    if b"EfficientNMS_TRT" in blob:
+        raise ModelError(f"{path} {TRT_MESSAGE}")
+
+
+def recognise_layout(m: LoadedModel, cfg: YoloConfig) -> YoloLayout:
+    """Work out the output layout and preprocessing of a loaded YOLOv7 file (pure; no inference)."""
+    outs = {o.name: o.shape for o in m.session.get_outputs()}
+    if all(n in outs for n in TRT_OUTPUTS):
+        raise ModelError(f"{m.path} {TRT_MESSAGE}")
+    inp = m.session.get_inputs()[0]
+    if len(inp.shape) != 4:
+        raise ModelError(f"{m.path}: input {inp.name} has shape {inp.shape}, want [B, 3, H, W]")
+    c = m.contract
+    if c is not None and c.task != "holes":
+        raise ModelError(f"{m.path}: model task is {c.task!r}, want 'holes'")
+    h, w = _dim(inp.shape[2]), _dim(inp.shape[3])
+    input_hw = (h, w) if h and w else (cfg.tile_px, cfg.tile_px)
+    rank = {n: len(s) for n, s in outs.items()}
+    if c is not None:
+        kind = c.output_kind
+    elif len(outs) == 1 and rank[next(iter(outs))] == 2:
+        kind = "yolov7_end2end"
+    elif any(r == 3 for r in rank.values()):
+        kind = "yolov7_grid"
+    elif sum(r == 5 for r in rank.values()) == 3:
+        kind = "yolov7_raw"
+    else:
+        raise ModelError(f"{m.path}: outputs {outs} match no YOLOv7 layout (raw, --grid, --grid --end2end --max-wh)")
+    if kind == "yolov7_end2end":
+        name = "output" if "output" in outs else next(iter(outs))
+        if rank[name] != 2 or _dim(outs[name][1]) not in (7, None):
+            raise ModelError(f"{m.path}: end2end output {name} has shape {outs[name]}, want [num_det, 7]")
+        fetch = (name,)
+    elif kind == "yolov7_grid":
+        grid = [n for n, r in rank.items() if r == 3]
+        if not grid:
+            raise ModelError(f"{m.path}: grid layout needs an output [B, N, 5+nc], got {outs}")
+        fetch = ("output",) if "output" in grid else (grid[0],)
+    elif kind == "yolov7_raw":
+        raw = [n for n, r in rank.items() if r == 5]
+        if len(raw) != 3:
+            raise ModelError(f"{m.path}: raw layout needs three [B, 3, ny, nx, 5+nc] outputs, got {outs}")
+        fetch = tuple(raw)  # ordered by map size at decode time
+    else:
+        raise ModelError(f"{m.path}: output kind {kind!r} is not a YOLOv7 hole layout")
+    anchors = OFFICIAL_TINY_ANCHORS
+    hole_px = cfg.model_hole_px
+    color, scale, mean, std = "RGB", 1.0 / 255.0, (0.0, 0.0, 0.0), (1.0, 1.0, 1.0)
+    if c is not None:
+        try:
+            if "anchors" in c.extra:
+                anchors = json.loads(c.extra["anchors"])
+            if "hole_px" in c.extra:
+                hole_px = float(c.extra["hole_px"])
+        except (ValueError, TypeError) as err:
+            raise ModelError(f"{m.path}: metadata barkscan.extra.anchors/hole_px is malformed") from err
+        color, scale, mean, std = c.color, c.scale, c.mean, c.std
+        if c.input_hw and (h is None or w is None):
+            input_hw = tuple(int(v) for v in c.input_hw)
+    a = np.asarray(anchors, np.float32)
+    if a.size % 6 or a.shape[0] != 3:
+        raise ModelError(f"{m.path}: anchors {anchors} are not three rows of (w, h) pairs")
+    if input_hw[0] % 32 or input_hw[1] % 32:
+        raise ModelError(f"{m.path}: input {input_hw} is not a multiple of 32")
+    return YoloLayout(kind, inp.name, input_hw, _dim(inp.shape[0]), fetch, a.reshape(3, -1, 2), hole_px, color,
+                      float(scale), np.asarray(mean, np.float32), np.asarray(std, np.float32))
+
+
+def _sigmoid(x: np.ndarray) -> np.ndarray:
+    return 1.0 / (1.0 + np.exp(-x))
+
+
+def _score(rows: np.ndarray) -> np.ndarray:
+    """detect.py: one class -> obj; several -> obj x best class."""
+    return rows[:, 4] if rows.shape[1] <= 6 else rows[:, 4] * rows[:, 5:].max(1)
+
+
+def decode_raw(maps: list[np.ndarray], anchors: np.ndarray, input_hw: tuple[int, int]) -> list[np.ndarray]:
+    """Raw logit maps of one batch -> per image [N, 5+nc] grid rows (cx, cy, w, h px, obj, cls)."""
+    maps = sorted(maps, key=lambda t: -t.shape[2])
+    per_scale = []
+    for i, x in enumerate(maps):
+        b, na, ny, nx, no = x.shape
+        stride = input_hw[0] / ny
+        gy, gx = np.meshgrid(np.arange(ny, dtype=np.float32), np.arange(nx, dtype=np.float32), indexing="ij")
+        y = _sigmoid(x.astype(np.float32))
+        xy = (y[..., 0:2] * 2 - 0.5 + np.stack((gx, gy), -1)[None, None]) * stride
+        wh = (y[..., 2:4] * 2) ** 2 * anchors[i].reshape(1, na, 1, 1, 2)
+        per_scale.append(np.concatenate((xy, wh, y[..., 4:]), -1).reshape(b, -1, no))
+    return list(np.concatenate(per_scale, 1))
+
+
+def _nms(xyxy: np.ndarray, score: np.ndarray, iou: float, group: np.ndarray | None = None) -> np.ndarray:
+    """Greedy NMS; with ``group``, a box only suppresses boxes of other groups (tiles)."""
+    order = np.argsort(-score, kind="stable")
+    keep = []
+    area = (xyxy[:, 2] - xyxy[:, 0]) * (xyxy[:, 3] - xyxy[:, 1])
+    while order.size:
+        i, rest = order[0], order[1:]
+        keep.append(i)
+        lt = np.maximum(xyxy[i, :2], xyxy[rest, :2])
+        rb = np.minimum(xyxy[i, 2:], xyxy[rest, 2:])
+        inter = np.clip(rb - lt, 0, None).prod(1)
+        suppress = inter / np.maximum(area[i] + area[rest] - inter, 1e-9) > iou
+        if group is not None:
+            suppress &= group[rest] != group[i]
+        order = rest[~suppress]
+    return np.asarray(keep, np.int64)
+
+
+class YoloHoleDetector:
+    """``detector(rgb, trunk, hole_radius_px) -> Holes`` (source "yolov7")."""
+
+    source = "yolov7"
+
+    def __init__(self, config: YoloConfig = YoloConfig()):
+        self.config = config
+        path = Path(config.model)
+        if not path.is_file():
+            raise ModelError(f"model file not found: {path}")
+        _refuse_trt(path)
+        self.model = open_session(path, config.threads)
+        self.layout = recognise_layout(self.model, config)
+        log.info("%s: %s layout, input %s, batch %s, trained hole size %.1f px (0 = unknown)", path, self.layout.kind,
+                 self.layout.input_hw, self.layout.batch or "dynamic", self.layout.hole_px)
+
+    def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
+        return self.run(rgb, trunk, hole_radius_px)[0]
+
+    def plan(self, image_wh: tuple[int, int], bbox_xyxy, hole_radius_px: float | None):
+        """Scale and tiles for one frame (pure)."""
+        cfg, lay = self.config, self.layout
+        expected = 2.0 * hole_radius_px if hole_radius_px else cfg.expected_hole_px
+        target = cfg.working_hole_px or lay.hole_px
+        scale = hole_scale(expected, target, cfg.min_scale, cfg.max_scale) if expected > 0 and target > 0 else 1.0
+        tile = source_tile_px(min(lay.input_hw), scale)
+        overlap = min(int(np.ceil(cfg.overlap_px / scale)), tile - 1)
+        # widen the box by half the overlap so that a hole centred on the trunk's edge is seen whole
+        m = overlap / 2
+        x0, y0, x1, y1 = bbox_xyxy
+        box = (max(0, x0 - m), max(0, y0 - m), min(image_wh[0], x1 + m), min(image_wh[1], y1 + m))
+        return scale, tile_grid(box, image_wh, tile, overlap)
+
+    def run(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> tuple[Holes, dict]:
+        """Holes and per-step milliseconds (tiles, preprocess, infer, postprocess)."""
+        t0 = time.perf_counter()
+        if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
+            raise InputError(f"yolov7 hole detector needs an HxWx3 uint8 RGB image, got {rgb.dtype} {rgb.shape}")
+        if trunk.mask.shape != rgb.shape[:2]:
+            raise InputError(f"trunk mask {trunk.mask.shape} does not match the image {rgb.shape[:2]}")
+        if trunk.empty:
+            return Holes.empty(self.source), {"tiles": 0.0}
+        scale, tiles = self.plan((rgb.shape[1], rgb.shape[0]), trunk.bbox_xyxy, hole_radius_px)
+        lay = self.layout
+        step = lay.batch or self.config.batch
+        timings = {"n_tiles": float(len(tiles)), "scale": scale, "preprocess_ms": 0.0, "infer_ms": 0.0}
+        found = []
+        for k in range(0, len(tiles), step):
+            chunk = tiles[k:k + step]
+            t1 = time.perf_counter()
+            batch, boxes = self._prepare(rgb, chunk, scale, step if lay.batch else len(chunk))
+            t2 = time.perf_counter()
+            outputs = self.model.session.run(list(lay.outputs), {lay.input_name: batch})
+            t3 = time.perf_counter()
+            timings["preprocess_ms"] += (t2 - t1) * 1e3
+            timings["infer_ms"] += (t3 - t2) * 1e3
+            for j, (rows, sc) in enumerate(self._detections(outputs, len(chunk))):
+                tile, g = chunk[j], boxes[j]
+                x0, y0 = tile.xyxy[:2]
+                xyxy = undo_letterbox(rows, g, None) + [x0, y0, x0, y0]  # frame px, clipped to the frame
+                xyxy[:, [0, 2]] = xyxy[:, [0, 2]].clip(0, rgb.shape[1])
+                xyxy[:, [1, 3]] = xyxy[:, [1, 3]].clip(0, rgb.shape[0])
+                centre = np.column_stack(((xyxy[:, 0] + xyxy[:, 2]) / 2, (xyxy[:, 1] + xyxy[:, 3]) / 2))
+                own = tile.owns(centre)
+                found.append((xyxy[own], sc[own], np.full(int(own.sum()), k + j)))
+        t4 = time.perf_counter()
+        holes = self._merge(found, trunk)
+        timings["postprocess_ms"] = (time.perf_counter() - t4) * 1e3
+        timings["total_ms"] = (time.perf_counter() - t0) * 1e3
+        return holes, timings
+
+    def _prepare(self, rgb: np.ndarray, tiles, scale: float, n: int) -> tuple[np.ndarray, list[Letterbox]]:
+        lay = self.layout
+        H, W = lay.input_hw
+        batch = np.full((n, 3, H, W), 114, np.float32)
+        geoms = []
+        for j, t in enumerate(tiles):
+            x0, y0, x1, y1 = t.xyxy
+            img, g = letterbox(rgb[y0:y1, x0:x1], (H, W), max_ratio=scale)
+            if lay.color == "BGR":
+                img = img[..., ::-1]
+            batch[j] = img.transpose(2, 0, 1)
+            geoms.append(g)
+        batch *= lay.scale
+        if lay.mean.any() or (lay.std != 1).any():
+            batch = (batch - lay.mean.reshape(1, 3, 1, 1)) / lay.std.reshape(1, 3, 1, 1)
+        return batch, geoms
+
+    def _detections(self, outputs: list[np.ndarray], n: int):
+        """Per tile: (xyxy letterboxed px [k, 4], score [k]) after the confidence threshold and NMS."""
+        lay, cfg = self.layout, self.config
+        if lay.kind == "yolov7_end2end":
+            det = np.asarray(outputs[0], np.float32).reshape(-1, 7)
+            for j in range(n):
+                d = det[(det[:, 0] == j) & (det[:, 6] >= cfg.conf_threshold)]
+                yield d[:, 1:5], d[:, 6]
+            return
+        if lay.kind == "yolov7_raw":
+            per_image = decode_raw(outputs, lay.anchors, lay.input_hw)
+        else:
+            per_image = list(np.asarray(outputs[0], np.float32))
+        for j in range(n):
+            rows = per_image[j]
+            sc = _score(rows)
+            rows, sc = rows[sc >= cfg.conf_threshold], sc[sc >= cfg.conf_threshold]
+            xyxy = np.column_stack((rows[:, 0] - rows[:, 2] / 2, rows[:, 1] - rows[:, 3] / 2,
+                                    rows[:, 0] + rows[:, 2] / 2, rows[:, 1] + rows[:, 3] / 2))
+            keep = _nms(xyxy, sc, cfg.iou_threshold) if len(sc) else np.zeros(0, np.int64)
+            yield xyxy[keep], sc[keep]
+
+    def _merge(self, found, trunk: TrunkMask) -> Holes:
+        if not found:
+            return Holes.empty(self.source)
+        xyxy = np.concatenate([f[0] for f in found]).reshape(-1, 4)
+        score = np.concatenate([f[1] for f in found]).astype(np.float32)
+        tile = np.concatenate([f[2] for f in found])
+        if len(score):  # within a tile NMS already ran (as detect.py); here only across tiles
+            keep = _nms(xyxy, score, self.config.iou_threshold, tile)
+            xyxy, score = xyxy[keep], score[keep]
+        cx, cy = (xyxy[:, 0] + xyxy[:, 2]) / 2, (xyxy[:, 1] + xyxy[:, 3]) / 2
+        h, w = trunk.mask.shape
+        inside = trunk.mask[np.clip(cy.astype(int), 0, h - 1), np.clip(cx.astype(int), 0, w - 1)]
+        radius = ((xyxy[:, 2] - xyxy[:, 0]) + (xyxy[:, 3] - xyxy[:, 1])) / 4
+        order = np.argsort(-score[inside], kind="stable")
+        return Holes(np.column_stack((cx, cy))[inside][order].astype(np.float32),
+                     radius[inside][order].astype(np.float32), score[inside][order], self.source)

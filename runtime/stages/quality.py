@@ -1,0 +1,121 @@
+"""Frame quality gates: distance (present, fresh, in range, holes resolvable), trunk present,
+exposure (clipped highlights, too dark) and motion blur.
+
+A frame that fails a gate is kept with the reason and not counted in its tree's holes per
+area; a failed gate is never an exception. The measures are computed on the trunk pixels only
+(the background is irrelevant to whether holes on the bark can be seen).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from runtime.stages.area import expected_hole_radius_px
+from runtime.records import Frame, Intrinsics, TrunkMask
+
+
+@dataclass(frozen=True)
+class QualityConfig:
+    """Gates a frame must pass to count. Fractions are of the trunk's pixels; levels are 0-255."""
+
+    max_distance_age_s: float = field(default=0.5, metadata={"min": 0.0})  # older LiDAR reading = stale
+    min_distance_m: float = field(default=0.3, metadata={"min": 0.0})
+    max_distance_m: float = field(default=8.0, metadata={"min": 0.0})
+    hole_diameter_m: float = field(default=2.5e-3, metadata={"min": 1e-4, "max": 0.05})  # Ips typographus
+    min_hole_radius_px: float = field(default=1.0, metadata={"min": 0.0})  # holes smaller cannot be seen
+    min_trunk_coverage: float = field(default=0.02, metadata={"min": 0.0, "max": 1.0})  # of the frame
+    min_trunk_width_px: float = field(default=16.0, metadata={"min": 0.0})
+    clip_level: int = field(default=250, metadata={"min": 1, "max": 255})
+    max_clipped_fraction: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
+    min_mean_level: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})
+    min_sharpness: float = field(default=0.45, metadata={"min": 0.0})  # 0 disables; sharp sim bark 0.7-1.5
+    sample_width_px: int = field(default=512, metadata={"min": 32})  # exposure/blur measured at this width
+
+
+@dataclass(frozen=True)
+class ExposureStats:
+    clipped_fraction: float
+    mean_level: float
+    sharpness: float
+    shadow_fraction: float = 0.0  # trunk pixels darker than half their neighbourhood: hard (direct) light
+
+    def as_dict(self) -> dict[str, float]:
+        return {"clipped_fraction": round(self.clipped_fraction, 5), "mean_level": round(self.mean_level, 2),
+                "sharpness": round(self.sharpness, 4), "shadow_fraction": round(self.shadow_fraction, 5)}
+
+
+def check_distance(frame: Frame, cfg: QualityConfig, intr: Intrinsics) -> str | None:
+    """The reason the frame's distance cannot be used, or None."""
+    d = frame.distance_m
+    if d is None or not math.isfinite(d):
+        return "no distance for this frame (no LiDAR reading, sidecar row or fixed distance)"
+    if frame.distance_age_s is not None and frame.distance_age_s > cfg.max_distance_age_s:
+        return f"stale distance: {frame.distance_age_s:.2f} s old (max {cfg.max_distance_age_s:g} s)"
+    if not cfg.min_distance_m <= d <= cfg.max_distance_m:
+        return f"distance {d:.2f} m outside {cfg.min_distance_m:g}-{cfg.max_distance_m:g} m"
+    r = expected_hole_radius_px(d, intr, cfg.hole_diameter_m)
+    if r < cfg.min_hole_radius_px:
+        return f"holes unresolvable: expected radius {r:.2f} px < {cfg.min_hole_radius_px:g} px at {d:.2f} m"
+    return None
+
+
+def check_trunk(trunk: TrunkMask, cfg: QualityConfig) -> str | None:
+    if trunk.empty or not trunk.mask.any():
+        return "no trunk found"
+    if trunk.coverage < cfg.min_trunk_coverage:
+        return f"trunk covers {trunk.coverage:.1%} of the frame (min {cfg.min_trunk_coverage:.1%})"
+    if trunk.width_px < cfg.min_trunk_width_px:
+        return f"trunk only {trunk.width_px:.0f} px wide (min {cfg.min_trunk_width_px:g} px)"
+    return None
+
+
+def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> ExposureStats:
+    """Clipped fraction, mean level and sharpness on the trunk, at ``sample_width_px`` width.
+
+    Sharpness is contrast-normalised: the mean |second derivative| along x and along y (the
+    smaller of the two: motion blur smears one direction) over mean |image - its 4-px Gaussian
+    blur|; motion or focus blur removes the finest texture first and lowers it, a darker or
+    flatter exposure of the same sharp bark does not."""
+    h, w = mask.shape
+    scale = min(1.0, cfg.sample_width_px / w)
+    if scale < 1.0:
+        size = (max(8, round(w * scale)), max(8, round(h * scale)))
+        rgb = cv2.resize(rgb, size, interpolation=cv2.INTER_AREA)
+        mask = cv2.resize(mask.astype(np.uint8), size, interpolation=cv2.INTER_NEAREST).astype(bool)
+    m8 = mask.astype(np.uint8)
+    n_mask = cv2.countNonZero(m8)
+    if n_mask == 0:
+        return ExposureStats(0.0, 0.0, 0.0)
+    # masked means through cv2.mean / countNonZero: no boolean gathers (copies) on the hot path
+    brightest = cv2.max(cv2.max(rgb[..., 0], rgb[..., 1]), rgb[..., 2])
+    clipped = cv2.countNonZero(cv2.bitwise_and(m8, (brightest >= cfg.clip_level).view(np.uint8))) / n_mask
+    gray = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY).astype(np.float32)
+    mean_level = cv2.mean(gray, m8)[0]
+    inner = cv2.erode(m8, np.ones((9, 9), np.uint8))
+    if cv2.countNonZero(inner) < 64:
+        inner = m8
+    d2x = np.abs(cv2.filter2D(gray, cv2.CV_32F, np.array([[1.0, -2.0, 1.0]], np.float32)))
+    d2y = np.abs(cv2.filter2D(gray, cv2.CV_32F, np.array([[1.0], [-2.0], [1.0]], np.float32)))
+    detail = cv2.absdiff(gray, cv2.GaussianBlur(gray, (0, 0), 4.0))
+    denom = cv2.mean(detail, inner)[0]
+    # motion blur smears along one direction: the weaker direction's fine detail decides
+    sharp = float(min(cv2.mean(d2x, inner)[0], cv2.mean(d2y, inner)[0]) / denom) if denom > 1e-6 else 0.0
+    # direct sun casts hard shadows between the bark scales (where a hole detector finds most of
+    # its false positives): the share of pixels below half their 6-px neighbourhood mean
+    dark = (gray < 0.5 * cv2.GaussianBlur(gray, (0, 0), 6.0)).view(np.uint8)
+    shadow = cv2.countNonZero(cv2.bitwise_and(dark, inner)) / cv2.countNonZero(inner)
+    return ExposureStats(clipped, mean_level, sharp, shadow)
+
+
+def check_exposure(stats: ExposureStats, cfg: QualityConfig) -> str | None:
+    if stats.clipped_fraction > cfg.max_clipped_fraction:
+        return f"clipped highlights: {stats.clipped_fraction:.0%} of the trunk >= {cfg.clip_level} (max {cfg.max_clipped_fraction:.0%})"
+    if stats.mean_level < cfg.min_mean_level:
+        return f"too dark: trunk mean level {stats.mean_level:.0f} < {cfg.min_mean_level:g}"
+    if cfg.min_sharpness > 0 and stats.sharpness < cfg.min_sharpness:
+        return f"blurred (motion or focus): sharpness {stats.sharpness:.2f} < {cfg.min_sharpness:g}"
+    return None

@@ -1,0 +1,109 @@
+"""Per-tree aggregation: a tree's frame results pooled into the evidence its diagnosis uses.
+
+The tree's holes per area is pooled, total holes over total usable bark area (thesis ch. 5 uses
+the per-tree hpa); per-frame values are kept for the report. Holes count as evidence when the
+detector scored them at least ``min_hole_score`` (an operating point fitted with the classifier:
+a stricter cut drops the detector's false positives on sunlit bark faster than true holes). The tree's position is the camera
+position pushed ``distance_m`` along the heading (the gimbal looks forward), averaged over the
+usable frames that carry a pose.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from runtime.records import FrameResult, Pose
+
+EARTH_RADIUS_M = 6_371_000.0
+SHADOW_CAP_PCT = 3.0  # hard-light measure clipped at 3 % shadow pixels (calibrations before sun_cap_pct)
+
+
+@dataclass(frozen=True)
+class TreeEvidence:
+    tree_id: str
+    images: int  # usable frames
+    frames_total: int
+    holes_total: int
+    area_m2: float
+    hpa_per_m2: float | None
+    frame_hpa_per_m2: tuple[float, ...]  # usable frames, in order
+    detector: str
+    position: Pose | None
+    frame_area_m2: tuple[float, ...] = ()  # usable frames, in order
+    frame_shadow: tuple[float, ...] = ()  # their hard-light measure (quality shadow_fraction)
+
+    def exposure_m2(self, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
+        """Bark area weighted by how much hard light each frame had (``sun_exposure_m2``). The
+        detector's false positives on healthy bark scale with it (direct sun: hard shadows)."""
+        if not self.frame_area_m2 or sun_gain == 0.0:
+            return self.area_m2
+        return sun_exposure_m2(zip(self.frame_area_m2, self.frame_shadow), sun_gain, cap_pct)
+
+
+def sun_exposure_m2(area_shadow, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
+    """sum A_f * exp(gain * min(100 * shadow_f, cap_pct)) over a tree's frames, given as pairs
+    (bark area in m2, shadow fraction): the one place the hard-light exposure is defined."""
+    return float(sum(a * math.exp(sun_gain * min(100.0 * z, cap_pct)) for a, z in area_shadow))
+
+
+def _target(r: FrameResult) -> Pose | None:
+    p = r.pose
+    if p is None:
+        return None
+    d = r.distance_m or 0.0
+    dn, de = d * math.cos(p.yaw_rad), d * math.sin(p.yaw_rad)
+    lat = lon = None
+    if p.lat_deg is not None and p.lon_deg is not None:
+        lat = p.lat_deg + math.degrees(dn / EARTH_RADIUS_M)
+        lon = p.lon_deg + math.degrees(de / (EARTH_RADIUS_M * max(1e-9, math.cos(math.radians(p.lat_deg)))))
+    return Pose(p.north_m + dn, p.east_m + de, p.down_m, 0.0, 0.0, p.yaw_rad, lat, lon, p.alt_m)
+
+
+def tree_position(results: Sequence[FrameResult]) -> Pose | None:
+    pts = [t for t in (_target(r) for r in results if r.usable) if t is not None]
+    if not pts:
+        pts = [t for t in (_target(r) for r in results) if t is not None]
+    if not pts:
+        return None
+    n = len(pts)
+    mean = lambda xs: sum(xs) / len(xs)  # noqa: E731
+    geo = [p for p in pts if p.lat_deg is not None]
+    return Pose(
+        north_m=mean([p.north_m for p in pts]),
+        east_m=mean([p.east_m for p in pts]),
+        down_m=mean([p.down_m for p in pts]),
+        yaw_rad=math.atan2(sum(math.sin(p.yaw_rad) for p in pts) / n, sum(math.cos(p.yaw_rad) for p in pts) / n),
+        lat_deg=mean([p.lat_deg for p in geo]) if geo else None,
+        lon_deg=mean([p.lon_deg for p in geo]) if geo else None,
+    )
+
+
+def counted_holes(r: FrameResult, min_hole_score: float = 0.0) -> int:
+    """Holes of a frame that count as evidence: detections scoring at least ``min_hole_score``."""
+    if min_hole_score <= 0.0:
+        return int(r.n_holes)
+    return int((r.holes.score >= min_hole_score).sum())
+
+
+def pool(tree_id: str, results: Sequence[FrameResult], min_hole_score: float = 0.0) -> TreeEvidence:
+    """Pool the usable frames: counted holes (score >= ``min_hole_score``) over bark area."""
+    usable = [r for r in results if r.usable and r.area_m2 > 0]
+    counts = [counted_holes(r, min_hole_score) for r in usable]
+    holes = sum(counts)
+    area = sum(r.area_m2 for r in usable)
+    detectors = sorted({r.detector for r in results if r.detector})
+    return TreeEvidence(
+        tree_id=tree_id,
+        images=len(usable),
+        frames_total=len(results),
+        holes_total=holes,
+        area_m2=area,
+        hpa_per_m2=holes / area if area > 0 else None,
+        frame_hpa_per_m2=tuple(n / r.area_m2 for n, r in zip(counts, usable)),
+        detector="+".join(detectors),
+        position=tree_position(results),
+        frame_area_m2=tuple(r.area_m2 for r in usable),
+        frame_shadow=tuple(float((getattr(r, "exposure", None) or {}).get("shadow_fraction", 0.0)) for r in usable),
+    )
