@@ -2,20 +2,14 @@
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import cv2
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "runtime"))
-
-from test_mser import FULL, bark, to_rgb  # noqa: E402
-
-from bench import hole_accuracy  # noqa: E402
-from calib import tune_mser  # noqa: E402
-from runtime.stages.holes.mser import MserConfig  # noqa: E402
-from runtime.records import Holes  # noqa: E402
+from bench import hole_accuracy
+from calib import tune_mser
+from runtime.records import Holes
+from runtime.stages.holes.mser import MserConfig
+from tests.runtime.stages.holes.test_mser import FULL, bark, to_rgb
 
 
 def scene(seed: int, state: str) -> "hole_accuracy.TestFrame":

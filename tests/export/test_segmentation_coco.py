@@ -13,7 +13,7 @@ from export.segmentation.augment import AugmentConfig, augment
 from export.segmentation.coco import decode_mask, load_coco, load_datasets, rle_decode, split_samples
 from runtime.errors import InputError
 
-from seg_fixtures import rle_encode, write_dataset  # noqa: E402  (tests/export is on sys.path)
+from tests.support.segmentation_data import rle_encode, write_dataset
 
 
 @pytest.mark.parametrize("kind", ["polygon", "rle", "rle_raw"])

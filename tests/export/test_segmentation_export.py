@@ -16,7 +16,7 @@ import pytest
 torch = pytest.importorskip("torch")
 onnx = pytest.importorskip("onnx")
 
-from seg_fixtures import write_dataset  # noqa: E402  (tests/export is on sys.path)
+from tests.support.segmentation_data import write_dataset
 
 from export.segmentation import cli  # noqa: E402
 from export.segmentation.coco import load_coco, read_rgb  # noqa: E402

@@ -2,7 +2,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from pipeline_fixtures import FX, H, W, test_config, trunk_frame
+from tests.support.pipeline import FX, H, W, test_config, trunk_frame
 
 from runtime.stages.debayer import mosaic
 from runtime.errors import ModelError

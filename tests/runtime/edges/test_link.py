@@ -7,7 +7,7 @@ import threading
 import time
 
 import pytest
-from fakecam import free_udp_port
+from tests.support.fakecam import free_udp_port
 
 from runtime.edges.link import CameraComponent, Link, LinkConfig, Telemetry, mavutil
 from runtime.edges.spray import CommandSender

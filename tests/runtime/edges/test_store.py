@@ -99,8 +99,7 @@ def test_killed_writer_loses_nothing_committed(tmp_path, project_root):
     code = textwrap.dedent(f"""
         import sys, os, signal
         sys.path.insert(0, {str(project_root)!r})
-        sys.path.insert(0, {os.path.dirname(__file__)!r})
-        from test_store import _result
+        from tests.runtime.edges.test_store import _result
         from runtime.edges.store import Store
         s = Store.open({str(path)!r})
         for i in range(200):

@@ -20,7 +20,7 @@ from runtime.edges.spray import (MAV_CMD_DO_SET_ACTUATOR, MAV_CMD_DO_SET_RELAY, 
                            SprayLedger, actuator_params, decide)
 from runtime.edges.store import Store
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
 
 def diag(cm=0.92, hpa=18.2, images=6, state="infested") -> TreeDiagnosis:

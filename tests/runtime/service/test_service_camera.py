@@ -10,7 +10,7 @@ import time
 import numpy as np
 import pytest
 import yaml
-from fakecam import free_udp_port, needs_fake_camera
+from tests.support.fakecam import free_udp_port, needs_fake_camera
 
 from runtime.config import load_config
 from runtime.stages.diagnosis import load_classifier

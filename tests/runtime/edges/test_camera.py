@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 import pytest
-from fakecam import needs_fake_camera
+from tests.support.fakecam import needs_fake_camera
 
 from runtime.edges.acquisition import AcquisitionThread, NewestBuffer
 from runtime.edges.camera import AravisCamera, CameraConfig

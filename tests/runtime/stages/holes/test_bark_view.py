@@ -15,7 +15,7 @@ from runtime.stages.holes.geometry import BarkView, bark_radii, inscribed_enclos
 from runtime.stages.holes.mser import MserConfig, MserHoleDetector
 from runtime.records import TrunkMask
 
-from test_mser import bark, to_rgb
+from tests.runtime.stages.holes.test_mser import bark, to_rgb
 
 
 def band(h: int, w: int, x0: int, x1: int) -> np.ndarray:

@@ -1,17 +1,11 @@
-"""Fixtures for the onboard-service tests: Aravis fake cameras (stopped at teardown); helpers in fakecam.py.
+"""Fixtures for the onboard-service tests: Aravis fake cameras (stopped at teardown); helpers in tests/support/fakecam.py.
 Processes of the mission tests are cleaned up by FlightRig.cleanup in their own fixture."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
-from fakecam import FakeCamera, free_serial  # noqa: E402
+from tests.support.fakecam import FakeCamera, free_serial
 
 
 @pytest.fixture

@@ -14,7 +14,7 @@ import cv2
 import numpy as np
 import pytest
 import yaml
-from pipeline_fixtures import write_classifier, write_trunk_model, trunk_frame
+from tests.support.pipeline import write_classifier, write_trunk_model, trunk_frame
 
 TREES = {"tree_00": 14, "tree_01": 0, "tree_02": 10}  # holes per frame
 
