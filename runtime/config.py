@@ -2,12 +2,14 @@
 
 Each section's dataclass lives beside the stage it configures (the stage's module owns its
 parameters); this module only assembles them and resolves relative paths against the config
-file's folder. ``load_config(None)`` gives the embedded default (``runtime/default.yml``).
+file that sets them. ``load_config(None)`` gives the embedded default (``runtime/default.yml``); a
+user's file is laid over it key by key.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -46,34 +48,41 @@ class Config:
     source_file: str = field(default="<defaults>", compare=False)
 
 
-def _resolve_paths(obj, base: Path):
-    """Return ``obj`` with every relative Path field resolved against ``base``."""
-    if not dataclasses.is_dataclass(obj):
-        return obj
-    changes = {}
-    for f in dataclasses.fields(obj):
-        value = getattr(obj, f.name)
-        if isinstance(value, Path) and not value.is_absolute():
-            changes[f.name] = (base / value)
-        elif dataclasses.is_dataclass(value):
-            changes[f.name] = _resolve_paths(value, base)
-    return dataclasses.replace(obj, **changes) if changes else obj
+def _resolve_paths(data: dict, cls: type, base: Path) -> dict:
+    """``data`` (plain YAML for dataclass ``cls``) with every relative path under a Path-typed key
+    made absolute against ``base``; anything else (unknown keys, wrong types) is left for
+    ``build`` to report."""
+    hints = typing.get_type_hints(cls)
+    out = dict(data)
+    for f in dataclasses.fields(cls):
+        if f.name not in data:
+            continue
+        tp, value = hints[f.name], data[f.name]
+        if dataclasses.is_dataclass(tp) and isinstance(value, dict):
+            out[f.name] = _resolve_paths(value, tp, base)
+        elif _is_path_type(tp) and isinstance(value, str) and value and not Path(value).is_absolute():
+            out[f.name] = str(base / value)
+    return out
+
+
+def _is_path_type(tp: object) -> bool:
+    return tp is Path or Path in typing.get_args(tp)
 
 
 def parse_config(data: dict | None, where: str, base: Path) -> Config:
-    cfg = build(Config, data or {}, where)
-    return dataclasses.replace(_resolve_paths(cfg, base), source_file=where)
+    """Validate plain data (relative paths against ``base``) into a Config, with no defaults file."""
+    cfg = build(Config, _resolve_paths(data or {}, Config, base), where)
+    return dataclasses.replace(cfg, source_file=where)
 
 
-def load_config(path: str | Path | None = None, overrides: dict | None = None) -> Config:
-    """Load and validate ``path`` (None = the embedded default). Relative paths in the file are
-    relative to the project root for the default and to the file's folder otherwise."""
-    file = Path(path) if path is not None else DEFAULT_CONFIG
+def _read_yaml(file: Path) -> dict:
     where = str(file)
     try:
-        text = file.read_text()
+        text = file.read_text(encoding="utf-8")
     except FileNotFoundError as err:
         raise ConfigError(f"{where}: config file not found") from err
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"{where}: not a text (UTF-8) file: byte {err.start} cannot be decoded") from err
     except OSError as err:
         raise ConfigError(f"{where}: cannot read config file ({err.strerror})") from err
     try:
@@ -84,9 +93,24 @@ def load_config(path: str | Path | None = None, overrides: dict | None = None) -
         raise ConfigError(f"{where}: not valid YAML{at}") from err
     if data is not None and not isinstance(data, dict):
         raise ConfigError(f"{where}: top level must be a mapping of sections, got {type(data).__name__}")
-    data = _merge(data or {}, overrides or {})
-    base = PROJECT_ROOT if path is None else file.resolve().parent
-    return parse_config(data, where, base)
+    return data or {}
+
+
+def load_config(path: str | Path | None = None, overrides: dict | None = None) -> Config:
+    """The embedded default (``runtime/default.yml``, paths relative to the project root), then the
+    file at ``path`` over it (None = the default alone), then ``overrides``. Relative paths resolve
+    against the file that sets them, so a short user file keeps every default it does not name,
+    the default's model and calibration paths included; ``overrides`` paths against the project
+    root. Errors name the user's file, the key and the value."""
+    data = _resolve_paths(_read_yaml(DEFAULT_CONFIG), Config, PROJECT_ROOT)
+    where = str(DEFAULT_CONFIG)
+    if path is not None:
+        file = Path(path)
+        where = str(file)
+        data = _merge(data, _resolve_paths(_read_yaml(file), Config, file.resolve().parent))
+    data = _merge(data, _resolve_paths(overrides or {}, Config, PROJECT_ROOT))
+    cfg = build(Config, data, where)
+    return dataclasses.replace(cfg, source_file=where)
 
 
 def _merge(a: dict, b: dict) -> dict:

@@ -9,6 +9,7 @@ outside a ``Literal`` are ConfigError messages of the form
 from __future__ import annotations
 
 import dataclasses
+import math
 import types
 import typing
 from pathlib import Path
@@ -70,6 +71,8 @@ def _convert(tp: Any, value: Any, where: str, key: str) -> Any:
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise _fail(where, key, f"expected a number, got {value!r}")
+        if not math.isfinite(value):
+            raise _fail(where, key, f"expected a finite number, got {value!r}")
         return float(value)
     if tp is str:
         if not isinstance(value, str):

@@ -79,3 +79,71 @@ def test_embedded_default_yaml_agrees_with_the_dataclass_defaults():
         return [] if rel(a) == rel(b) or key == ".source_file" else [f"{key}: yml {a!r} vs code {b!r}"]
 
     assert walk(to_plain(load_config(None)), to_plain(Config())) == []
+
+
+def _float_keys(cls: type, prefix: str = "") -> list[str]:
+    """Every float-typed key of the config, dotted (``spray.pulse_s``)."""
+    import dataclasses
+    import typing
+
+    keys = []
+    hints = typing.get_type_hints(cls)
+    for f in dataclasses.fields(cls):
+        if not f.init or f.name == "source_file":
+            continue
+        tp, key = hints[f.name], f"{prefix}{f.name}"
+        if dataclasses.is_dataclass(tp):
+            keys += _float_keys(tp, key + ".")
+        elif tp is float or float in typing.get_args(tp):
+            keys.append(key)
+    return keys
+
+
+def _nested(key: str, value) -> str:
+    import yaml
+
+    data: dict = {}
+    node = data
+    *parents, leaf = key.split(".")
+    for part in parents:
+        node = node.setdefault(part, {})
+    node[leaf] = value
+    return yaml.safe_dump(data)
+
+
+@pytest.mark.parametrize("key", _float_keys(Config))
+@pytest.mark.parametrize("text", [".nan", ".inf", "-.inf"])
+def test_every_float_key_refuses_non_finite_values(tmp_path, key, text):
+    f = tmp_path / "c.yml"
+    f.write_text(_nested(key, "VALUE").replace("VALUE", text))
+    with pytest.raises(ConfigError) as err:
+        load_config(f)
+    assert str(err.value).startswith(f"{f}: {key}: expected a finite number, got ")
+    assert "\n" not in str(err.value)
+
+
+def test_a_short_file_keeps_every_default_it_does_not_set(tmp_path, project_root):
+    """Layering: the embedded default, then the user's file; the default's paths stay the project's."""
+    f = tmp_path / "c.yml"
+    f.write_text("holes: {detector: mser}\n")
+    cfg, default = load_config(f), load_config(None)
+    assert cfg.holes.detector == "mser" and cfg.holes.mser == default.holes.mser
+    assert cfg.intrinsics == default.intrinsics == project_root / "calib" / "blackfly_s_25mm.yaml"
+    assert cfg.segmentation.model == default.segmentation.model and cfg.segmentation.model.is_file()
+    assert cfg.source_file == str(f)
+
+
+def test_relative_paths_resolve_against_the_file_that_sets_them(tmp_path):
+    sub = tmp_path / "etc"
+    sub.mkdir()
+    f = sub / "c.yml"
+    f.write_text("classifier: {calibration: fits.yaml}\nstore: {path: state/s.sqlite}\n")
+    cfg = load_config(f)
+    assert cfg.classifier.calibration == sub / "fits.yaml" and cfg.store.path == sub / "state" / "s.sqlite"
+
+
+def test_a_binary_config_file_is_one_clear_line(tmp_path):
+    f = tmp_path / "c.yml"
+    f.write_bytes(bytes(range(128, 256)) * 4)
+    with pytest.raises(ConfigError, match=r"c\.yml: not a text \(UTF-8\) file"):
+        load_config(f)
