@@ -140,8 +140,19 @@ def parse_sidecar(text: str, where: str) -> Sidecar:
 
 def read_image(path: Path) -> np.ndarray:
     """The image as HxWx3 RGB or HxW uint8. InputError with the reason otherwise."""
-    data = np.fromfile(str(path), np.uint8) if path.stat().st_size else np.zeros(0, np.uint8)
-    img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
+    try:
+        data = np.fromfile(str(path), np.uint8) if path.stat().st_size else np.zeros(0, np.uint8)
+    except OSError as err:
+        raise InputError(f"{path}: cannot read ({err.strerror})") from err
+    try:
+        img = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
+    except cv2.error as err:  # e.g. a header claiming more pixels than CV_IO_MAX_IMAGE_PIXELS
+        if "CV_IO_MAX_IMAGE_PIXELS" in str(err):
+            raise InputError(f"{path}: the image header claims more pixels than an image may have "
+                             "(OpenCV's CV_IO_MAX_IMAGE_PIXELS)") from err
+        raise InputError(f"{path}: image cannot be decoded ({' '.join(str(err).split())})") from err
+    except MemoryError as err:
+        raise InputError(f"{path}: image too large to decode in memory") from err
     if img is None:
         raise InputError(f"{path}: unreadable image (not a valid {path.suffix.lstrip('.').upper()} file)")
     if img.dtype != np.uint8:

@@ -172,3 +172,28 @@ def test_single_folder_and_folder_of_folders(tmp_path, folder):
     c = open_campaign(folder.parent)
     assert [t.tree_id for t in c.trees] == ["tree_a"]
     assert len(c.trees[0].files()) == 7  # six images and a text file; the sidecar is not listed
+
+
+def _png_with_header(width: int, height: int) -> bytes:
+    """A PNG whose IHDR claims width x height, with almost no pixel data behind it."""
+    import struct
+    import zlib
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(b"\0" * 64)) + chunk(b"IEND", b""))
+
+
+def test_oversized_or_corrupt_image_is_a_frame_reason_and_the_folder_goes_on(tmp_path):
+    tree = tmp_path / "t1"
+    tree.mkdir()
+    (tree / "a_huge.png").write_bytes(_png_with_header(60000, 60000))
+    (tree / "b_cut.png").write_bytes(_png_with_header(64, 64)[:40])
+    cv2.imwrite(str(tree / "c_ok.png"), np.full((32, 48, 3), 90, np.uint8))
+    items = list(FolderSource(tree, "t1"))
+    assert [type(i).__name__ for i in items] == ["SkippedFrame", "SkippedFrame", "Frame"]
+    huge, cut = items[0], items[1]
+    assert "a_huge.png: the image header claims more pixels than an image may have" in huge.reason
+    assert "b_cut.png" in cut.reason and "\n" not in huge.reason + cut.reason
