@@ -35,11 +35,11 @@ import cv2
 import numpy as np
 
 from offline.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, aggregate, match_holes
+from runtime.records import Holes, TrunkMask
+from runtime.stages.holes.fusion import FusionConfig, FusionHoleDetector
 from runtime.stages.holes.geometry import expected_hole_radius_px
 from runtime.stages.holes.mser import MserConfig, MserHoleDetector
-from runtime.stages.holes.fusion import FusionHoleDetector
 from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
-from runtime.records import Holes, TrunkMask
 
 log = logging.getLogger(__name__)
 
@@ -49,7 +49,7 @@ YOLO_MODEL = Path(__file__).resolve().parent.parent / "models" / "holes-yolov7-t
 DETECTORS: dict[str, Callable[[int, Path], Detector]] = {  # (threads, YOLOv7 model) -> detector
     "MSER": lambda threads, model: MserHoleDetector(MserConfig(threads=threads)),
     "YOLOv7": lambda threads, model: YoloHoleDetector(YoloConfig(model=model, threads=threads)),
-    "YOLOv7+MSER": lambda threads, model: FusionHoleDetector(YoloConfig(model=model, threads=threads),
+    "YOLOv7+MSER": lambda threads, model: FusionHoleDetector(YoloConfig(model=model, threads=threads), FusionConfig(),
                                                              MserHoleDetector(MserConfig(threads=threads))),
 }
 

@@ -22,7 +22,15 @@ from pathlib import Path
 import numpy as np
 
 from .campaign_cache import ensure_campaign
-from .models_cache import EDGE_INPUT_HW, THESIS_INPUT_HW, TINY_INPUT_HW, ModelFile, segmenter_file, torch_available, yolo_file
+from .models_cache import (
+    EDGE_INPUT_HW,
+    THESIS_INPUT_HW,
+    TINY_INPUT_HW,
+    ModelFile,
+    segmenter_file,
+    torch_available,
+    yolo_file,
+)
 
 log = logging.getLogger(__name__)
 
@@ -278,7 +286,7 @@ def analyse(out: dict) -> dict:
     if det_steps:
         for k, name in (("preprocess_ms", "preprocess"), ("infer_ms", "infer"), ("postprocess_ms", "postprocess"),
                         ("mser_ms", "mser"), ("pair_ms", "pair")):
-            if any(k in st for st in det_steps):  # mser, pair: the fusion only
+            if any(st.get(k) is not None for st in det_steps):  # mser, pair: the fusion only
                 sub[f"hole_detection.{name}"] = summarise([st.get(k) for st in det_steps])
         sub["hole_detection.tiles"] = {"median": statistics.median([st.get("n_tiles", 0) for st in det_steps]),
                                        "mean": round(float(np.mean([st.get("n_tiles", 0) for st in det_steps])), 2)}

@@ -11,11 +11,16 @@ goes to ``spec["result"]``.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import resource
 import sys
 import time
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # the runtime is imported in main(), timed as start-up
+    from runtime.records import DetectorSteps
 
 T_MAIN = time.time()
 
@@ -76,13 +81,14 @@ class TruthTrunk:
         return self.current
 
 
-class DetectorSteps:
-    """Records the detector's own step milliseconds (``run``: YOLOv7's tiles, preprocess, infer,
-    postprocess; the fusion adds its MSER and pairing)."""
+class StepRecorder:
+    """Keeps the ``DetectorSteps`` of each call of a detector that reports them (``run``: YOLOv7's
+    tiles, preprocess, infer, postprocess; the fusion adds its MSER and pairing). The record list
+    belongs to the bench, not to the detector, which keeps nothing between calls."""
 
     def __init__(self, inner) -> None:
         self.inner = inner
-        self.steps: list[dict] = []
+        self.steps: list[DetectorSteps] = []
 
     def __call__(self, rgb, trunk, hole_radius_px=None):
         holes, steps = self.inner.run(rgb, trunk, hole_radius_px)
@@ -92,13 +98,11 @@ class DetectorSteps:
 
 def build(spec: dict, campaign):
     """(pipeline, segmenter for the breakdown, notes)."""
-    import dataclasses
-
     from runtime.config import load_config
-    from runtime.stages.diagnosis import GammaRate, PoissonGammaClassifier, load_classifier
     from runtime.errors import ConfigError
-    from runtime.stages.holes.mser import MserHoleDetector
     from runtime.pipeline import Pipeline
+    from runtime.stages.diagnosis import GammaRate, PoissonGammaClassifier, load_classifier
+    from runtime.stages.holes.mser import MserHoleDetector
 
     notes = []
     detector_name = ("fusion" if spec["detector"] == "fusion" else
@@ -139,7 +143,7 @@ def build(spec: dict, campaign):
             raise ValueError(f"unknown detector {spec['detector']!r}")
         pipe = Pipeline(cfg, load_calibration(cfg.intrinsics), seg, det, detector_name, classifier)
     if detector_name in ("yolov7", "fusion"):
-        pipe = dataclasses.replace(pipe, detector=DetectorSteps(pipe.detector))
+        pipe = dataclasses.replace(pipe, detector=StepRecorder(pipe.detector))
     if spec.get("truth_mask"):
         pipe = dataclasses.replace(pipe, segmenter=TruthTrunk(pipe.segmenter))
         notes.append("segmenter has random weights: its run is timed, the later stages get the sim's truth trunk")
@@ -178,13 +182,13 @@ def main(spec_path: str) -> int:
     from pathlib import Path
 
     import runtime.config  # noqa: F401  (imports count as start-up imports, not model loading)
+    import runtime.pipeline  # noqa: F401
     import runtime.stages.holes.mser  # noqa: F401
     import runtime.stages.holes.yolo  # noqa: F401
-    import runtime.pipeline  # noqa: F401
     from runtime.edges.frames import open_campaign
+    from runtime.edges.store import Store
     from runtime.records import Frame, TrunkMask
     from runtime.stages.segmentation import trunk_extent
-    from runtime.edges.store import Store
 
     from .campaign_cache import CachedFrame, load_raw, load_truth_mask
 
@@ -208,7 +212,7 @@ def main(spec_path: str) -> int:
         return TrunkMask(mask=m, bbox_xyxy=bbox, width_px=w, height_px=h, coverage=float(m.mean()))
 
     runs: list[dict] = []
-    per_tree: dict[str, list] = {}
+    per_tree: dict[tuple[int, str], list] = {}
     t_first = None
     budget_end = None
     # warm-up: the first frames until one reaches the segmenter (not counted); then the passes
@@ -246,13 +250,13 @@ def main(spec_path: str) -> int:
         if t_first is None:
             t_first = time.time()
         if pass_no < 0:
-            warm = "segment" in r.timings_ms
+            warm = r.timings.segment_ms is not None
             continue
         if f is frames[-1]:
             passes_done = pass_no + 1
-        tm = r.timings_ms
-        stages = {"debayer": tm.get("debayer"), "segmentation": tm.get("segment"), "hole_detection": tm.get("holes"),
-                  "area_gates": tm.get("quality"), "classification": (t2 - t1) * 1e3, "store": (t3 - t2) * 1e3}
+        tm = r.timings
+        stages = {"debayer": tm.debayer_ms, "segmentation": tm.segment_ms, "hole_detection": tm.holes_ms,
+                  "area_gates": tm.quality_ms, "classification": (t2 - t1) * 1e3, "store": (t3 - t2) * 1e3}
         e2e = (t3 - t0) * 1e3
         stages["other"] = e2e - sum(v for v in stages.values() if v is not None)
         seg_cpu = pipe.segmenter.cpu_ms[n_seg:]
@@ -261,7 +265,7 @@ def main(spec_path: str) -> int:
                "hole_detection": det_cpu[0] if det_cpu else None}
         runs.append({"frame": f"{f.tree_id}/{f.frame_id}", "pass": pass_no, "usable": r.usable, "reason": r.reason,
                      "n_holes": r.n_holes, "truth_holes": f.truth_holes, "e2e_ms": e2e, "stages_ms": stages,
-                     "cpu_ms": cpu, "pipeline_total_ms": tm.get("total")})
+                     "cpu_ms": cpu, "pipeline_total_ms": tm.total_ms})
     store.close()
     t_end = time.time()
     result.update({
@@ -275,8 +279,8 @@ def main(spec_path: str) -> int:
         "rss_mib_after_load": rss_loaded, "rss_mib": proc_status(), "wall_s": round(t_end - T_MAIN, 2),
     })
     det = pipe.detector.inner
-    if isinstance(det, DetectorSteps):
-        result["detector_steps"] = det.steps[marks.get("det", 0):]  # without the warm-up frames
+    if isinstance(det, StepRecorder):  # without the warm-up frames; mser_ms/pair_ms: null but for the fusion
+        result["detector_steps"] = [dataclasses.asdict(s) for s in det.steps[marks.get("det", 0):]]
     result["segmenter_steps"] = segmenter_breakdown(seg, folder, frames, spec, marks.get("seg", 0))
     return _write(spec, result)
 

@@ -68,11 +68,11 @@ def write_frames_csv(path: Path, results: Sequence[FrameResult]) -> None:
         w = csv.writer(fh)
         w.writerow(FRAME_COLUMNS)
         for r in results:
-            t = r.timings_ms
+            t = r.timings  # a stage that did not run: an empty cell
             w.writerow([r.tree_id, r.frame_id, _num(r.capture_time_s), int(r.usable), r.reason or "",
                         _num(r.distance_m), _num(r.trunk_width_px), _num(r.trunk_height_px), _num(r.area_m2),
                         r.n_holes, _num(r.hpa_per_m2), r.detector]
-                       + [_num(t.get(k)) for k in ("debayer", "segment", "quality", "holes", "total")])
+                       + [_num(v) for v in (t.debayer_ms, t.segment_ms, t.quality_ms, t.holes_ms, t.total_ms)])
 
 
 def write_geojson(path: Path, diagnoses: Sequence[TreeDiagnosis]) -> bool:
@@ -142,7 +142,7 @@ def write_html(path: Path, diagnoses: Sequence[TreeDiagnosis], frames: Mapping[s
                    "<th>hpa</th><th>ms</th><th class=l>reason not counted</th></tr>")
         for r in frames.get(d.tree_id, ()):
             out.append(f"<tr><td class=l>{esc(r.frame_id)}</td><td>{_num(r.distance_m)}</td><td>{r.area_m2:.4f}</td>"
-                       f"<td>{r.n_holes}</td><td>{_hpa(r.hpa_per_m2)}</td><td>{r.timings_ms.get('total', 0):.0f}</td>"
+                       f"<td>{r.n_holes}</td><td>{_hpa(r.hpa_per_m2)}</td><td>{r.timings.total_ms or 0:.0f}</td>"
                        f"<td class=l>{esc(r.reason or '')}</td></tr>")
         out.append("</table>")
     out.append("</body></html>")

@@ -40,7 +40,7 @@ segmentation:
   fill_holes: true
   input_hw: null
 
-# hole detectors (runtime/stages/holes/): mser (thesis ch. 4) or yolov7
+# hole detectors (runtime/stages/holes/): mser (thesis ch. 4), yolov7, or their fusion
 holes:
   detector: yolov7
   mser:
@@ -82,9 +82,10 @@ holes:
     tile_px: 320
     overlap_px: 32
     batch: 4
-    fusion_rule: agree
-    fusion_low: 0.25
-    fusion_confirm_px: 3.0
+  fusion:  # holes.detector: fusion; YOLOv7 and MSER run with their own sections above
+    rule: agree
+    yolov7_low: 0.25
+    pair_px: 3.0
 
 # frame gates (runtime/stages/quality.py): a failed gate keeps the frame with its reason, not counted
 quality:

@@ -11,7 +11,7 @@ start-up.
 Usage (offline and onboard alike)::
 
     pipe = Pipeline.from_config(load_config(path))
-    result = pipe.process(frame)                  # FrameResult, per-stage ms in timings_ms
+    result = pipe.process(frame)                  # FrameResult, per-stage ms in timings
     diagnosis = pipe.diagnose(tree_id, results)   # pooled holes / pooled area -> classifier
 """
 
@@ -21,19 +21,20 @@ import dataclasses
 import logging
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import ParamSpec, TypeVar
 
 import numpy as np
 
+from runtime.config import Config
+from runtime.edges.frames import SkippedFrame
+from runtime.errors import BarkscanError, ConfigError
+from runtime.intrinsics import CameraCalibration, for_frame, load_calibration
+from runtime.records import ExposureStats, Frame, FrameResult, Holes, Intrinsics, StageTimings, TreeDiagnosis, TrunkMask
 from runtime.stages.area import bark_area_m2, expected_hole_radius_px, holes_per_area
-from .config import Config
 from runtime.stages.debayer import to_rgb
 from runtime.stages.diagnosis import Classifier, diagnose, load_classifier
-from .errors import BarkscanError, ConfigError
-from runtime.edges.frames import SkippedFrame
-from .intrinsics import CameraCalibration, for_frame, load_calibration
 from runtime.stages.quality import check_distance, check_exposure, check_trunk, measure_exposure
-from .records import Frame, FrameResult, Holes, Intrinsics, TreeDiagnosis, TrunkMask
 from runtime.stages.tree import pool
 
 log = logging.getLogger(__name__)
@@ -56,8 +57,50 @@ def make_detector(cfg: Config, name: str) -> HoleDetector:
         from runtime.stages.holes.fusion import FusionHoleDetector
         from runtime.stages.holes.mser import MserHoleDetector
 
-        return FusionHoleDetector(cfg.holes.yolov7, MserHoleDetector(cfg.holes.mser))
-    raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available; allowed: 'mser', 'yolov7', 'fusion'")
+        return FusionHoleDetector(cfg.holes.yolov7, cfg.holes.fusion, MserHoleDetector(cfg.holes.mser))
+    raise ConfigError(f"{cfg.source_file}: holes.detector: {name!r} is not available; "
+                      "allowed: 'mser', 'yolov7', 'fusion'")
+
+
+P = ParamSpec("P")
+T = TypeVar("T")
+
+
+def _timed(stage: Callable[P, T], *args: P.args, **kwargs: P.kwargs) -> tuple[T, float]:
+    """A stage's output and the milliseconds it took."""
+    t = time.perf_counter()
+    out = stage(*args, **kwargs)
+    return out, (time.perf_counter() - t) * 1e3
+
+
+@dataclass(frozen=True)
+class _SoFar:
+    """What one frame's stages have produced so far (each stage returns a new one): what an
+    unusable result still reports when a later stage ends the frame."""
+
+    timings: StageTimings = field(default_factory=StageTimings)
+    trunk: TrunkMask | None = None
+    area_m2: float = 0.0
+    exposure: ExposureStats | None = None
+
+    def timed(self, **stage_ms: float) -> _SoFar:
+        """With the given ``StageTimings`` fields (e.g. ``segment_ms=...``) set."""
+        return dataclasses.replace(self, timings=dataclasses.replace(self.timings, **stage_ms))
+
+
+@dataclass(frozen=True)
+class _Gates:
+    """The quality stage's verdict after segmentation: the reason the frame cannot count (None:
+    it counts), the trunk's bark area and its exposure measures (once measured)."""
+
+    reason: str | None
+    area_m2: float = 0.0
+    exposure: ExposureStats | None = None
+
+
+def _bbox(b: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
+    x0, y0, x1, y1 = (int(v) for v in b)
+    return x0, y0, x1, y1
 
 
 @dataclass(frozen=True)
@@ -101,68 +144,69 @@ class Pipeline:
 
     # ------------------------------------------------------------------ one frame
     def process(self, frame: Frame) -> FrameResult:
-        timings: dict[str, float] = {}
-        state: dict = {"trunk": None, "distance": frame.distance_m, "area": 0.0}
+        """The frame's result, stage by stage, each stage timed; the first gate that fails (or a
+        stage that raises) ends it as an unusable result with the reason (module doc)."""
         t_start = time.perf_counter()
-
-        def done(reason: str | None, holes: Holes | None = None) -> FrameResult:
-            timings["total"] = (time.perf_counter() - t_start) * 1e3
-            trunk: TrunkMask | None = state["trunk"]
-            holes = holes if holes is not None else Holes.empty(self.detector_name)
-            usable = reason is None
-            n = len(holes) if usable else 0
-            area = state["area"]
-            return FrameResult(
-                frame_id=frame.frame_id, tree_id=frame.tree_id, capture_time_s=frame.capture_time_s,
-                usable=usable, reason=reason, distance_m=frame.distance_m,
-                trunk_width_px=trunk.width_px if trunk is not None else 0.0,
-                trunk_height_px=trunk.height_px if trunk is not None else 0.0,
-                area_m2=area, n_holes=n, hpa_per_m2=holes_per_area(n, area) if usable else None,
-                holes=holes if usable else Holes.empty(self.detector_name), detector=self.detector_name,
-                timings_ms={k: round(v, 3) for k, v in timings.items()}, pose=frame.pose,
-                trunk_bbox_xyxy=tuple(int(v) for v in trunk.bbox_xyxy) if trunk is not None and not trunk.empty else None,
-                exposure=state.get("exposure", {}),
-            )
-
+        got = _SoFar()
         stage = "debayer"
         try:
-            t = time.perf_counter()
-            rgb = to_rgb(frame.pixels, frame.pixel_format)
-            timings["debayer"] = (time.perf_counter() - t) * 1e3
+            rgb, ms = _timed(to_rgb, frame.pixels, frame.pixel_format)
+            got = got.timed(debayer_ms=ms)
             stage = "quality"
             intr = for_frame(self.intrinsics, frame.width_px, frame.height_px)
+            distance_m = frame.distance_m
             reason = check_distance(frame, self.cfg.quality, intr)
-            if reason:
-                return done(reason)
+            if reason or distance_m is None:  # check_distance names a missing distance
+                return self._result(frame, got, t_start, reason or "no distance for this frame")
             stage = "segment"
-            t = time.perf_counter()
-            trunk = self.segmenter(rgb)
-            timings["segment"] = (time.perf_counter() - t) * 1e3
-            state["trunk"] = trunk
+            trunk, ms = _timed(self.segmenter, rgb)
+            got = dataclasses.replace(got.timed(segment_ms=ms), trunk=trunk)
             stage = "quality"
-            t = time.perf_counter()
-            reason = check_trunk(trunk, self.cfg.quality)
-            if reason:
-                timings["quality"] = (time.perf_counter() - t) * 1e3
-                return done(reason)
-            state["area"] = bark_area_m2(frame.distance_m, trunk.width_px, trunk.height_px, intr)
-            stats = measure_exposure(rgb, trunk.mask, self.cfg.quality)
-            state["exposure"] = stats.as_dict()
-            reason = check_exposure(stats, self.cfg.quality)
-            timings["quality"] = (time.perf_counter() - t) * 1e3
-            if reason:
-                return done(reason)
+            gates, ms = _timed(self._gates, rgb, trunk, distance_m, intr)
+            got = dataclasses.replace(got.timed(quality_ms=ms), area_m2=gates.area_m2, exposure=gates.exposure)
+            if gates.reason:
+                return self._result(frame, got, t_start, gates.reason)
             stage = "holes"
-            t = time.perf_counter()
-            radius = expected_hole_radius_px(frame.distance_m, intr, self.cfg.quality.hole_diameter_m)
-            holes = self.detector(rgb, trunk, radius)
-            timings["holes"] = (time.perf_counter() - t) * 1e3
-            return done(None, holes)
+            radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
+            holes, ms = _timed(self.detector, rgb, trunk, radius)
+            return self._result(frame, got.timed(holes_ms=ms), t_start, None, holes)
         except BarkscanError as err:
-            return done(str(err))
+            return self._result(frame, got, t_start, str(err))
         except Exception as err:  # a stage failing on odd input must not stop the run
             log.warning("frame %s/%s: %s stage failed", frame.tree_id, frame.frame_id, stage, exc_info=True)
-            return done(f"{stage} stage failed: {type(err).__name__}: {err}")
+            return self._result(frame, got, t_start, f"{stage} stage failed: {type(err).__name__}: {err}")
+
+    def _gates(self, rgb: np.ndarray, trunk: TrunkMask, distance_m: float, intr: Intrinsics) -> _Gates:
+        """The quality stage after segmentation: trunk present and large enough, then its bark area
+        and its exposure (clipped, level, blur) measured and gated."""
+        reason = check_trunk(trunk, self.cfg.quality)
+        if reason:
+            return _Gates(reason)
+        area = bark_area_m2(distance_m, trunk.width_px, trunk.height_px, intr)
+        stats = measure_exposure(rgb, trunk.mask, self.cfg.quality)
+        return _Gates(check_exposure(stats, self.cfg.quality), area, stats.rounded())
+
+    def _result(self, frame: Frame, got: _SoFar, t_start: float, reason: str | None,
+                holes: Holes | None = None) -> FrameResult:
+        """The FrameResult from what the stages produced: usable (holes counted) when ``reason`` is
+        None; timings rounded to microseconds, ``total_ms`` up to now."""
+        total_ms = (time.perf_counter() - t_start) * 1e3
+        usable = reason is None
+        if not usable or holes is None:
+            holes = Holes.empty(self.detector_name)
+        n = len(holes)
+        trunk = got.trunk
+        return FrameResult(
+            frame_id=frame.frame_id, tree_id=frame.tree_id, capture_time_s=frame.capture_time_s,
+            usable=usable, reason=reason, distance_m=frame.distance_m,
+            trunk_width_px=trunk.width_px if trunk is not None else 0.0,
+            trunk_height_px=trunk.height_px if trunk is not None else 0.0,
+            area_m2=got.area_m2, n_holes=n, hpa_per_m2=holes_per_area(n, got.area_m2) if usable else None,
+            holes=holes, detector=self.detector_name,
+            timings=dataclasses.replace(got.timings, total_ms=total_ms).rounded(), pose=frame.pose,
+            trunk_bbox_xyxy=_bbox(trunk.bbox_xyxy) if trunk is not None and not trunk.empty else None,
+            exposure=got.exposure,
+        )
 
     def skipped(self, item: SkippedFrame) -> FrameResult:
         """The FrameResult of a file that never became a frame (kept with its reason)."""

@@ -2,6 +2,10 @@
 
     Frame -> TrunkMask -> Holes -> FrameResult -> TreeDiagnosis
 
+A FrameResult carries its provenance as records too: ``StageTimings`` (per-stage milliseconds)
+and ``ExposureStats`` (the quality stage's measures); a detector's own step breakdown is a
+``DetectorSteps``. No dict crosses a stage boundary.
+
 All records are frozen dataclasses. Units are part of field names (``_px``, ``_m``, ``_m2``,
 ``_s``, ``_ms``). Arrays are numpy arrays whose shapes are checked in ``__post_init__`` with
 messages that say expected vs actual. Stages never mutate a record; they return a new one.
@@ -11,7 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -104,7 +108,7 @@ class Frame:
     def width_px(self) -> int:
         return int(self.pixels.shape[1])
 
-    def replace(self, **changes) -> "Frame":
+    def replace(self, **changes: Any) -> "Frame":
         return dataclasses.replace(self, **changes)
 
 
@@ -168,13 +172,87 @@ class Holes:
     def __len__(self) -> int:
         return int(self.xy_px.shape[0])
 
-    def __getitem__(self, keep) -> "Holes":
+    def __getitem__(self, keep: np.ndarray | slice | list[int]) -> "Holes":
         return Holes(self.xy_px[keep], self.radius_px[keep], self.score[keep], self.source)
 
     @property
     def circles(self) -> np.ndarray:
         """(N, 3) x, y, r."""
         return np.column_stack([self.xy_px, self.radius_px]).astype(np.float32).reshape(-1, 3)
+
+
+STAGES: tuple[str, ...] = ("debayer", "segment", "quality", "holes", "total")
+
+
+@dataclass(frozen=True)
+class StageTimings:
+    """Milliseconds one frame spent in each pipeline stage; None: the stage did not run (the frame
+    ended before it, or never became a frame). ``quality_ms`` covers the trunk and exposure gates;
+    ``total_ms`` the whole of ``Pipeline.process``."""
+
+    debayer_ms: float | None = None
+    segment_ms: float | None = None
+    quality_ms: float | None = None
+    holes_ms: float | None = None
+    total_ms: float | None = None
+
+    def rounded(self, digits: int = 3) -> "StageTimings":
+        return StageTimings(*(None if v is None else round(v, digits) for v in self._values()))
+
+    def as_dict(self) -> dict[str, float]:
+        """The stages that ran, keyed by stage name (the store's ``timings_json``), in stage order."""
+        return {k: v for k, v in zip(STAGES, self._values()) if v is not None}
+
+    @classmethod
+    def from_dict(cls, d: dict[str, float]) -> "StageTimings":
+        """From ``as_dict``'s form; stages that are missing did not run, unknown keys are ignored."""
+        return cls(*(float(d[k]) if d.get(k) is not None else None for k in STAGES))
+
+    def _values(self) -> tuple[float | None, ...]:
+        return (self.debayer_ms, self.segment_ms, self.quality_ms, self.holes_ms, self.total_ms)
+
+
+@dataclass(frozen=True)
+class ExposureStats:
+    """The quality stage's measures on the trunk pixels: the share of clipped highlights, the mean
+    gray level (0-255), the contrast-normalised sharpness, and the share of hard shadow pixels
+    (direct sun: what the tree classifier's sun term reads)."""
+
+    clipped_fraction: float
+    mean_level: float
+    sharpness: float
+    shadow_fraction: float = 0.0  # trunk pixels darker than half their neighbourhood: hard (direct) light
+
+    def rounded(self) -> "ExposureStats":
+        """At the precision the store keeps, so that a frame result read back from the store
+        diagnoses exactly like the live one."""
+        return ExposureStats(round(self.clipped_fraction, 5), round(self.mean_level, 2), round(self.sharpness, 4),
+                             round(self.shadow_fraction, 5))
+
+    def as_dict(self) -> dict[str, float]:
+        """Rounded, keyed by field name (the store's ``extra_json["exposure"]``)."""
+        return dataclasses.asdict(self.rounded())
+
+    @classmethod
+    def from_dict(cls, d: dict[str, float]) -> "ExposureStats":
+        """From ``as_dict``'s form; a measure missing from an older store reads as 0."""
+        return cls(*(float(d.get(f.name) or 0.0) for f in dataclasses.fields(cls)))
+
+
+@dataclass(frozen=True)
+class DetectorSteps:
+    """What one hole-detector call did, step by step, for the bench's breakdown: the tiles it ran
+    at ``scale`` (frame resize factor) and the milliseconds of each step. ``mser_ms`` / ``pair_ms``
+    are the fusion's own steps (None for a single detector); ``total_ms`` covers all of them."""
+
+    n_tiles: int = 0
+    scale: float = 1.0
+    preprocess_ms: float = 0.0
+    infer_ms: float = 0.0
+    postprocess_ms: float = 0.0
+    mser_ms: float | None = None
+    pair_ms: float | None = None
+    total_ms: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -197,10 +275,10 @@ class FrameResult:
     hpa_per_m2: float | None
     holes: Holes
     detector: str
-    timings_ms: dict[str, float] = field(default_factory=dict)
+    timings: StageTimings = field(default_factory=StageTimings)
     pose: Pose | None = None
     trunk_bbox_xyxy: tuple[int, int, int, int] | None = None  # the trunk's box in the frame (report crops)
-    exposure: dict[str, float] = field(default_factory=dict)  # quality measures (clipped, level, sharpness, shadow)
+    exposure: ExposureStats | None = None  # None: the frame ended before its exposure was measured
 
 
 @dataclass(frozen=True)

@@ -21,8 +21,8 @@ import cv2
 import numpy as np
 
 from offline.evaluate import MatchCounts, match_holes
-from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 from runtime.records import Holes, TrunkMask
+from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 
 from .dataset import label_path, list_images, load_data_yaml, read_labels
 
@@ -48,9 +48,8 @@ def evaluate_tiles(model: Path, data: str | Path, split: str = "test", threads: 
     det = YoloHoleDetector(YoloConfig(model=model, threads=threads, conf_threshold=min(confs)))
     fx = None
     try:
-        from sim import SimCamera
-
         from runtime.stages.holes.geometry import expected_hole_radius_px
+        from sim import SimCamera
 
         fx = SimCamera().fx_px
     except ImportError:  # pragma: no cover
@@ -80,9 +79,8 @@ def evaluate_tiles(model: Path, data: str | Path, split: str = "test", threads: 
 
 def frame_latency(model: Path, frames: int = 3, threads: int = 2, seed: int = 700000) -> dict:
     """Median ms per full-resolution sim frame, tiled over the true trunk (after one warm-up call)."""
-    from sim import random_frame
-
     from runtime.stages.holes.geometry import expected_hole_radius_px
+    from sim import random_frame
 
     det = YoloHoleDetector(YoloConfig(model=model, threads=threads))
     times, tiles = [], []
@@ -95,9 +93,9 @@ def frame_latency(model: Path, frames: int = 3, threads: int = 2, seed: int = 70
         if i == 0:
             det(f.rgb, trunk, r)
         t0 = time.perf_counter()
-        _, timing = det.run(f.rgb, trunk, r)
+        _, steps = det.run(f.rgb, trunk, r)
         times.append((time.perf_counter() - t0) * 1e3)
-        tiles.append(timing["n_tiles"])
+        tiles.append(steps.n_tiles)
     return {"frames": frames, "frame_hw": list(f.rgb.shape[:2]), "ms_median": round(statistics.median(times), 1),
             "ms_all": [round(t, 1) for t in times], "tiles_median": statistics.median(tiles), "threads": threads}
 

@@ -10,6 +10,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+# NMS is the runtime's (one copy: the validation's boxes are suppressed exactly as onboard ones),
+# re-exported for train.py. Its IoU is box_iou's on float64 boxes (what train.py passes); it is
+# not cv2.dnn.NMSBoxes, which differs on zero scores, empty boxes and float32 IoU ties (see nms).
+from runtime.stages.holes.tiling import nms as nms
+
 
 def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     a = np.asarray(a, np.float64).reshape(-1, 4)
@@ -20,20 +25,6 @@ def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
     area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
     return inter / np.maximum(area_a[:, None] + area_b[None] - inter, 1e-9)
-
-
-def nms(boxes: np.ndarray, scores: np.ndarray, iou: float) -> np.ndarray:
-    """Indices kept by greedy NMS, highest score first."""
-    order = np.argsort(-scores, kind="stable")
-    keep = []
-    while order.size:
-        i = order[0]
-        keep.append(i)
-        if order.size == 1:
-            break
-        ious = box_iou(boxes[i:i + 1], boxes[order[1:]])[0]
-        order = order[1:][ious <= iou]
-    return np.asarray(keep, np.int64)
 
 
 def match(pred: np.ndarray, scores: np.ndarray, truth: np.ndarray, iou: float = 0.5) -> np.ndarray:

@@ -25,14 +25,14 @@ import os
 import re
 import sqlite3
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from runtime.errors import StoreError
-from runtime.records import FrameResult, Holes, Pose, TreeDiagnosis
+from runtime.records import ExposureStats, FrameResult, Holes, Pose, StageTimings, TreeDiagnosis
 
 log = logging.getLogger(__name__)
 
@@ -90,6 +90,11 @@ def _pose(text: str | None) -> Pose | None:
     return None if not text else Pose(**json.loads(text))
 
 
+def _bbox(v: list[int]) -> tuple[int, int, int, int]:
+    x0, y0, x1, y1 = (int(c) for c in v)
+    return x0, y0, x1, y1
+
+
 class Store:
     """One SQLite file. Use ``Store.open(path)``; close with ``close()`` or as a context manager."""
 
@@ -121,7 +126,8 @@ class Store:
                 if row is None:
                     c.execute("INSERT INTO meta (key, value) VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
                 elif int(row[0]) > SCHEMA_VERSION:
-                    raise StoreError(f"{path}: store schema version {row[0]} is newer than this barkscan ({SCHEMA_VERSION})")
+                    raise StoreError(f"{path}: store schema version {row[0]} is newer than this barkscan "
+                                     f"({SCHEMA_VERSION})")
             ok = conn.execute("PRAGMA quick_check").fetchone()[0]
             if ok != "ok":
                 raise StoreError(f"{path}: result store is corrupt ({ok})")
@@ -140,7 +146,7 @@ class Store:
     def __enter__(self) -> "Store":
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     @contextlib.contextmanager
@@ -174,12 +180,13 @@ class Store:
     def record_frame(self, run_key: str, r: FrameResult) -> None:
         holes = [[float(x), float(y), float(rad), float(s)]
                  for (x, y), rad, s in zip(r.holes.xy_px, r.holes.radius_px, r.holes.score)]
-        bbox = getattr(r, "trunk_bbox_xyxy", None)
+        bbox = r.trunk_bbox_xyxy
+        exposure = r.exposure.as_dict() if r.exposure is not None else {}
         row = (run_key, r.tree_id, r.frame_id, float(r.capture_time_s), int(bool(r.usable)), r.reason,
                r.distance_m, float(r.trunk_width_px), float(r.trunk_height_px), float(r.area_m2), int(r.n_holes),
                r.hpa_per_m2, r.detector, json.dumps({"source": r.holes.source, "xyrs": holes}),
-               json.dumps(r.timings_ms), _pose_json(r.pose),
-               json.dumps({"trunk_bbox_xyxy": list(bbox) if bbox else None, "exposure": getattr(r, "exposure", {})}))
+               json.dumps(r.timings.as_dict()), _pose_json(r.pose),
+               json.dumps({"trunk_bbox_xyxy": list(bbox) if bbox else None, "exposure": exposure}))
         with self.transaction() as c:
             c.execute(_FRAME_SQL, row)
 
@@ -205,21 +212,18 @@ class Store:
         h = json.loads(d["holes_json"])
         xyrs = np.asarray(h["xyrs"], np.float32).reshape(-1, 4)
         holes = Holes(xyrs[:, :2].copy(), xyrs[:, 2].copy(), xyrs[:, 3].copy(), h.get("source", ""))
-        kwargs = dict(
+        extra = json.loads(d["extra_json"] or "{}")
+        bbox = extra.get("trunk_bbox_xyxy")
+        exposure = extra.get("exposure")  # {} or absent: never measured (or an older store)
+        return FrameResult(
             frame_id=d["frame_id"], tree_id=d["tree_id"], capture_time_s=d["capture_time_s"],
             usable=bool(d["usable"]), reason=d["reason"], distance_m=d["distance_m"],
             trunk_width_px=d["trunk_width_px"], trunk_height_px=d["trunk_height_px"], area_m2=d["area_m2"],
             n_holes=d["n_holes"], hpa_per_m2=d["hpa_per_m2"], holes=holes, detector=d["detector"],
-            timings_ms=json.loads(d["timings_json"]), pose=_pose(d["pose_json"]),
+            timings=StageTimings.from_dict(json.loads(d["timings_json"])), pose=_pose(d["pose_json"]),
+            trunk_bbox_xyxy=_bbox(bbox) if bbox else None,
+            exposure=ExposureStats.from_dict(exposure) if exposure else None,
         )
-        extra = json.loads(d["extra_json"] or "{}")
-        names = {f.name for f in dataclasses.fields(FrameResult)}
-        if "trunk_bbox_xyxy" in names:
-            bbox = extra.get("trunk_bbox_xyxy")
-            kwargs["trunk_bbox_xyxy"] = tuple(bbox) if bbox else None
-        if "exposure" in names:
-            kwargs["exposure"] = extra.get("exposure") or {}
-        return FrameResult(**kwargs)
 
     def frame_keys(self, run_key: str) -> set[tuple[str, str]]:
         """(tree_id, frame_id) of every frame already stored for ``run_key`` (to resume a run)."""
@@ -251,7 +255,7 @@ class Store:
             out.append(TreeDiagnosis(**d))
         return out
 
-    def _query(self, sql: str, args) -> list[tuple]:
+    def _query(self, sql: str, args: Sequence[object]) -> list[tuple]:
         try:
             return self.connection.execute(sql, args).fetchall()
         except sqlite3.Error as err:

@@ -3,7 +3,8 @@ exposure (clipped highlights, too dark) and motion blur.
 
 A frame that fails a gate is kept with the reason and not counted in its tree's holes per
 area; a failed gate is never an exception. The measures are computed on the trunk pixels only
-(the background is irrelevant to whether holes on the bark can be seen).
+(the background is irrelevant to whether holes on the bark can be seen); they are an
+``ExposureStats`` record (``runtime.records``), carried on the frame's result.
 """
 
 from __future__ import annotations
@@ -14,8 +15,8 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
+from runtime.records import ExposureStats, Frame, Intrinsics, TrunkMask
 from runtime.stages.area import expected_hole_radius_px
-from runtime.records import Frame, Intrinsics, TrunkMask
 
 
 @dataclass(frozen=True)
@@ -34,18 +35,6 @@ class QualityConfig:
     min_mean_level: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})
     min_sharpness: float = field(default=0.45, metadata={"min": 0.0})  # 0 disables; sharp sim bark 0.7-1.5
     sample_width_px: int = field(default=512, metadata={"min": 32})  # exposure/blur measured at this width
-
-
-@dataclass(frozen=True)
-class ExposureStats:
-    clipped_fraction: float
-    mean_level: float
-    sharpness: float
-    shadow_fraction: float = 0.0  # trunk pixels darker than half their neighbourhood: hard (direct) light
-
-    def as_dict(self) -> dict[str, float]:
-        return {"clipped_fraction": round(self.clipped_fraction, 5), "mean_level": round(self.mean_level, 2),
-                "sharpness": round(self.sharpness, 4), "shadow_fraction": round(self.shadow_fraction, 5)}
 
 
 def check_distance(frame: Frame, cfg: QualityConfig, intr: Intrinsics) -> str | None:
@@ -113,7 +102,8 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
 
 def check_exposure(stats: ExposureStats, cfg: QualityConfig) -> str | None:
     if stats.clipped_fraction > cfg.max_clipped_fraction:
-        return f"clipped highlights: {stats.clipped_fraction:.0%} of the trunk >= {cfg.clip_level} (max {cfg.max_clipped_fraction:.0%})"
+        return (f"clipped highlights: {stats.clipped_fraction:.0%} of the trunk >= {cfg.clip_level} "
+                f"(max {cfg.max_clipped_fraction:.0%})")
     if stats.mean_level < cfg.min_mean_level:
         return f"too dark: trunk mean level {stats.mean_level:.0f} < {cfg.min_mean_level:g}"
     if cfg.min_sharpness > 0 and stats.sharpness < cfg.min_sharpness:

@@ -3,15 +3,15 @@
 The tree's holes per area is pooled, total holes over total usable bark area (thesis ch. 5 uses
 the per-tree hpa); per-frame values are kept for the report. Holes count as evidence when the
 detector scored them at least ``min_hole_score`` (an operating point fitted with the classifier:
-a stricter cut drops the detector's false positives on sunlit bark faster than true holes). The tree's position is the camera
-position pushed ``distance_m`` along the heading (the gimbal looks forward), averaged over the
-usable frames that carry a pose.
+a stricter cut drops the detector's false positives on sunlit bark faster than true holes). The
+tree's position is the camera position pushed ``distance_m`` along the heading (the gimbal looks
+forward), averaged over the usable frames that carry a pose.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from runtime.records import FrameResult, Pose
@@ -32,7 +32,7 @@ class TreeEvidence:
     detector: str
     position: Pose | None
     frame_area_m2: tuple[float, ...] = ()  # usable frames, in order
-    frame_shadow: tuple[float, ...] = ()  # their hard-light measure (quality shadow_fraction)
+    frame_shadow: tuple[float, ...] = ()  # their hard-light measure (ExposureStats.shadow_fraction)
 
     def exposure_m2(self, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
         """Bark area weighted by how much hard light each frame had (``sun_exposure_m2``). The
@@ -42,7 +42,8 @@ class TreeEvidence:
         return sun_exposure_m2(zip(self.frame_area_m2, self.frame_shadow), sun_gain, cap_pct)
 
 
-def sun_exposure_m2(area_shadow, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
+def sun_exposure_m2(area_shadow: Iterable[tuple[float, float]], sun_gain: float,
+                    cap_pct: float = SHADOW_CAP_PCT) -> float:
     """sum A_f * exp(gain * min(100 * shadow_f, cap_pct)) over a tree's frames, given as pairs
     (bark area in m2, shadow fraction): the one place the hard-light exposure is defined."""
     return float(sum(a * math.exp(sun_gain * min(100.0 * z, cap_pct)) for a, z in area_shadow))
@@ -80,6 +81,12 @@ def tree_position(results: Sequence[FrameResult]) -> Pose | None:
     )
 
 
+def _shadow_fraction(r: FrameResult) -> float:
+    """The frame's hard-light measure; 0 when it carries no exposure measures (a result built
+    without them, or read from a store written before they were kept)."""
+    return r.exposure.shadow_fraction if r.exposure is not None else 0.0
+
+
 def counted_holes(r: FrameResult, min_hole_score: float = 0.0) -> int:
     """Holes of a frame that count as evidence: detections scoring at least ``min_hole_score``."""
     if min_hole_score <= 0.0:
@@ -105,5 +112,5 @@ def pool(tree_id: str, results: Sequence[FrameResult], min_hole_score: float = 0
         detector="+".join(detectors),
         position=tree_position(results),
         frame_area_m2=tuple(r.area_m2 for r in usable),
-        frame_shadow=tuple(float((getattr(r, "exposure", None) or {}).get("shadow_fraction", 0.0)) for r in usable),
+        frame_shadow=tuple(_shadow_fraction(r) for r in usable),
     )

@@ -14,7 +14,8 @@ import cv2
 import numpy as np
 import pytest
 import yaml
-from tests.support.pipeline import write_classifier, write_trunk_model, trunk_frame
+
+from tests.support.pipeline import trunk_frame
 
 TREES = {"tree_00": 14, "tree_01": 0, "tree_02": 10}  # holes per frame
 
@@ -26,10 +27,9 @@ def barkscan(*args, cwd=None, timeout=120):
 
 
 @pytest.fixture(scope="module")
-def setup(tmp_path_factory, project_root):
+def setup(tmp_path_factory, project_root, trunk_model, classifier_file):
     d = tmp_path_factory.mktemp("diag")
-    model = write_trunk_model(d / "trunk.onnx")
-    calib = write_classifier(d / "classifier.yaml")
+    model, calib = trunk_model, classifier_file
     cfg = d / "config.yml"
     cfg.write_text(yaml.safe_dump({
         "intrinsics": str(project_root / "calib" / "blackfly_s_25mm.yaml"),
@@ -56,6 +56,7 @@ def _csv(path):
         return list(csv.DictReader(fh))
 
 
+@pytest.mark.slow
 def test_diagnose_writes_report_and_keeps_bad_frames_with_reasons(setup):
     d, cfg, camp = setup
     out = d / "report"
@@ -82,6 +83,7 @@ def test_diagnose_writes_report_and_keeps_bad_frames_with_reasons(setup):
     assert {f["properties"]["tree_id"] for f in geo["features"]} == set(TREES)
 
 
+@pytest.mark.slow
 def test_second_run_resumes_and_duplicates_nothing(setup):
     d, cfg, camp = setup
     out = d / "report2"
@@ -98,6 +100,7 @@ def test_second_run_resumes_and_duplicates_nothing(setup):
     db.close()
 
 
+@pytest.mark.slow
 def test_killed_run_loses_nothing_and_rerun_completes(setup):
     """Kill `diagnose` after its first frames are stored; the rerun keeps them and finishes."""
     d, cfg, camp = setup
@@ -135,6 +138,7 @@ def test_killed_run_loses_nothing_and_rerun_completes(setup):
     db.close()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", ["wrong_key", "missing_model", "corrupt_model", "empty_folder", "bad_store"])
 def test_bad_input_is_one_clear_line(setup, tmp_path, case):
     d, cfg, camp = setup
@@ -176,8 +180,8 @@ def test_run_key_changes_only_with_what_the_detector_uses(tmp_path):
     change of YOLOv7's threshold, YOLOv7's survive a change of the fusion's settings."""
     from pathlib import Path
 
-    from runtime.config import load_config
     from offline.diagnose import run_key_for
+    from runtime.config import load_config
 
     root = Path(tmp_path)
     base = load_config(None)
@@ -187,9 +191,9 @@ def test_run_key_changes_only_with_what_the_detector_uses(tmp_path):
 
     assert key("mser", yolov7={"conf_threshold": 0.3}) == key("mser")
     assert key("mser", mser={"delta": 3}) != key("mser")
-    assert key("yolov7", yolov7={"fusion_low": 0.1}) == key("yolov7")
+    assert key("yolov7", fusion={"yolov7_low": 0.1}) == key("yolov7")
     assert key("yolov7", yolov7={"conf_threshold": 0.3}) != key("yolov7")
-    assert key("fusion", yolov7={"fusion_low": 0.1}) != key("fusion")
+    assert key("fusion", fusion={"yolov7_low": 0.1}) != key("fusion")
     assert key("fusion", mser={"delta": 3}) != key("fusion")
     assert key("mser", detector="yolov7") == key("mser")
     assert len({key("mser"), key("yolov7"), key("fusion")}) == 3

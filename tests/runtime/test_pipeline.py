@@ -1,16 +1,17 @@
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
-from tests.support.pipeline import FX, H, W, test_config, trunk_frame
 
-from runtime.stages.debayer import mosaic
-from runtime.errors import ModelError
 from runtime.edges.frames import SkippedFrame
+from runtime.errors import ModelError
 from runtime.pipeline import Pipeline
-from runtime.records import Frame
-
-test_config.__test__ = False  # a helper, not a test
+from runtime.records import Frame, StageTimings
+from runtime.stages.debayer import mosaic
+from runtime.stages.tree import pool
+from tests.support.pipeline import FX, H, W, test_config, trunk_frame
 
 
 @pytest.fixture(scope="module")
@@ -19,7 +20,8 @@ def pipe(tmp_path_factory):
 
 
 def frame(rgb, distance=0.6, fmt="RGB8", fid="f0", age=0.0):
-    return Frame(fid, "t0", rgb if fmt == "RGB8" else mosaic(rgb, fmt), fmt, 0.0, distance_m=distance, distance_age_s=age)
+    pixels = rgb if fmt == "RGB8" else mosaic(rgb, fmt)
+    return Frame(fid, "t0", pixels, fmt, 0.0, distance_m=distance, distance_age_s=age)
 
 
 def test_counts_holes_and_computes_area(pipe):
@@ -33,7 +35,8 @@ def test_counts_holes_and_computes_area(pipe):
     assert r.trunk_width_px == pytest.approx(256, abs=3) and r.trunk_height_px == H
     assert r.area_m2 == pytest.approx(0.5 * np.pi * 0.36 * 256 * H / FX**2, rel=0.02)
     assert r.hpa_per_m2 == pytest.approx(12 / r.area_m2)
-    assert {"debayer", "segment", "quality", "holes", "total"} <= set(r.timings_ms)
+    t = r.timings
+    assert None not in (t.debayer_ms, t.segment_ms, t.quality_ms, t.holes_ms, t.total_ms)
 
 
 def test_bayer_frame_gives_the_same_answer(pipe):
@@ -49,7 +52,8 @@ def test_bayer_frame_gives_the_same_answer(pipe):
     (lambda: frame(trunk_frame(3, w=640, h=480)[0]), "unexpected image size 640x480"),
     (lambda: frame(np.full((H, W, 3), (60, 120, 50), np.uint8)), "no trunk found"),
     (lambda: frame(trunk_frame(3, level=0.12)[0]), "too dark"),
-    (lambda: frame(np.clip(trunk_frame(3)[0].astype(int) + [110, 0, 0], 0, 255).astype(np.uint8)), "clipped highlights"),
+    (lambda: frame(np.clip(trunk_frame(3)[0].astype(int) + [110, 0, 0], 0, 255).astype(np.uint8)),
+     "clipped highlights"),
 ])
 def test_unusable_frames_are_kept_with_a_reason(pipe, make, reason):
     r = pipe.process(make())
@@ -62,6 +66,33 @@ def test_process_never_raises_and_skipped_files_become_results(pipe):
     assert not r.usable and r.reason
     s = pipe.skipped(SkippedFrame("notes.txt", "t0", "/x/notes.txt", "not an image file (notes.txt)"))
     assert not s.usable and s.reason == "not an image file (notes.txt)"
+
+
+def test_timings_and_exposure_say_which_stages_ran(pipe):
+    """A stage that did not run has no milliseconds; exposure measures exist once measured."""
+    ok = pipe.process(frame(trunk_frame(3, seed=5)[0]))
+    assert ok.exposure is not None and ok.exposure == ok.exposure.rounded()  # at the store's precision
+    assert pool("t0", [ok]).frame_shadow == (ok.exposure.shadow_fraction,)  # the sun term reads the record
+    t = pipe.process(frame(trunk_frame(3)[0], distance=None)).timings
+    assert (t.segment_ms, t.quality_ms, t.holes_ms) == (None, None, None) and None not in (t.debayer_ms, t.total_ms)
+    bare = pipe.process(frame(np.full((H, W, 3), (60, 120, 50), np.uint8)))
+    assert bare.reason == "no trunk found" and bare.exposure is None
+    assert bare.timings.quality_ms is not None and bare.timings.holes_ms is None
+    dark = pipe.process(frame(trunk_frame(3, level=0.12)[0]))
+    assert "too dark" in dark.reason and dark.exposure is not None and dark.exposure.mean_level < 20
+    assert dark.timings.holes_ms is None and dark.area_m2 > 0
+    s = pipe.skipped(SkippedFrame("notes.txt", "t0", "/x/notes.txt", "not an image file (notes.txt)"))
+    assert (s.timings, s.exposure) == (StageTimings(), None)
+
+
+def test_a_stage_that_raises_ends_the_frame_with_what_ran_before(pipe):
+    def broken(rgb, trunk, radius):
+        raise RuntimeError("boom")
+
+    r = dataclasses.replace(pipe, detector=broken).process(frame(trunk_frame(3, seed=6)[0]))
+    assert not r.usable and r.reason == "holes stage failed: RuntimeError: boom"
+    assert r.exposure is not None and r.trunk_bbox_xyxy is not None and r.area_m2 > 0 and r.n_holes == 0
+    assert r.timings.segment_ms is not None and r.timings.holes_ms is None and r.timings.total_ms is not None
 
 
 def test_diagnose_pools_frames(pipe):

@@ -1,29 +1,32 @@
 """YOLOv7 + MSER hole fusion (thesis future work, ch. 6.1): two detectors that fail differently.
 
-YOLOv7 runs down to ``holes.yolov7.fusion_low``; its candidates are paired with the MSER detector's
-holes (CLAHE, circularity and intensity filters) lying within ``max(r_yolo, r_mser,
-fusion_confirm_px)`` of them. ``fusion_rule``:
+Its settings are ``holes.fusion`` (``FusionConfig``); YOLOv7 and MSER keep their own sections.
+YOLOv7 runs down to ``yolov7_low``; its candidates are paired with the MSER detector's holes
+(CLAHE, circularity and intensity filters) lying within ``max(r_yolo, r_mser, pair_px)`` of them.
+``rule``:
 
 * ``agree`` (default): a hole is kept only when both detectors found it, one-to-one (``pair_holes``),
   scored by the noisy-OR ``1 - (1 - s_yolo)(1 - s_mser)``, at YOLOv7's position and size. The two
   detectors' false positives rarely coincide (a YOLOv7 texture false alarm is seldom round and dark
   enough for MSER's filters, MSER's sunlit shadow pits seldom look like a hole to YOLOv7), so the
-  kept holes are nearly all true: on the 25 held-out bench frames precision 1.00 at recall 0.70 with
-  the retrained YOLOv7 (F1 0.82 against YOLOv7's 0.84), no false hole on a healthy frame (see
-  ``models/holes-yolov7-tiny.md``). That purity is what the tree classifier needs.
+  kept holes are purer than either detector's alone, which is what the tree classifier needs
+  (measured precision and recall: ``models/holes-yolov7-tiny.md``).
 * ``confirm``: a YOLOv7 candidate at or above ``conf_threshold`` is kept alone, a weaker one only
   when an MSER hole confirms it (noisy-OR with the best such hole). It adds MSER-confirmed weak holes
-  to YOLOv7 and measured worse than YOLOv7 alone; kept for comparison.
+  to YOLOv7; kept for comparison (the model card has its scores).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
-from runtime.records import Holes, TrunkMask
+from runtime.records import DetectorSteps, Holes, TrunkMask
 from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 
 
@@ -54,41 +57,52 @@ def noisy_or(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     return (1.0 - (1.0 - np.asarray(p, np.float64)) * (1.0 - np.asarray(q, np.float64))).astype(np.float32)
 
 
+@dataclass(frozen=True)
+class FusionConfig:
+    """``holes.fusion``: how YOLOv7's and MSER's holes are combined (``holes.detector: fusion``)."""
+
+    rule: Literal["agree", "confirm"] = "agree"  # agree: both found it; confirm: MSER confirms weak YOLOv7 holes
+    yolov7_low: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})  # YOLOv7 candidates from this score
+    pair_px: float = field(default=3.0, metadata={"min": 0.0, "max": 100.0})  # pairing distance floor, px
+
+
 class FusionHoleDetector:
-    """``detector(rgb, trunk, hole_radius_px) -> Holes`` by ``config.fusion_rule`` (module doc)."""
+    """``detector(rgb, trunk, hole_radius_px) -> Holes`` by ``fusion.rule`` (module doc)."""
 
     source = "fusion"
 
-    def __init__(self, config: YoloConfig, mser) -> None:
-        self.config = config
-        self.yolo = YoloHoleDetector(dataclasses.replace(config, conf_threshold=min(config.fusion_low,
-                                                                                     config.conf_threshold)))
+    def __init__(self, yolo: YoloConfig, fusion: FusionConfig,
+                 mser: Callable[[np.ndarray, TrunkMask, float | None], Holes]) -> None:
+        self.yolo_config, self.config = yolo, fusion
+        self.yolo = YoloHoleDetector(dataclasses.replace(yolo, conf_threshold=min(fusion.yolov7_low,
+                                                                                   yolo.conf_threshold)))
         self.mser = mser
 
     def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
         return self.run(rgb, trunk, hole_radius_px)[0]
 
-    def run(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> tuple[Holes, dict]:
-        """Holes and per-step milliseconds: YOLOv7's own steps (tiles, preprocess, infer,
-        postprocess), then ``mser_ms`` and ``pair_ms``; ``total_ms`` covers all of them."""
+    def run(self, rgb: np.ndarray, trunk: TrunkMask,
+            hole_radius_px: float | None = None) -> tuple[Holes, DetectorSteps]:
+        """Holes and what the call did: YOLOv7's own steps (tiles, preprocess, infer, postprocess),
+        then ``mser_ms`` and ``pair_ms``; ``total_ms`` covers all of them."""
         t0 = time.perf_counter()
-        cand, timings = self.yolo.run(rgb, trunk, hole_radius_px)
-        timings = {**timings, "mser_ms": 0.0, "pair_ms": 0.0}
+        cand, steps = self.yolo.run(rgb, trunk, hole_radius_px)
+        mser_ms = pair_ms = 0.0
         if not len(cand):
             holes = Holes.empty(self.source)
         else:
             t1 = time.perf_counter()
-            near = getattr(self.mser, "near", None) if self.config.fusion_rule == "agree" else None
-            blobs = (near(rgb, trunk, hole_radius_px, cand, self.config.fusion_confirm_px) if near is not None
+            near = getattr(self.mser, "near", None) if self.config.rule == "agree" else None
+            blobs = (near(rgb, trunk, hole_radius_px, cand, self.config.pair_px) if near is not None
                      else self.mser(rgb, trunk, hole_radius_px))  # agree: MSER only where YOLOv7 saw something
             t2 = time.perf_counter()
-            holes = self._agree(cand, blobs) if self.config.fusion_rule == "agree" else self._confirm(cand, blobs)
-            timings["mser_ms"], timings["pair_ms"] = (t2 - t1) * 1e3, (time.perf_counter() - t2) * 1e3
-        timings["total_ms"] = (time.perf_counter() - t0) * 1e3
-        return holes, timings
+            holes = self._agree(cand, blobs) if self.config.rule == "agree" else self._confirm(cand, blobs)
+            mser_ms, pair_ms = (t2 - t1) * 1e3, (time.perf_counter() - t2) * 1e3
+        total_ms = (time.perf_counter() - t0) * 1e3
+        return holes, dataclasses.replace(steps, mser_ms=mser_ms, pair_ms=pair_ms, total_ms=total_ms)
 
     def _agree(self, cand: Holes, blobs: Holes) -> Holes:
-        iy, im = pair_holes(cand, blobs, self.config.fusion_confirm_px)
+        iy, im = pair_holes(cand, blobs, self.config.pair_px)
         score = noisy_or(cand.score[iy], blobs.score[im])
         order = np.argsort(-score, kind="stable")
         iy = iy[order]
@@ -96,10 +110,10 @@ class FusionHoleDetector:
 
     def _confirm(self, cand: Holes, blobs: Holes) -> Holes:
         score = cand.score.copy()
-        keep = score >= self.config.conf_threshold
+        keep = score >= self.yolo_config.conf_threshold
         if len(blobs):
             d = np.linalg.norm(cand.xy_px[:, None, :] - blobs.xy_px[None, :, :], axis=2)
-            near = d <= np.maximum(cand.radius_px, self.config.fusion_confirm_px)[:, None]
+            near = d <= np.maximum(cand.radius_px, self.config.pair_px)[:, None]
             confirmed = near.any(1)
             best = np.where(near, blobs.score[None, :], 0.0).max(1)
             score = np.where(confirmed, noisy_or(score, best), score).astype(np.float32)

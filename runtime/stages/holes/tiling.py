@@ -8,6 +8,8 @@
 * :func:`letterbox_geometry` / :func:`letterbox`: the official YOLOv7 ``detect.py`` letterbox
   (``r = min(H/h, W/w)``, INTER_LINEAR, pad 114, pads ``round(d - 0.1)`` top/left and
   ``round(d + 0.1)`` bottom/right) and its undo (``box -= [dw, dh, dw, dh]; box /= r``).
+* :func:`nms`: greedy non-maximum suppression, within a tile and, with ``group``, across tiles;
+  the one copy (the training side's validation imports it too).
 """
 
 from __future__ import annotations
@@ -130,6 +132,36 @@ def undo_letterbox(xyxy: np.ndarray, g: Letterbox, src_hw: tuple[int, int] | Non
     b[:, [0, 2]] = b[:, [0, 2]].clip(0, w)
     b[:, [1, 3]] = b[:, [1, 3]].clip(0, h)
     return b
+
+
+def nms(xyxy: np.ndarray, score: np.ndarray, iou: float, group: np.ndarray | None = None) -> np.ndarray:
+    """Indices kept by greedy NMS, highest score first (equal scores: the earlier box first).
+
+    The best remaining box is kept and suppresses the remaining boxes whose IoU with it exceeds
+    ``iou`` (IoU in the boxes' own dtype; a union of 0, two empty boxes, counts as no overlap).
+    With ``group`` (one label per box, e.g. its tile), a box suppresses only boxes of other groups:
+    within a tile NMS already ran, across tiles the overlap strips hold the duplicates.
+
+    Not ``cv2.dnn.NMSBoxes``: it drops boxes scoring 0 (its score threshold is strict and must be
+    >= 0), counts two empty boxes as overlapping fully, computes the IoU in double precision from
+    (x, y, w, h) (float32 boxes at the threshold then go the other way), and its batched form is
+    class-aware the other way round (boxes suppress only their own class), so it cannot do the
+    across-tiles merge.
+    """
+    order = np.argsort(-score, kind="stable")
+    keep = []
+    area = (xyxy[:, 2] - xyxy[:, 0]) * (xyxy[:, 3] - xyxy[:, 1])
+    while order.size:
+        i, rest = order[0], order[1:]
+        keep.append(i)
+        lt = np.maximum(xyxy[i, :2], xyxy[rest, :2])
+        rb = np.minimum(xyxy[i, 2:], xyxy[rest, 2:])
+        inter = np.clip(rb - lt, 0, None).prod(1)
+        suppress = inter / np.maximum(area[i] + area[rest] - inter, 1e-9) > iou
+        if group is not None:
+            suppress &= group[rest] != group[i]
+        order = rest[~suppress]
+    return np.asarray(keep, np.int64)
 
 
 def hole_scale(expected_hole_px: float, model_hole_px: float, lo: float = 0.25, hi: float = 4.0) -> float:

@@ -19,16 +19,25 @@ from __future__ import annotations
 import json
 import logging
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
 
 import numpy as np
 
 from runtime.errors import InputError, ModelError
 from runtime.inference.session import LoadedModel, open_session
-from runtime.records import Holes, TrunkMask
-from runtime.stages.holes.tiling import Letterbox, hole_scale, letterbox, source_tile_px, tile_grid, undo_letterbox
+from runtime.records import DetectorSteps, Holes, TrunkMask
+from runtime.stages.holes.tiling import (
+    Letterbox,
+    Tile,
+    hole_scale,
+    letterbox,
+    nms,
+    source_tile_px,
+    tile_grid,
+    undo_letterbox,
+)
 
 log = logging.getLogger(__name__)
 
@@ -45,7 +54,7 @@ class YoloConfig:
 
     model: Path = Path("models/holes-yolov7-tiny.onnx")
     threads: int = field(default=2, metadata={"min": 1, "max": 16})
-    # 0.4: best F1 on the sim val tiles for the shipped model (detect.py default: 0.25)
+    # chosen for the shipped model on its validation tiles (model card; detect.py's default is 0.25)
     conf_threshold: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
     iou_threshold: float = field(default=0.45, metadata={"min": 0.0, "max": 1.0})
     # Scale: frames are resized by trained / expected hole diameter, so holes get the size the model
@@ -54,21 +63,14 @@ class YoloConfig:
     # run at native resolution (scale 1).
     expected_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
     model_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
-    # > 0: bring holes to this size instead of the trained one (a speed knob: the shipped model at
-    # 5.84 px instead of its trained 6.9 px runs about 30 % fewer tiles for about 0.01 F1)
+    # > 0: bring holes to this size instead of the trained one: a speed knob, fewer tiles for a
+    # smaller working scale (its measured cost in accuracy: models/holes-yolov7-tiny.md)
     working_hole_px: float = field(default=0.0, metadata={"min": 0.0, "max": 500.0})
     min_scale: float = field(default=0.25, metadata={"min": 0.01, "max": 16.0})
     max_scale: float = field(default=4.0, metadata={"min": 0.01, "max": 16.0})
     tile_px: int = field(default=320, metadata={"min": 32, "max": 4096})  # input size of dynamic-shape files
     overlap_px: int = field(default=32, metadata={"min": 0, "max": 1024})  # in model-input px, >= hole size
     batch: int = field(default=4, metadata={"min": 1, "max": 64})  # tiles per run where the batch is dynamic
-    # fusion (holes.detector: fusion): YOLOv7 runs down to fusion_low and is paired with MSER's holes
-    # within max(radius, fusion_confirm_px). fusion_rule "agree": only holes both detectors found are
-    # kept (score: noisy-OR of the two); "confirm": a confident YOLOv7 hole (>= conf_threshold) is kept
-    # alone and a weaker one when MSER confirms it.
-    fusion_rule: Literal["agree", "confirm"] = "agree"
-    fusion_low: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
-    fusion_confirm_px: float = field(default=3.0, metadata={"min": 0.0, "max": 100.0})
 
     def __post_init__(self) -> None:
         if self.tile_px % 32:
@@ -94,7 +96,7 @@ class YoloLayout:
     std: np.ndarray
 
 
-def _dim(d) -> int | None:
+def _dim(d: object) -> int | None:
     return d if isinstance(d, int) and d > 0 else None
 
 
@@ -105,6 +107,56 @@ def _refuse_trt(path: Path) -> None:
         raise ModelError(f"model file not readable: {path} ({err.strerror})") from err
     if b"EfficientNMS_TRT" in blob:
         raise ModelError(f"{path} {TRT_MESSAGE}")
+
+
+def _output_kind(m: LoadedModel, outs: dict, rank: dict[str, int]) -> str:
+    """The contract's output kind, else the YOLOv7 export layout the outputs' ranks match."""
+    if m.contract is not None:
+        return m.contract.output_kind
+    if len(outs) == 1 and rank[next(iter(outs))] == 2:
+        return "yolov7_end2end"
+    if any(r == 3 for r in rank.values()):
+        return "yolov7_grid"
+    if sum(r == 5 for r in rank.values()) == 3:
+        return "yolov7_raw"
+    raise ModelError(f"{m.path}: outputs {outs} match no YOLOv7 layout (raw, --grid, --grid --end2end --max-wh)")
+
+
+def _fetch_names(m: LoadedModel, kind: str, outs: dict, rank: dict[str, int]) -> tuple[str, ...]:
+    """The outputs to fetch for ``kind``, checked against their shapes."""
+    if kind == "yolov7_end2end":
+        name = "output" if "output" in outs else next(iter(outs))
+        if rank[name] != 2 or _dim(outs[name][1]) not in (7, None):
+            raise ModelError(f"{m.path}: end2end output {name} has shape {outs[name]}, want [num_det, 7]")
+        return (name,)
+    if kind == "yolov7_grid":
+        grid = [n for n, r in rank.items() if r == 3]
+        if not grid:
+            raise ModelError(f"{m.path}: grid layout needs an output [B, N, 5+nc], got {outs}")
+        return ("output",) if "output" in grid else (grid[0],)
+    if kind == "yolov7_raw":
+        raw = [n for n, r in rank.items() if r == 5]
+        if len(raw) != 3:
+            raise ModelError(f"{m.path}: raw layout needs three [B, 3, ny, nx, 5+nc] outputs, got {outs}")
+        return tuple(raw)  # ordered by map size at decode time
+    raise ModelError(f"{m.path}: output kind {kind!r} is not a YOLOv7 hole layout")
+
+
+def _anchors_and_hole_px(m: LoadedModel, cfg: YoloConfig) -> tuple[object, float]:
+    """Anchors and trained hole size from the contract's extra metadata, else the official tiny
+    anchors and ``cfg.model_hole_px``."""
+    anchors: object = OFFICIAL_TINY_ANCHORS
+    hole_px = cfg.model_hole_px
+    c = m.contract
+    if c is not None:
+        try:
+            if "anchors" in c.extra:
+                anchors = json.loads(c.extra["anchors"])
+            if "hole_px" in c.extra:
+                hole_px = float(c.extra["hole_px"])
+        except (ValueError, TypeError) as err:
+            raise ModelError(f"{m.path}: metadata barkscan.extra.anchors/hole_px is malformed") from err
+    return anchors, hole_px
 
 
 def recognise_layout(m: LoadedModel, cfg: YoloConfig) -> YoloLayout:
@@ -121,47 +173,14 @@ def recognise_layout(m: LoadedModel, cfg: YoloConfig) -> YoloLayout:
     h, w = _dim(inp.shape[2]), _dim(inp.shape[3])
     input_hw = (h, w) if h and w else (cfg.tile_px, cfg.tile_px)
     rank = {n: len(s) for n, s in outs.items()}
-    if c is not None:
-        kind = c.output_kind
-    elif len(outs) == 1 and rank[next(iter(outs))] == 2:
-        kind = "yolov7_end2end"
-    elif any(r == 3 for r in rank.values()):
-        kind = "yolov7_grid"
-    elif sum(r == 5 for r in rank.values()) == 3:
-        kind = "yolov7_raw"
-    else:
-        raise ModelError(f"{m.path}: outputs {outs} match no YOLOv7 layout (raw, --grid, --grid --end2end --max-wh)")
-    if kind == "yolov7_end2end":
-        name = "output" if "output" in outs else next(iter(outs))
-        if rank[name] != 2 or _dim(outs[name][1]) not in (7, None):
-            raise ModelError(f"{m.path}: end2end output {name} has shape {outs[name]}, want [num_det, 7]")
-        fetch = (name,)
-    elif kind == "yolov7_grid":
-        grid = [n for n, r in rank.items() if r == 3]
-        if not grid:
-            raise ModelError(f"{m.path}: grid layout needs an output [B, N, 5+nc], got {outs}")
-        fetch = ("output",) if "output" in grid else (grid[0],)
-    elif kind == "yolov7_raw":
-        raw = [n for n, r in rank.items() if r == 5]
-        if len(raw) != 3:
-            raise ModelError(f"{m.path}: raw layout needs three [B, 3, ny, nx, 5+nc] outputs, got {outs}")
-        fetch = tuple(raw)  # ordered by map size at decode time
-    else:
-        raise ModelError(f"{m.path}: output kind {kind!r} is not a YOLOv7 hole layout")
-    anchors = OFFICIAL_TINY_ANCHORS
-    hole_px = cfg.model_hole_px
+    kind = _output_kind(m, outs, rank)
+    fetch = _fetch_names(m, kind, outs, rank)
+    anchors, hole_px = _anchors_and_hole_px(m, cfg)
     color, scale, mean, std = "RGB", 1.0 / 255.0, (0.0, 0.0, 0.0), (1.0, 1.0, 1.0)
     if c is not None:
-        try:
-            if "anchors" in c.extra:
-                anchors = json.loads(c.extra["anchors"])
-            if "hole_px" in c.extra:
-                hole_px = float(c.extra["hole_px"])
-        except (ValueError, TypeError) as err:
-            raise ModelError(f"{m.path}: metadata barkscan.extra.anchors/hole_px is malformed") from err
         color, scale, mean, std = c.color, c.scale, c.mean, c.std
         if c.input_hw and (h is None or w is None):
-            input_hw = tuple(int(v) for v in c.input_hw)
+            input_hw = (int(c.input_hw[0]), int(c.input_hw[1]))
     a = np.asarray(anchors, np.float32)
     if a.size % 6 or a.shape[0] != 3:
         raise ModelError(f"{m.path}: anchors {anchors} are not three rows of (w, h) pairs")
@@ -195,24 +214,6 @@ def decode_raw(maps: list[np.ndarray], anchors: np.ndarray, input_hw: tuple[int,
     return list(np.concatenate(per_scale, 1))
 
 
-def _nms(xyxy: np.ndarray, score: np.ndarray, iou: float, group: np.ndarray | None = None) -> np.ndarray:
-    """Greedy NMS; with ``group``, a box only suppresses boxes of other groups (tiles)."""
-    order = np.argsort(-score, kind="stable")
-    keep = []
-    area = (xyxy[:, 2] - xyxy[:, 0]) * (xyxy[:, 3] - xyxy[:, 1])
-    while order.size:
-        i, rest = order[0], order[1:]
-        keep.append(i)
-        lt = np.maximum(xyxy[i, :2], xyxy[rest, :2])
-        rb = np.minimum(xyxy[i, 2:], xyxy[rest, 2:])
-        inter = np.clip(rb - lt, 0, None).prod(1)
-        suppress = inter / np.maximum(area[i] + area[rest] - inter, 1e-9) > iou
-        if group is not None:
-            suppress &= group[rest] != group[i]
-        order = rest[~suppress]
-    return np.asarray(keep, np.int64)
-
-
 class YoloHoleDetector:
     """``detector(rgb, trunk, hole_radius_px) -> Holes`` (source "yolov7")."""
 
@@ -232,7 +233,8 @@ class YoloHoleDetector:
     def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
         return self.run(rgb, trunk, hole_radius_px)[0]
 
-    def plan(self, image_wh: tuple[int, int], bbox_xyxy, hole_radius_px: float | None):
+    def plan(self, image_wh: tuple[int, int], bbox_xyxy: tuple[float, float, float, float],
+             hole_radius_px: float | None) -> tuple[float, list[Tile]]:
         """Scale and tiles for one frame (pure)."""
         cfg, lay = self.config, self.layout
         expected = 2.0 * hole_radius_px if hole_radius_px else cfg.expected_hole_px
@@ -246,19 +248,20 @@ class YoloHoleDetector:
         box = (max(0, x0 - m), max(0, y0 - m), min(image_wh[0], x1 + m), min(image_wh[1], y1 + m))
         return scale, tile_grid(box, image_wh, tile, overlap)
 
-    def run(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> tuple[Holes, dict]:
-        """Holes and per-step milliseconds (tiles, preprocess, infer, postprocess)."""
+    def run(self, rgb: np.ndarray, trunk: TrunkMask,
+            hole_radius_px: float | None = None) -> tuple[Holes, DetectorSteps]:
+        """Holes and what the call did: tiles, scale, preprocess / infer / postprocess ms."""
         t0 = time.perf_counter()
         if rgb.ndim != 3 or rgb.shape[2] != 3 or rgb.dtype != np.uint8:
             raise InputError(f"yolov7 hole detector needs an HxWx3 uint8 RGB image, got {rgb.dtype} {rgb.shape}")
         if trunk.mask.shape != rgb.shape[:2]:
             raise InputError(f"trunk mask {trunk.mask.shape} does not match the image {rgb.shape[:2]}")
         if trunk.empty:
-            return Holes.empty(self.source), {"tiles": 0.0}
+            return Holes.empty(self.source), DetectorSteps(total_ms=(time.perf_counter() - t0) * 1e3)
         scale, tiles = self.plan((rgb.shape[1], rgb.shape[0]), trunk.bbox_xyxy, hole_radius_px)
         lay = self.layout
         step = lay.batch or self.config.batch
-        timings = {"n_tiles": float(len(tiles)), "scale": scale, "preprocess_ms": 0.0, "infer_ms": 0.0}
+        preprocess_ms = infer_ms = 0.0
         found = []
         for k in range(0, len(tiles), step):
             chunk = tiles[k:k + step]
@@ -267,8 +270,8 @@ class YoloHoleDetector:
             t2 = time.perf_counter()
             outputs = self.model.session.run(list(lay.outputs), {lay.input_name: batch})
             t3 = time.perf_counter()
-            timings["preprocess_ms"] += (t2 - t1) * 1e3
-            timings["infer_ms"] += (t3 - t2) * 1e3
+            preprocess_ms += (t2 - t1) * 1e3
+            infer_ms += (t3 - t2) * 1e3
             for j, (rows, sc) in enumerate(self._detections(outputs, len(chunk))):
                 tile, g = chunk[j], boxes[j]
                 x0, y0 = tile.xyxy[:2]
@@ -280,11 +283,12 @@ class YoloHoleDetector:
                 found.append((xyxy[own], sc[own], np.full(int(own.sum()), k + j)))
         t4 = time.perf_counter()
         holes = self._merge(found, trunk)
-        timings["postprocess_ms"] = (time.perf_counter() - t4) * 1e3
-        timings["total_ms"] = (time.perf_counter() - t0) * 1e3
-        return holes, timings
+        t5 = time.perf_counter()
+        return holes, DetectorSteps(n_tiles=len(tiles), scale=scale, preprocess_ms=preprocess_ms, infer_ms=infer_ms,
+                                    postprocess_ms=(t5 - t4) * 1e3, total_ms=(t5 - t0) * 1e3)
 
-    def _prepare(self, rgb: np.ndarray, tiles, scale: float, n: int) -> tuple[np.ndarray, list[Letterbox]]:
+    def _prepare(self, rgb: np.ndarray, tiles: list[Tile], scale: float,
+                 n: int) -> tuple[np.ndarray, list[Letterbox]]:
         lay = self.layout
         H, W = lay.input_hw
         batch = np.full((n, 3, H, W), 114, np.float32)
@@ -301,7 +305,7 @@ class YoloHoleDetector:
             batch = (batch - lay.mean.reshape(1, 3, 1, 1)) / lay.std.reshape(1, 3, 1, 1)
         return batch, geoms
 
-    def _detections(self, outputs: list[np.ndarray], n: int):
+    def _detections(self, outputs: list[np.ndarray], n: int) -> Iterator[tuple[np.ndarray, np.ndarray]]:
         """Per tile: (xyxy letterboxed px [k, 4], score [k]) after the confidence threshold and NMS."""
         lay, cfg = self.layout, self.config
         if lay.kind == "yolov7_end2end":
@@ -320,17 +324,19 @@ class YoloHoleDetector:
             rows, sc = rows[sc >= cfg.conf_threshold], sc[sc >= cfg.conf_threshold]
             xyxy = np.column_stack((rows[:, 0] - rows[:, 2] / 2, rows[:, 1] - rows[:, 3] / 2,
                                     rows[:, 0] + rows[:, 2] / 2, rows[:, 1] + rows[:, 3] / 2))
-            keep = _nms(xyxy, sc, cfg.iou_threshold) if len(sc) else np.zeros(0, np.int64)
+            keep = nms(xyxy, sc, cfg.iou_threshold) if len(sc) else np.zeros(0, np.int64)
             yield xyxy[keep], sc[keep]
 
-    def _merge(self, found, trunk: TrunkMask) -> Holes:
+    def _merge(self, found: list[tuple[np.ndarray, np.ndarray, np.ndarray]], trunk: TrunkMask) -> Holes:
+        """The tiles' detections (xyxy frame px, score, tile index) merged: NMS across tiles, then
+        those centred outside the trunk mask dropped, best first."""
         if not found:
             return Holes.empty(self.source)
         xyxy = np.concatenate([f[0] for f in found]).reshape(-1, 4)
         score = np.concatenate([f[1] for f in found]).astype(np.float32)
         tile = np.concatenate([f[2] for f in found])
         if len(score):  # within a tile NMS already ran (as detect.py); here only across tiles
-            keep = _nms(xyxy, score, self.config.iou_threshold, tile)
+            keep = nms(xyxy, score, self.config.iou_threshold, tile)
             xyxy, score = xyxy[keep], score[keep]
         cx, cy = (xyxy[:, 0] + xyxy[:, 2]) / 2, (xyxy[:, 1] + xyxy[:, 3]) / 2
         h, w = trunk.mask.shape

@@ -10,16 +10,17 @@ import time
 import numpy as np
 import pytest
 import yaml
-from tests.support.fakecam import free_udp_port, needs_fake_camera
 
+from devtools.rig import free_udp_port
 from runtime.config import load_config
-from runtime.stages.diagnosis import load_classifier
-from runtime.intrinsics import load_calibration
 from runtime.edges.link import mavutil
+from runtime.edges.store import Store
+from runtime.intrinsics import load_calibration
 from runtime.pipeline import Pipeline, make_detector
 from runtime.records import TrunkMask
 from runtime.service import Service
-from runtime.edges.store import Store
+from runtime.stages.diagnosis import load_classifier
+from tests.support.fakecam import needs_fake_camera
 
 pytestmark = [pytest.mark.aravis, pytest.mark.slow, needs_fake_camera]
 mu = mavutil()
@@ -138,5 +139,5 @@ def test_service_processes_camera_frames_and_rides_out_a_camera_restart(fake_cam
     store.close()
     assert len(frames) >= 6 and len(frames) == ap.images
     assert all(f.distance_m == pytest.approx(1.5) and f.pose is not None and f.pose.north_m == 12.0 for f in frames)
-    assert all("segment" in f.timings_ms or f.reason for f in frames)  # went through the pipeline
+    assert all(f.timings.segment_ms is not None or f.reason for f in frames)  # went through the pipeline
     assert [d.tree_id for d in diags] == ["5"] and diags[0].frames_total == len(frames)

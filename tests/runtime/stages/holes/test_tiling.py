@@ -1,4 +1,4 @@
-"""Tile geometry and the detect.py letterbox, table-driven."""
+"""Tile geometry, the detect.py letterbox and NMS, table-driven (NMS also as a property)."""
 
 from __future__ import annotations
 
@@ -6,12 +6,15 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from runtime.stages.holes.tiling import (
     axis_starts,
     hole_scale,
     letterbox,
     letterbox_geometry,
+    nms,
     owned_intervals,
     source_tile_px,
     tile_grid,
@@ -59,7 +62,7 @@ def test_owned_intervals_partition_the_axis():
     starts, tile = (0, 45, 91, 136), 64
     owned = owned_intervals(starts, tile)
     assert owned[0][0] == -math.inf and owned[-1][1] == math.inf
-    for (a_lo, a_hi), (b_lo, _b_hi) in zip(owned, owned[1:]):
+    for (_a_lo, a_hi), (b_lo, _b_hi) in zip(owned, owned[1:]):
         assert a_hi == b_lo  # no gap, no double ownership
     for s, (o_lo, o_hi) in zip(starts, owned):  # an owned point is at least overlap/2 from the tile's inner edges
         assert o_lo == -math.inf or o_lo - s >= (64 - 45) / 2 - 1
@@ -93,7 +96,8 @@ def test_a_hole_on_a_tile_border_lies_whole_inside_its_owner():
     [
         ((640, 640), (640, 640), None, 1.0, (640, 640), (0, 0, 0, 0), (0.0, 0.0)),
         ((480, 640), (640, 640), None, 1.0, (640, 480), (0, 80, 0, 80), (0.0, 80.0)),
-        ((2048, 2448), (640, 640), None, 640 / 2448, (640, 535), (0, 52, 0, 53), (0.0, (640 - 2048 * 640 / 2448) / 2)),  # round(d -/+ 0.1)
+        # pads round(d -/+ 0.1)
+        ((2048, 2448), (640, 640), None, 640 / 2448, (640, 535), (0, 52, 0, 53), (0.0, (640 - 2048 * 640 / 2448) / 2)),
         ((40, 56), (64, 64), 0.8, 0.8, (45, 32), (9, 16, 10, 16), (9.6, 16.0)),
         ((100, 50), (64, 64), None, 0.64, (32, 64), (16, 0, 16, 0), (16.0, 0.0)),
         ((30, 30), (64, 64), None, 64 / 30, (64, 64), (0, 0, 0, 0), (0.0, 0.0)),  # scales up like detect.py
@@ -138,3 +142,73 @@ def test_hole_scale_rejects_non_positive_sizes():
 @pytest.mark.parametrize("input_px, scale, want", [(320, 1.0, 320), (320, 2.0, 160), (320, 0.5, 640), (256, 1.5, 171)])
 def test_source_tile_px_table(input_px, scale, want):
     assert source_tile_px(input_px, scale) == want
+
+
+B = np.array
+
+
+@pytest.mark.parametrize("xyxy, score, iou, group, want", [
+    (np.zeros((0, 4)), B([], np.float32), 0.5, None, []),  # nothing in, nothing out
+    (B([[0, 0, 10, 10], [1, 1, 11, 11], [50, 50, 60, 60]], float), B([0.5, 0.9, 0.7]), 0.45, None, [1, 2]),
+    (B([[0, 0, 10, 10], [0, 0, 10, 5]], float), B([0.9, 0.8]), 0.5, None, [0, 1]),  # IoU == threshold: kept
+    (B([[0, 0, 10, 10], [0, 0, 10, 5]], float), B([0.9, 0.8]), 0.49, None, [0]),
+    (B([[0, 0, 10, 10], [0, 0, 10, 10], [0, 0, 10, 10]], float), B([0.5, 0.5, 0.5]), 0.5, None, [0]),  # ties: first
+    (B([[0, 0, 10, 10], [50, 50, 60, 60]], float), B([0.9, 0.0]), 0.5, None, [0, 1]),  # a zero score is kept
+    (B([[5, 5, 5, 5], [5, 5, 5, 5]], float), B([0.9, 0.8]), 0.45, None, [0, 1]),  # empty boxes never overlap
+    # with groups (tiles), a box suppresses only boxes of other groups
+    (B([[0, 0, 10, 10], [1, 1, 11, 11], [0, 0, 10, 10]], float), B([0.9, 0.8, 0.7]), 0.45, B([0, 0, 1]), [0, 1]),
+    (B([[0, 0, 10, 10], [1, 1, 11, 11]], float), B([0.9, 0.8]), 0.45, B([3, 3]), [0, 1]),
+])
+def test_nms_table(xyxy, score, iou, group, want):
+    assert nms(xyxy, score, iou, group).tolist() == want
+
+
+def _greedy_reference(xyxy: np.ndarray, score: np.ndarray, iou: float, group: np.ndarray | None) -> list[int]:
+    """Greedy NMS written the textbook way, as the training side's copy did: the pairwise IoU
+    matrix first (in the boxes' dtype), then one pass in score order."""
+    lt = np.maximum(xyxy[:, None, :2], xyxy[None, :, :2])
+    rb = np.minimum(xyxy[:, None, 2:], xyxy[None, :, 2:])
+    inter = np.clip(rb - lt, 0, None).prod(2)
+    area = (xyxy[:, 2] - xyxy[:, 0]) * (xyxy[:, 3] - xyxy[:, 1])
+    ious = inter / np.maximum(area[:, None] + area[None, :] - inter, 1e-9)
+    removed = np.zeros(len(xyxy), bool)
+    keep = []
+    for i in np.argsort(-score, kind="stable"):
+        if removed[i]:
+            continue
+        keep.append(int(i))
+        hit = ious[i] > iou
+        if group is not None:
+            hit &= group != group[i]
+        removed |= hit
+    return keep
+
+
+@st.composite
+def _boxes(draw):
+    """Boxes on a coarse grid (exact ties, IoU exactly at a threshold) or anywhere, float64 or
+    float32 (the in-tile boxes), scores with ties and zeros, a few groups."""
+    n = draw(st.integers(0, 20))
+    grid = draw(st.booleans())
+    value = st.integers(0, 12).map(float) if grid else st.floats(0, 100, width=32)
+    size = st.integers(0, 6).map(float) if grid else st.floats(0, 30, width=32)
+    rows = draw(st.lists(st.tuples(value, value, size, size), min_size=n, max_size=n))
+    xywh = np.asarray(rows, np.float64).reshape(-1, 4)
+    xyxy = np.column_stack([xywh[:, :2], xywh[:, :2] + xywh[:, 2:]])
+    if draw(st.booleans()):
+        xyxy = xyxy.astype(np.float32)
+    score = np.asarray(draw(st.lists(st.sampled_from([0.0, 0.3, 0.5, 0.9]) | st.floats(0, 1, width=32),
+                                     min_size=n, max_size=n)), np.float32)
+    group = np.asarray(draw(st.lists(st.integers(0, 3), min_size=n, max_size=n)), np.int64)
+    iou = draw(st.sampled_from([0.0, 0.25, 0.45, 0.5, 1.0]) | st.floats(0, 1))
+    return xyxy, score, group, iou
+
+
+@settings(max_examples=300, deadline=None)
+@given(_boxes(), st.booleans())
+def test_nms_keeps_exactly_what_greedy_nms_keeps(boxes, grouped):
+    """Same kept indices, in the same order, as the textbook formulation: with and without groups,
+    on float64 and float32 boxes, through ties, zero scores, empty boxes and IoU at the threshold."""
+    xyxy, score, group, iou = boxes
+    g = group if grouped else None
+    assert nms(xyxy, score, iou, g).tolist() == _greedy_reference(xyxy, score, iou, g)

@@ -10,8 +10,8 @@ onnx = pytest.importorskip("onnx")
 from onnx import TensorProto, helper, numpy_helper  # noqa: E402
 
 from runtime.errors import InputError, ModelError  # noqa: E402
-from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector  # noqa: E402
 from runtime.records import TrunkMask  # noqa: E402
+from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector  # noqa: E402
 
 SIZE = 64
 HOLE = 10  # px, the dark squares the hand-built detector finds
@@ -41,7 +41,8 @@ def dark_square_detector(path, size=SIZE, box=HOLE):
                               count_include_pad=1),
              helper.make_node("Reshape", ["obj4", "shape"], ["obj"]),
              helper.make_node("Concat", ["xy", "wh", "obj", "cls"], ["output"], axis=2)]
-    graph = helper.make_graph(nodes, "dark_squares", [helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, size, size])],
+    images = helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, size, size])
+    graph = helper.make_graph(nodes, "dark_squares", [images],
                               [helper.make_tensor_value_info("output", TensorProto.FLOAT, [1, n, 6])], inits)
     return _save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 12)]), path)
 
@@ -91,7 +92,8 @@ def test_holes_across_a_frame_are_each_found_once_and_outside_the_mask_dropped(s
     h, w = 300, 400
     rng = np.random.default_rng(1)
     squares = [(int(x), int(y)) for x, y in zip(rng.integers(5, w - 20, 40), rng.integers(5, h - 20, 40))]
-    squares = [s for i, s in enumerate(squares) if all(max(abs(s[0] - t[0]), abs(s[1] - t[1])) > 16 for t in squares[:i])
+    squares = [s for i, s in enumerate(squares)
+               if all(max(abs(s[0] - t[0]), abs(s[1] - t[1])) > 16 for t in squares[:i])
                and min(abs(s[0] + HOLE / 2 - 60), abs(s[0] + HOLE / 2 - 320)) > 2]  # not ambiguous at the mask edge
     mask = np.zeros((h, w), bool)
     mask[:, 60:320] = True
@@ -127,7 +129,8 @@ def _trt_plugin_file(path):
     boxes = helper.make_tensor_value_info("det_boxes", TensorProto.FLOAT, [1, 100, 4])
     node = helper.make_node("EfficientNMS_TRT", ["images"], ["num_dets", "det_boxes", "det_scores", "det_classes"],
                             domain="TRT", background_class=-1, max_output_boxes=100)
-    graph = helper.make_graph([node], "trt", [helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, 64, 64])],
+    images = helper.make_tensor_value_info("images", TensorProto.FLOAT, [1, 3, 64, 64])
+    graph = helper.make_graph([node], "trt", [images],
                               [helper.make_tensor_value_info("num_dets", TensorProto.INT32, [1, 1]), boxes,
                                helper.make_tensor_value_info("det_scores", TensorProto.FLOAT, [1, 100]),
                                helper.make_tensor_value_info("det_classes", TensorProto.INT32, [1, 100])])
@@ -207,43 +210,44 @@ class _Blobs:
 
 
 def test_fusion_keeps_confident_yolo_holes_and_weak_ones_only_when_mser_confirms(squares_model):
-    from runtime.stages.holes.fusion import FusionHoleDetector
+    from runtime.stages.holes.fusion import FusionConfig, FusionHoleDetector
 
     h, w = 120, 160
     img = _frame(h, w, [(20, 20)])  # a 10 px square: score 1.0
     img[70:78, 100:108] = 30  # an 8 px square: score 64/81, a weak candidate
     img[70:78, 30:38] = 30  # another weak one, that MSER does not confirm
-    cfg = YoloConfig(model=squares_model, conf_threshold=0.9, fusion_low=0.75, overlap_px=16, model_hole_px=HOLE,
-                     expected_hole_px=HOLE, fusion_rule="confirm")
+    cfg = YoloConfig(model=squares_model, conf_threshold=0.9, overlap_px=16, model_hole_px=HOLE, expected_hole_px=HOLE)
+    fusion = FusionConfig(rule="confirm", yolov7_low=0.75)
     trunk = _trunk(np.ones((h, w), bool))
-    fused = FusionHoleDetector(cfg, _Blobs([(104.5, 74.0, 4.0)]))(img, trunk)
+    fused = FusionHoleDetector(cfg, fusion, _Blobs([(104.5, 74.0, 4.0)]))(img, trunk)
     assert fused.source == "fusion"
     got = sorted(map(tuple, fused.xy_px.round()))
     assert len(got) == 2 and got[0] == pytest.approx((25, 25), abs=1) and got[1] == pytest.approx((104, 74), abs=1)
     weak = fused.score[np.argmin(np.abs(fused.xy_px[:, 0] - 104))]
     assert weak == pytest.approx(1 - (1 - 64 / 81) * 0.5, abs=0.02)
-    alone = FusionHoleDetector(cfg, _Blobs([]))(img, trunk)
+    alone = FusionHoleDetector(cfg, fusion, _Blobs([]))(img, trunk)
     assert len(alone) == 1
 
 
 def test_fusion_agree_keeps_only_holes_both_detectors_found(squares_model):
-    from runtime.stages.holes.fusion import FusionHoleDetector
+    from runtime.stages.holes.fusion import FusionConfig, FusionHoleDetector
 
     h, w = 120, 160
     img = _frame(h, w, [(20, 20)])  # a 10 px square: YOLOv7 score 1.0, but MSER does not see it
     img[70:78, 100:108] = 30  # a weak YOLOv7 candidate that MSER also found
     img[70:78, 30:38] = 30  # a weak one that MSER did not find
-    cfg = YoloConfig(model=squares_model, conf_threshold=0.9, fusion_low=0.75, overlap_px=16, model_hole_px=HOLE,
-                     expected_hole_px=HOLE, fusion_rule="agree")
+    cfg = YoloConfig(model=squares_model, conf_threshold=0.9, overlap_px=16, model_hole_px=HOLE, expected_hole_px=HOLE)
+    fusion = FusionConfig(rule="agree", yolov7_low=0.75)
     trunk = _trunk(np.ones((h, w), bool))
     # MSER: the weak square (2 px off centre) and a blob YOLOv7 does not see at all
-    fused = FusionHoleDetector(cfg, _Blobs([(106.0, 75.0, 4.0), (140.0, 100.0, 4.0)]))(img, trunk)
+    fused = FusionHoleDetector(cfg, fusion, _Blobs([(106.0, 75.0, 4.0), (140.0, 100.0, 4.0)]))(img, trunk)
     assert fused.source == "fusion" and len(fused) == 1
     assert tuple(fused.xy_px[0].round()) == pytest.approx((104, 74), abs=1)  # YOLOv7's position
     assert fused.score[0] == pytest.approx(1 - (1 - 64 / 81) * 0.5, abs=0.02)
-    assert len(FusionHoleDetector(cfg, _Blobs([]))(img, trunk)) == 0
-    again, steps = FusionHoleDetector(cfg, _Blobs([(106.0, 75.0, 4.0), (140.0, 100.0, 4.0)])).run(img, trunk)
+    assert len(FusionHoleDetector(cfg, fusion, _Blobs([]))(img, trunk)) == 0
+    again, steps = FusionHoleDetector(cfg, fusion, _Blobs([(106.0, 75.0, 4.0), (140.0, 100.0, 4.0)])).run(img, trunk)
     assert np.array_equal(again.xy_px, fused.xy_px) and np.array_equal(again.score, fused.score)
     # the bench's breakdown: YOLOv7's own steps, then the MSER and the pairing, inside the total
-    assert steps["n_tiles"] >= 1 and min(steps["infer_ms"], steps["mser_ms"], steps["pair_ms"]) >= 0
-    assert steps["total_ms"] >= steps["preprocess_ms"] + steps["infer_ms"] + steps["mser_ms"] + steps["pair_ms"]
+    assert steps.mser_ms is not None and steps.pair_ms is not None  # the fusion's own steps
+    assert steps.n_tiles >= 1 and min(steps.infer_ms, steps.mser_ms, steps.pair_ms) >= 0
+    assert steps.total_ms >= steps.preprocess_ms + steps.infer_ms + steps.mser_ms + steps.pair_ms

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from offline.evaluate import match_holes
+from runtime.records import Holes, TrunkMask
 from runtime.stages.holes.geometry import expected_hole_radius_px
 from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
-from runtime.records import Holes, TrunkMask
 
 MODELS = ("holes-yolov7-tiny.onnx", "holes-yolov7-tiny-int8.onnx")
 
@@ -57,7 +57,7 @@ def test_shipped_fusion_keeps_only_true_holes_on_a_held_out_sim_frame(project_ro
     from runtime.pipeline import make_detector
 
     det = make_detector(load_config(None), "fusion")
-    assert det.source == "fusion" and det.config.fusion_rule == "agree"
+    assert det.source == "fusion" and det.config.rule == "agree"
     tp = fp = n = 0
     for seed, lighting in ((500001, "direct_sun"), (500004, "overexposed")):
         f = sim.random_frame(seed, state="infested", lighting=lighting)
