@@ -14,8 +14,11 @@
    class (poisson-gamma).
 4. On the held-out campaigns both are scored per tree: Brier score, AUC, log loss, reliability
    bins, states (infested / healthy / unknown vs truth), split by the tree's main lighting.
-5. The YAML keeps other detectors' fits already in the file; a plot like thesis Fig. 5.1 and a
-   reliability diagram are written next to it (``classifier_<detector>.png``, ``_reliability.png``).
+5. The calibration YAML (the fits the service loads at boot) keeps other detectors' fits already
+   in it; the training trees and held-out scores go to its evidence file
+   (``classifier_evidence.json``, ``offline.classifier_evidence``), where other detectors'
+   evidence is kept too; a plot like thesis Fig. 5.1 and a reliability diagram are written next
+   to them (``classifier_<detector>.png``, ``_reliability.png``).
 """
 
 from __future__ import annotations
@@ -25,11 +28,23 @@ import json
 import logging
 import math
 from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
 
+from offline.classifier_evidence import (
+    INLINE_KEYS,
+    DetectorEvidence,
+    LabelledTree,
+    evidence_name,
+    load_evidence,
+    write_evidence,
+)
+from runtime.errors import InputError
 from runtime.stages.diagnosis import (
     CALIBRATION_FORMAT,
     FoldedNormal,
@@ -40,9 +55,7 @@ from runtime.stages.diagnosis import (
     diagnose,
     fit_sun_gain,
     fits_to_plain,
-    load_yaml,
 )
-from runtime.errors import InputError
 from runtime.stages.tree import SHADOW_CAP_PCT, TreeEvidence
 
 log = logging.getLogger(__name__)
@@ -52,12 +65,22 @@ class _Undecided:
     """Stand-in classifier while collecting training evidence (no calibration exists yet)."""
 
     name = "none"
+    min_hole_score = 0.0  # every detection is collected; the cut is chosen later
 
     def __call__(self, ev: TreeEvidence) -> Verdict:
         return Verdict(0.0, 0.0, 0.5)
 
 
-def read_truth(campaign: Path) -> dict[str, dict]:
+@dataclass(frozen=True)
+class TruthLabel:
+    """A simulated tree's truth (``truth/trees.json``): what the fits learn and are scored against."""
+
+    state: str
+    lighting: str  # the most common lighting of its frames ("?" when none is recorded)
+    density_per_m2: float | None
+
+
+def read_truth(campaign: Path) -> dict[str, TruthLabel]:
     path = Path(campaign) / "truth" / "trees.json"
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
@@ -67,11 +90,11 @@ def read_truth(campaign: Path) -> dict[str, dict]:
     for t in data.get("trees", []):
         lights = t.get("lighting") or []
         main = Counter(lights).most_common(1)[0][0] if lights else "?"
-        out[t["tree_id"]] = {"state": t["state"], "lighting": main, "density_per_m2": t.get("density_per_m2")}
+        out[t["tree_id"]] = TruthLabel(t["state"], main, t.get("density_per_m2"))
     return out
 
 
-def collect(campaigns, pipe, store, progress=None) -> list[dict]:
+def collect(campaigns, pipe, store, progress=None) -> list[LabelledTree]:
     """Per tree of every campaign: evidence from the pipeline + the truth label."""
     from offline.diagnose import diagnose_campaign, run_key_for
     from runtime.edges.frames import open_campaign
@@ -90,37 +113,37 @@ def collect(campaigns, pipe, store, progress=None) -> list[dict]:
                 log.warning("%s: %s has no truth label, left out", root, d.tree_id)
                 continue
             usable = [r for r in run.frames[d.tree_id] if r.usable and r.area_m2 > 0]
-            trees.append({"campaign": root.name, "tree_id": d.tree_id, "state": t["state"], "lighting": t["lighting"],
-                          "density_per_m2": t["density_per_m2"], "images": d.images, "frames": d.frames_total,
-                          "area_m2": round(d.area_m2, 6),
-                          "frame_area_m2": [round(r.area_m2, 6) for r in usable],
-                          "frame_shadow": [round(float(r.exposure.get("shadow_fraction", 0.0)), 5) for r in usable],
-                          "_scores": [np.asarray(r.holes.score, float) for r in usable]})
-        log.info("%s: %d trees, %d frames processed, %d from the store", root, len(run.diagnoses), run.processed, run.resumed)
+            trees.append(LabelledTree(
+                root.name, d.tree_id, t.state, t.lighting, t.density_per_m2, d.images, d.frames_total,
+                round(d.area_m2, 6), frame_area_m2=tuple(round(r.area_m2, 6) for r in usable),
+                frame_shadow=tuple(round(r.exposure.shadow_fraction if r.exposure else 0.0, 5) for r in usable),
+                hole_scores=tuple(np.asarray(r.holes.score, float) for r in usable)))
+        log.info("%s: %d trees, %d frames processed, %d from the store", root, len(run.diagnoses), run.processed,
+                 run.resumed)
     return trees
 
 
-def at_score(trees: list[dict], min_score: float) -> list[dict]:
-    """The trees' evidence counting detections with score >= ``min_score`` (what pool() does)."""
+def at_score(trees: Sequence[LabelledTree], min_score: float) -> list[LabelledTree]:
+    """The trees' evidence counting detections with score >= ``min_score`` (what pool() does);
+    the per-frame scores are dropped."""
     out = []
     for t in trees:
-        n = int(sum(int((s >= min_score).sum()) if min_score > 0 else len(s) for s in t["_scores"]))
-        a = t["area_m2"]
-        out.append({**{k: v for k, v in t.items() if k != "_scores"}, "holes": n,
-                    "hpa_per_m2": round(n / a, 4) if a > 0 else None})
+        n = int(sum(int((s >= min_score).sum()) if min_score > 0 else len(s) for s in t.hole_scores))
+        a = t.area_m2
+        out.append(replace(t, holes=n, hpa_per_m2=round(n / a, 4) if a > 0 else None, hole_scores=()))
     return out
 
 
 SCORE_CANDIDATES = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 0.8, 0.85, 0.9)
 
 
-def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict]:
+def choose_min_score(trees: Sequence[LabelledTree], prior: float = 0.5) -> tuple[float, dict[float, float]]:
     """The detector operating point: the score cut whose poisson-gamma fit predicts held-out
     training trees best (leave-one-out log loss). Returns (cut, {cut: loss})."""
     losses = {}
     for cut in SCORE_CANDIDATES:
-        ts = [t for t in at_score(trees, cut) if t["area_m2"] > 0]
-        h, i = [t for t in ts if t["state"] == "healthy"], [t for t in ts if t["state"] == "infested"]
+        ts = [t for t in at_score(trees, cut) if t.area_m2 > 0]
+        h, i = [t for t in ts if t.state == "healthy"], [t for t in ts if t.state == "infested"]
         if not h or not i:
             losses[cut] = math.inf
             continue
@@ -128,7 +151,7 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
         full_h, full_i = fit_healthy(h), fit_infested(i)
         ll = []
         for t in ts:
-            own = h if t["state"] == "healthy" else i
+            own = h if t.state == "healthy" else i
             rest = [u for u in own if u is not t]
             if not rest:
                 continue
@@ -136,34 +159,34 @@ def choose_min_score(trees: list[dict], prior: float = 0.5) -> tuple[float, dict
             gi = fit_infested(rest) if own is i else full_i
             clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain, cap)
             cm = min(max(clf(_evidence(t)).confidence, 1e-6), 1 - 1e-6)
-            ll.append(-math.log(cm if t["state"] == "infested" else 1 - cm))
+            ll.append(-math.log(cm if t.state == "infested" else 1 - cm))
         losses[cut] = round(float(np.mean(ll)), 5) if ll else math.inf
     best = min(losses, key=lambda c: (losses[c], -c))
     return best, losses
 
 
-
-
-def _classes(trees: list[dict]) -> tuple[list[dict], list[dict]]:
-    h = [t for t in trees if t["state"] == "healthy" and t["area_m2"] > 0]
-    i = [t for t in trees if t["state"] == "infested" and t["area_m2"] > 0]
+def _classes(trees: Sequence[LabelledTree]) -> tuple[list[LabelledTree], list[LabelledTree]]:
+    h = [t for t in trees if t.state == "healthy" and t.area_m2 > 0]
+    i = [t for t in trees if t.state == "infested" and t.area_m2 > 0]
     if not h or not i:
-        raise InputError(f"need healthy and infested training trees with bark seen; have {len(h)} healthy, {len(i)} infested")
+        raise InputError(f"need healthy and infested training trees with bark seen; have {len(h)} healthy, "
+                         f"{len(i)} infested")
     return h, i
 
 
-def fit_healthy(h: list[dict]) -> tuple[GammaRate, float, float]:
-    """The healthy class with its hard-light term: (fit, sun_gain, sun_cap_pct)."""
-    return fit_sun_gain([t["holes"] for t in h],
-                        [list(zip(t.get("frame_area_m2", [t["area_m2"]]), t.get("frame_shadow", [0.0]))) for t in h])
+def fit_healthy(h: Sequence[LabelledTree]) -> tuple[GammaRate, float, float]:
+    """The healthy class with its hard-light term: (fit, sun_gain, sun_cap_pct). A tree without
+    per-frame values counts as one frame of its whole area in soft light."""
+    return fit_sun_gain([t.holes for t in h],
+                        [list(zip(t.frame_area_m2 or (t.area_m2,), t.frame_shadow or (0.0,))) for t in h])
 
 
-def fit_infested(i: list[dict]) -> GammaRate:
+def fit_infested(i: Sequence[LabelledTree]) -> GammaRate:
     """The infested class on plain bark area."""
-    return GammaRate.fit(np.array([t["holes"] for t in i]), np.array([t["area_m2"] for t in i]))
+    return GammaRate.fit(np.array([t.holes for t in i]), np.array([t.area_m2 for t in i]))
 
 
-def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate, float, float]:
+def fit_gamma(trees: Sequence[LabelledTree]) -> tuple[GammaRate, GammaRate, float, float]:
     """(healthy, infested, sun_gain, sun_cap_pct): healthy with the hard-light term, infested on
     plain area."""
     h, i = _classes(trees)
@@ -171,16 +194,17 @@ def fit_gamma(trees: list[dict]) -> tuple[GammaRate, GammaRate, float, float]:
     return gh, fit_infested(i), gain, cap
 
 
-def fit(trees: list[dict]) -> dict:
+def fit(trees: Sequence[LabelledTree]) -> dict:
+    """Both models' fits (``fits_to_plain``) on trees counted at one score cut (``at_score``)."""
     h, i = _classes(trees)
-    fn = (FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in h])), FoldedNormal.fit(np.array([t["hpa_per_m2"] for t in i])))
+    fn = (FoldedNormal.fit(np.array([t.hpa_per_m2 for t in h])), FoldedNormal.fit(np.array([t.hpa_per_m2 for t in i])))
     gh, gi, gain, cap = fit_gamma(trees)
     return fits_to_plain(fn, (gh, gi), gain, cap)
 
 
-def _evidence(t: dict) -> TreeEvidence:
-    return TreeEvidence(t["tree_id"], t["images"], t["frames"], t["holes"], t["area_m2"], t["hpa_per_m2"], (), "", None,
-                        tuple(t.get("frame_area_m2", ())), tuple(t.get("frame_shadow", ())))
+def _evidence(t: LabelledTree) -> TreeEvidence:
+    return TreeEvidence(t.tree_id, t.images, t.frames, t.holes, t.area_m2, t.hpa_per_m2, (), "", None,
+                        t.frame_area_m2, t.frame_shadow)
 
 
 def classifiers(fits: dict, prior: float = 0.5):
@@ -199,7 +223,8 @@ def auc(p: np.ndarray, y: np.ndarray) -> float | None:
     pos, neg = p[y == 1], p[y == 0]
     if not len(pos) or not len(neg):
         return None
-    return float(((pos[:, None] > neg[None, :]).sum() + 0.5 * (pos[:, None] == neg[None, :]).sum()) / (len(pos) * len(neg)))
+    wins = (pos[:, None] > neg[None, :]).sum() + 0.5 * (pos[:, None] == neg[None, :]).sum()
+    return float(wins / (len(pos) * len(neg)))
 
 
 def score(cms: np.ndarray, y: np.ndarray, states: list[str], labels: list[str], bins: int = 5) -> dict:
@@ -211,7 +236,8 @@ def score(cms: np.ndarray, y: np.ndarray, states: list[str], labels: list[str], 
         sel = idx == b
         if sel.any():
             rel.append({"bin": f"{b / bins:.1f}-{(b + 1) / bins:.1f}", "trees": int(sel.sum()),
-                        "mean_cm": round(float(cms[sel].mean()), 4), "infested_fraction": round(float(y[sel].mean()), 4)})
+                        "mean_cm": round(float(cms[sel].mean()), 4),
+                        "infested_fraction": round(float(y[sel].mean()), 4)})
     a = auc(cms, y)
     return {
         "trees": int(len(y)),
@@ -225,7 +251,7 @@ def score(cms: np.ndarray, y: np.ndarray, states: list[str], labels: list[str], 
     }
 
 
-def evaluate(fits: dict, trees: list[dict], cfg) -> dict:
+def evaluate(fits: dict, trees: Sequence[LabelledTree], cfg) -> dict:
     """Per model: scores on ``trees``, overall and per main lighting; and each tree's CM."""
     out = {}
     for name, clf in classifiers(fits, cfg.prior_infested).items():
@@ -233,10 +259,10 @@ def evaluate(fits: dict, trees: list[dict], cfg) -> dict:
         for t in trees:
             d = diagnose(_evidence(t), clf, cfg)
             rows.append((t, d))
-        res = {"all": _score_rows(rows)}
-        for light in sorted({t["lighting"] for t in trees}):
-            res[light] = _score_rows([r for r in rows if r[0]["lighting"] == light])
-        res["per_tree"] = [{"campaign": t["campaign"], "tree_id": t["tree_id"], "truth": t["state"], "lighting": t["lighting"],
+        res: dict[str, Any] = {"all": _score_rows(rows)}
+        for light in sorted({t.lighting for t in trees}):
+            res[light] = _score_rows([r for r in rows if r[0].lighting == light])
+        res["per_tree"] = [{"campaign": t.campaign, "tree_id": t.tree_id, "truth": t.state, "lighting": t.lighting,
                             "images": d.images, "holes": d.holes_total, "area_m2": round(d.area_m2, 4),
                             "hpa_per_m2": None if d.hpa_per_m2 is None else round(d.hpa_per_m2, 3),
                             "p_healthy": float(f"{d.p_healthy:.4g}"), "p_infested": float(f"{d.p_infested:.4g}"),
@@ -247,41 +273,66 @@ def evaluate(fits: dict, trees: list[dict], cfg) -> dict:
 
 def _score_rows(rows) -> dict:
     cms = np.array([d.confidence for _, d in rows], float)
-    y = np.array([1.0 if t["state"] == "infested" else 0.0 for t, _ in rows])
-    return score(cms, y, [d.state for _, d in rows], [t["state"] for t, _ in rows])
+    y = np.array([1.0 if t.state == "infested" else 0.0 for t, _ in rows])
+    return score(cms, y, [d.state for _, d in rows], [t.state for t, _ in rows])
 
 
-def write(out: Path, detector: str, fits: dict, train: list[dict], evaluation: dict | None, meta: dict) -> list[Path]:
-    """Merge this detector's fits into ``out`` (other detectors kept) and draw the plots."""
+CALIBRATION_VERSION = 2  # the fits alone; the evidence in a file of its own
+HEADER = ("# barkscan tree-classifier calibration, written by `barkscan calib classifier` (calib/fit_classifier.py).\n"
+          "# Per hole detector: folded-normal fits of hpa (thesis ch. 5) and Gamma hole-rate distributions\n"
+          "# (poisson-gamma) for healthy and infested trees, as the service loads them at boot. The training\n"
+          "# trees and held-out scores they came from are in the evidence file named below.\n")
+
+
+def read_calibration(path: Path) -> tuple[dict[str, dict], dict[str, DetectorEvidence]]:
+    """The fits per detector in the calibration file ``path`` and their evidence; both empty when
+    there is no such file or it is not a calibration."""
+    if not path.is_file():
+        return {}, {}
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    if not isinstance(data, dict) or data.get("format") != CALIBRATION_FORMAT:
+        return {}, {}
+    fits = {name: {k: v for k, v in entry.items() if k not in INLINE_KEYS}
+            for name, entry in (data.get("detectors") or {}).items() if isinstance(entry, dict)}
+    return fits, load_evidence(path, data)
+
+
+def write_calibration(path: Path, detectors: dict[str, dict], evidence: str) -> Path:
+    """The fits file the service loads: per detector its fits and ``fitted`` metadata;
+    ``evidence`` names the evidence file beside it."""
+    data = {"format": CALIBRATION_FORMAT, "version": CALIBRATION_VERSION, "evidence": evidence, "detectors": detectors}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(HEADER + yaml.safe_dump(data, sort_keys=False, width=120), encoding="utf-8")
+    return path
+
+
+def write(out: Path, detector: str, fits: dict, train: Sequence[LabelledTree], evaluation: dict | None,
+          meta: dict) -> list[Path]:
+    """Merge this detector's fits into the calibration ``out`` and its training trees and held-out
+    scores into the evidence file beside it (other detectors kept in both); draw the plots.
+    Returns the calibration, the evidence file and the plots."""
     from offline.charts import BLUE, RED, classifier_plot, reliability_plot
 
     out = Path(out)
-    data = {}
-    if out.is_file():
-        old = load_yaml(out.read_text(encoding="utf-8")) or {}
-        if isinstance(old, dict) and old.get("format") == CALIBRATION_FORMAT:
-            data = old
-    data.update({"format": CALIBRATION_FORMAT, "version": 1})
-    entry = {**fits, "fitted": meta, "trees": train}
-    if evaluation is not None:
-        entry["evaluation"] = {k: {kk: vv for kk, vv in v.items()} for k, v in evaluation.items()}
-    data.setdefault("detectors", {})[detector] = entry
-    out.parent.mkdir(parents=True, exist_ok=True)
-    header = ("# barkscan tree-classifier calibration, written by `barkscan calib classifier` (calib/fit_classifier.py).\n"
-              "# Per hole detector: folded-normal fits of hpa (thesis ch. 5) and Gamma hole-rate distributions\n"
-              "# (poisson-gamma) for healthy and infested trees, the training trees, and held-out scores.\n")
-    out.write_text(header + yaml.safe_dump(data, sort_keys=False, width=120), encoding="utf-8")
+    detectors, evidence = read_calibration(out)
+    detectors[detector] = {**fits, "fitted": meta}
+    evidence[detector] = DetectorEvidence(tuple(train), evaluation)
+    evidence_path = out.with_name(evidence_name(out))
+    write_calibration(out, detectors, evidence_path.name)
+    write_evidence(evidence_path, evidence, out.name)
     import cv2
 
-    written = [out]
+    written = [out, evidence_path]
     plot = out.with_name(f"{out.stem}_{detector}.png")
-    cv2.imwrite(str(plot), classifier_plot(fits, train, title=f"{detector}: hpa of training trees, fitted densities"))
+    cv2.imwrite(str(plot), classifier_plot(fits, [t.to_plain() for t in train],
+                                           title=f"{detector}: hpa of training trees, fitted densities"))
     written.append(plot)
     if evaluation is not None:
         rows = []
         for name, color in (("folded-normal", BLUE), ("poisson-gamma", RED)):
             per = evaluation[name]["per_tree"]
-            rows.append((name, np.array([r["cm"] for r in per]), np.array([r["truth"] == "infested" for r in per], float), color))
+            rows.append((name, np.array([r["cm"] for r in per]),
+                         np.array([r["truth"] == "infested" for r in per], float), color))
         rel = out.with_name(f"{out.stem}_{detector}_reliability.png")
         cv2.imwrite(str(rel), reliability_plot(rows))
         written.append(rel)
@@ -289,7 +340,8 @@ def write(out: Path, detector: str, fits: dict, train: list[dict], evaluation: d
 
 
 def summary(evaluation: dict) -> str:
-    lines = [f"{'model':<14} {'subset':<13} {'trees':>5} {'Brier':>7} {'AUC':>6} {'logloss':>8} {'wrong':>5} {'unknown':>7}"]
+    lines = [f"{'model':<14} {'subset':<13} {'trees':>5} {'Brier':>7} {'AUC':>6} {'logloss':>8} {'wrong':>5} "
+             f"{'unknown':>7}"]
     for name, res in evaluation.items():
         for subset, s in res.items():
             if subset == "per_tree":
@@ -313,15 +365,17 @@ def per_tree_table(evaluation: dict, model: str) -> str:
         met += ok
         hpa = "-" if r["hpa_per_m2"] is None else f"{r['hpa_per_m2']:.2f}"
         lines.append(f"{r['campaign']:<12} {r['tree_id']:<8} {r['truth']:<9} {r['lighting']:<13} {r['images']:>6} "
-                     f"{r['holes']:>5} {r['area_m2']:>7.3f} {hpa:>7} {r['cm']:>6.3f} {r['state']:<9} {'yes' if ok else 'NO'}")
+                     f"{r['holes']:>5} {r['area_m2']:>7.3f} {hpa:>7} {r['cm']:>6.3f} {r['state']:<9} "
+                     f"{'yes' if ok else 'NO'}")
     lines.append(f"aim met by {met} of {len(rows)} trees")
     return "\n".join(lines)
 
 
-def fit_and_evaluate(train: list[dict], test: list[dict], ccfg):
+def fit_and_evaluate(train: Sequence[LabelledTree], test: Sequence[LabelledTree], ccfg):
     """Choose the score cut (unless configured), fit both models, score them on ``test``."""
+    losses: dict[float, float] = {}
     if ccfg.min_hole_score is not None:
-        cut, losses = ccfg.min_hole_score, {}
+        cut = ccfg.min_hole_score
     else:
         cut, losses = choose_min_score(train, ccfg.prior_infested)
     train, test = at_score(train, cut), at_score(test, cut)
@@ -332,8 +386,8 @@ def fit_and_evaluate(train: list[dict], test: list[dict], ccfg):
 
 def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None, progress=None) -> dict:
     from runtime.config import load_config
-    from runtime.pipeline import Pipeline
     from runtime.edges.store import Store
+    from runtime.pipeline import Pipeline
 
     cfg = load_config(config)
     pipe = Pipeline.from_config(cfg, detector, classifier=_Undecided())
@@ -343,11 +397,12 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
         test = collect(heldout, pipe, store, progress) if heldout else []
     fits, evaluation, train, test, losses = fit_and_evaluate(train, test, cfg.classifier)
     meta = {"date": dt.date.today().isoformat(), "detector": pipe.detector_name,
-            "segmentation_model": Path(cfg.segmentation.model).name, "train_campaigns": [Path(c).name for c in campaigns],
+            "segmentation_model": Path(cfg.segmentation.model).name,
+            "train_campaigns": [Path(c).name for c in campaigns],
             "heldout_campaigns": [Path(c).name for c in heldout or []],
             "min_hole_score_loo_log_loss": {str(k): v for k, v in losses.items()},
-            "train_trees": {"healthy": sum(t["state"] == "healthy" for t in train),
-                            "infested": sum(t["state"] == "infested" for t in train)}}
+            "train_trees": {"healthy": sum(t.state == "healthy" for t in train),
+                            "infested": sum(t.state == "infested" for t in train)}}
     files = write(Path(out), pipe.detector_name, fits, train, evaluation, meta)
     return {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
 
@@ -358,23 +413,27 @@ def run_score(heldout, config=None, detector=None, store_path=None, progress=Non
     import dataclasses
 
     from runtime.config import load_config
-    from runtime.stages.diagnosis import KINDS, load_classifier
-    from runtime.pipeline import Pipeline
     from runtime.edges.store import Store
+    from runtime.pipeline import Pipeline
+    from runtime.stages.diagnosis import KINDS, load_classifier
 
     cfg = load_config(config)
     name = detector or cfg.holes.detector
     for kind in KINDS:  # the runtime's own checks of the file: format, detector, every number of both fits
         load_classifier(dataclasses.replace(cfg.classifier, kind=kind), name)
     path = Path(cfg.classifier.calibration)
-    fits = load_yaml(path.read_text(encoding="utf-8"))["detectors"][name]
+    entry = yaml.safe_load(path.read_text(encoding="utf-8"))["detectors"][name]
+    fits = {k: v for k, v in entry.items() if k not in INLINE_KEYS}  # a calibration from before the split
     pipe = Pipeline.from_config(cfg, name, classifier=_Undecided())  # models load once the fits are known good
     with Store.open(Path(store_path or "out/calib/frames.sqlite")) as store:
         test = collect(heldout, pipe, store, progress)
-    cut = cfg.classifier.min_hole_score if cfg.classifier.min_hole_score is not None else fits.get("min_hole_score", 0.0)
+    cut = cfg.classifier.min_hole_score
+    if cut is None:
+        cut = fits.get("min_hole_score", 0.0)
     test = at_score(test, cut)
     return {"calibration": str(path), "detector": pipe.detector_name, "fits": {**fits, "min_hole_score": cut},
             "test": test, "evaluation": evaluate({**fits, "min_hole_score": cut}, test, cfg.classifier)}
 
 
-__all__ = ["run_fit", "run_score", "fit", "evaluate", "score", "auc", "collect", "read_truth", "summary", "per_tree_table", "math"]
+__all__ = ["LabelledTree", "TruthLabel", "run_fit", "run_score", "fit", "evaluate", "score", "auc", "collect",
+           "read_truth", "read_calibration", "write", "write_calibration", "summary", "per_tree_table"]

@@ -98,12 +98,14 @@ def _valid(changes: dict) -> bool:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m calib.tune_mser", description=__doc__.split("\n\n")[0])
-    p.add_argument("--seed", type=int, default=TUNING_SEEDS.start, help=f"first frame seed (default {TUNING_SEEDS.start})")
+    p.add_argument("--seed", type=int, default=TUNING_SEEDS.start,
+                   help=f"first frame seed (default {TUNING_SEEDS.start})")
     p.add_argument("--count", type=int, default=len(TUNING_SEEDS), help=f"frames (default {len(TUNING_SEEDS)})")
     p.add_argument("--cache", type=Path, help="folder of rendered frames (.npz), as bench.hole_accuracy --cache")
     p.add_argument("--workers", type=int, default=2, help="processes (default 2)")
     p.add_argument("--sweeps", type=int, default=4, help="at most this many sweeps (default 4)")
-    p.add_argument("--fp-penalty", type=float, default=0.02, help="objective = F1 - this x false holes per healthy frame")
+    p.add_argument("--fp-penalty", type=float, default=0.02,
+                   help="objective = F1 - this x false holes per healthy frame")
     p.add_argument("--out", type=Path, help="also write the tuned holes.mser section here (YAML)")
     args = p.parse_args(argv)
     if args.count < 1 or args.workers < 1 or args.sweeps < 1:

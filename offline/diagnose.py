@@ -17,6 +17,12 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # the runtime is imported where it is used: the command line starts fast
+    import numpy as np
+
+    from runtime.records import FrameResult, TreeDiagnosis
 
 log = logging.getLogger(__name__)
 
@@ -27,7 +33,8 @@ def add_arguments(p) -> None:
     p.add_argument("--out", required=True, metavar="REPORT_DIR", help="where the report files go")
     p.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded runtime/default.yml)")
     p.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
-    p.add_argument("--store", metavar="FILE", help="SQLite store (default: store.path, else REPORT_DIR/barkscan.sqlite)")
+    p.add_argument("--store", metavar="FILE",
+                   help="SQLite store (default: store.path, else REPORT_DIR/barkscan.sqlite)")
     p.add_argument("--fresh", action="store_true", help="process every frame again instead of resuming")
     p.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                    help="progress bar on stderr (auto: only on a terminal)")
@@ -38,9 +45,9 @@ class CampaignRun:
     """What a campaign run produced (also used by the calibration and demo commands)."""
 
     run_key: str
-    diagnoses: list = field(default_factory=list)
-    frames: dict = field(default_factory=dict)  # tree_id -> [FrameResult]
-    crops: dict = field(default_factory=dict)  # tree_id -> [(FrameResult, BGR crop)]
+    diagnoses: list[TreeDiagnosis] = field(default_factory=list)
+    frames: dict[str, list[FrameResult]] = field(default_factory=dict)  # by tree_id, in capture order
+    crops: dict[str, list[tuple[FrameResult, np.ndarray]]] = field(default_factory=dict)  # by tree_id: BGR crops
     processed: int = 0
     resumed: int = 0
     seconds: float = 0.0
@@ -57,7 +64,8 @@ class Progress:
         width = 30
         done = int(width * self.n / max(1, self.total))
         rate = self.n / max(1e-6, time.monotonic() - self.t0)
-        self.stream.write(f"\r[{'#' * done}{'.' * (width - done)}] {self.n}/{self.total} {rate:4.1f} frames/s {label[:24]:<24}")
+        self.stream.write(f"\r[{'#' * done}{'.' * (width - done)}] {self.n}/{self.total} {rate:4.1f} frames/s "
+                          f"{label[:24]:<24}")
         self.stream.flush()
 
     def close(self) -> None:
@@ -77,13 +85,10 @@ def run_key_for(campaign_root: Path, cfg, detector: str) -> str:
         plain.pop(section, None)  # frame results do not depend on these (diagnoses are recomputed)
     holes = plain.get("holes", {})
     holes.pop("detector", None)  # the key names the detector that ran
-    uses = {"mser": ("mser",), "yolov7": ("yolov7",), "fusion": ("mser", "yolov7")}.get(detector, ("mser", "yolov7"))
-    for name in ("mser", "yolov7"):
+    uses = {"mser": ("mser",), "yolov7": ("yolov7",)}.get(detector, ("mser", "yolov7", "fusion"))
+    for name in ("mser", "yolov7", "fusion"):
         if name not in uses:
             holes.pop(name, None)
-    if detector == "yolov7" and isinstance(holes.get("yolov7"), dict):
-        for k in [k for k in holes["yolov7"] if k.startswith("fusion_")]:
-            del holes["yolov7"][k]
     h = hashlib.sha256(json.dumps(plain, sort_keys=True, default=str).encode())
     for path in (cfg.segmentation.model, cfg.holes.yolov7.model if detector in ("yolov7", "fusion") else None):
         if path is not None and Path(path).is_file():
@@ -131,7 +136,8 @@ def diagnose_campaign(pipe, campaign, store=None, run_key: str = "", fresh: bool
         if keep_crops:
             crops = [(b[2], b[3]) for b in best]
             if len(crops) < keep_crops:
-                crops += _crops_from_disk(tree, [r for r in results if r.usable and r.frame_id not in {c[0].frame_id for c in crops}],
+                have = {c[0].frame_id for c in crops}
+                crops += _crops_from_disk(tree, [r for r in results if r.usable and r.frame_id not in have],
                                           keep_crops - len(crops))
             run.crops[tree.tree_id] = crops
     run.seconds = time.monotonic() - t0
@@ -146,8 +152,8 @@ def _rgb(frame):
 
 def _crops_from_disk(tree, results, n: int) -> list:
     """Evidence crops of stored (resumed) frames: read the image again, draw the stored holes."""
-    from runtime.records import Frame
     from offline.report import evidence_crop
+    from runtime.records import Frame
 
     out = []
     for r in sorted(results, key=lambda r: (-r.n_holes, r.frame_id))[:n]:
@@ -163,18 +169,22 @@ def report_plots(pipe, run: CampaignRun) -> list:
     import yaml
 
     from offline.charts import Marks, classifier_plot
-    from runtime.stages.diagnosis import load_yaml
+    from offline.classifier_evidence import load_evidence
     from offline.report import STATE_BGR
+    from runtime.errors import InputError
 
+    path = Path(pipe.cfg.classifier.calibration)
     try:
-        data = load_yaml(Path(pipe.cfg.classifier.calibration).read_text(encoding="utf-8"))
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
         fits = data["detectors"][pipe.detector_name]
-    except (OSError, KeyError, TypeError, yaml.YAMLError):
+        evidence = load_evidence(path, data).get(pipe.detector_name)
+    except (OSError, KeyError, TypeError, InputError, yaml.YAMLError):
         return []
+    trees = [t.to_plain() for t in evidence.trees] if evidence is not None else []
     ds = [d for d in run.diagnoses if d.hpa_per_m2 is not None]
     marks = Marks(np.array([d.hpa_per_m2 for d in ds]), [STATE_BGR[d.state] for d in ds])
     return [(f"classifier calibration ({pipe.detector_name}); ticks: this run's trees by state",
-             classifier_plot(fits, fits.get("trees", []), marks))]
+             classifier_plot(fits, trees, marks))]
 
 
 def write_report(out: Path, pipe, run: CampaignRun, meta: dict) -> list[Path]:
@@ -191,13 +201,12 @@ def write_report(out: Path, pipe, run: CampaignRun, meta: dict) -> list[Path]:
 
 
 def run(args) -> int:
+    from offline.report import format_table
     from runtime.config import load_config
     from runtime.edges.frames import open_campaign
-    from runtime.pipeline import Pipeline
-    from offline.report import format_table
     from runtime.edges.store import Store
-
     from runtime.intrinsics import load_calibration
+    from runtime.pipeline import Pipeline
 
     cfg = load_config(args.config)
     camera = load_calibration(cfg.intrinsics)

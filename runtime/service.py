@@ -1,6 +1,6 @@
 """The onboard service: camera -> newest-wins buffer -> pipeline -> store -> MAVLink reports, spray.
 
-Threads: acquisition (camera -> ``NewestBuffer``), MAVLink I/O (``Link``), spray (ACK waits), and
+Threads: acquisition (camera -> ``DropOldestQueue``), MAVLink I/O (``Link``), spray (ACK waits), and
 the processing loop here, which owns the pipeline and the store writes. Which tree a frame
 belongs to comes from the camera protocol (IMAGE_START/STOP_CAPTURE; tree number = the mission
 item current at START) or, with ``link.tree_marker: mission``, from MISSION_CURRENT alone.
@@ -18,13 +18,14 @@ import logging
 import math
 import threading
 import time
-from dataclasses import dataclass, field
-from datetime import datetime, timezone
 from collections.abc import Callable
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-from runtime.edges.acquisition import AcquisitionThread, NewestBuffer
+from runtime.edges.acquisition import AcquisitionThread, DropOldestQueue
+from runtime.edges.link.report import clip_statustext
 
 log = logging.getLogger(__name__)
 
@@ -103,8 +104,8 @@ class Service:
         self.stop = stop or threading.Event()  # set by SIGTERM: finish the frame in hand
         self._io_stop = threading.Event()  # camera and link stop after the spray jobs are done
         self.notifier = notifier or (Notifier() if cfg.service.notify else Notifier(address=""))
-        self.run_key = cfg.service.run_key or datetime.now(timezone.utc).strftime("%Y%m%d")
-        self.boot = datetime.now(timezone.utc).strftime("%H%M%S") + f"{time.time_ns() % 1000:03d}"
+        self.run_key = cfg.service.run_key or datetime.now(UTC).strftime("%Y%m%d")
+        self.boot = datetime.now(UTC).strftime("%H%M%S") + f"{time.time_ns() % 1000:03d}"
         self._processor = processor
         self._source_factory = source_factory or camera_source
         self.current: Inspection | None = None
@@ -124,7 +125,7 @@ class Service:
     def start(self) -> None:
         from runtime.edges.link import CameraComponent, Link, Reporter, Telemetry
         from runtime.edges.notify import watchdog_interval_s
-        from runtime.edges.spray import SprayLedger, Sprayer
+        from runtime.edges.spray import Sprayer, SprayLedger
         from runtime.edges.store import Store
 
         cfg = self.cfg
@@ -143,7 +144,7 @@ class Service:
         self.link.start()
         self.sprayer.start()
         self.source, self.processor = self._source_and_processor()
-        self.buffer = NewestBuffer(cfg.service.buffer_frames)
+        self.buffer = DropOldestQueue(cfg.service.buffer_frames)
         self.acquisition = AcquisitionThread(self.source, self.buffer, self._io_stop)
         self.acquisition.start()
         self.watchdog_s = watchdog_interval_s()
@@ -168,7 +169,7 @@ class Service:
 
     def _recover(self) -> None:
         for tree_id in self.ledger.close_interrupted():
-            self.reporter.text(f"tree {tree_id} spray interrupted by restart"[:50], "warning")
+            self.reporter.text(clip_statustext(f"tree {tree_id} spray interrupted by restart"), "warning")
         for tree_id, number, text in self.trees.in_state("diagnosed"):
             self.reporter.text(text, "info")  # stored before the crash, never sent
             self.trees.set(tree_id, number, "reported")
@@ -183,7 +184,7 @@ class Service:
             self.step(0.2)
 
     def step(self, timeout_s: float) -> None:
-        frame = self.buffer.get(timeout_s)
+        frame = self.buffer.pop_oldest(timeout_s)
         now = time.monotonic()
         self._ping_watchdog(now)
         self._status(now)

@@ -31,9 +31,10 @@ class Scores:
     ious: tuple[float, ...] = ()
 
 
-def _iou(a: np.ndarray, b: np.ndarray) -> float:
-    union = np.count_nonzero(a | b)
-    return 1.0 if union == 0 else np.count_nonzero(a & b) / union
+def mask_iou(pred: np.ndarray, truth: np.ndarray) -> float:
+    """Intersection over union of two masks (nonzero = trunk); 1.0 when both are empty."""
+    union = np.count_nonzero(np.logical_or(pred, truth))
+    return 1.0 if union == 0 else float(np.count_nonzero(np.logical_and(pred, truth)) / union)
 
 
 def evaluate_onnx(model_path: Path, samples: tuple[Sample, ...], threads: int = 2,
@@ -42,7 +43,7 @@ def evaluate_onnx(model_path: Path, samples: tuple[Sample, ...], threads: int = 
     ious, groups, sources = [], defaultdict(list), defaultdict(list)
     for s in samples:
         pred = seg(read_rgb(s.path, (s.width, s.height))).mask
-        v = _iou(pred, decode_mask(s))
+        v = mask_iou(pred, decode_mask(s))
         ious.append(v)
         groups[str(s.tags.get("lighting", "untagged"))].append(v)
         if "source" in s.tags:
@@ -87,7 +88,7 @@ def resolution_ceiling(samples: tuple[Sample, ...], input_hw: tuple[int, int]) -
         m = decode_mask(s)
         soft = cv2.resize(m.astype(np.float32), (input_hw[1], input_hw[0]), interpolation=cv2.INTER_AREA)
         up = cv2.resize(soft - 0.5, (m.shape[1], m.shape[0]), interpolation=cv2.INTER_LINEAR) > 0
-        ious.append(_iou(up, m))
+        ious.append(mask_iou(up, m))
     return float(np.mean(ious)) if ious else float("nan")
 
 

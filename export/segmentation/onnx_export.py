@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import datetime as dt
 import logging
-import subprocess
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,18 +19,19 @@ import numpy as np
 import onnx
 import torch
 
+from export.provenance import git_revision
 from runtime.errors import ModelError
 from runtime.inference.contract import ModelContract
 from runtime.inference.session import open_session
 from runtime.stages.segmentation import Preprocessing, preprocess
 
+from .evaluate import mask_iou
 from .models import ARCHS, LogitsOnly, arch_of_state_dict, build_model, load_weights
-from .train import CHECKPOINT_FORMAT, IMAGENET_MEAN, IMAGENET_STD, iou, load_checkpoint
+from .train import CHECKPOINT_FORMAT, IMAGENET_MEAN, IMAGENET_STD, load_checkpoint
 
 log = logging.getLogger(__name__)
 
 OPSET = 18
-PROJECT_ROOT = Path(__file__).resolve().parents[2]
 
 
 @dataclass(frozen=True)
@@ -43,17 +43,6 @@ class Parity:
 
     def ok(self, max_abs: float, min_iou: float) -> bool:
         return self.max_abs_diff <= max_abs and self.min_mask_iou >= min_iou
-
-
-def git_revision() -> str:
-    try:
-        rev = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=PROJECT_ROOT, capture_output=True,
-                             text=True, timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=PROJECT_ROOT,
-                               capture_output=True, text=True, timeout=10).stdout.strip()
-        return rev + ("-dirty" if dirty else "")
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
 
 
 def model_from_checkpoint(path: Path, arch: str | None = None, input_hw: tuple[int, int] | None = None):
@@ -92,7 +81,7 @@ def contract_for(info: dict, training_data: str) -> ModelContract:
         mean=tuple(float(v) for v in info["mean"]), std=tuple(float(v) for v in info["std"]),
         class_names=(str(info.get("category") or "trunk"),), architecture=ARCHS[info["arch"]],
         training_data=training_data, git_revision=git_revision(),
-        date=dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"), extra=extra)
+        date=dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ"), extra=extra)
 
 
 def write_metadata(path: Path, contract: ModelContract, doc: str = "") -> None:
@@ -134,7 +123,7 @@ def check_parity(model: torch.nn.Module, onnx_path: Path, images: list[np.ndarra
         if got.shape != ref.shape:
             raise ModelError(f"{onnx_path}: ONNX output {got.shape} differs from torch {ref.shape}")
         diffs.append(float(np.abs(got - ref).max()))
-        ious.append(iou(got > 0, ref > 0))
+        ious.append(mask_iou(got > 0, ref > 0))
     return Parity(len(images), max(diffs), min(ious), float(np.mean(ious)))
 
 

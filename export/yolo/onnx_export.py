@@ -11,7 +11,7 @@ end2end    ``--grid --end2end --max-wh`` ``output`` [num_det,7] batch,x0,y0,x1,y
 ========== =========================== ==============================================
 
 TorchScript exporter (``dynamo=False``), opset 12, input ``images`` float32 RGB / 255.
-``quantize_int8`` writes a static QDQ int8 copy calibrated on real tiles.
+``quantize_int8`` writes a static QDQ int8 copy calibrated on real tiles (``export.quantize``).
 """
 
 from __future__ import annotations
@@ -19,13 +19,13 @@ from __future__ import annotations
 import datetime as _dt
 import json
 import logging
-import subprocess
 import warnings
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from export.provenance import git_revision
 from runtime.inference.contract import ModelContract
 
 from .decode import End2EndExport, GridExport, RawExport
@@ -33,14 +33,6 @@ from .decode import End2EndExport, GridExport, RawExport
 log = logging.getLogger(__name__)
 LAYOUTS = {"raw": "yolov7_raw", "grid": "yolov7_grid", "end2end": "yolov7_end2end"}
 OPSET = 12
-
-
-def git_revision(root: Path | None = None) -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True,
-                              cwd=root or Path(__file__).resolve().parents[2]).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return ""
 
 
 def contract_for(model, layout: str, image_hw: tuple[int, int], hole_px: float | None, training_data: str,
@@ -126,29 +118,12 @@ class _TileReader:
         pass
 
 
-def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.ndarray]) -> Path:
-    """Static QDQ int8 (per-channel weights, uint8 activations; opset raised to 13 for per-channel)
-    of the backbone and neck; the detection convs and the decode / NMS tail stay float. ``calibration_tiles`` are RGB uint8 at the model input size."""
-    import onnx
-    from onnxruntime.quantization import CalibrationMethod, QuantFormat, QuantType, quantize_static
-    from onnxruntime.quantization.shape_inference import quant_pre_process
-
-    src, dst = Path(src), Path(dst)
-    pre = dst.with_suffix(".pre.onnx")
-    quant_pre_process(str(src), str(pre), skip_symbolic_shape=True)
-    m = onnx.load(str(pre))
-    if m.opset_import[0].version < 13:  # per-channel DequantizeLinear (axis) needs opset 13
-        from onnx import version_converter
-
-        m = version_converter.convert_version(m, 13)
-        onnx.save(m, str(pre))
-    meta = {p.key: p.value for p in onnx.load(str(src)).metadata_props}
-    # keep the three 1x1 detection convs float (their outputs are the box/objectness logits)
-    head_channels = 3 * (5 + len(json.loads(meta.get("barkscan.class_names", '["hole"]'))))
+def _head_and_tail(m, head_channels: int) -> list[str]:
+    """The three 1x1 detection convs (their outputs are the box/objectness logits) and every node
+    after them (sigmoid, grid, anchors, the concat of px boxes with 0..1 scores): kept float."""
     weights = {t.name: tuple(t.dims) for t in m.graph.initializer}
     head = [n.name for n in m.graph.node if n.op_type == "Conv" and len(n.input) > 1
             and weights.get(n.input[1], (0, 0, 0, 0))[0] == head_channels and weights[n.input[1]][2:] == (1, 1)]
-    # ... and everything after them (sigmoid, grid, anchors, the concat of px boxes with 0..1 scores)
     tail, frontier = set(head), {o for n in m.graph.node if n.name in head for o in n.output}
     while frontier:
         nxt = set()
@@ -157,12 +132,23 @@ def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.n
                 tail.add(n.name)
                 nxt.update(n.output)
         frontier = nxt
-    head = sorted(tail)
-    quantize_static(str(pre), str(dst), _TileReader(m.graph.input[0].name, calibration_tiles),
-                    quant_format=QuantFormat.QDQ, per_channel=True, activation_type=QuantType.QUInt8,
-                    weight_type=QuantType.QInt8, op_types_to_quantize=["Conv", "MaxPool", "Concat", "LeakyRelu"],
-                    nodes_to_exclude=head, calibrate_method=CalibrationMethod.MinMax)
-    pre.unlink(missing_ok=True)
+    return sorted(tail)
+
+
+def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.ndarray]) -> Path:
+    """Static QDQ int8 (``export.quantize``) of the backbone and neck; the detection convs and the
+    decode / NMS tail stay float. ``calibration_tiles`` are RGB uint8 at the model input size."""
+    import onnx
+
+    from export.quantize import quantize_qdq
+
+    src, dst = Path(src), Path(dst)
+    fp32 = onnx.load(str(src))
+    meta = {p.key: p.value for p in fp32.metadata_props}
+    head_channels = 3 * (5 + len(json.loads(meta.get("barkscan.class_names", '["hole"]'))))
+    quantize_qdq(src, dst, _TileReader(fp32.graph.input[0].name, calibration_tiles),
+                 op_types=["Conv", "MaxPool", "Concat", "LeakyRelu"],
+                 exclude=lambda m: _head_and_tail(m, head_channels))
     if meta:
         meta["barkscan.extra.quantization"] = "int8 static QDQ, per-channel"
         write_metadata(dst, meta)

@@ -1,9 +1,9 @@
-"""Acquisition decoupled from processing: a small bounded buffer where the newest frame wins.
+"""Acquisition decoupled from processing: a small bounded queue where the newest frames win.
 
 The acquisition thread reads the FrameSource as fast as the camera delivers and ``put``s every
-frame; ``put`` never blocks: when the buffer is full the oldest frame is dropped and counted. The
-processing loop ``get``s the oldest frame still held. So the camera never waits on inference,
-and processing always works on recent frames.
+frame; ``put`` never blocks: when the queue is full the oldest frame is dropped and counted. The
+processing loop takes frames in capture order (``pop_oldest``: the oldest frame still held). So
+the camera never waits on inference, and processing always works on recent frames.
 """
 
 from __future__ import annotations
@@ -21,12 +21,13 @@ log = logging.getLogger(__name__)
 T = TypeVar("T")
 
 
-class NewestBuffer(Generic[T]):
-    """Thread-safe bounded FIFO; ``put`` on a full buffer drops the oldest item (``dropped``)."""
+class DropOldestQueue(Generic[T]):
+    """Thread-safe bounded FIFO that keeps the newest ``capacity`` items: ``put`` on a full queue
+    drops the oldest item (counted in ``dropped``); ``pop_oldest`` takes the oldest one held."""
 
     def __init__(self, capacity: int = 2) -> None:
         if capacity < 1:
-            raise ValueError(f"NewestBuffer capacity must be >= 1, got {capacity}")
+            raise ValueError(f"DropOldestQueue capacity must be >= 1, got {capacity}")
         self.capacity = capacity
         self._items: collections.deque[T] = collections.deque()
         self._cond = threading.Condition()
@@ -43,7 +44,7 @@ class NewestBuffer(Generic[T]):
             self.put_count += 1
             self._cond.notify()
 
-    def get(self, timeout_s: float | None = None) -> T | None:
+    def pop_oldest(self, timeout_s: float | None = None) -> T | None:
         """The oldest held item, or None after ``timeout_s`` or once closed and empty."""
         deadline = None if timeout_s is None else time.monotonic() + timeout_s
         with self._cond:
@@ -72,7 +73,7 @@ class AcquisitionThread(threading.Thread):
     The source is opened on this thread (with retries, for a camera that is not up yet); errors of
     one grab are logged and counted, never raised into the processing loop."""
 
-    def __init__(self, source, buffer: NewestBuffer[Frame], stop: threading.Event,
+    def __init__(self, source, buffer: DropOldestQueue[Frame], stop: threading.Event,
                  open_retry_s: float = 1.0) -> None:
         super().__init__(name="acquisition", daemon=True)
         self.source = source

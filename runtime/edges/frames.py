@@ -255,6 +255,7 @@ class Campaign:
     calibration: CameraCalibration | None = None
     pixel_format: str | None = None
     meta: dict = field(default_factory=dict)
+    missing: tuple[str, ...] = ()  # trees campaign.json lists that have no folder: reported, never dropped
 
 
 def _has_images(folder: Path) -> bool:
@@ -300,4 +301,11 @@ def open_campaign(root: str | Path, cfg: FramesConfig | None = None, default_pix
     if not folders or not any(_has_images(p) for p in folders):
         raise InputError(f"{root}: no images found (expected PNG/JPEG/TIFF files, one sub-folder per tree)")
     trees = [FolderSource(p, p.name, cfg, fmt) for p in folders]
-    return Campaign(root, trees, calibration, fmt, meta)
+    listed = meta.get("trees")
+    missing: tuple[str, ...] = ()
+    if isinstance(listed, list):
+        present = {t.tree_id for t in trees}
+        missing = tuple(str(t) for t in listed if str(t) not in present)
+        for tree_id in missing:
+            log.warning("%s: tree %s is listed but has no folder", cfile, tree_id)
+    return Campaign(root, trees, calibration, fmt, meta, missing)

@@ -20,16 +20,16 @@ import queue
 import threading
 import time
 from dataclasses import dataclass, field
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from typing import Literal
 
+from runtime.edges.link.connection import mavutil
+from runtime.edges.link.report import clip_statustext
 from runtime.records import TreeDiagnosis
 
 log = logging.getLogger(__name__)
 
-MAV_CMD_DO_SET_RELAY = 181
-MAV_CMD_DO_SET_SERVO = 183
-MAV_CMD_DO_SET_ACTUATOR = 187
+# MAV_RESULT codes as the ledger and the reports word them
 RESULT_NAMES = {0: "accepted", 1: "temporarily rejected", 2: "denied", 3: "unsupported", 4: "failed",
                 5: "in progress", 6: "cancelled"}
 
@@ -67,17 +67,18 @@ def decide(diag: TreeDiagnosis, distance_m: float | None, cfg: SprayConfig) -> t
 
 def actuator_params(cfg: SprayConfig, on: bool) -> tuple[int, list[float]]:
     """(MAV_CMD, params 1..7) for switching the sprayer on or off."""
+    mav = mavutil().mavlink
     if cfg.actuator == "servo":
-        return MAV_CMD_DO_SET_SERVO, [cfg.instance, cfg.pwm_on_us if on else cfg.pwm_off_us, 0, 0, 0, 0, 0]
+        return mav.MAV_CMD_DO_SET_SERVO, [cfg.instance, cfg.pwm_on_us if on else cfg.pwm_off_us, 0, 0, 0, 0, 0]
     if cfg.actuator == "relay":
-        return MAV_CMD_DO_SET_RELAY, [cfg.instance, 1 if on else 0, 0, 0, 0, 0, 0]
+        return mav.MAV_CMD_DO_SET_RELAY, [cfg.instance, 1 if on else 0, 0, 0, 0, 0, 0]
     values = [math.nan] * 6
     values[cfg.actuator_index - 1] = 1.0 if on else -1.0
-    return MAV_CMD_DO_SET_ACTUATOR, values + [cfg.instance]
+    return mav.MAV_CMD_DO_SET_ACTUATOR, values + [cfg.instance]
 
 
 def _utc() -> str:
-    return datetime.now(timezone.utc).isoformat(timespec="milliseconds")
+    return datetime.now(UTC).isoformat(timespec="milliseconds")
 
 
 class SprayLedger:
@@ -159,7 +160,7 @@ class CommandSender:
                     break
                 if cmd != command:
                     continue
-                if result == 5:  # IN_PROGRESS: the autopilot is on it; wait on, no resend
+                if result == m.MAV_RESULT_IN_PROGRESS:  # the autopilot is on it; wait on, no resend
                     deadline = time.monotonic() + timeout_s
                     continue
                 return RESULT_NAMES.get(result, f"result {result}"), attempts
@@ -188,7 +189,7 @@ class Sprayer(threading.Thread):
         spray, why = decide(diag, distance_m, self.cfg)
         if not spray:
             if diag.confidence >= self.cfg.threshold_cm:
-                self.report(f"tree {label} no spray: {why}"[:50], "notice")
+                self.report(clip_statustext(f"tree {label} no spray: {why}"), "notice")
             return f"no spray: {why}"
         command, _ = actuator_params(self.cfg, True)
         if not self.ledger.record_intent(tree_id, diag.confidence, distance_m, command):
@@ -216,7 +217,7 @@ class Sprayer(threading.Thread):
             why = "no fresh distance" if distance is None else f"out of range {distance:.1f}m"
             self.ledger.record_outcome(tree_id, "skipped", why, 0)
             self.outcomes[tree_id] = "skipped"
-            self.report(f"tree {label} no spray: {why}"[:50], "notice")
+            self.report(clip_statustext(f"tree {label} no spray: {why}"), "notice")
             return
         cmd_on, p_on = actuator_params(cfg, True)
         on, tries_on = self.sender.send(cmd_on, p_on, cfg.ack_timeout_s, cfg.retries)
@@ -232,7 +233,7 @@ class Sprayer(threading.Thread):
         self.ledger.record_outcome(tree_id, outcome, f"on: {on} ({tries_on}), off: {off} ({tries_off})",
                                    tries_on + tries_off)
         self.outcomes[tree_id] = outcome
-        self.report(text[:50], sev)
+        self.report(clip_statustext(text), sev)
         log.info("tree %s spray %s: on %s after %d, off %s after %d", tree_id, outcome, on, tries_on, off, tries_off)
 
     def finish(self, timeout_s: float = 10.0) -> None:

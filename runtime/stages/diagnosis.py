@@ -1,7 +1,9 @@
 """Tree classifiers: the evidence of one tree (holes, bark area) -> P(infested), CM, state.
 
 Two models, both fitted by ``calib/fit_classifier.py`` from labelled trees and stored in one
-YAML (``calib/classifier.yaml``), one fit per hole detector:
+small YAML (``calib/classifier.yaml``, the fits only: the training trees and held-out scores they
+came from are in an evidence file beside it, which the service never reads), one fit per hole
+detector:
 
 * ``folded-normal`` (thesis ch. 5): folded-normal pdfs fitted to the holes-per-area (hpa) of
   healthy and of infested training trees; p_h, p_i are the pdfs at the tree's hpa and
@@ -25,11 +27,13 @@ State: infested if CM >= cm_infested; healthy if CM <= cm_healthy and the tree h
 
 from __future__ import annotations
 
+import json
 import math
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal, Protocol
+from typing import Any, Literal, Protocol
 
 import numpy as np
 import yaml
@@ -39,12 +43,16 @@ from runtime.records import TreeDiagnosis
 from runtime.stages.tree import SHADOW_CAP_PCT, TreeEvidence, sun_exposure_m2
 
 CALIBRATION_FORMAT = "barkscan-classifier"
-KINDS = ("poisson-gamma", "folded-normal")
+# 1: each detector's fits with its training trees and evaluation inline; 2: the fits alone
+CALIBRATION_VERSIONS = (1, 2)
+EVIDENCE_FORMAT = "barkscan-classifier-evidence"  # the fits' training evidence (calib/, offline/), never loaded here
+ClassifierKind = Literal["poisson-gamma", "folded-normal"]
+KINDS: tuple[ClassifierKind, ...] = ("poisson-gamma", "folded-normal")
 
 
 @dataclass(frozen=True)
 class ClassifierConfig:
-    kind: Literal["poisson-gamma", "folded-normal"] = "poisson-gamma"
+    kind: ClassifierKind = "poisson-gamma"
     calibration: Path = Path("calib/classifier.yaml")
     cm_infested: float = field(default=0.8, metadata={"min": 0.5, "max": 1.0})
     cm_healthy: float = field(default=0.2, metadata={"min": 0.0, "max": 0.5})
@@ -63,8 +71,11 @@ class Verdict:
 
 
 class Classifier(Protocol):
-    name: str
-    min_hole_score: float  # detections below this score are not counted as holes
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def min_hole_score(self) -> float: ...  # detections below this score are not counted as holes
 
     def __call__(self, ev: TreeEvidence) -> Verdict: ...
 
@@ -189,6 +200,7 @@ class GammaRate:
             res = optimize.minimize(nll, x0=np.log([start, start / mean]), jac=True, method="BFGS")
             if best is None or res.fun < best.fun:
                 best = res
+        assert best is not None  # two starts were tried
         sh = math.exp(min(max(best.x[0], lo), hi))
         rt = math.exp(min(max(best.x[1], -25.0), 25.0))
         return cls(float(sh), float(rt))
@@ -214,7 +226,9 @@ SUN_CAPS_PCT = (0.5, 1.0, 2.0, 3.0)
 SUN_TERM_PENALTY = 2.0  # log-likelihood a hard-light term must earn: AIC's 1 per parameter (gain, cap)
 
 
-def fit_sun_gain(counts, trees_area_shadow, gains=SUN_GAINS, caps=SUN_CAPS_PCT) -> tuple[GammaRate, float, float]:
+def fit_sun_gain(counts: Sequence[float] | np.ndarray, trees_area_shadow: Sequence[Sequence[tuple[float, float]]],
+                 gains: Sequence[float] = SUN_GAINS,
+                 caps: Sequence[float] = SUN_CAPS_PCT) -> tuple[GammaRate, float, float]:
     """Healthy class with a hard-light term: its false-positive rate on a frame is
     lambda * exp(gain * min(shadow%, cap)), so the tree's count is NB over the sun-weighted area.
     (gain, cap) is the grid point of largest likelihood, less ``SUN_TERM_PENALTY`` for a non-zero
@@ -234,6 +248,7 @@ def fit_sun_gain(counts, trees_area_shadow, gains=SUN_GAINS, caps=SUN_CAPS_PCT) 
             score = ll - (SUN_TERM_PENALTY if g != 0.0 else 0.0)
             if best is None or score > best[0] + 1e-9:
                 best = (score, fit, g, cap)
+    assert best is not None, "no sun gain to try"
     return best[1], float(best[2]), float(best[3])
 
 
@@ -296,14 +311,7 @@ def fits_to_plain(folded: tuple[FoldedNormal, FoldedNormal], gamma: tuple[GammaR
     }
 
 
-def load_yaml(text: str):
-    """``yaml.safe_load`` with libyaml's C parser where PyYAML has it: the calibration file holds
-    every training tree (~13 000 lines, 1.1 s in pure Python, 0.09 s in C), and the service loads
-    it at start-up, while the drone may already be at its first tree."""
-    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506 (a safe loader)
-
-
-def _num(d: dict, key: str, where: str) -> float:
+def _num(d: Any, key: str, where: str) -> float:
     v = d.get(key) if isinstance(d, dict) else None
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
         raise ConfigError(f"{where}.{key}: expected a number, got {v!r}")
@@ -314,13 +322,20 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
     """The configured classifier with its fit for ``detector`` from ``cfg.calibration``."""
     path = os.fspath(cfg.calibration)
     try:
-        data = load_yaml(Path(path).read_text(encoding="utf-8"))
+        text = Path(path).read_text(encoding="utf-8")
+        data = json.loads(text) if path.endswith(".json") else yaml.safe_load(text)
     except FileNotFoundError as err:
         raise ConfigError(f"{path}: classifier calibration not found (fit one: barkscan calib classifier)") from err
-    except (OSError, yaml.YAMLError) as err:
+    except (OSError, ValueError, yaml.YAMLError) as err:
         raise ConfigError(f"{path}: classifier calibration unreadable ({err})") from err
+    if isinstance(data, dict) and data.get("format") == EVIDENCE_FORMAT:
+        raise ConfigError(f"{path}: this is a classifier's training evidence, not its calibration; "
+                          f"classifier.calibration names the fits file (e.g. calib/classifier.yaml)")
     if not isinstance(data, dict) or data.get("format") != CALIBRATION_FORMAT:
         raise ConfigError(f"{path}: not a classifier calibration (format must be {CALIBRATION_FORMAT!r})")
+    if data.get("version", 1) not in CALIBRATION_VERSIONS:
+        raise ConfigError(f"{path}: classifier calibration version {data.get('version')!r} is not one this "
+                          f"barkscan reads ({', '.join(map(str, CALIBRATION_VERSIONS))})")
     fits = (data.get("detectors") or {}).get(detector)
     if not isinstance(fits, dict):
         have = ", ".join(sorted(data.get("detectors") or {})) or "none"
@@ -334,9 +349,9 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
     if score is None:
         score = _num(fits, "min_hole_score", f"{path}: detectors.{detector}") if "min_hole_score" in fits else 0.0
     if cfg.kind == "folded-normal":
-        h, i = (FoldedNormal(_num(model.get(k), "c", f"{where}.{k}"), _num(model.get(k), "loc", f"{where}.{k}"),
-                             _num(model.get(k), "scale", f"{where}.{k}")) for k in ("healthy", "infested"))
-        return FoldedNormalClassifier(h, i, cfg.prior_infested, score)
+        fh, fi = (FoldedNormal(_num(model.get(k), "c", f"{where}.{k}"), _num(model.get(k), "loc", f"{where}.{k}"),
+                               _num(model.get(k), "scale", f"{where}.{k}")) for k in ("healthy", "infested"))
+        return FoldedNormalClassifier(fh, fi, cfg.prior_infested, score)
     h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}"), _num(model.get(k), "rate_m2", f"{where}.{k}"))
             for k in ("healthy", "infested"))
     gain = _num(model, "sun_gain", where) if "sun_gain" in model else 0.0

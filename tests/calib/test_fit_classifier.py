@@ -6,12 +6,23 @@ import pytest
 import yaml
 
 from calib.fit_classifier import (
-    at_score, auc, choose_min_score, fit, fit_and_evaluate, per_tree_table, score, summary, write,
+    at_score,
+    auc,
+    choose_min_score,
+    fit,
+    fit_and_evaluate,
+    per_tree_table,
+    read_calibration,
+    score,
+    summary,
+    write,
 )
+from offline.classifier_evidence import LabelledTree, load_evidence, read_evidence
+from runtime.errors import ConfigError
 from runtime.stages.diagnosis import ClassifierConfig, load_classifier
 
 
-def _trees(seed: int, n: int = 16):
+def _trees(seed: int, n: int = 16) -> list[LabelledTree]:
     """Synthetic per-tree evidence: healthy trees carry low-score false positives, infested trees
     add high-score true holes (what the MSER detector does on sunlit bark)."""
     rng = np.random.default_rng(seed)
@@ -26,8 +37,8 @@ def _trees(seed: int, n: int = 16):
             fp = rng.uniform(0.3, 0.5, rng.poisson(15 * a))
             tp = rng.uniform(0.35, 0.7, rng.poisson(rng.gamma(3, 20) * a)) if state == "infested" else np.zeros(0)
             frames.append(np.concatenate([fp, tp]))
-        out.append({"campaign": f"c{seed}", "tree_id": f"t{k:02d}", "state": state, "lighting": "direct_sun" if k % 3 else "overcast",
-                    "density_per_m2": 0.0, "images": 4, "frames": 4, "area_m2": area, "_scores": frames})
+        out.append(LabelledTree(f"c{seed}", f"t{k:02d}", state, "direct_sun" if k % 3 else "overcast", 0.0, 4, 4, area,
+                                hole_scores=tuple(frames)))
     return out
 
 
@@ -40,14 +51,17 @@ def test_auc_and_brier():
     assert s["brier"] == pytest.approx(0.25 / 3, abs=1e-5) and s["wrong"] == 0 and s["unknown"] == 1
 
 
+@pytest.mark.slow
 def test_score_cut_is_chosen_where_false_positives_end():
     train = _trees(1, 24)
     cut, losses = choose_min_score(train)
     assert cut >= 0.45 and losses[cut] < losses[0.0]
     counted = at_score(train, 0.5)
-    assert all(t["holes"] == 0 for t in counted if t["state"] == "healthy")
+    assert all(t.holes == 0 for t in counted if t.state == "healthy")
+    assert all(t.hole_scores == () for t in counted)  # counted at the cut: the scores are not carried on
 
 
+@pytest.mark.slow
 def test_fit_evaluate_write_and_load(tmp_path):
     fits, ev, train, test, _ = fit_and_evaluate(_trees(1, 24), _trees(2, 16), ClassifierConfig())
     pg, fn = ev["poisson-gamma"]["all"], ev["folded-normal"]["all"]
@@ -66,15 +80,39 @@ def test_fit_evaluate_write_and_load(tmp_path):
     data = yaml.safe_load(out.read_text())
     assert set(data["detectors"]) == {"mser", "yolov7"}
     assert data["detectors"]["mser"]["min_hole_score"] == fits["min_hole_score"]
-    for f in files[1:]:
+    assert data["evidence"] == "classifier_evidence.json" and files[1] == tmp_path / "classifier_evidence.json"
+    assert not {"trees", "evaluation"} & set(data["detectors"]["mser"])  # the fits file holds the fits only
+    for f in files[2:]:
         img = cv2.imread(str(f))
         assert img is not None and img.shape[2] == 3 and img.std() > 5
     clf = load_classifier(ClassifierConfig(calibration=out), "mser")
     assert clf.min_hole_score == fits["min_hole_score"]
+    evidence = read_evidence(files[1])
+    assert set(evidence) == {"mser", "yolov7"} and evidence["mser"].trees == tuple(train)
+    assert evidence["mser"].evaluation == ev and evidence["yolov7"].evaluation is None
+    with pytest.raises(ConfigError, match="training evidence, not its calibration"):
+        load_classifier(ClassifierConfig(calibration=files[1]), "mser")
+
+
+@pytest.mark.slow
+def test_a_calibration_from_before_the_split_is_read_and_split_on_the_next_fit(tmp_path):
+    """A single-file calibration (fits with their trees and evaluation inline, version 1) still
+    loads; a fit into it moves the other detectors' evidence to the evidence file, numbers kept."""
+    fits, ev, train, _, _ = fit_and_evaluate(_trees(1, 24), _trees(2, 16), ClassifierConfig())
+    old = tmp_path / "classifier.yaml"
+    entry = {**fits, "fitted": {"date": "2026-01-01"}, "trees": [t.to_plain() for t in train], "evaluation": ev}
+    old.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 1, "detectors": {"yolov7": entry}},
+                                  sort_keys=False))
+    assert load_classifier(ClassifierConfig(calibration=old), "yolov7").min_hole_score == fits["min_hole_score"]
+    assert load_evidence(old)["yolov7"].trees == tuple(train)
+    write(old, "mser", fits, train, None, {"test": True})
+    detectors, evidence = read_calibration(old)
+    assert list(detectors) == ["yolov7", "mser"] and detectors["yolov7"] == {**fits, "fitted": {"date": "2026-01-01"}}
+    assert evidence["yolov7"].trees == tuple(train) and evidence["yolov7"].evaluation == ev
 
 
 def test_fit_needs_both_classes():
     from runtime.errors import InputError
 
     with pytest.raises(InputError, match="need healthy and infested"):
-        fit([t for t in at_score(_trees(3), 0.0) if t["state"] == "healthy"])
+        fit([t for t in at_score(_trees(3), 0.0) if t.state == "healthy"])

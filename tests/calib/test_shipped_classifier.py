@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import pytest
+import yaml
 
+from offline.classifier_evidence import load_evidence
 from runtime.config import load_config
 from runtime.stages.diagnosis import ClassifierConfig, diagnose, load_classifier
 from runtime.stages.tree import TreeEvidence
@@ -43,6 +45,24 @@ def test_thesis_model_cannot_tell_a_glimpse_from_much_bark(cfg):
     assert isinstance(fn_cfg, ClassifierConfig)
 
 
+def test_shipped_fits_and_their_evidence_agree(project_root):
+    """The service's file holds the fits only; every detector's training trees and held-out rows
+    are in the evidence file it names, as many as the fit says it used."""
+    cal = project_root / "calib" / "classifier.yaml"
+    data = yaml.safe_load(cal.read_text())
+    assert (cal.parent / data["evidence"]).is_file()
+    evidence = load_evidence(cal, data)
+    assert set(evidence) == set(data["detectors"])
+    for name, entry in data["detectors"].items():
+        assert not {"trees", "evaluation"} & set(entry)
+        trees, counts = evidence[name].trees, entry["fitted"]["train_trees"]
+        assert (sum(t.state == "healthy" for t in trees), sum(t.state == "infested" for t in trees)) == \
+            (counts["healthy"], counts["infested"])
+        held = {r["campaign"] for r in evidence[name].evaluation["poisson-gamma"]["per_tree"]}
+        assert held == set(entry["fitted"]["heldout_campaigns"])
+
+
+@pytest.mark.slow
 def test_calib_score_scores_the_shipped_fits_unchanged(project_root, tmp_path):
     """`barkscan calib score`: the calibration file as it is, on a labelled campaign it never saw;
     the file is not rewritten, and a detector it has no fit for is one clear line."""
@@ -70,6 +90,7 @@ def test_calib_score_scores_the_shipped_fits_unchanged(project_root, tmp_path):
     cfg.write_text(f"intrinsics: {project_root / 'calib' / 'blackfly_s_25mm.yaml'}\n"
                    f"segmentation:\n  model: {project_root / 'models' / 'trunk-lraspp-mnv3.onnx'}\n"
                    f"classifier:\n  calibration: {other}\n")
-    proc = subprocess.run([*run, "--config", str(cfg)], capture_output=True, text=True, timeout=300, cwd=project_root, env=env)
+    proc = subprocess.run([*run, "--config", str(cfg)], capture_output=True, text=True, timeout=300, cwd=project_root,
+                          env=env)
     assert proc.returncode != 0 and "detectors.mser: no fit for this detector" in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1

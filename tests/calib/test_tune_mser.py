@@ -9,7 +9,7 @@ from bench import hole_accuracy
 from calib import tune_mser
 from runtime.records import Holes
 from runtime.stages.holes.mser import MserConfig
-from tests.runtime.stages.holes.test_mser import FULL, bark, to_rgb
+from tests.support.bark import FULL, bark, to_rgb
 
 
 def scene(seed: int, state: str) -> "hole_accuracy.TestFrame":

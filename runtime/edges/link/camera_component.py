@@ -16,23 +16,17 @@ import math
 import threading
 import time
 from dataclasses import dataclass
+from typing import Literal
 
-from runtime.records import Pose
 from runtime.edges.link.connection import Link
+from runtime.records import Pose
 
 log = logging.getLogger(__name__)
-
-MAV_CMD_IMAGE_START_CAPTURE = 2000
-MAV_CMD_IMAGE_STOP_CAPTURE = 2001
-MAV_CMD_REQUEST_MESSAGE = 512
-MSG_CAMERA_INFORMATION = 259
-MSG_CAMERA_CAPTURE_STATUS = 262
-CAMERA_CAP_FLAGS_CAPTURE_IMAGE = 2
 
 
 @dataclass(frozen=True)
 class CaptureEvent:
-    kind: str  # "start" | "stop"
+    kind: Literal["start", "stop"]
     t_s: float  # time.monotonic() when the command arrived
     mission_seq: int | None
     interval_s: float = 0.0
@@ -67,7 +61,7 @@ class CameraComponent:
         m = self.link.mav
         self.commands += 1
         cmd = msg.command
-        if cmd == MAV_CMD_IMAGE_START_CAPTURE:
+        if cmd == m.MAV_CMD_IMAGE_START_CAPTURE:
             interval, total = float(msg.param2), float(msg.param3)
             if not (math.isfinite(interval) and interval >= 0 and math.isfinite(total) and 0 <= total < 1e6):
                 self._ack(msg, m.MAV_RESULT_DENIED)
@@ -75,14 +69,14 @@ class CameraComponent:
             self._post(CaptureEvent("start", t, self.mission_seq(), interval, int(total)))
             self.capturing = True
             self._ack(msg, m.MAV_RESULT_ACCEPTED)
-        elif cmd == MAV_CMD_IMAGE_STOP_CAPTURE:
+        elif cmd == m.MAV_CMD_IMAGE_STOP_CAPTURE:
             self._post(CaptureEvent("stop", t, self.mission_seq()))
             self.capturing = False
             self._ack(msg, m.MAV_RESULT_ACCEPTED)
-        elif cmd == MAV_CMD_REQUEST_MESSAGE and int(msg.param1) == MSG_CAMERA_INFORMATION:
+        elif cmd == m.MAV_CMD_REQUEST_MESSAGE and int(msg.param1) == m.MAVLINK_MSG_ID_CAMERA_INFORMATION:
             self._ack(msg, m.MAV_RESULT_ACCEPTED)
             self.send_information()
-        elif cmd == MAV_CMD_REQUEST_MESSAGE and int(msg.param1) == MSG_CAMERA_CAPTURE_STATUS:
+        elif cmd == m.MAV_CMD_REQUEST_MESSAGE and int(msg.param1) == m.MAVLINK_MSG_ID_CAMERA_CAPTURE_STATUS:
             self._ack(msg, m.MAV_RESULT_ACCEPTED)
             self.send_capture_status()
         else:
@@ -109,7 +103,7 @@ class CameraComponent:
         model = cfg.camera_model.encode()[:32].ljust(32, b"\0")
         self.link.send(m.MAVLink_camera_information_message(
             self._boot_ms(), list(vendor), list(model), 1, 0.0, 0.0, 0.0, 0, 0, 0,
-            CAMERA_CAP_FLAGS_CAPTURE_IMAGE, 0, b""), component=cfg.camera_component_id)
+            m.CAMERA_CAP_FLAGS_CAPTURE_IMAGE, 0, b""), component=cfg.camera_component_id)
 
     def send_capture_status(self) -> None:
         m = self.link.mav

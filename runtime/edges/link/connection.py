@@ -15,14 +15,16 @@ import math
 import os
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Any, Literal
 
 from runtime.errors import LinkError
 
 log = logging.getLogger(__name__)
 
+# MAV_COMPONENT values, spelt out because the config defaults need them before pymavlink is imported
 MAV_COMP_ID_ONBOARD_COMPUTER = 191
 MAV_COMP_ID_CAMERA = 100
 
@@ -45,13 +47,9 @@ class LinkConfig:
     distance_max_age_s: float = field(default=0.5, metadata={"min": 0.01, "max": 10.0})
     pose_max_age_s: float = field(default=1.0, metadata={"min": 0.01, "max": 10.0})
     # Which tree a frame belongs to: camera-protocol capture commands, or the current mission item.
-    tree_marker: str = "capture"
+    tree_marker: Literal["capture", "mission"] = "capture"
     camera_vendor: str = "FLIR"
     camera_model: str = "Blackfly S barkscan"
-
-    def __post_init__(self) -> None:
-        if self.tree_marker not in ("capture", "mission"):
-            raise ValueError(f"tree_marker must be 'capture' or 'mission', got {self.tree_marker!r}")
 
 
 def mavutil():
@@ -103,8 +101,8 @@ class Link:
         self._handlers: dict[str, list[Handler]] = {}
         self._send_lock = threading.Lock()
         self._thread: threading.Thread | None = None
-        self.conn = None
-        self.mav = None
+        self.conn: Any = None  # the pymavlink connection, once open
+        self.mav: Any = None  # pymavlink's MAVLink module (messages, enums), once open
         self.last_autopilot_heartbeat_s: float | None = None
         self.active = False  # heartbeats say MAV_STATE_BOOT until the owner calls set_active()
 

@@ -11,9 +11,9 @@ from __future__ import annotations
 import logging
 import time
 
+from runtime.edges.link.connection import Link
 from runtime.errors import LinkError
 from runtime.records import TreeDiagnosis
-from runtime.edges.link.connection import Link
 
 log = logging.getLogger(__name__)
 
@@ -31,6 +31,12 @@ def diagnosis_text(label: str, diag: TreeDiagnosis) -> str:
         if len(text) <= STATUSTEXT_MAX:
             return text
     raise LinkError(f"tree label {label!r} too long for a {STATUSTEXT_MAX}-character STATUSTEXT")
+
+
+def clip_statustext(text: str) -> str:
+    """``text`` cut to what one STATUSTEXT carries (``STATUSTEXT_MAX`` bytes of UTF-8, never half
+    a character): for free-form notices; the verdict line is shortened word-wise by ``diagnosis_text``."""
+    return text.encode()[:STATUSTEXT_MAX].decode(errors="ignore")
 
 
 def check_text(text: str) -> str:

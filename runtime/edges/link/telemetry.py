@@ -15,11 +15,10 @@ import collections
 import threading
 from dataclasses import dataclass
 
+from runtime.edges.link.connection import Link, finite, mavutil
 from runtime.records import Pose
-from runtime.edges.link.connection import Link, finite
 
 HISTORY = 256
-MAV_SENSOR_ROTATION_NONE = 0  # forward
 
 
 @dataclass(frozen=True)
@@ -74,6 +73,7 @@ class Telemetry:
         self._lock = threading.Lock()
         self._h = {k: _History() for k in ("distance", "local", "global", "attitude", "mission")}
         self.malformed = 0
+        self._forward = mavutil().mavlink.MAV_SENSOR_ROTATION_NONE  # the orientation of the forward LiDAR
 
     def attach(self, link: Link) -> None:
         def only_autopilot(fn):
@@ -94,7 +94,7 @@ class Telemetry:
         raise ValueError(what)
 
     def on_distance(self, msg, t: float) -> None:
-        if msg.orientation != MAV_SENSOR_ROTATION_NONE:
+        if msg.orientation != self._forward:
             return  # not the forward LiDAR
         if not (msg.min_distance <= msg.current_distance <= msg.max_distance) or msg.max_distance == 0:
             self._bad(f"distance {msg.current_distance} cm outside the sensor range "

@@ -7,10 +7,10 @@ import time
 
 import numpy as np
 import pytest
-from tests.support.fakecam import needs_fake_camera
 
-from runtime.edges.acquisition import AcquisitionThread, NewestBuffer
+from runtime.edges.acquisition import AcquisitionThread, DropOldestQueue
 from runtime.edges.camera import AravisCamera, CameraConfig
+from tests.support.fakecam import needs_fake_camera
 
 pytestmark = [pytest.mark.aravis, needs_fake_camera]
 
@@ -52,6 +52,7 @@ def test_frames_arrive_with_provenance(fake_camera):
     assert cam.counters.frames == len(frames) and cam.counters.dropped == 0
 
 
+@pytest.mark.slow
 def test_absent_features_warn_and_go_on(fake_camera, caplog):
     fc = fake_camera()
     cfg = CameraConfig(device_id=fc.device_id, exposure_auto=False, exposure_us=5000, gain_auto=False,
@@ -68,6 +69,7 @@ def test_absent_features_warn_and_go_on(fake_camera, caplog):
     assert len(frames) >= 3  # software trigger at 10 Hz
 
 
+@pytest.mark.slow
 def test_lossy_link_never_yields_an_incomplete_frame(fake_camera):
     fc = fake_camera(lost_per_thousand=50)  # 5 % of the packets lost
     cfg = CameraConfig(device_id=fc.device_id, pixel_format="Mono8", frame_rate_hz=50,
@@ -87,18 +89,19 @@ def test_lossy_link_never_yields_an_incomplete_frame(fake_camera):
     assert frames and all(ramp_complete(f.pixels) for f in frames)
 
 
+@pytest.mark.slow
 def test_camera_killed_and_restarted_reconnects(fake_camera):
     fc = fake_camera()
     cfg = CameraConfig(device_id=fc.device_id, frame_rate_hz=20, stall_timeout_s=1.0, reconnect_min_s=0.2,
                        reconnect_max_s=1.0)
     stop = threading.Event()
     cam = AravisCamera(cfg, stop)
-    buf = NewestBuffer(2)
+    buf = DropOldestQueue(2)
     acq = AcquisitionThread(cam, buf, stop)
     acq.start()
     try:
         assert acq.opened.wait(10)
-        assert buf.get(5) is not None
+        assert buf.pop_oldest(5) is not None
         fc.kill()
         time.sleep(1.5)
         fc.start()
@@ -106,7 +109,7 @@ def test_camera_killed_and_restarted_reconnects(fake_camera):
         frames_before = cam.counters.frames
         deadline = time.monotonic() + 20
         while cam.counters.frames < frames_before + 5 and time.monotonic() < deadline:
-            buf.get(0.5)
+            buf.pop_oldest(0.5)
         reconnect_s = time.monotonic() - t_restart
     finally:
         stop.set()
@@ -116,20 +119,21 @@ def test_camera_killed_and_restarted_reconnects(fake_camera):
     assert cam.counters.frames >= frames_before + 5
 
 
-def test_newest_buffer_drops_oldest_and_counts():
-    b = NewestBuffer(2)
+def test_drop_oldest_queue_keeps_the_newest_and_counts_drops():
+    b = DropOldestQueue(2)
     for i in range(5):
         b.put(i)
-    assert b.dropped == 3 and b.get(0) == 3 and b.get(0) == 4 and b.get(0.01) is None
+    assert b.dropped == 3 and b.pop_oldest(0) == 3 and b.pop_oldest(0) == 4 and b.pop_oldest(0.01) is None
     b.close()
-    assert b.get(None) is None
+    assert b.pop_oldest(None) is None
 
 
+@pytest.mark.slow
 def test_slow_processing_never_stalls_the_camera(fake_camera):
     fc = fake_camera()
     stop = threading.Event()
     cam = AravisCamera(CameraConfig(device_id=fc.device_id, frame_rate_hz=30), stop)
-    buf = NewestBuffer(2)
+    buf = DropOldestQueue(2)
     acq = AcquisitionThread(cam, buf, stop)
     acq.start()
     got = []
@@ -137,7 +141,7 @@ def test_slow_processing_never_stalls_the_camera(fake_camera):
         assert acq.opened.wait(10)
         end = time.monotonic() + 2.0
         while time.monotonic() < end:
-            f = buf.get(1.0)
+            f = buf.pop_oldest(1.0)
             if f is not None:
                 got.append(f)
                 time.sleep(0.2)  # "inference" slower than the camera

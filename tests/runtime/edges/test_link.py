@@ -7,8 +7,8 @@ import threading
 import time
 
 import pytest
-from tests.support.fakecam import free_udp_port
 
+from devtools.rig import free_udp_port
 from runtime.edges.link import CameraComponent, Link, LinkConfig, Telemetry, mavutil
 from runtime.edges.spray import CommandSender
 
@@ -142,7 +142,8 @@ def _autopilot_thread(peer, answers, seen, stop):
                 peer.mav.command_ack_send(msg.command, result, 0, 0, msg.get_srcSystem(), msg.get_srcComponent())
             if result == 5:  # IN_PROGRESS, then the final answer on its own, longer than one timeout later
                 time.sleep(0.2)  # 0.35 s after the command: past its first 0.25 s timeout
-                peer.mav.command_ack_send(msg.command, answers.pop(0), 0, 0, msg.get_srcSystem(), msg.get_srcComponent())
+                peer.mav.command_ack_send(msg.command, answers.pop(0), 0, 0, msg.get_srcSystem(),
+                                          msg.get_srcComponent())
     t = threading.Thread(target=run, daemon=True)
     t.start()
     return t
@@ -189,3 +190,14 @@ def test_signing_rejects_unsigned_and_wrongly_signed_commands(pair, tmp_path):
     ack = expect(peer, lambda g: g.get_type() == "COMMAND_ACK" and g.command == 2000)
     assert ack is not None and ack.get_signed() and ack.result == 0
     assert [e.kind for e in cam.events_until(time.monotonic())] == ["start"]
+
+
+def test_tree_marker_is_a_closed_choice_named_with_its_file(tmp_path):
+    from runtime.config import load_config
+    from runtime.errors import ConfigError
+
+    f = tmp_path / "c.yml"
+    f.write_text("link:\n  tree_marker: missions\n")
+    with pytest.raises(ConfigError) as err:
+        load_config(f)
+    assert str(err.value) == f"{f}: link.tree_marker: 'missions' is not allowed; allowed: 'capture', 'mission'"

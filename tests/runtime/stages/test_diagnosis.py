@@ -4,6 +4,8 @@ import numpy as np
 import pytest
 import yaml
 
+from runtime.errors import ConfigError
+from runtime.records import FrameResult, Holes
 from runtime.stages.diagnosis import (
     ClassifierConfig,
     FoldedNormal,
@@ -14,8 +16,6 @@ from runtime.stages.diagnosis import (
     fits_to_plain,
     load_classifier,
 )
-from runtime.errors import ConfigError
-from runtime.records import FrameResult, Holes
 from runtime.stages.tree import TreeEvidence, pool
 
 # healthy bark: the detector's false positives, ~1 per m2; infested: ~40 detected holes per m2
@@ -122,7 +122,8 @@ def test_hard_light_term_is_fitted_with_its_cap_and_read_back(tmp_path):
     assert g0 == 0.0 and flat.mean_per_m2 > 5 * fit.mean_per_m2  # without the term the soft rate is inflated
     f = tmp_path / "c.yaml"
     f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 1,
-                                 "detectors": {"mser": fits_to_plain((FN.healthy, FN.infested), (fit, INFESTED), gain, cap)}}))
+                                 "detectors": {"mser": fits_to_plain((FN.healthy, FN.infested), (fit, INFESTED),
+                                                                     gain, cap)}}))
     pg = load_classifier(ClassifierConfig(calibration=f), "mser")
     assert (pg.sun_gain, pg.sun_cap_pct) == (gain, cap)
     sunny = TreeEvidence("t", 2, 2, 3, 1.0, 3.0, (), "mser", None, (0.5, 0.5), (0.02, 0.01))
@@ -164,10 +165,23 @@ def test_load_classifier_from_yaml_and_errors(tmp_path):
     f.write_text("format: other\n")
     with pytest.raises(ConfigError, match="not a classifier calibration"):
         load_classifier(ClassifierConfig(calibration=f), "mser")
+    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 3, "detectors": {"mser": fits}}))
+    with pytest.raises(ConfigError, match=f"{f}: classifier calibration version 3 is not one this barkscan reads"):
+        load_classifier(ClassifierConfig(calibration=f), "mser")
+
+
+@pytest.mark.parametrize("name", ["classifier_evidence.json", "evidence.yaml"])
+def test_the_evidence_file_given_as_calibration_is_one_clear_error(tmp_path, name):
+    f = tmp_path / name
+    f.write_text('{"format": "barkscan-classifier-evidence", "version": 1, "detectors": {}}\n')
+    with pytest.raises(ConfigError) as err:
+        load_classifier(ClassifierConfig(calibration=f), "mser")
+    assert str(err.value).startswith(f"{f}: this is a classifier's training evidence, not its calibration")
 
 
 # --- the onboard closed forms agree with SciPy (which the runtime no longer imports in flight) ---
-from hypothesis import given, settings, strategies as st  # noqa: E402
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
 
 
 @settings(max_examples=200, derandomize=True, deadline=None)
