@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from .speed import PAIRS, STAGES
 
 STAGE_TITLES = {
@@ -39,10 +41,39 @@ def _fmt(v, nd=1) -> str:
     return "–" if v is None else f"{v:.{nd}f}"
 
 
+def _cpu_ms(c: dict, row: str) -> str:
+    return _fmt((c.get("cpu") or {}).get(row, {}).get("median_ms"))
+
+
+# the rows under the stage table: (title, cell of one configuration)
+_SUMMARY: tuple[tuple[str, Callable[[dict], str]], ...] = (
+    ("end to end, fastest frame ms (least disturbed)", lambda c: _fmt(c["e2e"].get("min_ms"))),
+    ("frames/s (1 / median e2e)", lambda c: _fmt(c.get("fps"), 2)),
+    ("CPU ms per frame, all threads (median)", lambda c: _cpu_ms(c, "e2e")),
+    ("  - of which segmentation", lambda c: _cpu_ms(c, "segmentation")),
+    ("  - of which hole detection", lambda c: _cpu_ms(c, "hole_detection")),
+    ("peak RSS MiB (VmHWM)", lambda c: _fmt(c.get("peak_rss_mib"), 0)),
+    ("start-up s: to first result", lambda c: _fmt(c["startup_s"].get("to_first_result"), 2)),
+    ("  - interpreter + imports", lambda c: _fmt(c["startup_s"]["python_start"] + c["startup_s"]["imports"], 2)),
+    ("  - model loads", lambda c: _fmt(c["startup_s"]["model_load"], 2)),
+    ("  - first frame (warm-up)", lambda c: _fmt(c["startup_s"].get("first_frame"), 2)),
+    ("YOLO tiles per frame (mean)", lambda c: _fmt(c["substeps"].get("hole_detection.tiles", {}).get("mean"), 1)),
+    ("frames timed (usable) x passes", lambda c: f"{c['frames_timed']} ({c['frames_usable']}) x {c['passes']}"),
+    ("holes found / true", lambda c: f"{c['holes_found']} / {c['holes_true']}"),
+)
+
+
 def markdown(res: dict) -> str:
+    """The bench report: run header, per-stage times, configurations, ratios, roofline, targets."""
     ok = [n for n, c in res["configs"].items() if c.get("status") == "ok"]
+    lines = _header(res) + _stage_table(res, ok) + _configurations(res) + _ratios(res) + _roofline(res) + _targets(res)
+    lines.append("")
+    return "\n".join(lines)
+
+
+def _header(res: dict) -> list[str]:
     camp = res["campaign"]
-    lines = [
+    return [
         "# barkscan bench",
         "",
         f"`{res['command']}` at {res['started_utc']}, {res['wall_s']} s; campaign of {camp['frames']} frames "
@@ -53,6 +84,12 @@ def markdown(res: dict) -> str:
         "files modified in the working tree). "
         f"Load average at start {_load(res.get('load_at_start'))}, at end {_load(res.get('load_at_end'))} "
         "(the machine is shared; compare configurations by their ratios, all measured in this run).",
+    ]
+
+
+def _stage_table(res: dict, ok: list[str]) -> list[str]:
+    """Median / p90 ms per stage and configuration (rows no configuration has are left out), then the summary rows."""
+    lines = [
         "",
         "## Where the milliseconds go (per frame: median / p90 ms)",
         "",
@@ -72,33 +109,28 @@ def markdown(res: dict) -> str:
         if all(c == "–" for c in cells):
             continue
         lines.append(f"| {STAGE_TITLES.get(row, row)} | " + " | ".join(cells) + " |")
-    summary = [("end to end, fastest frame ms (least disturbed)", lambda c: _fmt(c["e2e"].get("min_ms"))),
-               ("frames/s (1 / median e2e)", lambda c: _fmt(c.get("fps"), 2)),
-               ("CPU ms per frame, all threads (median)", lambda c: _fmt((c.get("cpu") or {}).get("e2e", {}).get("median_ms"))),
-               ("  - of which segmentation", lambda c: _fmt((c.get("cpu") or {}).get("segmentation", {}).get("median_ms"))),
-               ("  - of which hole detection", lambda c: _fmt((c.get("cpu") or {}).get("hole_detection", {}).get("median_ms"))),
-               ("peak RSS MiB (VmHWM)", lambda c: _fmt(c.get("peak_rss_mib"), 0)),
-               ("start-up s: to first result", lambda c: _fmt(c["startup_s"].get("to_first_result"), 2)),
-               ("  - interpreter + imports", lambda c: _fmt(c["startup_s"]["python_start"] + c["startup_s"]["imports"], 2)),
-               ("  - model loads", lambda c: _fmt(c["startup_s"]["model_load"], 2)),
-               ("  - first frame (warm-up)", lambda c: _fmt(c["startup_s"].get("first_frame"), 2)),
-               ("YOLO tiles per frame (mean)", lambda c: _fmt(c["substeps"].get("hole_detection.tiles", {}).get("mean"), 1)),
-               ("frames timed (usable) x passes", lambda c: f"{c['frames_timed']} ({c['frames_usable']}) x {c['passes']}"),
-               ("holes found / true", lambda c: f"{c['holes_found']} / {c['holes_true']}")]
-    for title, fn in summary:
+    for title, fn in _SUMMARY:
         lines.append(f"| {title} | " + " | ".join(fn(res["configs"][n]) for n in ok) + " |")
-    lines += ["", "## Configurations", ""]
+    return lines
+
+
+def _configurations(res: dict) -> list[str]:
+    lines = ["", "## Configurations", ""]
     for n, c in res["configs"].items():
         status = "" if c.get("status") == "ok" else f" — **{c.get('status')}**: {c.get('reason')}"
         lines.append(f"- `{n}`: {c['what']}{status}")
         for note in c.get("notes", []):
             lines.append(f"  - {note}")
-    lines += ["", "## Ratios (baseline median / ours median; > 1 = ours faster)", "",
-              "Wall-clock ratios move with the load while configurations run one after another; the CPU-time "
-              "ratios do not.", "",
-              "| ours | baseline | end to end | segmentation | hole detection | seg. model run | e2e CPU | seg. CPU "
-              "| holes CPU | peak RSS | what |",
-              "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
+    return lines
+
+
+def _ratios(res: dict) -> list[str]:
+    lines = ["", "## Ratios (baseline median / ours median; > 1 = ours faster)", "",
+             "Wall-clock ratios move with the load while configurations run one after another; the CPU-time "
+             "ratios do not.", "",
+             "| ours | baseline | end to end | segmentation | hole detection | seg. model run | e2e CPU | seg. CPU "
+             "| holes CPU | peak RSS | what |",
+             "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
     for r in res["ratios"]:
         if r.get("status") != "ok":
             lines.append(f"| {r['ours']} | {r['baseline']} | {r['status']} | | | | | | | | {r['what']} |")
@@ -108,33 +140,44 @@ def markdown(res: dict) -> str:
                      f"{_x(sp.get('hole_detection'))} | {_x(sp.get('segmentation.infer'))} | {_x(cp.get('e2e'))} | "
                      f"{_x(cp.get('segmentation'))} | {_x(cp.get('hole_detection'))} | {_x(r.get('rss_ratio'))} | "
                      f"{r['what']} |")
+    return lines
+
+
+def _roofline(res: dict) -> list[str]:
     rf = res.get("roofline", {})
     gemm = res.get("gemm") or {}
-    lines += ["", f"## Roofline (fp32 GEMM peak of the pinned cores: {_fmt(rf.get('peak_gflops_fp32_gemm'), 1)} GFLOP/s, "
-              f"numpy {gemm.get('n', '?')}^2 matmul, median of {gemm.get('repeats', '?')}; best "
-              f"{_fmt(gemm.get('best_gflops'), 1)})", "",
-              "Median model time against the median GEMM rate, and (least disturbed) the fastest model run "
-              "against the best GEMM run; on a shared machine both are measured under the same contention.", "",
-              "Load-independent: the whole stage's FLOP per CPU-second (pre/post-processing included, so a lower "
-              f"bound) against the GEMM's {_fmt(rf.get('gemm_gflops_per_cpu_s'), 1)} GFLOP per CPU-second.", "",
-              "| config | model | engine | GFLOP per run | runs per frame | GFLOP per frame | model ms (median) | GFLOP/s | of peak "
-              "| model ms (min) | of best peak | stage CPU ms | GFLOP per CPU-s | of GEMM per CPU-s |",
-              "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    peak = _fmt(rf.get("peak_gflops_fp32_gemm"), 1)
+    lines = ["", f"## Roofline (fp32 GEMM peak of the pinned cores: {peak} GFLOP/s, "
+             f"numpy {gemm.get('n', '?')}^2 matmul, median of {gemm.get('repeats', '?')}; best "
+             f"{_fmt(gemm.get('best_gflops'), 1)})", "",
+             "Median model time against the median GEMM rate, and (least disturbed) the fastest model run "
+             "against the best GEMM run; on a shared machine both are measured under the same contention.", "",
+             "Load-independent: the whole stage's FLOP per CPU-second (pre/post-processing included, so a lower "
+             f"bound) against the GEMM's {_fmt(rf.get('gemm_gflops_per_cpu_s'), 1)} GFLOP per CPU-second.", "",
+             "| config | model | engine | GFLOP per run | runs per frame | GFLOP per frame | model ms (median) "
+             "| GFLOP/s | of peak | model ms (min) | of best peak | stage CPU ms | GFLOP per CPU-s "
+             "| of GEMM per CPU-s |",
+             "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for m in rf.get("models", []):
         if "error" in m:
             lines.append(f"| {m['config']} | {m['model']} | | {m['error']} | | | | | | | | | | |")
             continue
         lines.append(f"| {m['config']} | {m['model']} | {m['engine']} | {_fmt(m['gflops_per_run'], 2)} | "
-                     f"{_fmt(m['runs_per_frame'], 1)} | {_fmt(m['gflops_per_frame'], 2)} | {_fmt(m['infer_ms_median'])} | "
-                     f"{_fmt(m['achieved_gflops'], 1)} | {_pct(m['fraction_of_peak'])} | {_fmt(m.get('infer_ms_min'))} | "
-                     f"{_pct(m.get('best_fraction_of_best_peak'))} | {_fmt(m.get('stage_cpu_ms_median'))} | "
-                     f"{_fmt(m.get('gflops_per_cpu_s'), 1)} | {_pct(m.get('cpu_fraction_of_gemm'))} |")
-    lines += ["", "## Targets", "", "| target | measured | limit | met |", "| --- | ---: | ---: | --- |"]
+                     f"{_fmt(m['runs_per_frame'], 1)} | {_fmt(m['gflops_per_frame'], 2)} | "
+                     f"{_fmt(m['infer_ms_median'])} | {_fmt(m['achieved_gflops'], 1)} | "
+                     f"{_pct(m['fraction_of_peak'])} | {_fmt(m.get('infer_ms_min'))} | "
+                     f"{_pct(m.get('best_fraction_of_best_peak'))} | "
+                     f"{_fmt(m.get('stage_cpu_ms_median'))} | {_fmt(m.get('gflops_per_cpu_s'), 1)} | "
+                     f"{_pct(m.get('cpu_fraction_of_gemm'))} |")
+    return lines
+
+
+def _targets(res: dict) -> list[str]:
+    lines = ["", "## Targets", "", "| target | measured | limit | met |", "| --- | ---: | ---: | --- |"]
     for c in res.get("checks", []):
         met = {True: "yes", False: "**no**", None: "not measured"}[c["met"]]
         lines.append(f"| {c['target']} | {_fmt(c['value'], 2)} | {c['limit']} | {met} |")
-    lines.append("")
-    return "\n".join(lines)
+    return lines
 
 
 def _x(v) -> str:

@@ -28,11 +28,11 @@ holes are drawn at their true (possibly sub-pixel) size, so the smallest may not
 """
 
 from .camera import LIGHTINGS, SimCamera
+from .campaign import write_campaign
+from .datasets import write_hole_dataset, write_segmentation_dataset
 from .marks import DISTRACTOR_KINDS
 from .render import SimFrame, random_frame, render_frame
 from .specs import FrameSpec, TreeSpec, sample_frame, sample_tree
-from .campaign import write_campaign
-from .datasets import write_hole_dataset, write_segmentation_dataset
 
 __all__ = [
     "LIGHTINGS",

@@ -2,7 +2,8 @@
 
     OUT/campaign.json                 format, version, seed, pixel_format, camera, trees
     OUT/tree_00/frame_000.png ...     BayerRG8 (1-channel mosaic) or RGB8 frames
-    OUT/tree_00/frames.csv            file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,yaw_rad,lat_deg,lon_deg
+    OUT/tree_00/frames.csv            file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,
+                                      yaw_rad,lat_deg,lon_deg
     OUT/truth/trees.json              per tree: state, density, diameter, lighting per frame
     OUT/truth/tree_00/frame_000.json  holes [[x, y, r]], distance_m, lighting, trunk_width_px, trunk_height_px
     OUT/truth/tree_00/frame_000_mask.png
@@ -15,6 +16,7 @@ import dataclasses
 import json
 import logging
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
@@ -22,7 +24,7 @@ import numpy as np
 
 from .camera import SimCamera
 from .render import SimFrame, render_frame
-from .specs import TreeSpec, sample_frame, sample_tree
+from .specs import FrameSpec, TreeSpec, sample_frame, sample_tree
 
 log = logging.getLogger(__name__)
 
@@ -55,7 +57,8 @@ def frame_truth(f: SimFrame) -> dict:
         "trunk_width_px": round(f.trunk_width_px, 2),
         "trunk_height_px": round(f.trunk_height_px, 2),
         "camera": f.camera.as_dict(),
-        "distractors": [[round(float(x), 2), round(float(y), 2), round(float(r), 3), int(k)] for x, y, r, k in f.distractors],
+        "distractors": [[round(float(x), 2), round(float(y), 2), round(float(r), 3), int(k)]
+                        for x, y, r, k in f.distractors],
     }
 
 
@@ -79,16 +82,42 @@ def _tree_lightings(rng: np.random.Generator, states: list[str]) -> list[str]:
     return lights
 
 
-def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: str = "BayerRG8",
-                   scale: float = 1.0, infested_fraction: float = 0.4) -> Path:
-    """Render ``trees`` x ``frames`` frames along a forest path into ``out`` (see module doc)."""
-    out = Path(out)
+@dataclass(frozen=True)
+class _Layout:
+    """How a campaign is written: where, how many frames per tree, in which pixel format, at which render scale."""
+
+    out: Path
+    frames: int
+    pixel_format: str
+    scale: float
+
+
+@dataclass(frozen=True)
+class _TreeVisit:
+    """One tree beside the path and how the drone scans it."""
+
+    tree: TreeSpec
+    lighting: str  # the tree's own light
+    north_m: float
+    east_m: float
+    bearing_rad: float  # from the tree towards the drone at the first frame
+    scan_height_m: float  # the drone circles the trunk at about this height
+
+
+def _check_campaign(trees: int, frames: int, pixel_format: str, infested_fraction: float) -> None:
     if trees < 0 or frames < 0:
         raise ValueError(f"trees and frames must be >= 0, got trees={trees}, frames={frames}")
     if pixel_format not in PIXEL_FORMATS:
         raise ValueError(f"pixel_format must be one of {PIXEL_FORMATS}, got {pixel_format!r}")
     if not 0.0 <= infested_fraction <= 1.0:
         raise ValueError(f"infested_fraction must be within 0..1, got {infested_fraction}")
+
+
+def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: str = "BayerRG8",
+                   scale: float = 1.0, infested_fraction: float = 0.4) -> Path:
+    """Render ``trees`` x ``frames`` frames along a forest path into ``out`` (see module doc)."""
+    out = Path(out)
+    _check_campaign(trees, frames, pixel_format, infested_fraction)
     rng = np.random.default_rng([seed, 0xCA])
     camera = SimCamera().scaled(scale) if scale != 1.0 else SimCamera()
     states = _tree_states(rng, trees, infested_fraction)
@@ -99,6 +128,7 @@ def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: 
         "format": "barkscan-campaign", "version": 1, "seed": seed, "pixel_format": pixel_format,
         "camera": camera.as_dict(), "trees": tree_ids,
     })
+    layout = _Layout(out, frames, pixel_format, scale)
     # a path heading roughly north-east; trees every 4-9 m, alternating sides
     heading = float(rng.uniform(0.3, 1.2))
     along = 0.0
@@ -111,54 +141,73 @@ def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: 
         lateral = side * float(rng.uniform(1.5, 4.0))
         tree_n = along * math.cos(heading) - lateral * math.sin(heading)
         tree_e = along * math.sin(heading) + lateral * math.cos(heading)
-        tdir, tdir_truth = out / tree_id, out / "truth" / tree_id
-        tdir.mkdir(exist_ok=True)
-        tdir_truth.mkdir(exist_ok=True)
-        rows, frame_lights = [], []
         clock += float(rng.uniform(8.0, 20.0))
-        bearing = float(rng.uniform(-math.pi, math.pi))  # from the tree towards the drone
-        scan_height = float(rng.uniform(1.0, 2.8))  # the drone circles the trunk at about this height
-        for f_idx in range(frames):
-            light = lights[t_idx]
-            # auto exposure sometimes misses (never on a tree's first frame: its light is its own)
-            if f_idx > 0 and light in ("overcast", "direct_sun", "dappled") and rng.random() < 0.1:
-                light = str(rng.choice(["underexposed", "overexposed"]))
-            frame = sample_frame(rng, tree, light)
-            # facing the bark at bearing b: consecutive frames overlap and see the same holes
-            b = bearing + 0.15 * f_idx
-            frame = dataclasses.replace(frame, azimuth_rad=math.remainder(b, 2 * math.pi),
-                                        height_m=scan_height + float(rng.normal(0.0, 0.08)))
-            sim = render_frame(tree, frame, SimCamera(), scale=scale)
-            name = f"frame_{f_idx:03d}.png"
-            if pixel_format == "BayerRG8":
-                write_png(tdir / name, sim.bayer, rgb=False)
-            else:
-                write_png(tdir / name, sim.rgb, rgb=True)
-            _json(tdir_truth / f"frame_{f_idx:03d}.json", frame_truth(sim))
-            write_png(tdir_truth / f"frame_{f_idx:03d}_mask.png", sim.trunk_mask.astype(np.uint8) * 255, rgb=False)
-            frame_lights.append(frame.lighting)
-            # drone pose: facing the trunk from distance + radius, at the frame's height
-            rng_c = frame.distance_m + tree.diameter_m / 2
-            north = tree_n + rng_c * math.cos(b)
-            east = tree_e + rng_c * math.sin(b)
-            yaw = math.atan2(-math.sin(b), -math.cos(b))
-            lat = ORIGIN_LAT_DEG + north / 111_320.0
-            lon = ORIGIN_LON_DEG + east / (111_320.0 * math.cos(math.radians(ORIGIN_LAT_DEG)))
-            rows.append({
-                "file": name, "timestamp_s": f"{clock:.3f}", "distance_m": f"{frame.distance_m:.4f}",
-                "north_m": f"{north:.3f}", "east_m": f"{east:.3f}", "down_m": f"{-frame.height_m:.3f}",
-                "roll_rad": f"{frame.roll_rad:.5f}", "pitch_rad": f"{frame.pitch_rad:.5f}", "yaw_rad": f"{yaw:.5f}",
-                "lat_deg": f"{lat:.8f}", "lon_deg": f"{lon:.8f}",
-            })
-            clock += float(rng.uniform(0.4, 1.2))
-        with open(tdir / "frames.csv", "w", newline="") as fh:
-            writer = csv.DictWriter(fh, fieldnames=SIDECAR_FIELDS)
-            writer.writeheader()
-            writer.writerows(rows)
+        bearing = float(rng.uniform(-math.pi, math.pi))
+        scan_height = float(rng.uniform(1.0, 2.8))
+        visit = _TreeVisit(tree, lights[t_idx], tree_n, tree_e, bearing, scan_height)
+        clock, frame_lights = _write_tree(layout, visit, rng, clock)
         truth_trees.append(_tree_truth(tree, frame_lights, lights[t_idx]))
         log.info("tree %s (%s, %s): %d frames", tree_id, tree.state, lights[t_idx], frames)
     _json(out / "truth" / "trees.json", {"seed": seed, "trees": truth_trees})
     return out
+
+
+def _write_tree(layout: _Layout, visit: _TreeVisit, rng: np.random.Generator, clock: float) -> tuple[float, list[str]]:
+    """Render and write one tree's frames, their truth and its sidecar, starting at ``clock``;
+    returns the clock after its last frame and each frame's lighting."""
+    tree_id = visit.tree.tree_id
+    tdir, tdir_truth = layout.out / tree_id, layout.out / "truth" / tree_id
+    tdir.mkdir(exist_ok=True)
+    tdir_truth.mkdir(exist_ok=True)
+    rows, frame_lights = [], []
+    for f_idx in range(layout.frames):
+        # facing the bark at bearing b: consecutive frames overlap and see the same holes
+        b = visit.bearing_rad + 0.15 * f_idx
+        frame = _scan_frame(rng, visit, f_idx, b)
+        sim = render_frame(visit.tree, frame, SimCamera(), scale=layout.scale)
+        name = f"frame_{f_idx:03d}.png"
+        if layout.pixel_format == "BayerRG8":
+            write_png(tdir / name, sim.bayer, rgb=False)
+        else:
+            write_png(tdir / name, sim.rgb, rgb=True)
+        _json(tdir_truth / f"frame_{f_idx:03d}.json", frame_truth(sim))
+        write_png(tdir_truth / f"frame_{f_idx:03d}_mask.png", sim.trunk_mask.astype(np.uint8) * 255, rgb=False)
+        frame_lights.append(frame.lighting)
+        rows.append(_sidecar_row(name, clock, frame, visit, b))
+        clock += float(rng.uniform(0.4, 1.2))
+    with open(tdir / "frames.csv", "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=SIDECAR_FIELDS)
+        writer.writeheader()
+        writer.writerows(rows)
+    return clock, frame_lights
+
+
+def _scan_frame(rng: np.random.Generator, visit: _TreeVisit, f_idx: int, bearing_rad: float) -> FrameSpec:
+    """Frame ``f_idx`` of the scan: in the tree's light (auto exposure sometimes misses), facing the
+    bark at ``bearing_rad``, about the scan height."""
+    light = visit.lighting
+    # auto exposure sometimes misses (never on a tree's first frame: its light is its own)
+    if f_idx > 0 and light in ("overcast", "direct_sun", "dappled") and rng.random() < 0.1:
+        light = str(rng.choice(["underexposed", "overexposed"]))
+    frame = sample_frame(rng, visit.tree, light)
+    return dataclasses.replace(frame, azimuth_rad=math.remainder(bearing_rad, 2 * math.pi),
+                               height_m=visit.scan_height_m + float(rng.normal(0.0, 0.08)))
+
+
+def _sidecar_row(name: str, clock: float, frame: FrameSpec, visit: _TreeVisit, bearing_rad: float) -> dict[str, str]:
+    """The frames.csv row of one frame: the drone faces the trunk from distance + radius, at the frame's height."""
+    rng_c = frame.distance_m + visit.tree.diameter_m / 2
+    north = visit.north_m + rng_c * math.cos(bearing_rad)
+    east = visit.east_m + rng_c * math.sin(bearing_rad)
+    yaw = math.atan2(-math.sin(bearing_rad), -math.cos(bearing_rad))
+    lat = ORIGIN_LAT_DEG + north / 111_320.0
+    lon = ORIGIN_LON_DEG + east / (111_320.0 * math.cos(math.radians(ORIGIN_LAT_DEG)))
+    return {
+        "file": name, "timestamp_s": f"{clock:.3f}", "distance_m": f"{frame.distance_m:.4f}",
+        "north_m": f"{north:.3f}", "east_m": f"{east:.3f}", "down_m": f"{-frame.height_m:.3f}",
+        "roll_rad": f"{frame.roll_rad:.5f}", "pitch_rad": f"{frame.pitch_rad:.5f}", "yaw_rad": f"{yaw:.5f}",
+        "lat_deg": f"{lat:.8f}", "lon_deg": f"{lon:.8f}",
+    }
 
 
 def _tree_truth(tree: TreeSpec, lightings: list[str], tree_lighting: str) -> dict:

@@ -3,8 +3,8 @@
 Segmentation: OUT/images/000000.jpg..., OUT/annotations.json (COCO as annotation tools export
 it: only the foreground trunk, category 1 "trunk", polygons), OUT/truth.json (lighting per image).
 Holes: OUT/images/{train,val,test}/*.png, OUT/labels/{train,val,test}/*.txt ("0 cx cy w h",
-normalised, one line per hole: the box of its foreshortened ellipse), OUT/data.yaml, OUT/truth.json; tiles cut from full-resolution
-renders on and around the trunk, split 80/10/10.
+normalised, one line per hole: the box of its foreshortened ellipse), OUT/data.yaml, OUT/truth.json;
+tiles cut from full-resolution renders on and around the trunk, split 80/10/10.
 """
 
 from __future__ import annotations
@@ -62,7 +62,9 @@ def write_segmentation_dataset(out: Path, count: int, seed: int, scale: float = 
     if count < 0:
         raise ValueError(f"count must be >= 0, got {count}")
     (out / "images").mkdir(parents=True, exist_ok=True)
-    images, annotations, truth = [], [], []
+    images: list[dict] = []
+    annotations: list[dict] = []
+    truth: list[dict] = []
     for i, f in enumerate(segmentation_frames(count, seed, scale)):
         tree, frame = f.tree, f.frame
         name = f"{i:06d}.jpg"
@@ -103,7 +105,8 @@ def _split_names(count: int, rng: np.random.Generator) -> list[str]:
 
 
 def _tile_origins(f: SimFrame, rng: np.random.Generator, n: int, tile: int) -> list[tuple[int, int]]:
-    """Tile corners on and around the trunk: some centred on holes, some on distractors, the rest anywhere on the bark."""
+    """Tile corners on and around the trunk: some centred on holes, some on distractors, the rest
+    anywhere on the bark."""
     h, w = f.trunk_mask.shape
     ys, xs = np.nonzero(f.trunk_mask[::8, ::8])
     origins = []
@@ -126,6 +129,55 @@ def _tile_origins(f: SimFrame, rng: np.random.Generator, n: int, tile: int) -> l
     return origins
 
 
+def _check_hole_args(count: int, tile_px: int, lightings: tuple[str, ...], healthy_fraction: float,
+                     tiles_per_render: int) -> None:
+    cam = SimCamera()
+    if count < 0:
+        raise ValueError(f"count must be >= 0, got {count}")
+    if not 32 <= tile_px <= min(cam.width_px, cam.height_px):
+        raise ValueError(f"tile_px must be within 32..{min(cam.width_px, cam.height_px)}, got {tile_px}")
+    unknown = [name for name in lightings if name not in LIGHTINGS]
+    if not lightings or unknown:
+        raise ValueError(f"lightings must be some of {', '.join(LIGHTINGS)}, got {', '.join(lightings) or 'none'}")
+    if not 0.0 <= healthy_fraction <= 1.0:
+        raise ValueError(f"healthy_fraction must be within 0..1, got {healthy_fraction}")
+    if tiles_per_render < 1:
+        raise ValueError(f"tiles_per_render must be >= 1, got {tiles_per_render}")
+
+
+def _hole_render(rng: np.random.Generator, frame_no: int, healthy_fraction: float, lightings: tuple[str, ...],
+                 cam: SimCamera) -> SimFrame:
+    """Render ``frame_no`` of a hole dataset: a fresh tree, the lightings in turn, close enough for holes to show."""
+    state = "healthy" if rng.random() < healthy_fraction else "infested"
+    tree = sample_tree(rng, f"holes_{frame_no:05d}", state)
+    frame = sample_frame(rng, tree, lightings[frame_no % len(lightings)])
+    # 1.1-2.9 m: holes 2-3 mm come out 5-20 px across at full resolution
+    frame = dataclasses.replace(frame, distance_m=round(float(np.interp(frame.distance_m, [1.0, 4.0], [1.1, 2.9])), 4))
+    return render_frame(tree, frame, cam, scale=1.0)
+
+
+def _hole_labels(f: SimFrame, x0: int, y0: int, tile_px: int) -> list[str]:
+    """YOLO label lines ("0 cx cy w h", normalised) of the holes whose centre lies in the tile at
+    (x0, y0): the box of each (foreshortened) hole, >= 2 px, clipped to the tile."""
+    lines = []
+    for (x, y, _), (ex, ey) in zip(f.holes, f.hole_extent_px):
+        lx, ly = x - x0, y - y0
+        if 0 <= lx < tile_px and 0 <= ly < tile_px:
+            ex, ey = max(float(ex), 1.0), max(float(ey), 1.0)
+            bx0, by0 = max(lx - ex, 0.0), max(ly - ey, 0.0)
+            bx1, by1 = min(lx + ex, tile_px), min(ly + ey, tile_px)
+            lines.append(f"0 {(bx0 + bx1) / 2 / tile_px:.6f} {(by0 + by1) / 2 / tile_px:.6f} "
+                         f"{(bx1 - bx0) / tile_px:.6f} {(by1 - by0) / tile_px:.6f}")
+    return lines
+
+
+def _write_tile(out: Path, split: str, name: str, crop: np.ndarray, lines: list[str]) -> None:
+    if not cv2.imwrite(str(out / "images" / split / f"{name}.png"), cv2.cvtColor(crop, cv2.COLOR_RGB2BGR),
+                       [cv2.IMWRITE_PNG_COMPRESSION, 1]):
+        raise OSError(f"could not write image {out / 'images' / split / name}.png")
+    (out / "labels" / split / f"{name}.txt").write_text("".join(line + "\n" for line in lines))
+
+
 def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
                        lightings: tuple[str, ...] = LIGHTINGS, healthy_fraction: float = 0.3,
                        tiles_per_render: int = 16) -> Path:
@@ -137,19 +189,9 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
     ``tiles_per_render`` caps the tiles cut from one render (fewer = more trees per tile).
     """
     out = Path(out)
-    if count < 0:
-        raise ValueError(f"count must be >= 0, got {count}")
     cam = SimCamera()
-    if not 32 <= tile_px <= min(cam.width_px, cam.height_px):
-        raise ValueError(f"tile_px must be within 32..{min(cam.width_px, cam.height_px)}, got {tile_px}")
     lightings = tuple(lightings)
-    unknown = [name for name in lightings if name not in LIGHTINGS]
-    if not lightings or unknown:
-        raise ValueError(f"lightings must be some of {', '.join(LIGHTINGS)}, got {', '.join(lightings) or 'none'}")
-    if not 0.0 <= healthy_fraction <= 1.0:
-        raise ValueError(f"healthy_fraction must be within 0..1, got {healthy_fraction}")
-    if tiles_per_render < 1:
-        raise ValueError(f"tiles_per_render must be >= 1, got {tiles_per_render}")
+    _check_hole_args(count, tile_px, lightings, healthy_fraction, tiles_per_render)
     for split in SPLITS:
         (out / "images" / split).mkdir(parents=True, exist_ok=True)
         (out / "labels" / split).mkdir(parents=True, exist_ok=True)
@@ -162,32 +204,15 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
     i = 0
     frame_no = 0
     while i < count:
-        state = "healthy" if rng.random() < healthy_fraction else "infested"
-        tree = sample_tree(rng, f"holes_{frame_no:05d}", state)
-        frame = sample_frame(rng, tree, lightings[frame_no % len(lightings)])
-        # 1.1-2.9 m: holes 2-3 mm come out 5-20 px across at full resolution
-        frame = dataclasses.replace(frame, distance_m=round(float(np.interp(frame.distance_m, [1.0, 4.0], [1.1, 2.9])), 4))
-        f = render_frame(tree, frame, cam, scale=1.0)
+        f = _hole_render(rng, frame_no, healthy_fraction, lightings, cam)
         frame_no += 1
         for x0, y0 in _tile_origins(f, rng, min(tiles_per_frame, count - i), tile_px):
             split, name = splits[i], f"{i:06d}"
-            crop = f.rgb[y0:y0 + tile_px, x0:x0 + tile_px]
-            if not cv2.imwrite(str(out / "images" / split / f"{name}.png"), cv2.cvtColor(crop, cv2.COLOR_RGB2BGR),
-                               [cv2.IMWRITE_PNG_COMPRESSION, 1]):
-                raise OSError(f"could not write image {out / 'images' / split / name}.png")
-            lines = []
-            for (x, y, _), (ex, ey) in zip(f.holes, f.hole_extent_px):
-                lx, ly = x - x0, y - y0
-                if 0 <= lx < tile_px and 0 <= ly < tile_px:  # box of the (foreshortened) hole, >= 2 px
-                    ex, ey = max(float(ex), 1.0), max(float(ey), 1.0)
-                    bx0, by0 = max(lx - ex, 0.0), max(ly - ey, 0.0)
-                    bx1, by1 = min(lx + ex, tile_px), min(ly + ey, tile_px)
-                    lines.append(f"0 {(bx0 + bx1) / 2 / tile_px:.6f} {(by0 + by1) / 2 / tile_px:.6f} "
-                                 f"{(bx1 - bx0) / tile_px:.6f} {(by1 - by0) / tile_px:.6f}")
-            (out / "labels" / split / f"{name}.txt").write_text("".join(line + "\n" for line in lines))
+            lines = _hole_labels(f, x0, y0, tile_px)
+            _write_tile(out, split, name, f.rgb[y0:y0 + tile_px, x0:x0 + tile_px], lines)
             truth.append({"file": f"images/{split}/{name}.png", "split": split, "lighting": f.lighting,
-                          "state": tree.state, "holes": len(lines), "distance_m": f.distance_m,
-                          "origin_px": [x0, y0], "tree_seed": tree.seed, "frame_seed": frame.seed})
+                          "state": f.tree.state, "holes": len(lines), "distance_m": f.distance_m,
+                          "origin_px": [x0, y0], "tree_seed": f.tree.seed, "frame_seed": f.frame.seed})
             i += 1
     (out / "data.yaml").write_text(
         f"path: {out.resolve()}\ntrain: images/train\nval: images/val\ntest: images/test\nnc: 1\nnames: ['hole']\n"

@@ -160,12 +160,120 @@ _REACH = {"hole": 5.5, "knot": 1.7, "resin": 2.4, "lichen_dot": 3.5, "crack": 1.
 _LICHEN_DOT_RGB = np.array([0.07, 0.07, 0.065], np.float32)  # black crustose lichen fruit bodies
 
 
-def stamp_marks(marks: Marks, tex: np.ndarray, bark_rgb: np.ndarray, albedo_scale: float,
-                tree: TreeSpec, hidden_out: dict[int, bool]) -> None:
-    """Draw every mark in place into ``tex`` (HxWx4 uint8: albedo factors R, G, B and height).
-    Records, per hole index, whether it is half hidden under a plate."""
+@dataclass(frozen=True)
+class _Patch:
+    """One mark's patch of the maps, to draw into: pixel offsets from its centre, its
+    (foreshortened) ellipse and soft coverage, views of the patch's colour (tile units, 0..1)
+    and height, and the mark's own generator for its details."""
+
+    dx: np.ndarray
+    dy: np.ndarray
+    phi: float  # image angle of the circumferential direction (rad)
+    r: float  # radius along the axis direction (px)
+    semi_t: float  # circumferential semi-axis (px)
+    semi_a: float  # axial semi-axis (px)
+    rho: np.ndarray  # elliptic radius (1 on the outline)
+    a: np.ndarray  # coverage
+    col: np.ndarray  # view: HxWx3 colour factors
+    hgt: np.ndarray  # view: HxW height
+    to_tex: np.ndarray  # absolute colour -> tile units
+    rng: np.random.Generator
+
+
+def _stamp_hole(p: _Patch, tree: TreeSpec) -> bool:
+    """An entrance hole: dark, slightly lobed, sometimes with boring dust below, a chewed rim, or
+    partly under a bark scale. Returns whether it is half hidden."""
+    rng, dx, dy, phi, r, col, hgt = p.rng, p.dx, p.dy, p.phi, p.r, p.col, p.hgt
+    semi_t, semi_a = p.semi_t, p.semi_a
+    hidden = bool(rng.random() < tree.hidden_fraction)
+    if rng.random() < tree.dust_fraction:  # reddish-brown boring dust, mostly below the hole
+        rho_d, _, _ = _ellipse_rho(dx, dy - 1.3 * r, phi, semi_t * rng.uniform(1.8, 3.0),
+                                   semi_a * rng.uniform(2.0, 3.8))
+        grain = rng.uniform(0.5, 1.0, rho_d.shape).astype(np.float32)
+        ad = (np.clip(1.0 - rho_d, 0.0, 1.0) ** 0.6 * grain * rng.uniform(0.6, 1.0))[..., None]
+        col += ad * (_DUST_RGB * p.to_tex * rng.uniform(0.8, 1.2) - col)
+    # not a perfect circle: a few lobes of +-8 %, and a rim of chewed lighter bark on some
+    ang_px = np.arctan2(dy, dx)
+    lobes = int(rng.integers(2, 6))
+    rho = p.rho * (1.0 + rng.uniform(0.03, 0.09) * np.sin(lobes * ang_px + rng.uniform(0, 2 * math.pi)))
+    a = _alpha(rho, min(semi_t, semi_a))
+    if rng.random() < 0.5:
+        ring = np.clip(1.0 - np.abs(rho - 1.2) / 0.25, 0.0, 1.0)
+        col *= 1.0 + rng.uniform(0.1, 0.3) * ring[..., None]
+    dark = rng.uniform(0.03, 0.08)
+    inner = (dark * (0.5 + 0.5 * np.clip(rho, 0.0, 1.0)))[..., None]
+    if hidden:  # a bark scale lies over part of the hole: cut 0.15-0.6 r from the centre
+        ang = phi + math.pi / 2 + rng.normal(0.0, 0.5)  # scales overlap from above (axis direction)
+        off = rng.uniform(0.3, 0.7) * r  # at most ~1/3 of the hole is covered; its centre shows
+        w = -(dx * math.cos(ang) + dy * math.sin(ang))  # > 0 towards the scale above
+        plate = np.clip(w - off + 0.5, 0.0, 1.0)
+        a = a * (1.0 - plate)
+        rim = np.clip(1.0 - (w - off) / 1.2, 0.0, 1.0) * (w >= off) * (rho < 1.6)  # the scale's edge
+        col *= 1.0 + 0.3 * rim[..., None]
+        hgt += (1.0 - hgt) * rim * 0.8
+    col *= 1.0 - a[..., None] * (1.0 - inner)
+    hgt *= 1.0 - a
+    return hidden
+
+
+def _stamp_knot(p: _Patch) -> None:
+    """A branch stub: dark, oval, with a raised lighter collar."""
+    rho, a, col, hgt = p.rho, p.a, p.col, p.hgt
+    ring = np.clip(1.0 - np.abs(rho - 1.25) / 0.35, 0.0, 1.0)
+    knot = _KNOT_RGB * p.to_tex * p.rng.uniform(0.7, 1.5) * (0.6 + 0.4 * rho)[..., None]
+    col += a[..., None] * (knot - col)
+    col *= 1.0 + 0.2 * ring[..., None]
+    hgt[:] = hgt * (1 - a) + a * (0.45 + 0.2 * rho) + 0.3 * ring * (1 - a)
+
+
+def _stamp_resin(p: _Patch) -> None:
+    """A resin drop: fresh or crystallised (bright, glossy, running down) or old dark amber."""
+    rng, dx, dy, r, a, col, hgt = p.rng, p.dx, p.dy, p.r, p.a, p.col, p.hgt
+    semi_t, semi_a = p.semi_t, p.semi_a
+    if rng.random() < 0.6:  # fresh or crystallised resin: bright, glossy, a drop running down
+        rho_r, _, _ = _ellipse_rho(dx, dy - 0.4 * r, p.phi, semi_t, semi_a * rng.uniform(1.0, 1.8))
+        a = np.maximum(a, _alpha(rho_r, min(semi_t, semi_a)))
+        glint = np.clip(1.0 - np.hypot(dx + 0.3 * semi_t, dy + 0.3 * semi_a) / max(0.35 * r, 0.6), 0.0, 1.0)
+        tint = _RESIN_RGB * p.to_tex * rng.uniform(0.6, 1.2) * (0.75 + 0.25 * rho_r.clip(0, 1))[..., None]
+        col += a[..., None] * (tint - col)
+        col += glint[..., None] * 1.5
+        hgt += (1.0 - hgt) * a
+    else:  # old dark amber drop: round and fairly dark, a classic false positive
+        col += a[..., None] * (_AMBER_RGB * p.to_tex * rng.uniform(0.8, 1.6) - col)
+        hgt += (0.9 - hgt) * a
+
+
+def _stamp_lichen_dot(p: _Patch) -> None:
+    """A cluster of tiny black lichen fruit bodies."""
+    rng, semi_t, semi_a = p.rng, p.semi_t, p.semi_a
+    total = p.a * rng.uniform(0.5, 0.9)
+    for _ in range(int(rng.integers(1, 4))):
+        ox, oy = rng.normal(0.0, 1.0, 2) * semi_a
+        rho2, _, _ = _ellipse_rho(p.dx - ox, p.dy - oy, p.phi, semi_t * 0.6, semi_a * 0.6)
+        total = np.maximum(total, _alpha(rho2, 0.6 * min(semi_t, semi_a)) * rng.uniform(0.4, 0.8))
+    col = p.col
+    col += total[..., None] * (_LICHEN_DOT_RGB * p.to_tex * rng.uniform(0.8, 2.0) - col)
+
+
+def _stamp_crack(p: _Patch) -> None:
+    """A deep short crack in shadow: long, thin, dark."""
+    col, hgt = p.col, p.hgt
+    ac = _alpha(p.rho, 0.6)
+    col *= 1.0 - ac[..., None] * p.rng.uniform(0.6, 0.85)
+    hgt *= 1.0 - ac
+
+
+_STAMP_DISTRACTOR = {"knot": _stamp_knot, "resin": _stamp_resin, "lichen_dot": _stamp_lichen_dot,
+                     "crack": _stamp_crack}
+
+
+def stamp_marks(marks: Marks, tex: np.ndarray, bark_albedo: np.ndarray, tree: TreeSpec) -> dict[int, bool]:
+    """Draw every mark in place into ``tex`` (HxWx4 uint8: albedo factors R, G, B and height);
+    ``bark_albedo`` is the absolute linear colour of one tile unit (bark colour x tile albedo
+    scale). Returns, per hole index, whether it is half hidden under a plate."""
     shape = tex.shape[:2]
-    to_tex = 1.0 / (bark_rgb * albedo_scale)  # absolute colour -> tile units
+    to_tex = 1.0 / bark_albedo  # absolute colour -> tile units
+    hidden: dict[int, bool] = {}
     order = np.argsort(marks.kind == "hole", kind="stable")  # distractors first, holes on top
     for i in order:
         kind = marks.kind[i]
@@ -180,66 +288,12 @@ def stamp_marks(marks: Marks, tex: np.ndarray, bark_rgb: np.ndarray, albedo_scal
         sl, dx, dy = got
         phi = float(marks.phi[i])
         rho, _, _ = _ellipse_rho(dx, dy, phi, semi_t, semi_a)
-        a = _alpha(rho, min(semi_t, semi_a))
         px = tex[sl].astype(np.float32) * (1.0 / 255.0)
-        col, hgt = px[..., :3], px[..., 3]
+        patch = _Patch(dx=dx, dy=dy, phi=phi, r=r, semi_t=semi_t, semi_a=semi_a, rho=rho,
+                       a=_alpha(rho, min(semi_t, semi_a)), col=px[..., :3], hgt=px[..., 3], to_tex=to_tex, rng=rng)
         if kind == "hole":
-            hidden = bool(rng.random() < tree.hidden_fraction)
-            hidden_out[int(i)] = hidden
-            if rng.random() < tree.dust_fraction:  # reddish-brown boring dust, mostly below the hole
-                rho_d, _, _ = _ellipse_rho(dx, dy - 1.3 * r, phi, semi_t * rng.uniform(1.8, 3.0),
-                                           semi_a * rng.uniform(2.0, 3.8))
-                grain = rng.uniform(0.5, 1.0, rho_d.shape).astype(np.float32)
-                ad = (np.clip(1.0 - rho_d, 0.0, 1.0) ** 0.6 * grain * rng.uniform(0.6, 1.0))[..., None]
-                col += ad * (_DUST_RGB * to_tex * rng.uniform(0.8, 1.2) - col)
-            # not a perfect circle: a few lobes of +-8 %, and a rim of chewed lighter bark on some
-            ang_px = np.arctan2(dy, dx)
-            lobes = int(rng.integers(2, 6))
-            rho = rho * (1.0 + rng.uniform(0.03, 0.09) * np.sin(lobes * ang_px + rng.uniform(0, 2 * math.pi)))
-            a = _alpha(rho, min(semi_t, semi_a))
-            if rng.random() < 0.5:
-                ring = np.clip(1.0 - np.abs(rho - 1.2) / 0.25, 0.0, 1.0)
-                col *= 1.0 + rng.uniform(0.1, 0.3) * ring[..., None]
-            dark = rng.uniform(0.03, 0.08)
-            inner = (dark * (0.5 + 0.5 * np.clip(rho, 0.0, 1.0)))[..., None]
-            if hidden:  # a bark scale lies over part of the hole: cut 0.15-0.6 r from the centre
-                ang = phi + math.pi / 2 + rng.normal(0.0, 0.5)  # scales overlap from above (axis direction)
-                off = rng.uniform(0.3, 0.7) * r  # at most ~1/3 of the hole is covered; its centre shows
-                w = -(dx * math.cos(ang) + dy * math.sin(ang))  # > 0 towards the scale above
-                plate = np.clip(w - off + 0.5, 0.0, 1.0)
-                a = a * (1.0 - plate)
-                rim = np.clip(1.0 - (w - off) / 1.2, 0.0, 1.0) * (w >= off) * (rho < 1.6)  # the scale's edge
-                col *= 1.0 + 0.3 * rim[..., None]
-                hgt += (1.0 - hgt) * rim * 0.8
-            col *= 1.0 - a[..., None] * (1.0 - inner)
-            hgt *= 1.0 - a
-        elif kind == "knot":  # branch stub: dark, oval, with a raised lighter collar
-            ring = np.clip(1.0 - np.abs(rho - 1.25) / 0.35, 0.0, 1.0)
-            knot = _KNOT_RGB * to_tex * rng.uniform(0.7, 1.5) * (0.6 + 0.4 * rho)[..., None]
-            col += a[..., None] * (knot - col)
-            col *= 1.0 + 0.2 * ring[..., None]
-            hgt[:] = hgt * (1 - a) + a * (0.45 + 0.2 * rho) + 0.3 * ring * (1 - a)
-        elif kind == "resin":
-            if rng.random() < 0.6:  # fresh or crystallised resin: bright, glossy, a drop running down
-                rho_r, _, _ = _ellipse_rho(dx, dy - 0.4 * r, phi, semi_t, semi_a * rng.uniform(1.0, 1.8))
-                a = np.maximum(a, _alpha(rho_r, min(semi_t, semi_a)))
-                glint = np.clip(1.0 - np.hypot(dx + 0.3 * semi_t, dy + 0.3 * semi_a) / max(0.35 * r, 0.6), 0.0, 1.0)
-                tint = _RESIN_RGB * to_tex * rng.uniform(0.6, 1.2) * (0.75 + 0.25 * rho_r.clip(0, 1))[..., None]
-                col += a[..., None] * (tint - col)
-                col += glint[..., None] * 1.5
-                hgt += (1.0 - hgt) * a
-            else:  # old dark amber drop: round and fairly dark, a classic false positive
-                col += a[..., None] * (_AMBER_RGB * to_tex * rng.uniform(0.8, 1.6) - col)
-                hgt += (0.9 - hgt) * a
-        elif kind == "lichen_dot":  # clusters of tiny black fruit bodies
-            total = a * rng.uniform(0.5, 0.9)
-            for _ in range(int(rng.integers(1, 4))):
-                ox, oy = rng.normal(0.0, 1.0, 2) * semi_a
-                rho2, _, _ = _ellipse_rho(dx - ox, dy - oy, phi, semi_t * 0.6, semi_a * 0.6)
-                total = np.maximum(total, _alpha(rho2, 0.6 * min(semi_t, semi_a)) * rng.uniform(0.4, 0.8))
-            col += total[..., None] * (_LICHEN_DOT_RGB * to_tex * rng.uniform(0.8, 2.0) - col)
-        elif kind == "crack":  # a deep short crack in shadow: long, thin, dark
-            ac = _alpha(rho, 0.6)
-            col *= 1.0 - ac[..., None] * rng.uniform(0.6, 0.85)
-            hgt *= 1.0 - ac
+            hidden[int(i)] = _stamp_hole(patch, tree)
+        else:
+            _STAMP_DISTRACTOR[kind](patch)
         tex[sl] = np.clip(px * 255.0 + 0.5, 0.0, 255.0).astype(np.uint8)
+    return hidden

@@ -19,13 +19,21 @@ from scipy.special import ndtri
 
 from .background import render_background
 from .camera import SimCamera
-from .geometry import coarse_maps, trunk_pose
-from .lighting import light_for, sun_direction, sun_visibility
-from .marks import DISTRACTOR_KINDS, place_marks, stamp_marks
+from .geometry import CoarseMaps, Trunk, coarse_maps, trunk_pose
+from .lighting import Light, light_for, sun_direction, sun_visibility
+from .marks import DISTRACTOR_KINDS, Marks, place_marks, stamp_marks
 from .sensor import expose, to_mosaic
 from .specs import FrameSpec, TreeSpec, sample_frame, sample_tree
-from .textures import (BARK_VARIANTS, GRAIN_PER_TEXEL, TILE_ALBEDO_SCALE, TILE_PLATES, TILE_PX, bark_tile_levels,
-                       grain_tile_levels, smooth_noise)
+from .textures import (
+    BARK_VARIANTS,
+    GRAIN_PER_TEXEL,
+    TILE_ALBEDO_SCALE,
+    TILE_PLATES,
+    TILE_PX,
+    bark_tile_levels,
+    grain_tile_levels,
+    smooth_noise,
+)
 
 log = logging.getLogger(__name__)
 
@@ -40,6 +48,7 @@ _AO_LUT = (0.35 + 0.65 * np.sqrt(np.arange(256) / 255.0)).astype(np.float32).res
 _SHADOW_LUT = (1.0 - 0.85 * np.clip(((128.0 - np.arange(256)) * 2 / 255.0 - 0.06) * 6.0, 0.0, 1.0)).astype(
     np.float32).reshape(1, 256)  # occluder higher than the point by > 6 % of the relief -> shadow
 _CRACK_LUT = np.clip(np.arange(256) / 255.0 * 3.5, 0.08, 1.0).astype(np.float32).reshape(1, 256)
+_BLACKFLY = SimCamera()  # the default camera (a frozen record)
 
 
 @dataclass(frozen=True)
@@ -165,85 +174,143 @@ def _bark_colour(tree: TreeSpec, frame: FrameSpec, maps, coarse_shape, px_per_m:
     return cv2.resize(colour.astype(np.float32), full_shape[::-1], interpolation=cv2.INTER_LINEAR)
 
 
-def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = SimCamera(), scale: float = 1.0) -> SimFrame:
-    """Render ``frame`` of ``tree``; ``scale`` < 1 renders the same scene smaller (camera.scaled(scale))."""
-    cam = camera if scale == 1.0 else camera.scaled(scale)
+@dataclass(frozen=True)
+class _Scene:
+    """What every step of one render shares: the records, the camera at render scale, the light,
+    the trunk's pose and its geometry on the coarse grid."""
+
+    tree: TreeSpec
+    frame: FrameSpec
+    cam: SimCamera
+    light: Light
+    trunk: Trunk
+    maps: CoarseMaps
+    coarse_shape: tuple[int, int]
+    px_per_m: float  # coarse pixels per metre of bark
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.cam.width_px, self.cam.height_px
+
+    @property
+    def half(self) -> tuple[int, int]:
+        return self.cam.width_px // 2, self.cam.height_px // 2
+
+
+@dataclass(frozen=True)
+class _MarkedBark:
+    """Full-resolution bark detail with the holes and distractors stamped in."""
+
+    albedo_u8: np.ndarray  # HxW: the tile channel each photosite sees
+    height_u8: np.ndarray  # HxW relief height
+    grain: np.ndarray | None  # HxW micro-texture close up, else None
+    marks: Marks
+    hidden: dict[int, bool]  # per hole index: partly under a bark scale
+
+
+def _scene(tree: TreeSpec, frame: FrameSpec, cam: SimCamera) -> _Scene:
     W, H = cam.width_px, cam.height_px
-    size, half = (W, H), (W // 2, H // 2)
-    light = light_for(frame)
-    trunk = trunk_pose(tree, frame)
     coarse_shape = (max(8, -(-H // _COARSE)), max(8, -(-W // _COARSE)))
     maps = coarse_maps(tree, frame, cam, coarse_shape, _edge_profile(tree), _PROFILE_STEP_M)
-    px_per_m = cam.fx_px / frame.distance_m / (W / coarse_shape[1])  # coarse pixels per metre of bark
+    px_per_m = cam.fx_px / frame.distance_m / (W / coarse_shape[1])
+    return _Scene(tree, frame, cam, light_for(frame), trunk_pose(tree, frame), maps, coarse_shape, px_per_m)
 
-    # ---- full-res bark detail, with the holes and distractors stamped in
-    tex, grain = _bark_texture(tree, frame, cam, maps, size)
+
+def _marked_bark(sc: _Scene) -> _MarkedBark:
+    """Bark detail from the tile, the tree's marks placed and stamped in, the albedo as the mosaic sees it."""
+    tree, frame, cam = sc.tree, sc.frame, sc.cam
+    W, H = sc.size
+    tex, grain = _bark_texture(tree, frame, cam, sc.maps, sc.size)
     bark_rgb = (1.0 - tree.bark_tone) * _GREY_BARK + tree.bark_tone * _RED_BARK
-    marks = place_marks(tree, trunk, cam, frame.height_m, frame.azimuth_rad, _visible_h_range(tree, frame, cam))
-    hidden: dict[int, bool] = {}
-    stamp_marks(marks, tex, bark_rgb, TILE_ALBEDO_SCALE, tree, hidden)
+    marks = place_marks(tree, sc.trunk, cam, frame.height_m, frame.azimuth_rad, _visible_h_range(tree, frame, cam))
+    hidden = stamp_marks(marks, tex, bark_rgb * TILE_ALBEDO_SCALE, tree)
     albedo_u8 = np.empty((H // 2, 2, W // 2, 2), np.uint8)  # the tile channel each photosite sees
     albedo_u8[:, 0, :, 0] = tex[0::2, 0::2, 0]
     albedo_u8[:, 0, :, 1] = tex[0::2, 1::2, 1]
     albedo_u8[:, 1, :, 0] = tex[1::2, 0::2, 1]
     albedo_u8[:, 1, :, 1] = tex[1::2, 1::2, 2]
-    albedo_u8 = albedo_u8.reshape(H, W)
     height_u8 = np.ascontiguousarray(tex[..., 3])
-    del tex
+    return _MarkedBark(albedo_u8.reshape(H, W), height_u8, grain, marks, hidden)
 
-    # ---- light on the coarse grid: ambient sky light, sun with cast shadows / dapples; exposure folded in
-    vignette = _vignette(coarse_shape)
-    colour = _bark_colour(tree, frame, maps, coarse_shape, px_per_m) * vignette[..., None] * (
+
+def _toward_sun(height_u8: np.ndarray, L: np.ndarray, dist_px: float, lut: np.ndarray) -> np.ndarray:
+    """``lut`` of the height here minus the height ``dist_px`` (at least 1 px) towards the sun."""
+    norm = math.hypot(float(L[0]), float(L[1])) or 1.0
+    k = max(1.0, dist_px)
+    sx, sy = int(round(float(L[0]) / norm * k)), int(round(float(L[1]) / norm * k))
+    toward = np.roll(height_u8, (-sy, -sx), axis=(0, 1))  # height k px towards the sun
+    diff = cv2.addWeighted(height_u8, 0.5, toward, -0.5, 128.0)
+    return cv2.LUT(diff, lut)
+
+
+def _sun_relief(sc: _Scene, height_u8: np.ndarray, L: np.ndarray) -> np.ndarray:
+    """Bark relief in the sun: a slope facing the sun (height falling towards it) is lit, the
+    other side dark; a lifted scale edge a few px towards the sun casts a short hard shadow;
+    cracks and holes stay out of the sun. Full-resolution factor, HxW float32."""
+    step = max(sc.cam.width_px / 2048.0, 0.25)
+    slope = _toward_sun(height_u8, L, 2.0 * step, _relief_lut(sc.light.bump))
+    shadow = _toward_sun(height_u8, L, (7.0 + 6.0 * math.cos(sc.frame.sun_elevation_rad)) * step, _SHADOW_LUT)
+    relief: np.ndarray = cv2.multiply(slope, shadow, dst=slope)
+    relief *= cv2.LUT(height_u8, _CRACK_LUT)
+    return relief
+
+
+def _lit_bark(sc: _Scene, bark: _MarkedBark) -> np.ndarray:
+    """Light on the bark at each photosite: ambient sky light and sun with cast shadows / dapples,
+    shaded on the coarse grid, exposure folded in; times the albedo and micro-texture."""
+    tree, frame, light, maps = sc.tree, sc.frame, sc.light, sc.maps
+    vignette = _vignette(sc.coarse_shape)
+    colour = _bark_colour(tree, frame, maps, sc.coarse_shape, sc.px_per_m) * vignette[..., None] * (
         frame.exposure_gain * TILE_ALBEDO_SCALE * brightness_scale(tree) / 255.0)
     amb_c = light.ambient * (0.72 + 0.28 * maps.cos_view)
-    fg = cv2.LUT(height_u8, _AO_LUT)  # crevices get less sky
-    fg *= to_mosaic(_up((colour * amb_c[..., None] * light.ambient_rgb).astype(np.float32), half))
+    fg: np.ndarray = cv2.LUT(bark.height_u8, _AO_LUT)  # crevices get less sky
+    fg *= to_mosaic(_up((colour * amb_c[..., None] * light.ambient_rgb).astype(np.float32), sc.half))
     if light.sun > 0:
-        L = sun_direction(trunk, frame)
-        vis = sun_visibility(_rng(tree, frame, 3), coarse_shape, light, px_per_m)
+        L = sun_direction(sc.trunk, frame)
+        vis = sun_visibility(_rng(tree, frame, 3), sc.coarse_shape, light, sc.px_per_m)
         sun_c = light.sun * np.clip(maps.normal @ L.astype(np.float32), 0.0, 1.0) * vis
-        # bark relief: a slope facing the sun (height falling towards it) is lit, the other side dark;
-        # a lifted scale edge a few px towards the sun casts a short hard shadow
-        norm = math.hypot(float(L[0]), float(L[1])) or 1.0
-        step = max(W / 2048.0, 0.25)
-        relief = None
-        for dist_px, lut in ((2.0, _relief_lut(light.bump)), (7.0 + 6.0 * math.cos(frame.sun_elevation_rad), _SHADOW_LUT)):
-            k = max(1.0, dist_px * step)
-            sx, sy = int(round(float(L[0]) / norm * k)), int(round(float(L[1]) / norm * k))
-            toward = np.roll(height_u8, (-sy, -sx), axis=(0, 1))  # height k px towards the sun
-            diff = cv2.addWeighted(height_u8, 0.5, toward, -0.5, 128.0)
-            term = cv2.LUT(diff, lut)
-            relief = term if relief is None else cv2.multiply(relief, term, dst=relief)
-        del toward, diff, term
-        relief *= cv2.LUT(height_u8, _CRACK_LUT)  # cracks and holes stay out of the sun
-        relief *= to_mosaic(_up((colour * sun_c[..., None] * light.sun_rgb).astype(np.float32), half))
+        relief = _sun_relief(sc, bark.height_u8, L)
+        relief *= to_mosaic(_up((colour * sun_c[..., None] * light.sun_rgb).astype(np.float32), sc.half))
         fg += relief
         del relief
-    fg *= albedo_u8
-    if grain is not None:  # micro-texture, strongest in grazing sun
-        fg *= cv2.LUT(grain, _grain_lut(0.45 if light.sun > 0 else 0.3))
-        del grain
+    fg *= bark.albedo_u8
+    if bark.grain is not None:  # micro-texture, strongest in grazing sun
+        fg *= cv2.LUT(bark.grain, _grain_lut(0.45 if light.sun > 0 else 0.3))
+    return fg
 
-    # ---- the out-of-focus scene behind, then the trunk over it
+
+def _over_background(sc: _Scene, fg: np.ndarray) -> np.ndarray:
+    """The out-of-focus scene behind, then the trunk over it (in place in ``fg``, anti-aliased
+    outline); returns the trunk mask."""
+    tree, frame = sc.tree, sc.frame
+    W, H = sc.size
     bg_shape = (max(4, -(-H // _BG_COARSE)), max(4, -(-W // _BG_COARSE)))
     blur = float(_rng(tree, frame, 6).uniform(1.5, 4.0)) * bg_shape[1] / 256.0
-    bg_c = render_background(_rng(tree, frame, 5), bg_shape, light, blur_px=blur)
+    bg_c = render_background(_rng(tree, frame, 5), bg_shape, sc.light, blur_px=blur)
     bg_c *= (frame.exposure_gain * _vignette(bg_shape))[..., None]
-    bg = to_mosaic(_up(bg_c.astype(np.float32), half))
-    edge = _up(maps.edge_px, size)
+    bg = to_mosaic(_up(bg_c.astype(np.float32), sc.half))
+    edge = _up(sc.maps.edge_px, sc.size)
     mask = edge > 0.0
     edge += 0.5
     np.clip(edge, 0.0, 1.0, out=edge)  # coverage of the trunk (anti-aliased outline)
     fg -= bg
     fg *= edge
     fg += bg
-    del bg, edge
+    return mask
 
+
+def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = _BLACKFLY, scale: float = 1.0) -> SimFrame:
+    """Render ``frame`` of ``tree``; ``scale`` < 1 renders the same scene smaller (camera.scaled(scale))."""
+    cam = camera if scale == 1.0 else camera.scaled(scale)
+    sc = _scene(tree, frame, cam)
+    bark = _marked_bark(sc)
+    fg = _lit_bark(sc, bark)
+    mask = _over_background(sc, fg)
     # short exposures (under-exposed frames) are read-noise limited: relatively noisier
     noise_gain = float(np.clip(math.sqrt(0.5 / frame.exposure_gain), 1.0, 2.5))
-    bayer = expose(fg, frame.focus_blur_px * W / 2048.0, _rng(tree, frame, 7), noise_gain)
+    bayer = expose(fg, frame.focus_blur_px * cam.width_px / 2048.0, _rng(tree, frame, 7), noise_gain)
     rgb = cv2.cvtColor(bayer, cv2.COLOR_BayerRGGB2RGB)
-    return _with_truth(tree, frame, cam, rgb, bayer, mask, marks, hidden)
+    return _with_truth(sc, bark, rgb, bayer, mask)
 
 
 def _grain_lut(contrast: float) -> np.ndarray:
@@ -268,7 +335,10 @@ def brightness_scale(tree: TreeSpec) -> float:
     return float(tree.bark_brightness)
 
 
-def _with_truth(tree, frame, cam, rgb, bayer, mask, marks, hidden) -> SimFrame:
+def _with_truth(sc: _Scene, bark: _MarkedBark, rgb: np.ndarray, bayer: np.ndarray, mask: np.ndarray) -> SimFrame:
+    """The frame with its ground truth: the visible holes (centre inside the mask), their
+    ellipses' extents, the distractors and the trunk's size in pixels."""
+    tree, frame, cam, marks, hidden = sc.tree, sc.frame, sc.cam, bark.marks, bark.hidden
     H, W = mask.shape
     is_hole = marks.kind == "hole"
     hx, hy, hr = marks.x[is_hole], marks.y[is_hole], marks.r_px[is_hole]
@@ -288,7 +358,8 @@ def _with_truth(tree, frame, cam, rgb, bayer, mask, marks, hidden) -> SimFrame:
     extent = np.stack([np.hypot(semi_t * c, semi_a * s_), np.hypot(semi_t * s_, semi_a * c)], axis=1)
     dis = ~is_hole
     kinds = np.array([DISTRACTOR_KINDS.index(k) for k in marks.kind[dis]], np.float32)
-    distractors = np.stack([marks.x[dis], marks.y[dis], marks.r_px[dis], kinds], axis=1).astype(np.float32).reshape(-1, 4)
+    distractors = np.stack([marks.x[dis], marks.y[dis], marks.r_px[dis], kinds], axis=1)
+    distractors = distractors.astype(np.float32).reshape(-1, 4)
     rows = np.count_nonzero(mask, axis=1)
     covered = rows > 0
     return SimFrame(

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import logging
 import platform
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
@@ -43,11 +45,19 @@ def _mb(path: Path) -> str:
     return f"{path.stat().st_size / 1e6:.2f} MB"
 
 
-def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Parity, val: tuple[Sample, ...],
-               test: tuple[Sample, ...], int8_path: Path | None = None,
-               extra: list[tuple[str, tuple[Sample, ...]]] = ()) -> Path:
-    onnx_path = Path(onnx_path)
-    hw = tuple(contract.input_hw)
+@dataclass(frozen=True)
+class _Measured:
+    """What the card reports of the fp32 model: scores per split and its latencies."""
+
+    val: Scores
+    test: Scores
+    extra: list[tuple[str, Scores]]
+    model_ms: float  # the model alone at its input size
+    stage_ms: float  # the whole trunk stage on a 5 MP frame
+
+
+def _measure(onnx_path: Path, hw: tuple[int, ...], val: tuple[Sample, ...], test: tuple[Sample, ...],
+             extra: Sequence[tuple[str, tuple[Sample, ...]]]) -> _Measured:
     log.info("scoring %s on %d val + %d test images at full resolution", onnx_path, len(val), len(test))
     s_val, s_test = evaluate_onnx(onnx_path, val), evaluate_onnx(onnx_path, test)
     s_extra = [(name, evaluate_onnx(onnx_path, samples)) for name, samples in extra]
@@ -55,9 +65,15 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
     # the stage's cost is set by the camera's frame size, not by the dataset's: time it on a 5 MP frame
     frame = cv2.resize(read_rgb(test[0].path), (2048, 2448), interpolation=cv2.INTER_LINEAR) if test else None
     stage = stage_latency_ms(onnx_path, frame) if frame is not None else float("nan")
+    return _Measured(s_val, s_test, s_extra, lat, stage)
+
+
+def _what_it_is(onnx_path: Path, info: dict, contract: ModelContract, parity: Parity,
+                hw: tuple[int, ...]) -> list[str]:
+    """Title, the synthetic-data warning, and the model's contract and training."""
     hist = info.get("history") or []
     cfg = info.get("config") or {}
-    lines = [
+    return [
         f"# {onnx_path.name}: trunk segmentation ({info['arch']})", "",
         "**Trained on SYNTHETIC images only** (barkscan's simulator, `sim/`); no real forest image was used "
         "for training or for the scores below. Expect lower scores on real photographs until it is "
@@ -80,20 +96,32 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
         f"- Exported from git {contract.git_revision} on {contract.date}; opset 18; "
         f"parity torch vs ONNX Runtime on {parity.images} held-out images: max |logit diff| "
         f"{parity.max_abs_diff:.2e}, mask IoU min {parity.min_mask_iou:.5f}.", "",
+    ]
+
+
+def _scores_section(m: _Measured, test: tuple[Sample, ...],
+                    extra: Sequence[tuple[str, tuple[Sample, ...]]]) -> list[str]:
+    extra_sets = ", ".join(f"{n} ({_sizes(smp)})" for n, smp in extra)
+    return [
         "## Scores (held-out sim images, through the runtime stage)", "",
         "mIoU = mean over images of the trunk IoU (thesis ch. 3.3), of the mask `TrunkSegmenter` returns "
         "(main component, holes filled, upsampled to the image size), against the simulator's exact mask, at "
         f"the dataset's image size ({_sizes(test)}).", "",
-        *_scores_table([("val", s_val), ("test", s_test), *s_extra]), "",
-        *([f"Extra test sets (whole datasets, never trained on): {', '.join(f'{n} ({_sizes(smp)})' for n, smp in extra)}.",
-           ""] if extra else []),
-        *_source_lines(s_test),
+        *_scores_table([("val", m.val), ("test", m.test), *m.extra]), "",
+        *([f"Extra test sets (whole datasets, never trained on): {extra_sets}.", ""] if extra else []),
+        *_source_lines(m.test),
+    ]
+
+
+def _speed_section(onnx_path: Path, hw: tuple[int, ...], m: _Measured, test: tuple[Sample, ...]) -> list[str]:
+    """Latency of the model and of the stage, file size, and the input-size table (measured here)."""
+    return [
         "## Speed and size", "",
         f"- ONNX Runtime {_ort_version()}, CPU, 2 intra-op threads ({platform.processor() or platform.machine()}, "
         "a machine shared with other jobs, so upper bounds):",
-        f"  - model alone at {hw[0]}x{hw[1]}: **{lat:.1f} ms** median",
+        f"  - model alone at {hw[0]}x{hw[1]}: **{m.model_ms:.1f} ms** median",
         f"  - whole trunk stage on a 2048x2448 (5 MP) frame (resize, model, component, upsample): "
-        f"{stage:.1f} ms median",
+        f"{m.stage_ms:.1f} ms median",
         f"- File size: {_mb(onnx_path)}",
         "", "## Input size", "",
         "Latency of this graph (dynamic H/W) per input size on 2 threads, and the resolution ceiling: the "
@@ -104,29 +132,54 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
         *[f"| {h}x{w}{' (shipped)' if (h, w) == hw else ''} | {ms:.1f} | {ceil:.4f} |"
           for (h, w), ms, ceil in size_table(onnx_path, test, _candidate_sizes(hw))],
     ]
+
+
+def _int8_section(onnx_path: Path, int8_path: Path, hw: tuple[int, ...], s_test: Scores,
+                  test: tuple[Sample, ...]) -> list[str]:
+    """The int8 variant against fp32: test mIoU, latency (best of interleaved rounds), size."""
+    s8 = evaluate_onnx(int8_path, test)
+    rounds = [(latency_ms(onnx_path, hw), latency_ms(int8_path, hw)) for _ in range(3)]  # interleaved
+    lat, lat8 = min(r[0] for r in rounds), min(r[1] for r in rounds)
+    quant = (open_session(int8_path, threads=1).contract.extra or {}).get("quantization", "static QDQ")
+    return ["", "## int8 variant", "",
+            f"`{Path(int8_path).name}`: {quant}; {_mb(Path(int8_path))}. Latencies: best of 3 "
+            "interleaved rounds of fp32 and int8.", "",
+            "| model | test mIoU | latency 2 threads (ms) | size |", "|---|---|---|---|",
+            f"| fp32 | {s_test.miou:.4f} | {lat:.1f} | {_mb(onnx_path)} |",
+            f"| int8 | {s8.miou:.4f} | {lat8:.1f} | {_mb(Path(int8_path))} |", "",
+            f"int8 loses {s_test.miou - s8.miou:.4f} test mIoU; speed-up x{lat / lat8:.2f}."]
+
+
+def _reproduce_section(onnx_path: Path, info: dict, hw: tuple[int, ...], int8: bool) -> list[str]:
+    cfg = info.get("config") or {}
+    return ["", "## Reproduce", "", "```",
+            "barkscan train segmentation --data DATA --arch " + info["arch"] + f" --size {hw[0]}x{hw[1]} "
+            f"--epochs {cfg.get('epochs')} --threads 2 --seed {info.get('seed')} --out CKPT_DIR",
+            f"barkscan export segmentation CKPT_DIR/best.pt --out {onnx_path.name} --card"
+            + (" --int8" if int8 else ""), "```", ""]
+
+
+def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Parity, val: tuple[Sample, ...],
+               test: tuple[Sample, ...], int8_path: Path | None = None,
+               extra: Sequence[tuple[str, tuple[Sample, ...]]] = ()) -> Path:
+    """Score and time the exported model (and its int8 variant) and write ``<model>.md`` beside it.
+
+    ``info`` is the training checkpoint's metadata; ``val`` and ``test`` the held-out splits,
+    ``extra`` whole datasets scored as further test sets."""
+    onnx_path = Path(onnx_path)
+    hw = tuple(contract.input_hw)
+    measured = _measure(onnx_path, hw, val, test, extra)
+    lines = _what_it_is(onnx_path, info, contract, parity, hw) + _scores_section(measured, test, extra)
+    lines += _speed_section(onnx_path, hw, measured, test)
     if int8_path is not None:
-        s8 = evaluate_onnx(int8_path, test)
-        rounds = [(latency_ms(onnx_path, hw), latency_ms(int8_path, hw)) for _ in range(3)]  # interleaved
-        lat, lat8 = min(r[0] for r in rounds), min(r[1] for r in rounds)
-        quant = (open_session(int8_path, threads=1).contract.extra or {}).get("quantization", "static QDQ")
-        lines += ["", "## int8 variant", "",
-                  f"`{Path(int8_path).name}`: {quant}; {_mb(Path(int8_path))}. Latencies: best of 3 "
-                  "interleaved rounds of fp32 and int8.", "",
-                  "| model | test mIoU | latency 2 threads (ms) | size |", "|---|---|---|---|",
-                  f"| fp32 | {s_test.miou:.4f} | {lat:.1f} | {_mb(onnx_path)} |",
-                  f"| int8 | {s8.miou:.4f} | {lat8:.1f} | {_mb(Path(int8_path))} |", "",
-                  f"int8 loses {s_test.miou - s8.miou:.4f} test mIoU; speed-up x{lat / lat8:.2f}."]
-    lines += ["", "## Reproduce", "", "```",
-              "barkscan train segmentation --data DATA --arch " + info["arch"] + f" --size {hw[0]}x{hw[1]} "
-              f"--epochs {cfg.get('epochs')} --threads 2 --seed {info.get('seed')} --out CKPT_DIR",
-              f"barkscan export segmentation CKPT_DIR/best.pt --out {onnx_path.name} --card"
-              + (" --int8" if int8_path else ""), "```", ""]
+        lines += _int8_section(onnx_path, int8_path, hw, measured.test, test)
+    lines += _reproduce_section(onnx_path, info, hw, bool(int8_path))
     card = onnx_path.with_suffix(".md")
     card.write_text("\n".join(lines))
     return card
 
 
-def _candidate_sizes(hw: tuple[int, int]) -> list[tuple[int, int]]:
+def _candidate_sizes(hw: tuple[int, ...]) -> list[tuple[int, int]]:
     sizes = {(128, 104), (160, 128), (192, 160), (256, 208), (320, 256), tuple(hw)}
     return sorted(sizes)
 

@@ -26,8 +26,9 @@ from runtime.errors import InputError, ModelError
 from runtime.stages.segmentation import Preprocessing, preprocess
 
 from .augment import AugmentConfig, augment
-from .coco import load_datasets, split_samples
+from .coco import CocoDataset, load_datasets, split_samples
 from .data import CachedImages, cache_hw_for, load_cached
+from .evaluate import mask_iou
 from .models import build_model, load_weights
 
 log = logging.getLogger(__name__)
@@ -68,11 +69,6 @@ def arch_kwargs(cfg: TrainConfig) -> dict:
     return {"width_mult": cfg.width_mult} if cfg.arch == "lraspp" else {"aux_loss": False}
 
 
-def iou(pred: np.ndarray, truth: np.ndarray) -> float:
-    union = np.logical_or(pred, truth).sum()
-    return 1.0 if union == 0 else float(np.logical_and(pred, truth).sum() / union)
-
-
 def loss_fn(logits: torch.Tensor, target: torch.Tensor, dice_weight: float) -> torch.Tensor:
     bce = F.binary_cross_entropy_with_logits(logits, target)
     if dice_weight <= 0:
@@ -105,7 +101,7 @@ def evaluate_cached(model: nn.Module, cache: CachedImages, prep: Preprocessing, 
         pred = (model(x)["out"][:, 0] > 0).numpy()
         for p, m in zip(pred, cache.masks[sl]):
             truth = cv2.resize(m, (w, h), interpolation=cv2.INTER_LINEAR) > 127
-            out.append(iou(p, truth))
+            out.append(mask_iou(p, truth))
     return out
 
 
@@ -132,102 +128,169 @@ def load_checkpoint(path: Path) -> dict:
     return ckpt
 
 
-def train(cfg: TrainConfig) -> dict:
-    """Train; returns the history. Raises InputError/ModelError with one-line messages."""
-    torch.set_num_threads(max(1, cfg.threads))
-    out = Path(cfg.out)
-    out.mkdir(parents=True, exist_ok=True)
-    last, ckpt = out / "last.pt", None
-    if cfg.resume:
-        if not last.is_file():
-            raise ModelError(f"--resume: no checkpoint {last}")
-        ckpt = load_checkpoint(last)
-        if ckpt.get("arch") != cfg.arch:
-            raise ModelError(f"{last}: checkpoint holds a {ckpt.get('arch')!r} model, not {cfg.arch!r}")
-        if tuple(ckpt.get("input_hw", ())) != tuple(cfg.input_hw):
-            raise ModelError(f"{last}: checkpoint was trained at {ckpt.get('input_hw')}, not {cfg.input_hw}")
+@dataclass(frozen=True)
+class _Data:
+    """The dataset's split, train and val images cached at training resolution."""
+
+    dataset: CocoDataset
+    n_train: int
+    n_val: int
+    train: CachedImages
+    val: CachedImages
+
+
+@dataclass(frozen=True)
+class _Run:
+    """What one training run steps: the model, its optimiser and one-cycle schedule, and the
+    preprocessing its batches go through."""
+
+    model: nn.Module
+    opt: torch.optim.Optimizer
+    sched: torch.optim.lr_scheduler.OneCycleLR
+    steps_per_epoch: int
+    prep: Preprocessing
+
+
+def _resume_checkpoint(cfg: TrainConfig, last: Path) -> dict | None:
+    """``last.pt`` when resuming (it must hold the same architecture and input size), else None."""
+    if not cfg.resume:
+        return None
+    if not last.is_file():
+        raise ModelError(f"--resume: no checkpoint {last}")
+    ckpt = load_checkpoint(last)
+    if ckpt.get("arch") != cfg.arch:
+        raise ModelError(f"{last}: checkpoint holds a {ckpt.get('arch')!r} model, not {cfg.arch!r}")
+    if tuple(ckpt.get("input_hw", ())) != tuple(cfg.input_hw):
+        raise ModelError(f"{last}: checkpoint was trained at {ckpt.get('input_hw')}, not {cfg.input_hw}")
+    return ckpt
+
+
+def _load_data(cfg: TrainConfig, out: Path) -> _Data:
     dataset = load_datasets(cfg.data, cfg.category)
     train_s, val_s, _test_s = split_samples(dataset.samples, cfg.seed)
     if not train_s:
         raise InputError(f"{dataset.json_path}: too few images to split ({len(dataset)})")
-    prep = Preprocessing(input_hw=cfg.input_hw, mean=IMAGENET_MEAN, std=IMAGENET_STD)
     cache_hw = cache_hw_for(cfg.input_hw)
     t0 = time.time()
     train_c = load_cached(train_s, cache_hw, out)
     val_c = load_cached(val_s, cfg.input_hw, out)
     log.info("data: %d train / %d val images cached at %s in %.0f s", len(train_c), len(val_c), cache_hw,
              time.time() - t0)
+    return _Data(dataset, len(train_s), len(val_s), train_c, val_c)
 
+
+def _new_run(cfg: TrainConfig, n_train: int, prep: Preprocessing) -> _Run:
+    """A fresh model (seeded), AdamW and the one-cycle schedule over all epochs."""
     torch.manual_seed(cfg.seed)
     model = build_model(cfg.arch, **arch_kwargs(cfg))
     _set_bn_momentum(model, 0.1)
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    steps_per_epoch = math.ceil(len(train_c) / cfg.batch)
+    steps_per_epoch = math.ceil(n_train / cfg.batch)
     if cfg.max_steps_per_epoch:
         steps_per_epoch = min(steps_per_epoch, cfg.max_steps_per_epoch)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=cfg.lr, total_steps=cfg.epochs * steps_per_epoch,
                                                 pct_start=0.15)
+    return _Run(model, opt, sched, steps_per_epoch, prep)
+
+
+def _init_weights(cfg: TrainConfig, model: nn.Module, path: Path) -> None:
+    """Fine-tuning: start from the weights in ``path`` (same architecture and options)."""
+    init = load_checkpoint(path)
+    if init.get("format") == CHECKPOINT_FORMAT and init.get("arch_kwargs") != arch_kwargs(cfg):
+        raise ModelError(f"{path}: weights are {init.get('arch')} {init.get('arch_kwargs')}, not "
+                         f"{cfg.arch} {arch_kwargs(cfg)}")
+    load_weights(model, cfg.arch, init.get("model", init), str(path))
+    log.info("initialised from %s", path)
+
+
+def _restore(cfg: TrainConfig, run: _Run, ckpt: dict, last: Path, rng: np.random.Generator) -> tuple[int, float, list]:
+    """Exact resume from ``ckpt``: weights, optimiser, schedule, both generators; returns
+    (epochs done, best val mIoU, history)."""
+    load_weights(run.model, cfg.arch, ckpt["model"], str(last))
+    run.opt.load_state_dict(ckpt["optimizer"])
+    if ckpt.get("config", {}).get("epochs") == cfg.epochs and ckpt["scheduler"]["total_steps"] == run.sched.total_steps:
+        run.sched.load_state_dict(ckpt["scheduler"])
+    else:  # --epochs changed: the one-cycle schedule is stretched to the new length
+        run.sched.last_epoch = ckpt["epoch"] * run.steps_per_epoch
+        log.info("resume: learning-rate schedule now spans %d epochs", cfg.epochs)
+    rng.bit_generator.state = ckpt["rng"]
+    torch.set_rng_state(ckpt["torch_rng"])
+    start_epoch, best, history = ckpt["epoch"], ckpt["best_val_miou"], ckpt["history"]
+    log.info("resumed %s at epoch %d (best val mIoU %.4f)", last, start_epoch, best)
+    return start_epoch, best, history
+
+
+def _checkpoint_meta(cfg: TrainConfig, data: _Data) -> dict:
+    """What every checkpoint says about the model and how it was trained."""
+    return {"format": CHECKPOINT_FORMAT, "arch": cfg.arch, "arch_kwargs": arch_kwargs(cfg),
+            "input_hw": list(cfg.input_hw), "mean": list(IMAGENET_MEAN), "std": list(IMAGENET_STD),
+            "category": data.dataset.category, "data": _data_paths(cfg.data), "seed": cfg.seed,
+            "n_images": {"train": data.n_train, "val": data.n_val, "total": len(data.dataset)},
+            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()
+                       if k != "data"}}
+
+
+def _train_epoch(cfg: TrainConfig, run: _Run, train_c: CachedImages, rng: np.random.Generator,
+                 epoch: int) -> list[float]:
+    """One epoch of shuffled, augmented batches; returns the per-step losses."""
+    run.model.train()
+    order = rng.permutation(len(train_c))
+    losses = []
+    for step in range(run.steps_per_epoch):
+        idx = order[step * cfg.batch:(step + 1) * cfg.batch]
+        if len(idx) < 2:  # BatchNorm needs >1 sample
+            idx = rng.choice(len(train_c), size=min(2, len(train_c)) if len(train_c) > 1 else 2)
+        x, y = make_batch(train_c, idx, cfg, run.prep, rng)
+        loss = loss_fn(run.model(x)["out"], y, cfg.dice_weight)
+        run.opt.zero_grad(set_to_none=True)
+        loss.backward()
+        run.opt.step()
+        run.sched.step()
+        losses.append(loss.detach().item())
+        if (step + 1) % 25 == 0:
+            log.info("epoch %d step %d/%d loss %.4f", epoch + 1, step + 1, run.steps_per_epoch, np.mean(losses))
+    return losses
+
+
+def _save_epoch(out: Path, payload: dict, is_best: bool, history: list[dict]) -> None:
+    """``last.pt`` every epoch, ``best.pt`` (without optimiser state) at the best val mIoU, the history as JSON."""
+    _save(out / "last.pt", payload)
+    if is_best or not (out / "best.pt").exists():
+        _save(out / "best.pt", {k: v for k, v in payload.items() if k not in ("optimizer", "scheduler")})
+    (out / "history.json").write_text(json.dumps(history, indent=1))
+
+
+def train(cfg: TrainConfig) -> dict:
+    """Train; returns the history. Raises InputError/ModelError with one-line messages."""
+    torch.set_num_threads(max(1, cfg.threads))
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    last = out / "last.pt"
+    ckpt = _resume_checkpoint(cfg, last)
+    data = _load_data(cfg, out)
+    run = _new_run(cfg, len(data.train), Preprocessing(input_hw=cfg.input_hw, mean=IMAGENET_MEAN, std=IMAGENET_STD))
     rng = np.random.default_rng(cfg.seed)
     history: list[dict] = []
     start_epoch, best = 0, -1.0
     if cfg.init is not None and ckpt is None:
-        init = load_checkpoint(cfg.init)
-        if init.get("format") == CHECKPOINT_FORMAT and init.get("arch_kwargs") != arch_kwargs(cfg):
-            raise ModelError(f"{cfg.init}: weights are {init.get('arch')} {init.get('arch_kwargs')}, not "
-                             f"{cfg.arch} {arch_kwargs(cfg)}")
-        load_weights(model, cfg.arch, init.get("model", init), str(cfg.init))
-        log.info("initialised from %s", cfg.init)
+        _init_weights(cfg, run.model, cfg.init)
     if ckpt is not None:
-        load_weights(model, cfg.arch, ckpt["model"], str(last))
-        opt.load_state_dict(ckpt["optimizer"])
-        if ckpt.get("config", {}).get("epochs") == cfg.epochs and ckpt["scheduler"]["total_steps"] == sched.total_steps:
-            sched.load_state_dict(ckpt["scheduler"])
-        else:  # --epochs changed: the one-cycle schedule is stretched to the new length
-            sched.last_epoch = ckpt["epoch"] * steps_per_epoch
-            log.info("resume: learning-rate schedule now spans %d epochs", cfg.epochs)
-        rng.bit_generator.state = ckpt["rng"]
-        torch.set_rng_state(ckpt["torch_rng"])
-        start_epoch, best, history = ckpt["epoch"], ckpt["best_val_miou"], ckpt["history"]
-        log.info("resumed %s at epoch %d (best val mIoU %.4f)", last, start_epoch, best)
-
-    meta = {"format": CHECKPOINT_FORMAT, "arch": cfg.arch, "arch_kwargs": arch_kwargs(cfg),
-            "input_hw": list(cfg.input_hw), "mean": list(IMAGENET_MEAN), "std": list(IMAGENET_STD),
-            "category": dataset.category, "data": _data_paths(cfg.data), "seed": cfg.seed,
-            "n_images": {"train": len(train_s), "val": len(val_s), "total": len(dataset)},
-            "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()
-                       if k != "data"}}
+        start_epoch, best, history = _restore(cfg, run, ckpt, last, rng)
+    meta = _checkpoint_meta(cfg, data)
     for epoch in range(start_epoch, cfg.epochs):
-        model.train()
         t = time.time()
-        order = rng.permutation(len(train_c))
-        losses = []
-        for step in range(steps_per_epoch):
-            idx = order[step * cfg.batch:(step + 1) * cfg.batch]
-            if len(idx) < 2:  # BatchNorm needs >1 sample
-                idx = rng.choice(len(train_c), size=min(2, len(train_c)) if len(train_c) > 1 else 2)
-            x, y = make_batch(train_c, idx, cfg, prep, rng)
-            loss = loss_fn(model(x)["out"], y, cfg.dice_weight)
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            opt.step()
-            sched.step()
-            losses.append(loss.detach().item())
-            if (step + 1) % 25 == 0:
-                log.info("epoch %d step %d/%d loss %.4f", epoch + 1, step + 1, steps_per_epoch, np.mean(losses))
-        ious = evaluate_cached(model, val_c, prep) if len(val_c) else []
+        losses = _train_epoch(cfg, run, data.train, rng, epoch)
+        ious = evaluate_cached(run.model, data.val, run.prep) if len(data.val) else []
         miou = float(np.mean(ious)) if ious else float("nan")
         row = {"epoch": epoch + 1, "loss": float(np.mean(losses)), "val_miou": miou, "seconds": time.time() - t,
-               "lr": sched.get_last_lr()[0]}
+               "lr": run.sched.get_last_lr()[0]}
         history.append(row)
         log.info("epoch %d/%d  loss %.4f  val mIoU %.4f  (%.0f s)", epoch + 1, cfg.epochs, row["loss"], miou,
                  row["seconds"])
         is_best = bool(ious) and miou > best
         best = max(best, miou) if ious else best
-        payload = dict(meta, model=model.state_dict(), optimizer=opt.state_dict(), scheduler=sched.state_dict(),
-                       rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(), epoch=epoch + 1,
-                       best_val_miou=best, val_miou=miou, history=history)
-        _save(last, payload)
-        if is_best or not (out / "best.pt").exists():
-            _save(out / "best.pt", {k: v for k, v in payload.items() if k not in ("optimizer", "scheduler")})
-        (out / "history.json").write_text(json.dumps(history, indent=1))
+        payload = dict(meta, model=run.model.state_dict(), optimizer=run.opt.state_dict(),
+                       scheduler=run.sched.state_dict(), rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(),
+                       epoch=epoch + 1, best_val_miou=best, val_miou=miou, history=history)
+        _save_epoch(out, payload, is_best, history)
     return {"history": history, "best_val_miou": best, "out": str(out)}

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import logging
+
 import numpy as np
 
 from .dataset import DataSpec, label_path, list_images, read_labels
@@ -35,9 +36,8 @@ def physics_hole_px(spec: DataSpec, split: str = "train") -> float | None:
     """Median physics hole diameter (px) of the labelled holes, from sim ``truth.json`` files; None
     when the dataset records no distances."""
     try:
-        from sim import SimCamera
-
         from runtime.stages.holes.geometry import expected_hole_radius_px
+        from sim import SimCamera
     except ImportError:  # pragma: no cover - sim is part of this repository
         return None
     fx = SimCamera().fx_px

@@ -18,7 +18,7 @@ import torch
 from runtime.errors import InputError
 
 from .anchors import anchor_fitness, as_rows, kmeans_anchors
-from .dataset import Augment, TrainView, all_box_wh, load_data_yaml, load_split, pad_to_stride
+from .dataset import Augment, DataSpec, TrainView, all_box_wh, load_data_yaml, load_split, pad_to_stride
 from .decode import decode_maps
 from .loss import YoloLoss
 from .metrics import Evaluator, cxcywh_to_xyxy, nms
@@ -125,98 +125,172 @@ def model_from_checkpoint(ckpt: dict, weights: str = "ema") -> torch.nn.Module:
     return model.eval()
 
 
-def train(s: TrainSettings, resume: str | None = None) -> dict:
-    torch.set_num_threads(max(1, min(s.threads, 2)))
-    torch.manual_seed(s.seed)
-    out = Path(s.out)
-    out.mkdir(parents=True, exist_ok=True)
+@dataclass(frozen=True)
+class _Data:
+    """The training and validation splits in memory, and the sizes of the training boxes."""
+
+    spec: DataSpec
+    train_imgs: list[np.ndarray]
+    train_labs: list[np.ndarray]
+    val_imgs: list[np.ndarray]
+    val_labs: list[np.ndarray]
+    wh: np.ndarray  # (N, 2) box width, height of the training split (px)
+    hole_px: float  # median box size
+
+
+@dataclass(frozen=True)
+class _Clock:
+    """Training time across resumes: what the checkpoint had spent plus this run's."""
+
+    elapsed0_s: float
+    t_start: float
+
+    def elapsed_s(self) -> float:
+        return self.elapsed0_s + time.time() - self.t_start
+
+
+@dataclass(frozen=True)
+class _Run:
+    """What the epochs step: the model, its EMA, the optimiser and the loss, and the schedule's length."""
+
+    model: torch.nn.Module
+    ema: Ema
+    opt: torch.optim.Optimizer
+    loss_fn: YoloLoss
+    iters_per_epoch: int
+    total_iters: int
+    clock: _Clock
+
+
+def _load_data(s: TrainSettings) -> _Data:
     spec = load_data_yaml(s.data)
     train_imgs, train_labs, _ = load_split(spec, "train")
     val_imgs, val_labs, _ = load_split(spec, "val", s.val_limit or None)
     wh = all_box_wh(train_labs)
     if not len(wh):
         raise InputError(f"{spec.splits['train'][0]}: no labelled boxes in the training split")
-    hole_px = float(np.median(wh.mean(1)))
-    ckpt = load_checkpoint(resume) if resume else None
+    return _Data(spec, train_imgs, train_labs, val_imgs, val_labs, wh, float(np.median(wh.mean(1))))
+
+
+def _model_kwargs(s: TrainSettings, data: _Data, ckpt: dict | None) -> dict:
+    """The checkpoint's model when resuming, else a new one with k-means (or the official) anchors."""
     if ckpt:
-        model_kwargs = ckpt["model_kwargs"]
+        return ckpt["model_kwargs"]
+    anchors = as_rows(kmeans_anchors(data.wh, 9, s.seed)) if s.anchors == "kmeans" else OFFICIAL_ANCHORS[s.arch]
+    return dict(arch=s.arch, nc=data.spec.nc, anchors=anchors, names=data.spec.names, image_px=s.image_px)
+
+
+def _optimizer(s: TrainSettings, model: torch.nn.Module) -> torch.optim.Optimizer:
+    if s.optimizer == "adam":
+        return torch.optim.Adam(param_groups(model, s.weight_decay), lr=s.lr0, betas=(s.momentum, 0.999))
+    if s.optimizer == "sgd":
+        return torch.optim.SGD(param_groups(model, s.weight_decay), lr=s.lr0, momentum=s.momentum, nesterov=True)
+    raise ValueError(f"optimizer {s.optimizer!r} must be sgd or adam")
+
+
+def _restore(s: TrainSettings, ckpt: dict, model: torch.nn.Module, opt: torch.optim.Optimizer,
+             resume: str | None) -> tuple[Ema, int, float, list, float]:
+    """Weights, EMA and (same optimiser) its state from ``ckpt``; returns the EMA, the epoch to
+    start at, the best mAP, the history and the time already spent."""
+    model.load_state_dict(ckpt["model"])
+    ema = Ema(model, updates=ckpt["ema_updates"])
+    ema.model.load_state_dict(ckpt["ema"])
+    if ckpt.get("settings", {}).get("optimizer", "sgd") == s.optimizer:
+        opt.load_state_dict(ckpt["optimizer"])
     else:
-        anchors = as_rows(kmeans_anchors(wh, 9, s.seed)) if s.anchors == "kmeans" else OFFICIAL_ANCHORS[s.arch]
-        model_kwargs = dict(arch=s.arch, nc=spec.nc, anchors=anchors, names=spec.names, image_px=s.image_px)
+        log.info("optimizer changed to %s: its state starts fresh", s.optimizer)
+    start_epoch, best, history = ckpt["epoch"] + 1, ckpt["best_map50"], ckpt["history"]
+    log.info("resuming from %s at epoch %d", resume, start_epoch + 1)
+    return ema, start_epoch, best, history, ckpt.get("elapsed_s", 0.0)
+
+
+def _learning_rate(s: TrainSettings, step: int, total: int, clock: _Clock) -> float:
+    """Warm-up, then cosine decay from lr0 to lr0 x lrf; with a time budget the cosine follows the
+    clock instead, if faster."""
+    warm = min(1.0, (step + 1) / max(s.warmup_iters, 1))
+    progress = step / total
+    if s.max_minutes:
+        progress = max(progress, min(1.0, clock.elapsed_s() / 60 / s.max_minutes))
+    return s.lr0 * warm * (((1 - math.cos(progress * math.pi)) / 2) * (s.lrf - 1) + 1)
+
+
+def _train_epoch(s: TrainSettings, run: _Run, view: TrainView, epoch: int) -> tuple[np.ndarray, bool]:
+    """One epoch of batches; returns the mean loss parts (box, obj, cls) and whether the time budget ran out."""
+    ipe = run.iters_per_epoch
+    t_epoch, mean = time.time(), np.zeros(3)
+    for it in range(ipe):
+        lr = _learning_rate(s, epoch * ipe + it, run.total_iters, run.clock)
+        for g in run.opt.param_groups:
+            g["lr"] = lr
+        imgs, targets = view.batch(s.batch)
+        x = torch.from_numpy(imgs).float() / 255.0
+        loss, parts = run.loss_fn(run.model(x), torch.from_numpy(targets))
+        run.opt.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(run.model.parameters(), 10.0)
+        run.opt.step()
+        run.ema.update(run.model)
+        mean = (mean * it + parts.numpy()) / (it + 1)
+        if (it + 1) % s.log_every == 0 or it + 1 == ipe:
+            spi = (time.time() - t_epoch) / (it + 1)
+            left = ((s.epochs - epoch - 1) * ipe + ipe - it - 1) * spi
+            log.info("epoch %d/%d iter %d/%d loss box %.4f obj %.4f cls %.4f lr %.5f  %.2f s/iter, ETA %.1f min",
+                     epoch + 1, s.epochs, it + 1, ipe, *mean, lr, spi, left / 60)
+        if s.max_minutes and run.clock.elapsed_s() / 60 >= s.max_minutes:
+            return mean, True
+    return mean, False
+
+
+def _validation_row(ema_model: torch.nn.Module, data: _Data, epoch: int, mean: np.ndarray,
+                    t_epoch: float) -> tuple[dict, float]:
+    """The epoch's history row (loss, val scores at conf 0.25 and at the best-F1 conf) and its mAP@0.5."""
+    ev = evaluate(ema_model, data.val_imgs, data.val_labs)
+    res = ev.result(0.25)
+    best_conf = ev.best_f1_conf()
+    res_best = ev.result(best_conf)
+    row = {"epoch": epoch + 1, "loss": [round(float(v), 5) for v in mean], "val": res.as_dict(),
+           "val_best_f1": res_best.as_dict(), "seconds": round(time.time() - t_epoch, 1)}
+    log.info("epoch %d val mAP@0.5 %.4f  P %.3f R %.3f F1 %.3f @0.25  (best F1 %.3f @%.2f)",
+             epoch + 1, res.ap50, res.precision, res.recall, res.f1, res_best.f1, best_conf)
+    return row, res.ap50
+
+
+def train(s: TrainSettings, resume: str | None = None) -> dict:
+    """Train (or resume from the checkpoint ``resume``); returns the history and the best val mAP@0.5."""
+    torch.set_num_threads(max(1, min(s.threads, 2)))
+    torch.manual_seed(s.seed)
+    out = Path(s.out)
+    out.mkdir(parents=True, exist_ok=True)
+    data = _load_data(s)
+    ckpt = load_checkpoint(resume) if resume else None
+    model_kwargs = _model_kwargs(s, data, ckpt)
     model = build(**model_kwargs).train()
     anchors_px = np.asarray(model_kwargs["anchors"], np.float64).reshape(-1, 2)
     log.info("data %s: %d train / %d val images, %d boxes, median hole %.1f px; anchors %s (fit %.3f)",
-             spec.root, len(train_imgs), len(val_imgs), len(wh), hole_px, model_kwargs["anchors"],
-             anchor_fitness(wh, anchors_px))
-    if s.optimizer == "adam":
-        opt = torch.optim.Adam(param_groups(model, s.weight_decay), lr=s.lr0, betas=(s.momentum, 0.999))
-    elif s.optimizer == "sgd":
-        opt = torch.optim.SGD(param_groups(model, s.weight_decay), lr=s.lr0, momentum=s.momentum, nesterov=True)
-    else:
-        raise ValueError(f"optimizer {s.optimizer!r} must be sgd or adam")
+             data.spec.root, len(data.train_imgs), len(data.val_imgs), len(data.wh), data.hole_px,
+             model_kwargs["anchors"], anchor_fitness(data.wh, anchors_px))
+    opt = _optimizer(s, model)
     ema = Ema(model)
-    start_epoch, best, history, elapsed0 = 0, -1.0, [], 0.0
+    history: list[dict] = []
+    start_epoch, best, elapsed0 = 0, -1.0, 0.0
     if ckpt:
-        model.load_state_dict(ckpt["model"])
-        ema = Ema(model, updates=ckpt["ema_updates"])
-        ema.model.load_state_dict(ckpt["ema"])
-        if ckpt.get("settings", {}).get("optimizer", "sgd") == s.optimizer:
-            opt.load_state_dict(ckpt["optimizer"])
-        else:
-            log.info("optimizer changed to %s: its state starts fresh", s.optimizer)
-        start_epoch, best, history = ckpt["epoch"] + 1, ckpt["best_map50"], ckpt["history"]
-        elapsed0 = ckpt.get("elapsed_s", 0.0)
-        log.info("resuming from %s at epoch %d", resume, start_epoch + 1)
-    loss_fn = YoloLoss(model, s.image_px)
-    ipe = s.iters_per_epoch or max(1, math.ceil(len(train_imgs) / s.batch))
-    total = s.epochs * ipe
-    t_start = time.time()
+        ema, start_epoch, best, history, elapsed0 = _restore(s, ckpt, model, opt, resume)
+    ipe = s.iters_per_epoch or max(1, math.ceil(len(data.train_imgs) / s.batch))
+    run = _Run(model, ema, opt, YoloLoss(model, s.image_px), ipe, s.epochs * ipe, _Clock(elapsed0, time.time()))
     stopped_early = False
     for epoch in range(start_epoch, s.epochs):
-        view = TrainView(train_imgs, train_labs, s.image_px, s.augment, seed=s.seed * 1000 + epoch)
-        t_epoch, mean = time.time(), np.zeros(3)
-        for it in range(ipe):
-            step = epoch * ipe + it
-            warm = min(1.0, (step + 1) / max(s.warmup_iters, 1))
-            progress = step / total  # with a time budget the cosine follows the clock instead, if faster
-            if s.max_minutes:
-                progress = max(progress, min(1.0, (elapsed0 + time.time() - t_start) / 60 / s.max_minutes))
-            lr = s.lr0 * warm * (((1 - math.cos(progress * math.pi)) / 2) * (s.lrf - 1) + 1)
-            for g in opt.param_groups:
-                g["lr"] = lr
-            imgs, targets = view.batch(s.batch)
-            x = torch.from_numpy(imgs).float() / 255.0
-            loss, parts = loss_fn(model(x), torch.from_numpy(targets))
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), 10.0)
-            opt.step()
-            ema.update(model)
-            mean = (mean * it + parts.numpy()) / (it + 1)
-            if (it + 1) % s.log_every == 0 or it + 1 == ipe:
-                spi = (time.time() - t_epoch) / (it + 1)
-                left = ((s.epochs - epoch - 1) * ipe + ipe - it - 1) * spi
-                log.info("epoch %d/%d iter %d/%d loss box %.4f obj %.4f cls %.4f lr %.5f  %.2f s/iter, ETA %.1f min",
-                         epoch + 1, s.epochs, it + 1, ipe, *mean, lr, spi, left / 60)
-            if s.max_minutes and (elapsed0 + time.time() - t_start) / 60 >= s.max_minutes:
-                stopped_early = True
-                break
-        ev = evaluate(ema.model, val_imgs, val_labs)
-        res = ev.result(0.25)
-        best_conf = ev.best_f1_conf()
-        res_best = ev.result(best_conf)
-        row = {"epoch": epoch + 1, "loss": [round(float(v), 5) for v in mean], "val": res.as_dict(),
-               "val_best_f1": res_best.as_dict(), "seconds": round(time.time() - t_epoch, 1)}
+        view = TrainView(data.train_imgs, data.train_labs, s.image_px, s.augment, seed=s.seed * 1000 + epoch)
+        t_epoch = time.time()
+        mean, stopped_early = _train_epoch(s, run, view, epoch)
+        row, ap50 = _validation_row(ema.model, data, epoch, mean, t_epoch)
         history.append(row)
-        log.info("epoch %d val mAP@0.5 %.4f  P %.3f R %.3f F1 %.3f @0.25  (best F1 %.3f @%.2f)",
-                 epoch + 1, res.ap50, res.precision, res.recall, res.f1, res_best.f1, best_conf)
         state = {"model_kwargs": model_kwargs, "model": model.state_dict(), "ema": ema.model.state_dict(),
                  "ema_updates": ema.updates, "optimizer": opt.state_dict(), "epoch": epoch,
-                 "best_map50": max(best, res.ap50), "history": history, "hole_px": hole_px,
-                 "settings": asdict(s), "data": str(spec.root), "elapsed_s": elapsed0 + time.time() - t_start}
+                 "best_map50": max(best, ap50), "history": history, "hole_px": data.hole_px,
+                 "settings": asdict(s), "data": str(data.spec.root), "elapsed_s": run.clock.elapsed_s()}
         _save(out / "last.pt", state)
-        if res.ap50 > best:
-            best = res.ap50
+        if ap50 > best:
+            best = ap50
             _save(out / "best.pt", state)
         (out / "history.json").write_text(json.dumps(history, indent=1))
         if s.stop_after_epoch and epoch + 1 >= s.stop_after_epoch and epoch + 1 < s.epochs:

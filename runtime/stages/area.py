@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import math
 
+from runtime.records import Intrinsics
 from runtime.stages.holes import geometry
 from runtime.stages.holes.geometry import IPS_HOLE_DIAMETER_M
-from runtime.records import Intrinsics
 
 
 def bark_area_m2(distance_m: float, width_px: float, height_px: float, intr: Intrinsics) -> float:

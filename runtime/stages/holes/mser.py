@@ -37,8 +37,8 @@ from runtime.stages.holes.blob_filters import grown_extent
 from runtime.stages.holes.geometry import (
     IPS_HOLE_DIAMETER_M,
     BarkView,
-    bark_radii,
     WorkingScale,
+    bark_radii,
     choose_working_scale,
     circularity_upper_bound,
     merge_nested,
@@ -304,19 +304,33 @@ class MserHoleDetector:
         return [(regs, x, y) for regs, x, y in found if len(regs)]
 
     def _filter(self, work: _Work, regions: list[tuple[tuple, int, int]]) -> Holes:
-        cfg = self.config
+        """Filters (c), (a), (b) and (d) over the MSER regions: a cheap vectorised pass that keeps
+        every region the exact filters could accept, then the exact filters, one detection per nest."""
         if not regions:
             return Holes.empty(self.source)
         t = _RegionTable.of(regions, work.gray)
+        dark_thr = self._dark_thresholds(work, t)
+        cos = work.cos_view(t.cx, t.cy)
+        found = self._judge_nests(work, t, self._candidates(work, t, dark_thr, cos), dark_thr, cos)
+        if not found:
+            return Holes.empty(self.source)
+        return self._to_frame(work, np.asarray(found, np.float64))
+
+    def _dark_thresholds(self, work: _Work, t: "_RegionTable") -> np.ndarray:
+        """Per region, the level its mean must stay below (filter (c))."""
+        cfg = self.config
         if cfg.dark_reference == "trunk":
-            dark_thr = np.full(len(t.area), cfg.dark_ratio * work.trunk_mean)
-        else:  # an upper bound here (the ring's mean is at most `bright`); exact in _judge
-            ix = np.clip(np.round(t.cx).astype(int), 0, work.gray.shape[1] - 1)
-            iy = np.clip(np.round(t.cy).astype(int), 0, work.gray.shape[0] - 1)
-            dark_thr = cfg.dark_ratio * work.bright[iy, ix].astype(np.float64)
+            return np.full(len(t.area), cfg.dark_ratio * work.trunk_mean)
+        # an upper bound here (the ring's mean is at most `bright`); exact in _judge
+        ix = np.clip(np.round(t.cx).astype(int), 0, work.gray.shape[1] - 1)
+        iy = np.clip(np.round(t.cy).astype(int), 0, work.gray.shape[0] - 1)
+        return cfg.dark_ratio * work.bright[iy, ix].astype(np.float64)
+
+    def _candidates(self, work: _Work, t: "_RegionTable", dark_thr: np.ndarray, cos: np.ndarray) -> list[int]:
+        """The regions worth the exact filters, largest first (each once, though seen in two windows)."""
+        cfg = self.config
         # cheap, vectorised: (c) the dark ratio, and an upper bound of the circularity (never drops
         # a region that the exact circularity filter would keep)
-        cos = work.cos_view(t.cx, t.cy)
         k = 1.0 / cos  # across-trunk stretch to the bark plane
         bw, bh = t.bbox[:, 2] - t.bbox[:, 0], t.bbox[:, 3] - t.bbox[:, 1]
         extent = np.where(k > 1.02, np.maximum((bw + 1) * k - 1, bh), t.extent)
@@ -333,7 +347,12 @@ class MserHoleDetector:
         # a region seen in two overlapping windows is one region
         key = np.column_stack([t.area[cand], np.round(t.cx[cand] * 16), np.round(t.cy[cand] * 16)])
         cand = cand[np.sort(np.unique(key, axis=0, return_index=True)[1])]
-        order = [int(i) for i in cand[np.lexsort((t.mean[cand], -t.area[cand]))]]  # largest first
+        return [int(i) for i in cand[np.lexsort((t.mean[cand], -t.area[cand]))]]  # largest first
+
+    def _judge_nests(self, work: _Work, t: "_RegionTable", order: list[int], dark_thr: np.ndarray,
+                     cos: np.ndarray) -> list[tuple[float, float, float, float]]:
+        """The exact filters over ``order``, one detection per nest; (x, y, r, score) in working px."""
+        cfg = self.config
         # exact filters, largest region first (of a nest, the largest that passes outlines the hole
         # best; the smaller ones are its darker cores). One detection per nest: a region whose centre lies within an
         # accepted detection (or it within the region) is its nested duplicate and is not judged; a
@@ -358,13 +377,14 @@ class MserHoleDetector:
             done_r[n_done], done_area[n_done] = t.radius[i], t.area[i]
             done_ok[n_done] = row is not None and row[3] >= cfg.min_score
             n_done += 1
-            if done_ok[n_done - 1]:
+            if row is not None and done_ok[n_done - 1]:
                 found.append(row)
-        if not found:
-            return Holes.empty(self.source)
-        arr = np.asarray(found, np.float64)
+        return found
+
+    def _to_frame(self, work: _Work, arr: np.ndarray) -> Holes:
+        """Detections (x, y, r, score in working px) merged where nested, back to full-frame pixels;
+        what lies outside the trunk mask is dropped."""
         arr = arr[merge_nested(arr[:, :2], arr[:, 2], arr[:, 3])]
-        # back to full-frame pixels; drop what lies outside the trunk mask
         arr = arr[work.mask[arr[:, 1].round().astype(int), arr[:, 0].round().astype(int)] > 0]
         fx, fy = work.factor_xy
         ox, oy = work.origin_xy
@@ -372,32 +392,17 @@ class MserHoleDetector:
         r = arr[:, 2] * 2 / (fx + fy)
         return Holes(xy.astype(np.float32), r.astype(np.float32), arr[:, 3].astype(np.float32), self.source)
 
-    def _judge(self, work: _Work, t: "_RegionTable", i: int, dark_thr: float, cos_view: float = 1.0):
+    def _judge(self, work: _Work, t: "_RegionTable", i: int, dark_thr: float,
+               cos_view: float = 1.0) -> tuple[float, float, float, float] | None:
         """Circularity and intensity filters (a), (b) for region ``i``; (x, y, r, score) in working
         px of the crop, or None when it fails. Shapes are measured on the bark: stretched across
         the trunk by ``1 / cos_view``."""
         cfg = self.config
         xy = t.points(i)
-        gh, gw = work.gray.shape
-        x0, y0, x1, y1 = (int(v) for v in t.bbox[i])
-        pad = int(math.ceil(cfg.ring_inflation_px + t.semi_axes[i].max())) + 2
-        px0, py0, px1, py1 = max(0, x0 - pad), max(0, y0 - pad), min(gw, x1 + pad + 1), min(gh, y1 + pad + 1)
-        lx, ly = xy[:, 0] - px0, xy[:, 1] - py0
-        blob = np.zeros((y1 - y0 + 3, x1 - x0 + 3), np.uint8)  # the region's bbox, +1 px border for the distance map
-        blob[xy[:, 1] - (y0 - 1), xy[:, 0] - (x0 - 1)] = 1
-        r_in, r_enc = bark_radii(blob, cos_view, cfg.circularity_supersample)
-        c = r_in / r_enc
+        c = self._circularity(t, i, xy, cos_view)
         if c < cfg.circularity_min:
             return None
-        # (a) ring: the blob's ellipse inflated by ring_inflation_px, minus the blob, inside the trunk
-        ring = np.zeros((py1 - py0, px1 - px0), np.uint8)
-        f = 16  # 4 bits of sub-pixel precision
-        a, b = t.semi_axes[i] + cfg.ring_inflation_px
-        centre = (round((t.cx[i] - px0) * f), round((t.cy[i] - py0) * f))
-        cv2.ellipse(ring, centre, (round(a * f), round(b * f)), float(t.angle_deg[i]), 0, 360, 1, -1, cv2.LINE_8, 4)
-        ring[ly, lx] = 0
-        ring &= work.mask[py0:py1, px0:px1]
-        ring_vals = work.gray[py0:py1, px0:px1][ring.view(bool)]
+        ring_vals = self._ring_values(work, t, i, xy)
         if ring_vals.size == 0:
             return None
         mean_blob = float(t.mean[i])
@@ -409,23 +414,12 @@ class MserHoleDetector:
         contrast = mean_ring - mean_blob
         if contrast <= cfg.ring_contrast_min:
             return None
-        # (b) histogram intersection sum min(I, O) / sum O, both histograms normalised to 1; with
-        # the few pixels of a small blob, 256 bins rarely overlap at all, so fewer bins may be used
-        nb = cfg.hist_bins
-        shift = 8 - (nb.bit_length() - 1)  # 256 gray levels -> nb bins
-        blob_vals = t.values(i) >> shift
-        h_in = np.bincount(blob_vals, minlength=nb) * (1.0 / blob_vals.size)
-        h_out = np.bincount(ring_vals >> shift, minlength=nb) * (1.0 / ring_vals.size)
-        inter = float(np.minimum(h_in, h_out).sum())
+        inter = self._hist_intersection(t.values(i), ring_vals)
         if inter >= cfg.hist_intersection_max:
             return None
         # (d) isolation: a pit, not the end of a longer shadow
         if cfg.isolation_extent_max < 10.0:
-            vals = t.values(i)
-            seed = xy[int(np.argmin(vals))]
-            ext = grown_extent(work.gray, work.mask, (int(seed[0]), int(seed[1])), (float(t.cx[i]), float(t.cy[i])),
-                               float(t.radius[i]), mean_blob, cfg.isolation_level, cos_view)
-            if ext > cfg.isolation_extent_max:
+            if self._grown_extent(work, t, i, mean_blob, cos_view) > cfg.isolation_extent_max:
                 return None
         margins = (
             (c - cfg.circularity_min) / max(1e-6, 1.0 - cfg.circularity_min),
@@ -435,6 +429,50 @@ class MserHoleDetector:
         )
         score = min(1.0, max(0.0, sum(min(1.0, max(0.0, m)) for m in margins) / 4))
         return float(t.cx[i]), float(t.cy[i]), float(t.radius[i]), score
+
+    def _circularity(self, t: "_RegionTable", i: int, xy: np.ndarray, cos_view: float) -> float:
+        """r_inscribed / r_enclosing of region ``i`` (points ``xy``), on the bark."""
+        x0, y0, x1, y1 = (int(v) for v in t.bbox[i])
+        blob = np.zeros((y1 - y0 + 3, x1 - x0 + 3), np.uint8)  # the region's bbox, +1 px border for the distance map
+        blob[xy[:, 1] - (y0 - 1), xy[:, 0] - (x0 - 1)] = 1
+        r_in, r_enc = bark_radii(blob, cos_view, self.config.circularity_supersample)
+        return r_in / r_enc
+
+    def _ring_values(self, work: _Work, t: "_RegionTable", i: int, xy: np.ndarray) -> np.ndarray:
+        """Filter (a)'s ring: the gray values of the blob's ellipse inflated by ring_inflation_px,
+        minus the blob, inside the trunk."""
+        cfg = self.config
+        gh, gw = work.gray.shape
+        x0, y0, x1, y1 = (int(v) for v in t.bbox[i])
+        pad = int(math.ceil(cfg.ring_inflation_px + t.semi_axes[i].max())) + 2
+        px0, py0, px1, py1 = max(0, x0 - pad), max(0, y0 - pad), min(gw, x1 + pad + 1), min(gh, y1 + pad + 1)
+        lx, ly = xy[:, 0] - px0, xy[:, 1] - py0
+        ring = np.zeros((py1 - py0, px1 - px0), np.uint8)
+        f = 16  # 4 bits of sub-pixel precision
+        a, b = t.semi_axes[i] + cfg.ring_inflation_px
+        centre = (round((t.cx[i] - px0) * f), round((t.cy[i] - py0) * f))
+        cv2.ellipse(ring, centre, (round(a * f), round(b * f)), float(t.angle_deg[i]), 0, 360, 1, -1, cv2.LINE_8, 4)
+        ring[ly, lx] = 0
+        ring &= work.mask[py0:py1, px0:px1]
+        return work.gray[py0:py1, px0:px1][ring.view(bool)]
+
+    def _hist_intersection(self, blob_vals: np.ndarray, ring_vals: np.ndarray) -> float:
+        """Filter (b): histogram intersection sum min(I, O) / sum O, both histograms normalised
+        to 1; with the few pixels of a small blob, 256 bins rarely overlap at all, so fewer bins
+        may be used."""
+        nb = self.config.hist_bins
+        shift = 8 - (nb.bit_length() - 1)  # 256 gray levels -> nb bins
+        blob_vals = blob_vals >> shift
+        h_in = np.bincount(blob_vals, minlength=nb) * (1.0 / blob_vals.size)
+        h_out = np.bincount(ring_vals >> shift, minlength=nb) * (1.0 / ring_vals.size)
+        return float(np.minimum(h_in, h_out).sum())
+
+    def _grown_extent(self, work: _Work, t: "_RegionTable", i: int, mean_blob: float, cos_view: float) -> float:
+        """Filter (d): the extent, in blob diameters, of the dark set grown from the blob's darkest pixel."""
+        cfg = self.config
+        seed = t.points(i)[int(np.argmin(t.values(i)))]
+        return grown_extent(work.gray, work.mask, (int(seed[0]), int(seed[1])), (float(t.cx[i]), float(t.cy[i])),
+                            float(t.radius[i]), mean_blob, cfg.isolation_level, cos_view)
 
 
 @dataclass(frozen=True)
