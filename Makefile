@@ -40,6 +40,11 @@ demo-flight: setup
 test: setup
 	$(BIN)/python -m pytest -q -p no:cacheprovider
 
+# The unit tier: no slow test, no torch import (tests/conftest.py checks that); the Aravis
+# fake-camera tests that are quick stay in.
+test-fast: setup
+	$(BIN)/python -m pytest -q -p no:cacheprovider -m "not slow and not torch"
+
 bench: setup
 	$(BIN)/barkscan bench --out out/bench
 

@@ -8,7 +8,6 @@ and the markdown have the structure the issue asks for, and that --compare reads
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -21,8 +20,7 @@ STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classifica
 
 
 def _bench(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    return subprocess.run([sys.executable, "-m", "barkscan", "bench", *args], cwd=ROOT, env=env,
+    return subprocess.run([sys.executable, "-m", "barkscan", "bench", *args], cwd=ROOT,
                           capture_output=True, text=True, timeout=timeout)
 
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from runtime.config import PROJECT_ROOT, load_config
-from devtools.sim_source import SimSource, load_world
 from devtools.rig import FlightRig
+from devtools.sim_source import SimSource, load_world
+from runtime.config import PROJECT_ROOT, load_config
 from runtime.pipeline import Pipeline
 from runtime.stages.segmentation import TrunkSegmenter
 

@@ -12,7 +12,6 @@ import pytest
 from export.segmentation.augment import AugmentConfig, augment
 from export.segmentation.coco import decode_mask, load_coco, load_datasets, rle_decode, split_samples
 from runtime.errors import InputError
-
 from tests.support.segmentation_data import rle_encode, write_dataset
 
 

@@ -16,8 +16,6 @@ import pytest
 torch = pytest.importorskip("torch")
 onnx = pytest.importorskip("onnx")
 
-from tests.support.segmentation_data import write_dataset
-
 from export.segmentation import cli  # noqa: E402
 from export.segmentation.coco import load_coco, read_rgb  # noqa: E402
 from export.segmentation.models import build_model  # noqa: E402
@@ -25,6 +23,7 @@ from export.segmentation.onnx_export import model_from_checkpoint, parity_gate  
 from runtime.errors import InputError, ModelError  # noqa: E402
 from runtime.inference.session import open_session  # noqa: E402
 from runtime.stages.segmentation import Preprocessing, SegmentationConfig, TrunkSegmenter  # noqa: E402
+from tests.support.segmentation_data import write_dataset  # noqa: E402
 
 pytestmark = pytest.mark.torch
 
@@ -56,6 +55,7 @@ def trained(tmp_path_factory):
     return {"data": data, "ck": ck, "onnx": out}
 
 
+@pytest.mark.slow
 def test_training_writes_checkpoints_and_resumes(trained):
     ckpt = torch.load(trained["ck"] / "last.pt", weights_only=False)
     assert ckpt["epoch"] == 2 and [h["epoch"] for h in ckpt["history"]] == [1, 2]
@@ -64,6 +64,7 @@ def test_training_writes_checkpoints_and_resumes(trained):
     assert all(np.isfinite(h["loss"]) and 0 <= h["val_miou"] <= 1 for h in ckpt["history"])
 
 
+@pytest.mark.slow
 def test_fine_tuning_starts_from_given_weights(tmp_path, trained):
     assert _train(trained["data"], tmp_path / "ft", "--init", str(trained["ck"] / "last.pt")) == 0
     ckpt = torch.load(tmp_path / "ft" / "last.pt", weights_only=False)
@@ -72,6 +73,7 @@ def test_fine_tuning_starts_from_given_weights(tmp_path, trained):
         _train(trained["data"], tmp_path / "ft2", "--init", str(trained["ck"] / "last.pt"), "--width-mult", "0.5")
 
 
+@pytest.mark.slow
 def test_export_writes_the_contract_and_passes_parity(trained):
     loaded = open_session(trained["onnx"], threads=1)
     c = loaded.contract
@@ -88,6 +90,7 @@ def test_export_writes_the_contract_and_passes_parity(trained):
     assert not list(trained["onnx"].parent.glob("*.partial.onnx"))
 
 
+@pytest.mark.slow
 def test_exported_model_runs_in_the_runtime_stage(trained):
     seg = TrunkSegmenter(SegmentationConfig(model=trained["onnx"], threads=1, min_coverage=0.0))
     s = load_coco(trained["data"]).samples[0]
@@ -95,6 +98,7 @@ def test_exported_model_runs_in_the_runtime_stage(trained):
     assert t.mask.shape == (s.height, s.width)
 
 
+@pytest.mark.slow
 def test_int8_variant_and_card(trained):
     q = trained["onnx"].with_name("trunk-test-int8.onnx")
     c = open_session(q, threads=1).contract
@@ -106,6 +110,7 @@ def test_int8_variant_and_card(trained):
     assert "| data | 12 |" in card and "Extra test sets" in card  # the whole extra dataset scored too
 
 
+@pytest.mark.slow
 def test_parity_failure_fails_the_export_and_leaves_no_file(tmp_path, trained):
     imgs = [read_rgb(s.path) for s in load_coco(trained["data"]).samples[:2]]
     prep = Preprocessing(input_hw=(64, 48))
@@ -125,6 +130,7 @@ def test_parity_failure_fails_the_export_and_leaves_no_file(tmp_path, trained):
     assert parity_gate(model, candidate, out, imgs, prep).min_mask_iou >= 0.999 and out.is_file()
 
 
+@pytest.mark.slow
 def test_wrong_architecture_checkpoint_is_a_clear_error(tmp_path, trained):
     with pytest.raises(ModelError, match="holds a 'lraspp' model, not 'deeplabv3'"):
         model_from_checkpoint(trained["ck"] / "best.pt", arch="deeplabv3")
@@ -140,6 +146,7 @@ def test_wrong_architecture_checkpoint_is_a_clear_error(tmp_path, trained):
         model_from_checkpoint(tmp_path / "absent.pt")
 
 
+@pytest.mark.slow
 def test_resume_with_another_architecture_is_refused(tmp_path, trained):
     with pytest.raises(ModelError, match="holds a 'lraspp' model, not 'deeplabv3'"):
         _train(trained["data"], trained["ck"], "--arch", "deeplabv3", "--resume", "--epochs", "3")

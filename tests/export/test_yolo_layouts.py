@@ -14,10 +14,10 @@ onnx = pytest.importorskip("onnx")
 from export.yolo.decode import decode_maps  # noqa: E402
 from export.yolo.model import OFFICIAL_ANCHORS, build  # noqa: E402
 from export.yolo.onnx_export import export_onnx  # noqa: E402
-from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector  # noqa: E402
 from runtime.records import TrunkMask  # noqa: E402
+from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector  # noqa: E402
 
-pytestmark = pytest.mark.torch
+pytestmark = [pytest.mark.torch, pytest.mark.slow]  # every test uses the module's ONNX exports (`files`)
 
 INPUT = 64
 HOLE_PX = 9.0

@@ -75,6 +75,7 @@ def test_kmeans_anchors_fit_small_holes(dataset):
     assert anchors.max() < 16 and anchor_fitness(wh, anchors) == 1.0
 
 
+@pytest.mark.slow
 def test_a_few_training_steps_reduce_the_loss(dataset):
     torch.manual_seed(0)
     images, labels, _ = load_split(load_data_yaml(dataset), "train")
@@ -104,6 +105,7 @@ def _max_diff(x, y):
     return max(float((x[k].float() - y[k].float()).abs().max()) for k in x if x[k].dtype.is_floating_point)
 
 
+@pytest.mark.slow
 def test_resume_continues_where_training_stopped(dataset, tmp_path):
     straight = train(_settings(dataset, tmp_path / "a", 2))
     interrupted = train(_settings(dataset, tmp_path / "b", 2, stop_after_epoch=1))

@@ -1,7 +1,9 @@
-"""Fixtures for the onboard-service tests: Aravis fake cameras (stopped at teardown); helpers in tests/support/fakecam.py.
+"""Fixtures of the runtime tests: Aravis fake cameras, stopped at teardown (tests/support/fakecam.py).
 Processes of the mission tests are cleaned up by FlightRig.cleanup in their own fixture."""
 
 from __future__ import annotations
+
+from collections.abc import Callable, Iterator
 
 import pytest
 
@@ -9,7 +11,7 @@ from tests.support.fakecam import FakeCamera, free_serial
 
 
 @pytest.fixture
-def fake_camera():
+def fake_camera() -> Iterator[Callable[..., FakeCamera]]:
     """Factory: fake_camera(lost_per_thousand=0) -> a started FakeCamera with a free serial."""
     started: list[FakeCamera] = []
 

@@ -2,9 +2,9 @@ from __future__ import annotations
 
 import pytest
 
+from runtime.config import PROJECT_ROOT as ROOT
 from runtime.config import Config, load_config
 from runtime.errors import ConfigError
-from runtime.config import PROJECT_ROOT as ROOT
 
 
 def test_default_config_loads_and_resolves_paths(project_root):

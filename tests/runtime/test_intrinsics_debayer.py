@@ -4,10 +4,10 @@ import cv2
 import numpy as np
 import pytest
 
-from runtime.stages.debayer import BAYER_TO_RGB, debayer, mosaic, to_rgb
 from runtime.errors import ConfigError, FrameError
 from runtime.intrinsics import for_frame, load_calibration
 from runtime.records import Frame
+from runtime.stages.debayer import BAYER_TO_RGB, debayer, mosaic, to_rgb
 
 
 def test_blackfly_calibration_loads(project_root):

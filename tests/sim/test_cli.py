@@ -17,6 +17,7 @@ def _barkscan(*args: str) -> subprocess.CompletedProcess:
                           text=True, timeout=120)
 
 
+@pytest.mark.slow
 def test_campaign_command(tmp_path):
     res = _barkscan("campaign", "--trees", "2", "--frames", "1", "--seed", "1", "--out", str(tmp_path),
                     "--format", "rgb", "--scale", "0.1")
@@ -25,6 +26,7 @@ def test_campaign_command(tmp_path):
     assert (tmp_path / "tree_01" / "frame_000.png").is_file()
 
 
+@pytest.mark.slow
 def test_dataset_command(tmp_path):
     res = _barkscan("dataset", "--kind", "segmentation", "--count", "2", "--out", str(tmp_path), "--scale", "0.1")
     assert res.returncode == 0, res.stderr

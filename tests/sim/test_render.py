@@ -131,6 +131,7 @@ def test_scaled_render_is_the_same_scene():
         assert abs(len(small.holes) - len(big.holes)) <= max(2, 0.1 * len(big.holes))
 
 
+@pytest.mark.slow
 @settings(max_examples=12, deadline=None, derandomize=True)
 @given(seed=st.integers(0, 2**31 - 1), lighting=st.sampled_from(LIGHTINGS))
 def test_any_seed_gives_holes_inside_image_and_mask(seed, lighting):

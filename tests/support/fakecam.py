@@ -1,5 +1,7 @@
-"""Test helpers: Aravis' GigE Vision camera simulator (arv-fake-gv-camera-0.8) on loopback, free UDP ports.
-(A uniquely named module, so that tests import it and not some other folder's conftest.)"""
+"""Test helpers: Aravis' GigE Vision camera simulator (arv-fake-gv-camera-0.8) on loopback.
+
+Tests get cameras from the ``fake_camera`` fixture (tests/runtime/conftest.py), which stops them
+at teardown; ``needs_fake_camera`` is the skip mark for a module's ``pytestmark``."""
 
 from __future__ import annotations
 
@@ -10,8 +12,6 @@ import time
 import uuid
 
 import pytest
-
-from devtools.rig import free_udp_port  # noqa: F401  (re-exported for the service tests)
 
 FAKE_CAMERA = shutil.which("arv-fake-gv-camera-0.8")
 needs_fake_camera = pytest.mark.skipif(FAKE_CAMERA is None, reason="arv-fake-gv-camera-0.8 not installed")
@@ -63,6 +63,8 @@ class FakeCamera:
             if time.monotonic() > deadline:
                 raise TimeoutError(f"GVCP port {self.address}:{GVCP_PORT} stays busy (another fake camera?)")
             time.sleep(0.2)
+        if FAKE_CAMERA is None:
+            raise FileNotFoundError("arv-fake-gv-camera-0.8 not installed (Debian package aravis-tools)")
         cmd = [FAKE_CAMERA, "-i", self.address, "-s", self.serial]
         if self.lost:
             cmd += ["-r", str(self.lost)]
@@ -86,5 +88,4 @@ class FakeCamera:
     stop = kill
 
 
-__all__ = ["FAKE_CAMERA", "FakeCamera", "device_ids", "free_serial", "free_udp_port", "gvcp_port_free",
-           "needs_fake_camera"]
+__all__ = ["FAKE_CAMERA", "FakeCamera", "device_ids", "free_serial", "gvcp_port_free", "needs_fake_camera"]

@@ -59,7 +59,7 @@ def trunk_frame(n_holes: int, seed: int = 0, distance_m: float = 0.6, w: int = W
     xc, half = (x0 + x1) / 2, (x1 - x0) / 2
     fx = FX * w / W
     r = 0.5 * 2.5e-3 * fx / distance_m
-    xy = []
+    xy: list[tuple[float, float]] = []
     k = int(math.ceil(r)) + 1
     yy, xx = np.mgrid[-k:k + 1, -k:k + 1]
     while len(xy) < n_holes:
@@ -103,3 +103,6 @@ def test_config(tmp_path: Path, **sections):
     for k, v in sections.items():
         over[k] = {**over.get(k, {}), **v}
     return load_config(None, overrides=over)
+
+
+test_config.__test__ = False  # type: ignore[attr-defined]  # a helper: pytest must not collect it where imported

@@ -50,6 +50,7 @@ def write_dataset(root: Path, n: int = 10, kind: str = "polygon", hw=(72, 60), l
         cv2.imwrite(str(img_dir / name), img)
         mask = np.zeros((h, w), bool)
         mask[:, x0:x1] = True
+        seg: list | dict
         if kind == "polygon":
             seg = [[x0, 0, x1, 0, x1, h, x0, h]]
         else:

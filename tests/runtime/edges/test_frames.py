@@ -10,10 +10,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from runtime.stages.debayer import mosaic
-from runtime.errors import InputError
 from runtime.edges.frames import FLOAT_COLUMNS, FolderSource, FramesConfig, SkippedFrame, open_campaign, parse_sidecar
+from runtime.errors import InputError
 from runtime.records import Frame
+from runtime.stages.debayer import mosaic
 
 HEADER = ["file", "timestamp_s", "distance_m", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad",
           "lat_deg", "lon_deg"]

@@ -86,7 +86,7 @@ def test_signed_mission_with_garbage_every_tree_once(rig_factory, tmp_path):
         while not stop.is_set():
             try:
                 notes.append(sock.recv(4096).decode())
-            except (TimeoutError, socket.timeout):
+            except TimeoutError:
                 pass
     reader = threading.Thread(target=drain, daemon=True)
     reader.start()

@@ -6,9 +6,9 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from runtime.stages.area import bark_area_m2, expected_hole_radius_px, holes_per_area
 from runtime.intrinsics import for_frame
 from runtime.records import Intrinsics
+from runtime.stages.area import bark_area_m2, expected_hole_radius_px, holes_per_area
 
 BFS = Intrinsics(7246.4, 7246.4, 1024.0, 1224.0, 2048, 2448)
 

@@ -10,12 +10,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from runtime.records import TrunkMask
 from runtime.stages.holes.blob_filters import grown_extent
 from runtime.stages.holes.geometry import BarkView, bark_radii, inscribed_enclosing
 from runtime.stages.holes.mser import MserConfig, MserHoleDetector
-from runtime.records import TrunkMask
-
-from tests.runtime.stages.holes.test_mser import bark, to_rgb
+from tests.support.bark import bark, to_rgb
 
 
 def band(h: int, w: int, x0: int, x1: int) -> np.ndarray:

@@ -4,8 +4,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from runtime.stages.holes.fusion import noisy_or, pair_holes
 from runtime.records import Holes
+from runtime.stages.holes.fusion import noisy_or, pair_holes
 
 coord = st.floats(0, 60, allow_nan=False, width=32)
 circle = st.tuples(coord, coord, st.floats(0.5, 6, width=32))

@@ -11,9 +11,9 @@ import pytest
 
 from bench.hole_accuracy import trunk_from_mask
 from offline.evaluate import match_holes
+from runtime.records import Holes
 from runtime.stages.holes.geometry import expected_hole_radius_px
 from runtime.stages.holes.mser import MserHoleDetector
-from runtime.records import Holes
 
 sim = pytest.importorskip("sim")
 
