@@ -10,7 +10,7 @@ DEMO_DIR ?= out/demo
 # Pin BLAS / OpenMP / OpenCV to the two cores of the companion computer.
 export OMP_NUM_THREADS ?= 2
 
-.PHONY: setup apt venv demo demo-flight test test-fast bench clean
+.PHONY: setup apt venv demo demo-flight test test-fast lint bench clean
 
 setup: apt $(STAMP)
 
@@ -37,8 +37,13 @@ demo: setup
 demo-flight: setup
 	$(BIN)/barkscan fly-sim --trees 6 --out out/flight
 
-test: setup
+# Everything: lint and types first (seconds), then the whole suite.
+test: setup lint
 	$(BIN)/python -m pytest -q -p no:cacheprovider
+
+lint: setup
+	$(BIN)/ruff check .
+	$(BIN)/mypy
 
 # The unit tier: no slow test, no torch import (tests/conftest.py checks that); the Aravis
 # fake-camera tests that are quick stay in.

@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import random
 import sys
 import time
@@ -73,7 +72,8 @@ def _args(argv):
 
 class Autopilot:
     def __init__(self, a) -> None:
-        from runtime.edges.link.connection import mavutil as mavlink2, read_signing_key
+        from runtime.edges.link.connection import mavutil as mavlink2
+        from runtime.edges.link.connection import read_signing_key
 
         mavutil = mavlink2()
 
@@ -81,7 +81,8 @@ class Autopilot:
         self.world = World(a.trees, a.seed, a.spacing, a.distance)
         self.m = mavutil.mavlink
         self.comp = mavutil.mavlink_connection(a.listen, source_system=1, source_component=1, dialect="common")
-        self.gcs = mavutil.mavlink_connection(a.gcs, source_system=1, source_component=1, dialect="common") if a.gcs else None
+        self.gcs = (mavutil.mavlink_connection(a.gcs, source_system=1, source_component=1, dialect="common")
+                    if a.gcs else None)
         if a.key:
             key = read_signing_key(a.key)
             self.comp.setup_signing(key, sign_outgoing=True, link_id=2)

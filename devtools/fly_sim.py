@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import threading
 import time
 from pathlib import Path
 
@@ -67,14 +68,14 @@ def run(args: argparse.Namespace) -> int:
         gcs.close()
     res = rig.results()
     infested = set(summary["infested"])
-    sprayed_on = {}
+    sprayed_on: dict[int | None, int] = {}  # tree number (None: no tree in view) -> on-commands
     for c in summary["spray_commands"]:
         if c["on"] and c["confirmation"] == 0:
             sprayed_on[c["tree"]] = sprayed_on.get(c["tree"], 0) + 1
     print(f"\nflight done in {time.monotonic() - t0:.0f} s: {res['frames']} frames stored, "
           f"{gcs.images} CAMERA_IMAGE_CAPTURED seen by the ground station")
     logging.getLogger("devtools.sim_source").setLevel(logging.WARNING)  # the service logged its trees already
-    sim = SimSource(load_world(rig.world), None, None)  # the trees the service saw
+    sim = SimSource(load_world(rig.world), None, threading.Event())  # the trees the service saw
     print(f"{'tree':>4} {'truth':9} {'holes/m2':>8} {'diagnosis':9} {'cm':>5} {'img':>3}  spray")
     rows = []
     for k in range(1, args.trees + 1):
@@ -93,5 +94,6 @@ def run(args: argparse.Namespace) -> int:
     wrong = len(rows) - right - unknown
     sprays_ok = all((r["spray_on_commands"] == 1) == (r["state"] == "infested") for r in rows)
     print(f"{right} of {len(rows)} trees diagnosed as the truth, {unknown} unknown (never sprayed), {wrong} wrong; "
-          + ("every infested verdict sprayed once, no other tree" if sprays_ok else "spray commands differ (see above)"))
+          + ("every infested verdict sprayed once, no other tree" if sprays_ok
+             else "spray commands differ (see above)"))
     return 0

@@ -17,6 +17,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import yaml
 
@@ -69,7 +70,7 @@ class FlightRig:
         self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
         self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
-        cfg = {
+        cfg: dict[str, Any] = {
             "intrinsics": str(base.intrinsics),
             "segmentation": {"model": str(base.segmentation.model)},
             "holes": {"yolov7": {"model": str(base.holes.yolov7.model)}},
@@ -138,6 +139,8 @@ class FlightRig:
 
     def wait_autopilot(self, timeout_s: float, watch_service: bool = True) -> dict:
         """The autopilot's summary once its mission is flown; RuntimeError if the service dies."""
+        if self.autopilot is None:
+            raise RuntimeError("the autopilot is not running (start_autopilot first)")
         end = time.monotonic() + timeout_s
         while self.autopilot.poll() is None:
             if watch_service and self.service is not None and self.service.poll() is not None:

@@ -15,18 +15,19 @@ from pathlib import Path
 
 import yaml
 
-from .configschema import build
-from .errors import ConfigError
-from runtime.edges.frames import FramesConfig
-from runtime.stages.holes.config import HolesConfig
 from runtime.edges.camera import CameraConfig
-from runtime.stages.diagnosis import ClassifierConfig
+from runtime.edges.frames import FramesConfig
 from runtime.edges.link.connection import LinkConfig
-from runtime.stages.quality import QualityConfig
-from runtime.stages.segmentation import SegmentationConfig
-from .service import ServiceConfig
 from runtime.edges.spray import SprayConfig
 from runtime.edges.store import StoreConfig
+from runtime.stages.diagnosis import ClassifierConfig
+from runtime.stages.holes.config import HolesConfig
+from runtime.stages.quality import QualityConfig
+from runtime.stages.segmentation import SegmentationConfig
+
+from .configschema import build
+from .errors import ConfigError
+from .service import ServiceConfig
 
 DEFAULT_CONFIG = Path(__file__).with_name("default.yml")
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
@@ -58,7 +59,7 @@ def _resolve_paths(data: dict, cls: type, base: Path) -> dict:
         if f.name not in data:
             continue
         tp, value = hints[f.name], data[f.name]
-        if dataclasses.is_dataclass(tp) and isinstance(value, dict):
+        if isinstance(tp, type) and dataclasses.is_dataclass(tp) and isinstance(value, dict):
             out[f.name] = _resolve_paths(value, tp, base)
         elif _is_path_type(tp) and isinstance(value, str) and value and not Path(value).is_absolute():
             out[f.name] = str(base / value)

@@ -12,6 +12,7 @@ import dataclasses
 import math
 import types
 import typing
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 
@@ -23,66 +24,103 @@ def _fail(where: str, key: str, msg: str) -> ConfigError:
 
 
 def _convert(tp: Any, value: Any, where: str, key: str) -> Any:
+    """``value`` as type ``tp``, by the kind of ``tp``; ConfigError naming ``key`` if it is not one."""
     origin = get_origin(tp)
     if tp is Any:
         return value
     if origin in (Union, types.UnionType):
-        args = get_args(tp)
-        if value is None and type(None) in args:
-            return None
-        errors = []
-        for arg in args:
-            if arg is type(None):
-                continue
-            try:
-                return _convert(arg, value, where, key)
-            except ConfigError as err:
-                errors.append(str(err).split(": ", 2)[-1])
-        raise _fail(where, key, " or ".join(errors))
+        return _convert_union(tp, value, where, key)
     if origin is Literal:
-        allowed = get_args(tp)
-        if value not in allowed:
-            raise _fail(where, key, f"{value!r} is not allowed; allowed: {', '.join(map(repr, allowed))}")
-        return value
-    if dataclasses.is_dataclass(tp):
+        return _convert_literal(tp, value, where, key)
+    if isinstance(tp, type) and dataclasses.is_dataclass(tp):
         return build(tp, value, where, key)
     if origin in (tuple,):
-        args = get_args(tp)
-        if not isinstance(value, (list, tuple)):
-            raise _fail(where, key, f"expected a list, got {value!r}")
-        if len(args) == 2 and args[1] is Ellipsis:
-            return tuple(_convert(args[0], v, where, f"{key}[{i}]") for i, v in enumerate(value))
-        if len(value) != len(args):
-            raise _fail(where, key, f"expected a list of {len(args)} values, got {len(value)}")
-        return tuple(_convert(a, v, where, f"{key}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
+        return _convert_tuple(tp, value, where, key)
     if origin in (dict,):
-        kt, vt = get_args(tp) or (str, Any)
-        if not isinstance(value, dict):
-            raise _fail(where, key, f"expected a mapping, got {value!r}")
-        return {_convert(kt, k, where, key): _convert(vt, v, where, f"{key}.{k}") for k, v in value.items()}
-    if tp is bool:
-        if not isinstance(value, bool):
-            raise _fail(where, key, f"expected true or false, got {value!r}")
-        return value
-    if tp is int:
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise _fail(where, key, f"expected an integer, got {value!r}")
-        return value
-    if tp is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise _fail(where, key, f"expected a number, got {value!r}")
-        if not math.isfinite(value):
-            raise _fail(where, key, f"expected a finite number, got {value!r}")
-        return float(value)
-    if tp is str:
-        if not isinstance(value, str):
-            raise _fail(where, key, f"expected a string, got {value!r}")
-        return value
-    if tp is Path:
-        if not isinstance(value, (str, Path)):
-            raise _fail(where, key, f"expected a path, got {value!r}")
-        return Path(value)
+        return _convert_dict(tp, value, where, key)
+    for scalar, convert in _SCALARS:
+        if tp is scalar:
+            return convert(value, where, key)
     raise _fail(where, key, f"unsupported config type {tp!r}")
+
+
+def _convert_union(tp: Any, value: Any, where: str, key: str) -> Any:
+    """The first member type that takes ``value`` (None if the union allows it); else every reason."""
+    args = get_args(tp)
+    if value is None and type(None) in args:
+        return None
+    errors = []
+    for arg in args:
+        if arg is type(None):
+            continue
+        try:
+            return _convert(arg, value, where, key)
+        except ConfigError as err:
+            errors.append(str(err).split(": ", 2)[-1])
+    raise _fail(where, key, " or ".join(errors))
+
+
+def _convert_literal(tp: Any, value: Any, where: str, key: str) -> Any:
+    allowed = get_args(tp)
+    if value not in allowed:
+        raise _fail(where, key, f"{value!r} is not allowed; allowed: {', '.join(map(repr, allowed))}")
+    return value
+
+
+def _convert_tuple(tp: Any, value: Any, where: str, key: str) -> tuple[Any, ...]:
+    """A YAML list as ``tuple[T, ...]`` (any length) or ``tuple[A, B, ...]`` (exactly that many)."""
+    args = get_args(tp)
+    if not isinstance(value, (list, tuple)):
+        raise _fail(where, key, f"expected a list, got {value!r}")
+    if len(args) == 2 and args[1] is Ellipsis:
+        return tuple(_convert(args[0], v, where, f"{key}[{i}]") for i, v in enumerate(value))
+    if len(value) != len(args):
+        raise _fail(where, key, f"expected a list of {len(args)} values, got {len(value)}")
+    return tuple(_convert(a, v, where, f"{key}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
+
+
+def _convert_dict(tp: Any, value: Any, where: str, key: str) -> dict[Any, Any]:
+    kt, vt = get_args(tp) or (str, Any)
+    if not isinstance(value, dict):
+        raise _fail(where, key, f"expected a mapping, got {value!r}")
+    return {_convert(kt, k, where, key): _convert(vt, v, where, f"{key}.{k}") for k, v in value.items()}
+
+
+def _convert_bool(value: Any, where: str, key: str) -> bool:
+    if not isinstance(value, bool):
+        raise _fail(where, key, f"expected true or false, got {value!r}")
+    return value
+
+
+def _convert_int(value: Any, where: str, key: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise _fail(where, key, f"expected an integer, got {value!r}")
+    return value
+
+
+def _convert_float(value: Any, where: str, key: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise _fail(where, key, f"expected a number, got {value!r}")
+    if not math.isfinite(value):
+        raise _fail(where, key, f"expected a finite number, got {value!r}")
+    return float(value)
+
+
+def _convert_str(value: Any, where: str, key: str) -> str:
+    if not isinstance(value, str):
+        raise _fail(where, key, f"expected a string, got {value!r}")
+    return value
+
+
+def _convert_path(value: Any, where: str, key: str) -> Path:
+    if not isinstance(value, (str, Path)):
+        raise _fail(where, key, f"expected a path, got {value!r}")
+    return Path(value)
+
+
+# the plain types a field may have, each with its converter (matched by identity: bool is not int here)
+_SCALARS: tuple[tuple[type, Callable[[Any, str, str], Any]], ...] = (
+    (bool, _convert_bool), (int, _convert_int), (float, _convert_float), (str, _convert_str), (Path, _convert_path))
 
 
 def _check_bounds(f: dataclasses.Field, value: Any, where: str, key: str) -> None:

@@ -39,14 +39,16 @@ def intrinsics_from_mapping(data: dict, where: str) -> CameraCalibration:
     missing = [k for k in _REQUIRED if k not in data]
     if missing:
         raise ConfigError(f"{where}: {missing[0]}: missing required key (need {', '.join(_REQUIRED)})")
-    values = {}
+    values: dict[str, int | float] = {}
     for k in _REQUIRED:
         v = data[k]
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             raise ConfigError(f"{where}: {k}: expected a number, got {v!r}")
-        values[k] = int(v) if k in ("width_px", "height_px") else float(v)
+        values[k] = v
     try:
-        intr = Intrinsics(**values)
+        intr = Intrinsics(fx_px=float(values["fx_px"]), fy_px=float(values["fy_px"]), cx_px=float(values["cx_px"]),
+                          cy_px=float(values["cy_px"]), width_px=int(values["width_px"]),
+                          height_px=int(values["height_px"]))
     except ValueError as err:
         raise ConfigError(f"{where}: {err}") from err
     fmt = data.get("bayer_pattern", data.get("pixel_format"))

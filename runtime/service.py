@@ -18,26 +18,43 @@ import logging
 import math
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Protocol
 
 from runtime.edges.acquisition import AcquisitionThread, DropOldestQueue
+from runtime.edges.camera import FrameSource
 from runtime.edges.link.report import clip_statustext
+from runtime.errors import StoreError
+from runtime.records import Frame, FrameResult, TreeDiagnosis
+
+if TYPE_CHECKING:
+    from runtime.config import Config
+    from runtime.edges.link import CaptureEvent, Telemetry, TelemetrySnapshot
+    from runtime.edges.notify import Notifier
+    from runtime.edges.store import Store
 
 log = logging.getLogger(__name__)
 
 
-def camera_source(cfg, telemetry, stop: threading.Event):
+def camera_source(cfg: Config, telemetry: Telemetry, stop: threading.Event) -> FrameSource:
     """The default frame source: the configured GigE camera (Aravis)."""
     from runtime.edges.camera import AravisCamera
 
     return AravisCamera(cfg.camera, stop)
 
 
-SourceFactory = Callable[[Any, Any, threading.Event], Any]  # (Config, Telemetry, stop) -> FrameSource
+SourceFactory = Callable[["Config", "Telemetry", threading.Event], FrameSource]
+
+
+class Processor(Protocol):
+    """What the loop runs frames and trees through: ``Pipeline``, or one built from other parts."""
+
+    def process(self, frame: Frame) -> FrameResult: ...
+
+    def diagnose(self, tree_id: str, results: Sequence[FrameResult]) -> TreeDiagnosis: ...
 
 
 @dataclass(frozen=True)
@@ -56,7 +73,7 @@ class Inspection:
     tree_id: str
     interval_s: float = 0.0
     total: int = 0
-    results: list = field(default_factory=list)
+    results: list[FrameResult] = field(default_factory=list)
     last_t: float = -math.inf
     start_s: float = -math.inf  # START_CAPTURE arrival; frames captured earlier are not this tree's
 
@@ -68,7 +85,7 @@ class TreeLedger:
         run_key TEXT NOT NULL, tree_id TEXT NOT NULL, number INTEGER NOT NULL, state TEXT NOT NULL,
         text TEXT, PRIMARY KEY (run_key, tree_id))"""
 
-    def __init__(self, store, run_key: str) -> None:
+    def __init__(self, store: Store, run_key: str) -> None:
         self.store, self.run_key = store, run_key
         store.ensure_table(self.SCHEMA)
 
@@ -92,8 +109,8 @@ class TreeLedger:
 
 
 class Service:
-    def __init__(self, cfg, stop: threading.Event | None = None, notifier=None, processor=None,
-                 source_factory: SourceFactory | None = None) -> None:
+    def __init__(self, cfg: Config, stop: threading.Event | None = None, notifier: Notifier | None = None,
+                 processor: Processor | None = None, source_factory: SourceFactory | None = None) -> None:
         """``processor`` (anything with ``process(frame)`` and ``diagnose(tree_id, results)``)
         replaces ``Pipeline.from_config(cfg)``, e.g. a Pipeline built from other parts.
         ``source_factory(cfg, telemetry, stop)`` replaces the GigE camera as the frame source
@@ -106,7 +123,7 @@ class Service:
         self.notifier = notifier or (Notifier() if cfg.service.notify else Notifier(address=""))
         self.run_key = cfg.service.run_key or datetime.now(UTC).strftime("%Y%m%d")
         self.boot = datetime.now(UTC).strftime("%H%M%S") + f"{time.time_ns() % 1000:03d}"
-        self._processor = processor
+        self._processor: Processor | None = processor
         self._source_factory = source_factory or camera_source
         self.current: Inspection | None = None
         self.last_text = "none yet"
@@ -144,7 +161,7 @@ class Service:
         self.link.start()
         self.sprayer.start()
         self.source, self.processor = self._source_and_processor()
-        self.buffer = DropOldestQueue(cfg.service.buffer_frames)
+        self.buffer = DropOldestQueue[Frame](cfg.service.buffer_frames)
         self.acquisition = AcquisitionThread(self.source, self.buffer, self._io_stop)
         self.acquisition.start()
         self.watchdog_s = watchdog_interval_s()
@@ -153,11 +170,11 @@ class Service:
             if self.stop.is_set():
                 return
         self._recover()
-        self.link.set_active()  # heartbeats: MAV_STATE_BOOT until here, so no mission starts against a booting service
+        self.link.set_active()  # heartbeats say MAV_STATE_BOOT until here: no mission starts against a booting service
         self.notifier.ready(f"up: run {self.run_key}, link {cfg.link.url}, {self.source.name}")
         log.info("service ready: run %s, store %s", self.run_key, path)
 
-    def _source_and_processor(self):
+    def _source_and_processor(self) -> tuple[FrameSource, Processor]:
         """The frame source (the GigE camera unless a ``source_factory`` was given) and the real
         Pipeline from the config: the same trunk model, detector and calibration."""
         source = self._source_factory(self.cfg, self.telemetry, self._io_stop)
@@ -171,12 +188,15 @@ class Service:
         for tree_id in self.ledger.close_interrupted():
             self.reporter.text(clip_statustext(f"tree {tree_id} spray interrupted by restart"), "warning")
         for tree_id, number, text in self.trees.in_state("diagnosed"):
+            if text is None:
+                raise StoreError(f"service_trees: tree {tree_id} of run {self.run_key} is diagnosed without its report")
             self.reporter.text(text, "info")  # stored before the crash, never sent
             self.trees.set(tree_id, number, "reported")
         for tree_id, number, _ in self.trees.in_state("open"):
             self._open(number, 0.0, 0)
             self._mission_seq, self._need_gap = number, False
-            log.info("tree %s: resuming with %d stored frames", tree_id, len(self.current.results))
+            resumed = len(self.current.results) if self.current is not None else 0
+            log.info("tree %s: resuming with %d stored frames", tree_id, resumed)
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> None:
@@ -216,7 +236,7 @@ class Service:
         if cap and len(insp.results) >= cap:
             self._close()
 
-    def _inspection_for(self, snap) -> Inspection | None:
+    def _inspection_for(self, snap: TelemetrySnapshot) -> Inspection | None:
         if self.cfg.link.tree_marker == "mission":
             seq = snap.mission_seq
             if seq != self._mission_seq:  # the item changes as the drone leaves: the old trunk is still ahead
@@ -250,7 +270,7 @@ class Service:
             elif self.current is not None:
                 self._close()
 
-    def _tree_number(self, ev) -> int:
+    def _tree_number(self, ev: CaptureEvent) -> int:
         """The mission item current at START; if MISSION_CURRENT has not arrived yet (just after a
         restart), the tree in hand; only without either, the next number."""
         for number in (ev.mission_seq, self.telemetry.mission_seq()):
@@ -305,7 +325,7 @@ class Service:
         self.notifier.status(f"{fps:.1f} fps, {self.processed} frames, {self.buffer.dropped} dropped; "
                              f"last: {self.last_text}")
 
-    def counters(self) -> dict:
+    def counters(self) -> dict[str, int | None]:
         cam = getattr(self.source, "counters", None)
         return {"processed": self.processed, "idle": self.idle, "throttled": self.throttled,
                 "buffer_dropped": self.buffer.dropped, "camera_frames": getattr(cam, "frames", None),

@@ -12,6 +12,12 @@ import logging
 import signal
 import sys
 from pathlib import Path
+from types import FrameType
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from runtime.config import Config
+    from runtime.service import SourceFactory
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -36,14 +42,14 @@ def run(args: argparse.Namespace) -> int:
     return serve(load_config(args.config))
 
 
-def serve(cfg, source_factory=None) -> int:
+def serve(cfg: Config, source_factory: SourceFactory | None = None) -> int:
     """Run the service until SIGTERM/SIGINT; ``source_factory`` as for ``Service`` (None: the camera)."""
     from .service import Service
 
     faulthandler.register(signal.SIGUSR1)  # `kill -USR1 PID` prints every thread's stack to the log
     service = Service(cfg, source_factory=source_factory)
 
-    def on_signal(signum, _frame):
+    def on_signal(signum: int, _frame: FrameType | None) -> None:
         logging.getLogger(__name__).info("signal %d: stopping after the frame in hand", signum)
         service.stop.set()
 

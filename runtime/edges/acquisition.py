@@ -14,6 +14,7 @@ import threading
 import time
 from typing import Generic, TypeVar
 
+from runtime.edges.camera import FrameSource
 from runtime.errors import BarkscanError
 from runtime.records import Frame
 
@@ -73,7 +74,7 @@ class AcquisitionThread(threading.Thread):
     The source is opened on this thread (with retries, for a camera that is not up yet); errors of
     one grab are logged and counted, never raised into the processing loop."""
 
-    def __init__(self, source, buffer: DropOldestQueue[Frame], stop: threading.Event,
+    def __init__(self, source: FrameSource, buffer: DropOldestQueue[Frame], stop: threading.Event,
                  open_retry_s: float = 1.0) -> None:
         super().__init__(name="acquisition", daemon=True)
         self.source = source

@@ -14,8 +14,9 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Literal, Protocol
+from typing import Any, Literal, Protocol
 
 import numpy as np
 
@@ -75,7 +76,8 @@ class FrameSource(Protocol):
     def close(self) -> None: ...
 
 
-def _aravis():
+def _aravis() -> tuple[Any, Any]:
+    """The Aravis and GLib modules (untyped GObject introspection: Any at this edge)."""
     try:
         import gi
 
@@ -118,8 +120,8 @@ class AravisCamera:
         self.counters = CameraCounters()
         self._stop = stop or threading.Event()
         self._lost = threading.Event()
-        self._cam = None
-        self._stream = None
+        self._cam: Any = None  # Aravis.Camera, once open
+        self._stream: Any = None  # Aravis.Stream, once open
         self._clock = ClockMap()
         self._pixel_format = config.pixel_format
         self._warned: set[str] = set()
@@ -165,14 +167,14 @@ class AravisCamera:
                  cfg.device_id or "(first)", model, self._pixel_format, *cam.get_region()[2:4],
                  cfg.trigger, cfg.buffers, payload)
 
-    def _feature(self, cam, name: str) -> bool:
+    def _feature(self, cam: Any, name: str) -> bool:
         ok = bool(_safe(lambda: cam.is_feature_available(name), False))
         if not ok and name not in self._warned:
             self._warned.add(name)
             log.warning("camera %s has no feature %s; leaving it as it is", self.config.device_id or "(first)", name)
         return ok
 
-    def _configure(self, cam, Aravis) -> None:
+    def _configure(self, cam: Any, Aravis: Any) -> None:
         cfg = self.config
         if self._feature(cam, "PixelFormat"):
             cam.set_pixel_format_from_string(cfg.pixel_format)
@@ -202,13 +204,14 @@ class AravisCamera:
         if cfg.throughput_limit_bytes_s > 0 and self._feature(cam, "DeviceLinkThroughputLimit"):
             cam.set_integer("DeviceLinkThroughputLimit", cfg.throughput_limit_bytes_s)
 
-    def _on_control_lost(self, *_args) -> None:  # may run on an Aravis thread
+    def _on_control_lost(self, *_args: object) -> None:  # may run on an Aravis thread
         log.warning("camera %s: control lost", self.config.device_id or "(first)")
         self._lost.set()
 
     # --- reading -----------------------------------------------------------------------------
     def grab(self) -> Frame | None:
-        if self._cam is None or self._lost.is_set() or time.monotonic() - self._last_buffer_s > self.config.stall_timeout_s:
+        stalled = time.monotonic() - self._last_buffer_s > self.config.stall_timeout_s
+        if self._cam is None or self._lost.is_set() or stalled:
             self._reconnect()
             return None
         Aravis, GLib = _aravis()
@@ -232,7 +235,7 @@ class AravisCamera:
         finally:
             self._stream.push_buffer(buf)
 
-    def _to_frame(self, buf) -> Frame | None:
+    def _to_frame(self, buf: Any) -> Frame | None:
         w, h = buf.get_image_width(), buf.get_image_height()
         data = np.frombuffer(buf.get_data(), np.uint8)
         channels = 3 if self._pixel_format == "RGB8" else 1
@@ -286,7 +289,7 @@ class AravisCamera:
         self._stream = None
 
 
-def _safe(fn, default):
+def _safe(fn: Callable[[], Any], default: Any) -> Any:
     """Call an Aravis getter that may raise GLib.Error on a lost device; ``default`` then."""
     try:
         return fn()

@@ -262,7 +262,8 @@ def _has_images(folder: Path) -> bool:
     return any(p.suffix.lower() in IMAGE_SUFFIXES for p in folder.iterdir() if p.is_file())
 
 
-def open_campaign(root: str | Path, cfg: FramesConfig | None = None, default_pixel_format: str | None = None) -> Campaign:
+def open_campaign(root: str | Path, cfg: FramesConfig | None = None,
+                  default_pixel_format: str | None = None) -> Campaign:
     """Open a campaign folder, a folder of tree folders, or a single tree folder.
 
     InputError (one line naming the folder) when it does not exist or holds no images at all."""
@@ -289,9 +290,10 @@ def open_campaign(root: str | Path, cfg: FramesConfig | None = None, default_pix
         if isinstance(cam, dict) and all(k in cam for k in ("fx_px", "fy_px", "width_px", "height_px")):
             cam = {"cx_px": cam["width_px"] / 2, "cy_px": cam["height_px"] / 2, **cam}
             cam.pop("pixel_format", None)
-            calibration = intrinsics_from_mapping({k: cam[k] for k in ("fx_px", "fy_px", "cx_px", "cy_px", "width_px", "height_px")},
-                                                  f"{cfile}: camera")
-    subdirs = sorted(p for p in root.iterdir() if p.is_dir() and p.name not in IGNORED_NAMES and not p.name.startswith("."))
+            keys = ("fx_px", "fy_px", "cx_px", "cy_px", "width_px", "height_px")
+            calibration = intrinsics_from_mapping({k: cam[k] for k in keys}, f"{cfile}: camera")
+    subdirs = sorted(p for p in root.iterdir()
+                     if p.is_dir() and p.name not in IGNORED_NAMES and not p.name.startswith("."))
     if cfile.is_file():
         folders = subdirs
     elif _has_images(root):

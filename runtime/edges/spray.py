@@ -19,12 +19,14 @@ import math
 import queue
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
-from typing import Literal
+from typing import Any, Literal
 
-from runtime.edges.link.connection import mavutil
+from runtime.edges.link.connection import Link, MavMessage, mavutil
 from runtime.edges.link.report import clip_statustext
+from runtime.edges.store import Store
 from runtime.records import TreeDiagnosis
 
 log = logging.getLogger(__name__)
@@ -90,7 +92,7 @@ class SprayLedger:
         command INTEGER, outcome TEXT, detail TEXT, attempts INTEGER, done_utc TEXT,
         PRIMARY KEY (run_key, tree_id))"""
 
-    def __init__(self, store, run_key: str) -> None:
+    def __init__(self, store: Store, run_key: str) -> None:
         self.store = store
         self.run_key = run_key
         store.ensure_table(self.SCHEMA)
@@ -116,7 +118,7 @@ class SprayLedger:
                       "WHERE run_key=? AND outcome IS NULL", (_utc(), self.run_key))
         return rows
 
-    def rows(self) -> list[dict]:
+    def rows(self) -> list[dict[str, Any]]:
         with self.store.lock:
             cur = self.store.connection.execute("SELECT * FROM spray WHERE run_key=? ORDER BY intent_utc",
                                                 (self.run_key,))
@@ -127,14 +129,14 @@ class SprayLedger:
 class CommandSender:
     """COMMAND_LONG with COMMAND_ACK: timeout, resends with confirmation 1..n."""
 
-    def __init__(self, link, target_component: int, stop: threading.Event) -> None:
+    def __init__(self, link: Link, target_component: int, stop: threading.Event) -> None:
         self.link = link
         self.target_component = target_component
         self.stop = stop
-        self._acks: queue.Queue = queue.Queue()
+        self._acks: queue.Queue[tuple[int, int]] = queue.Queue()
         link.on("COMMAND_ACK", self._on_ack)
 
-    def _on_ack(self, msg, t: float) -> None:
+    def _on_ack(self, msg: MavMessage, t: float) -> None:
         cfg = self.link.config
         if (msg.get_srcSystem() == cfg.system_id and msg.get_srcComponent() == self.target_component
                 and msg.target_system in (0, cfg.system_id) and msg.target_component in (0, cfg.component_id)):
@@ -173,8 +175,9 @@ class Sprayer(threading.Thread):
     ``consider`` (processing thread) decides, stores the intent, queues the job; the thread
     commands on, waits the pulse, commands off, stores and reports the outcome."""
 
-    def __init__(self, cfg: SprayConfig, link, ledger: SprayLedger, report, stop: threading.Event,
-                 target_component: int = 1, distance_now=lambda: None) -> None:
+    def __init__(self, cfg: SprayConfig, link: Link, ledger: SprayLedger, report: Callable[[str, str], None],
+                 stop: threading.Event, target_component: int = 1,
+                 distance_now: Callable[[], float | None] = lambda: None) -> None:
         super().__init__(name="spray", daemon=True)
         self.cfg = cfg
         self.ledger = ledger
@@ -182,7 +185,7 @@ class Sprayer(threading.Thread):
         self.distance_now = distance_now  # fresh forward distance (m) or None, checked again before "on"
         self.stop_event = stop
         self.sender = CommandSender(link, target_component, threading.Event())
-        self._jobs: queue.Queue = queue.Queue()
+        self._jobs: queue.Queue[tuple[str, str] | None] = queue.Queue()
         self.outcomes: dict[str, str] = {}
 
     def consider(self, tree_id: str, label: str, diag: TreeDiagnosis, distance_m: float | None) -> str:

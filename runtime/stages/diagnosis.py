@@ -181,7 +181,7 @@ class GammaRate:
 
         lo, hi = math.log(0.05), math.log(max_shape)
 
-        def nll(theta):
+        def nll(theta: np.ndarray) -> tuple[float, np.ndarray]:
             sh, rt = math.exp(min(max(theta[0], lo), hi)), math.exp(min(max(theta[1], -25.0), 25.0))
             lb, lba = np.log(rt), np.log(rt + a_fit)
             ll = (special.gammaln(n_fit + sh) - special.gammaln(sh) - special.gammaln(n_fit + 1)

@@ -69,8 +69,15 @@ class Preprocessing:
         if hw is None:
             raise ModelError("model contract has no input_hw; set segmentation.input_hw in the config")
         return cls(input_hw=(int(hw[0]), int(hw[1])), scale=float(contract.scale),
-                   mean=tuple(float(m) for m in contract.mean), std=tuple(float(s) for s in contract.std),
+                   mean=_per_channel(contract.mean, "mean"), std=_per_channel(contract.std, "std"),
                    color=contract.color)
+
+
+def _per_channel(values: tuple[float, ...], name: str) -> tuple[float, float, float]:
+    """A contract's per-channel ``mean`` or ``std`` as three floats; ModelError for another count."""
+    if len(values) != 3:
+        raise ModelError(f"model contract: {name} must have 3 values (one per colour channel), got {len(values)}")
+    return float(values[0]), float(values[1]), float(values[2])
 
 
 def check_rgb(rgb: np.ndarray, where: str = "image") -> None:

@@ -15,10 +15,11 @@ import logging
 import math
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
-from runtime.edges.link.connection import Link
+from runtime.edges.link.connection import Link, MavMessage
 from runtime.records import Pose
 
 log = logging.getLogger(__name__)
@@ -34,7 +35,9 @@ class CaptureEvent:
 
 
 class CameraComponent:
-    def __init__(self, link: Link, mission_seq=lambda: None) -> None:
+    """Answers the camera protocol on ``link``; ``mission_seq()`` names the mission item current now."""
+
+    def __init__(self, link: Link, mission_seq: Callable[[], int | None] = lambda: None) -> None:
         self.link = link
         self.mission_seq = mission_seq
         self._events: collections.deque[CaptureEvent] = collections.deque()
@@ -45,17 +48,17 @@ class CameraComponent:
         self._boot = time.monotonic()
         link.on("COMMAND_LONG", self.on_command)
 
-    def _for_us(self, msg) -> bool:
+    def _for_us(self, msg: MavMessage) -> bool:
         cfg = self.link.config
         return msg.target_system in (0, cfg.system_id) and msg.target_component in (0, cfg.camera_component_id)
 
-    def _ack(self, msg, result: int) -> None:
+    def _ack(self, msg: MavMessage, result: int) -> None:
         m = self.link.mav
         self.link.send(m.MAVLink_command_ack_message(msg.command, result, 0, 0, msg.get_srcSystem(),
                                                      msg.get_srcComponent()),
                        component=self.link.config.camera_component_id)
 
-    def on_command(self, msg, t: float) -> None:
+    def on_command(self, msg: MavMessage, t: float) -> None:
         if not self._for_us(msg):
             return
         m = self.link.mav

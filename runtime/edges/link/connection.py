@@ -52,7 +52,7 @@ class LinkConfig:
     camera_model: str = "Blackfly S barkscan"
 
 
-def mavutil():
+def mavutil() -> Any:
     """pymavlink's mavutil with MAVLink 2 (MAVLINK20 must be set before the first import)."""
     os.environ["MAVLINK20"] = "1"
     from pymavlink import mavutil as mu
@@ -88,7 +88,8 @@ class LinkCounters:
     sent: int = 0
 
 
-Handler = Callable[[object, float], None]
+MavMessage = Any  # a pymavlink MAVLink_*_message: typed by the dialect at run time, not statically
+Handler = Callable[[MavMessage, float], None]
 
 
 class Link:
@@ -131,7 +132,7 @@ class Link:
         log.info("link %s open as system %d component %d%s", cfg.url, cfg.system_id, cfg.component_id,
                  ", signed" if cfg.signing_key_file else "")
 
-    def _allow_unsigned(self, mav, msg_id: int) -> bool:
+    def _allow_unsigned(self, mav: Any, msg_id: int) -> bool:
         return msg_id == self.mav.MAVLINK_MSG_ID_RADIO_STATUS
 
     def start(self) -> None:
@@ -140,7 +141,7 @@ class Link:
         self._thread = threading.Thread(target=self._run, name="mavlink", daemon=True)
         self._thread.start()
 
-    def send(self, msg, component: int | None = None) -> None:
+    def send(self, msg: MavMessage, component: int | None = None) -> None:
         """Send ``msg`` (a pymavlink message object) as our component (or ``component``)."""
         with self._send_lock:
             if self.conn is None:
@@ -183,7 +184,7 @@ class Link:
         finally:
             self.close()
 
-    def _dispatch(self, msg, t: float) -> None:
+    def _dispatch(self, msg: MavMessage, t: float) -> None:
         mtype = msg.get_type()
         if mtype == "BAD_DATA":
             self.counters.bad_data += 1
@@ -203,7 +204,7 @@ class Link:
                 log.log(logging.WARNING if n <= 5 or n % 100 == 0 else logging.DEBUG,
                         "link: ignored malformed %s (%d so far): %s", mtype, n, err)
 
-    def from_autopilot(self, msg) -> bool:
+    def from_autopilot(self, msg: MavMessage) -> bool:
         return (msg.get_srcSystem() == self.config.system_id
                 and msg.get_srcComponent() == self.config.autopilot_component_id)
 

@@ -14,8 +14,9 @@ import bisect
 import collections
 import threading
 from dataclasses import dataclass
+from typing import Any
 
-from runtime.edges.link.connection import Link, finite, mavutil
+from runtime.edges.link.connection import Handler, Link, MavMessage, finite, mavutil
 from runtime.records import Pose
 
 HISTORY = 256
@@ -35,17 +36,19 @@ class TelemetrySnapshot:
 
 
 class _History:
+    """One kind of sample (a float, a coordinate tuple, a mission item) with its receive times."""
+
     def __init__(self) -> None:
         self.times: collections.deque[float] = collections.deque(maxlen=HISTORY)
-        self.values: collections.deque = collections.deque(maxlen=HISTORY)
+        self.values: collections.deque[Any] = collections.deque(maxlen=HISTORY)
 
-    def add(self, t: float, value) -> None:
+    def add(self, t: float, value: Any) -> None:
         if self.times and t < self.times[-1]:
             t = self.times[-1]
         self.times.append(t)
         self.values.append(value)
 
-    def nearest(self, t: float):
+    def nearest(self, t: float) -> tuple[Any, float | None]:
         if not self.times:
             return None, None
         times = list(self.times)
@@ -53,14 +56,14 @@ class _History:
         best = min((j for j in (i - 1, i) if 0 <= j < len(times)), key=lambda j: abs(times[j] - t))
         return self.values[best], abs(times[best] - t)
 
-    def in_effect(self, t: float):
+    def in_effect(self, t: float) -> Any:
         """The last value received at or before ``t`` (for states such as the mission item)."""
         if not self.times:
             return None
         i = bisect.bisect_right(list(self.times), t)
         return self.values[i - 1] if i > 0 else None
 
-    def latest(self):
+    def latest(self) -> tuple[Any, float | None]:
         return (self.values[-1], self.times[-1]) if self.times else (None, None)
 
 
@@ -76,7 +79,7 @@ class Telemetry:
         self._forward = mavutil().mavlink.MAV_SENSOR_ROTATION_NONE  # the orientation of the forward LiDAR
 
     def attach(self, link: Link) -> None:
-        def only_autopilot(fn):
+        def only_autopilot(fn: Handler) -> Handler:
             return lambda msg, t: fn(msg, t) if link.from_autopilot(msg) else None
 
         link.on("DISTANCE_SENSOR", only_autopilot(self.on_distance))
@@ -85,7 +88,7 @@ class Telemetry:
         link.on("ATTITUDE", only_autopilot(self.on_attitude))
         link.on("MISSION_CURRENT", only_autopilot(self.on_mission))
 
-    def _add(self, kind: str, t: float, value) -> None:
+    def _add(self, kind: str, t: float, value: Any) -> None:
         with self._lock:
             self._h[kind].add(t, value)
 
@@ -93,7 +96,7 @@ class Telemetry:
         self.malformed += 1
         raise ValueError(what)
 
-    def on_distance(self, msg, t: float) -> None:
+    def on_distance(self, msg: MavMessage, t: float) -> None:
         if msg.orientation != self._forward:
             return  # not the forward LiDAR
         if not (msg.min_distance <= msg.current_distance <= msg.max_distance) or msg.max_distance == 0:
@@ -101,22 +104,22 @@ class Telemetry:
                       f"[{msg.min_distance}, {msg.max_distance}]")
         self._add("distance", t, msg.current_distance / 100.0)
 
-    def on_local(self, msg, t: float) -> None:
+    def on_local(self, msg: MavMessage, t: float) -> None:
         if not finite(msg.x, msg.y, msg.z):
             self._bad("LOCAL_POSITION_NED with non-finite position")
         self._add("local", t, (float(msg.x), float(msg.y), float(msg.z)))
 
-    def on_global(self, msg, t: float) -> None:
+    def on_global(self, msg: MavMessage, t: float) -> None:
         if not (-90e7 <= msg.lat <= 90e7 and -180e7 <= msg.lon <= 180e7):
             self._bad(f"GLOBAL_POSITION_INT lat/lon out of range: {msg.lat}, {msg.lon}")
         self._add("global", t, (msg.lat / 1e7, msg.lon / 1e7, msg.alt / 1000.0))
 
-    def on_attitude(self, msg, t: float) -> None:
+    def on_attitude(self, msg: MavMessage, t: float) -> None:
         if not finite(msg.roll, msg.pitch, msg.yaw):
             self._bad("ATTITUDE with non-finite angles")
         self._add("attitude", t, (float(msg.roll), float(msg.pitch), float(msg.yaw)))
 
-    def on_mission(self, msg, t: float) -> None:
+    def on_mission(self, msg: MavMessage, t: float) -> None:
         self._add("mission", t, int(msg.seq))
 
     def at(self, t: float) -> TelemetrySnapshot:
@@ -126,11 +129,12 @@ class Telemetry:
             att, att_age = self._h["attitude"].nearest(t)
             glob, glob_age = self._h["global"].nearest(t)
             mission = self._h["mission"].in_effect(t)
-        d_stale = dist is None or dist_age > self.distance_max_age_s
-        p_stale = local is None or att is None or max(local_age, att_age) > self.pose_max_age_s
+        d_stale = dist is None or dist_age is None or dist_age > self.distance_max_age_s
+        pose_age = None if local_age is None or att_age is None else max(local_age, att_age)
+        p_stale = local is None or att is None or pose_age is None or pose_age > self.pose_max_age_s
         pose = None
         if not p_stale:
-            g_ok = glob is not None and glob_age <= self.pose_max_age_s
+            g_ok = glob is not None and glob_age is not None and glob_age <= self.pose_max_age_s
             pose = Pose(north_m=local[0], east_m=local[1], down_m=local[2],
                         roll_rad=att[0], pitch_rad=att[1], yaw_rad=att[2],
                         lat_deg=glob[0] if g_ok else None, lon_deg=glob[1] if g_ok else None,
@@ -140,7 +144,7 @@ class Telemetry:
             distance_age_s=dist_age,
             distance_stale=d_stale,
             pose=pose,
-            pose_age_s=None if local_age is None or att_age is None else max(local_age, att_age),
+            pose_age_s=pose_age,
             pose_stale=p_stale,
             mission_seq=mission,
         )

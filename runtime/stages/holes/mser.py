@@ -14,8 +14,9 @@ Speed: filter (c) keeps a region only if its mean is below ``dark_ratio x trunk 
 filter (a) only if its mean is below its ring's mean minus ``ring_contrast_min``; so the darkest
 pixel of every region that can survive is a local minimum below both levels (the ring's mean is at
 most the local maximum around it). MSER therefore runs only in small windows around such "seed"
-pixels (dilated by the largest accepted hole diameter plus a margin), not on the whole trunk. Regions are local, so this gives the same regions as a
-whole-image MSER up to regions that would leave their window (far larger than any accepted hole).
+pixels (dilated by the largest accepted hole diameter plus a margin), not on the whole trunk.
+Regions are local, so this gives the same regions as a whole-image MSER up to regions that would
+leave their window (far larger than any accepted hole).
 
 The detector touches no global OpenCV state: the entry point pins ``cv2.setNumThreads``.
 """
@@ -24,9 +25,10 @@ from __future__ import annotations
 
 import logging
 import math
+from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import cv2
 import numpy as np
@@ -45,6 +47,9 @@ from runtime.stages.holes.geometry import (
 )
 
 log = logging.getLogger(__name__)
+
+# one MSER window: (its regions, each a point array in window coords; x, y of the window in the crop)
+_Window = tuple[Sequence[Any], int, int]
 
 
 @dataclass(frozen=True)
@@ -70,12 +75,15 @@ class MserConfig:
     undone, ``bark_plane_shape``) and on a 4x finer grid (``circularity_supersample``), which is
     what lets the circularity threshold sit at 0.4 without admitting cracks. The thesis' 15 px
     ring and 0.3 dark ratio are at its own scale and for clean lab logs; here holes are 2-6 px in
-    radius and blurred, so their darkest MSER region has a mean of 0.2-0.5 x the trunk's. With 256 bins filter (b) barely acts on blobs of ~10-30 pixels.
+    radius and blurred, so their darkest MSER region has a mean of 0.2-0.5 x the trunk's. With 256
+    bins filter (b) barely acts on blobs of ~10-30 pixels.
     """
 
     # working scale
-    target_radius_px: float = field(default=4.0, metadata={"min": 1.5, "max": 20.0})  # expected hole radius after downsampling
-    nominal_hole_radius_px: float = field(default=3.6, metadata={"min": 0.5, "max": 200.0})  # full-frame, distance unknown
+    # expected hole radius after downsampling
+    target_radius_px: float = field(default=4.0, metadata={"min": 1.5, "max": 20.0})
+    # full-frame, distance unknown
+    nominal_hole_radius_px: float = field(default=3.6, metadata={"min": 0.5, "max": 200.0})
     # accepted equivalent diameter of a blob (Ips typographus: 2-3 mm; a blurred hole's darkest
     # MSER region is smaller); sets MSER's area bounds at the working scale
     hole_diameter_min_m: float = field(default=0.0015, metadata={"min": 0.0001, "max": 0.02})
@@ -88,7 +96,8 @@ class MserConfig:
     min_area_px: int = field(default=5, metadata={"min": 1, "max": 10000})  # floor under the physics bound
     max_area_px: int = field(default=2000, metadata={"min": 2, "max": 1000000})  # ceiling over it
     max_variation: float = field(default=0.5, metadata={"min": 0.0, "max": 10.0})
-    min_diversity: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})  # applied by us (OpenCV ignores it on gray)
+    # applied by us (OpenCV ignores it on gray)
+    min_diversity: float = field(default=0.1, metadata={"min": 0.0, "max": 1.0})
     # circularity c = r_inscribed / r_enclosing
     circularity_min: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})
     # measure r_inscribed / r_enclosing on a grid this many times finer (the region as pixel
@@ -117,7 +126,7 @@ class MserConfig:
     bark_plane_shape: bool = True
     view_cos_min: float = field(default=0.25, metadata={"min": 0.05, "max": 1.0})
     # speed: MSER windows split over this many threads (OpenCV's own threads: cv2.setNumThreads);
-    # 2, the companion computer's cores: the MSER stage 102 -> 73 ms per frame, same detections
+    # 2, the companion computer's cores (same detections; the speed-up is in the bench notes)
     threads: int = field(default=2, metadata={"min": 1, "max": 16})
 
     def __post_init__(self) -> None:
@@ -145,7 +154,7 @@ class _Work:
     bright: np.ndarray  # gray's maximum over `reach` px around each pixel (MserHoleDetector._reach)
     view: BarkView | None  # None: shapes measured in the image (bark_plane_shape off)
 
-    def cos_view(self, x, y) -> np.ndarray:
+    def cos_view(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         if self.view is None:
             return np.ones(np.broadcast(np.asarray(x), np.asarray(y)).shape)
         return self.view.cos_view(x, y)
@@ -168,7 +177,8 @@ class MserHoleDetector:
             return Holes.empty(self.source)
         return self._filter(work, self._regions(work))
 
-    def near(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None, points: Holes, reach_px: float) -> Holes:
+    def near(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None, points: Holes,
+             reach_px: float) -> Holes:
         """The holes this detector finds whose centre can lie within ``max(r, reach_px)`` of one of
         ``points`` (full-frame px; r: the point's radius), looking only there: MSER runs in windows
         around the dark seeds near the points instead of all of the trunk's. A hole found this way
@@ -205,7 +215,7 @@ class MserHoleDetector:
             r_full, cfg.target_radius_px, (cfg.hole_diameter_min_m, cfg.hole_diameter_max_m), IPS_HOLE_DIAMETER_M
         )
         gray = cv2.cvtColor(np.ascontiguousarray(rgb[y0:y1, x0:x1]), cv2.COLOR_RGB2GRAY)
-        mask = trunk.mask[y0:y1, x0:x1].view(np.uint8)
+        mask: np.ndarray = trunk.mask[y0:y1, x0:x1].view(np.uint8)
         if ws.scale != 1.0:
             size = (max(1, round((x1 - x0) * ws.scale)), max(1, round((y1 - y0) * ws.scale)))
             interp = cv2.INTER_AREA if ws.scale < 1.0 else cv2.INTER_LINEAR
@@ -228,7 +238,8 @@ class MserHoleDetector:
         gray = cv2.createCLAHE(clipLimit=cfg.clahe_clip_limit, tileGridSize=grid).apply(gray)
         view = None
         if cfg.bark_plane_shape:
-            view = BarkView.of_mask(mask, trunk.width_px * factor[0], cfg.view_cos_min, cut_left=x0 == 0, cut_right=x1 == fw)
+            view = BarkView.of_mask(mask, trunk.width_px * factor[0], cfg.view_cos_min, cut_left=x0 == 0,
+                                    cut_right=x1 == fw)
         bright = cv2.dilate(gray, _box(self._reach(ws)))
         return _Work(gray, mask, (x0, y0), ws, factor, float(cv2.mean(gray, mask)[0]), bright, view)
 
@@ -243,7 +254,7 @@ class MserHoleDetector:
         squash = cfg.view_cos_min if cfg.bark_plane_shape else 1.0
         a_min = max(cfg.min_area_px, math.floor(ws.area_min_px * squash))
         a_max = min(cfg.max_area_px, max(a_min + 1, math.ceil(ws.area_max_px)))
-        mser = cv2.MSER_create(
+        mser = cv2.MSER.create(
             delta=cfg.delta,
             min_area=int(a_min),
             max_area=int(a_max),
@@ -253,7 +264,7 @@ class MserHoleDetector:
         mser.setPass2Only(True)  # one pass over the inverted image: dark regions only
         return mser
 
-    def _regions(self, work: _Work, allowed: np.ndarray | None = None) -> list[tuple[tuple, int, int]]:
+    def _regions(self, work: _Work, allowed: np.ndarray | None = None) -> list[_Window]:
         """MSER regions in windows around dark seeds (only those where ``allowed``, uint8 0/1 at the
         working scale, is set): per window, (regions in window coords, x, y of the window in the
         crop)."""
@@ -267,7 +278,9 @@ class MserHoleDetector:
         # the ring's mean - ring_contrast_min, and the ring lies within `reach` px of it, so below
         # the local maximum over that reach - ring_contrast_min.
         r_max = work.scale.radius_max_px
-        seeds = cv2.compare(g, cv2.subtract(work.bright, int(cfg.ring_contrast_min)), cv2.CMP_LT)
+        # OpenCV takes a scalar as the second operand; its stubs only list arrays
+        below_ring = cv2.subtract(work.bright, int(cfg.ring_contrast_min))  # type: ignore[call-overload]
+        seeds: np.ndarray = cv2.compare(g, below_ring, cv2.CMP_LT)
         seeds &= cv2.compare(g, cv2.erode(g, _box(1)), cv2.CMP_LE)
         if cfg.dark_reference == "trunk":
             seeds &= cv2.threshold(g, math.ceil(cfg.dark_ratio * work.trunk_mean) - 1, 255, cv2.THRESH_BINARY_INV)[1]
@@ -282,28 +295,30 @@ class MserHoleDetector:
         half = math.ceil(2 * r_max) + 2
         grown = cv2.dilate(seeds, _box(half))
         n, _, stats, _ = cv2.connectedComponentsWithStats(grown, connectivity=8)
-        boxes = [tuple(int(v) for v in stats[i, :4]) for i in range(1, n)]
+        boxes = [(int(x), int(y), int(w), int(h)) for x, y, w, h in stats[1:n, :4]]
         if stats[1:, 2].astype(np.int64) @ stats[1:, 3] > 0.5 * g.size:
             # the windows would cover most of the crop: one MSER over it, in horizontal bands that
             # overlap by more than any accepted region; at least one per thread, and at most
-            # BAND_PX pixels each: OpenCV's MSER holds ~50 bytes per pixel of its input, so a 2.7 MP
-            # crop in one piece raised the process' peak memory by ~150 MB
+            # BAND_PX pixels each: OpenCV's MSER holds tens of bytes per pixel of its input, so a whole
+            # crop in one piece raises the process' peak memory (docs/bench-2026-12-12-fusion.md)
             h, w = g.shape
             k = max(1, min(max(self._threads, math.ceil(h * w / BAND_PX)), h // (8 * half)))
             edges = [round(i * h / k) for i in range(k + 1)]
-            boxes = [(0, max(0, a - 2 * half), w, min(h, b + 2 * half) - max(0, a - 2 * half)) for a, b in zip(edges, edges[1:])]
+            boxes = [(0, max(0, a - 2 * half), w, min(h, b + 2 * half) - max(0, a - 2 * half))
+                     for a, b in zip(edges, edges[1:])]
 
-        def run(part: list[tuple[int, int, int, int]]) -> list[tuple[tuple, int, int]]:
+        def run(part: list[tuple[int, int, int, int]]) -> list[_Window]:
             mser = self._mser(work.scale)
             return [(mser.detectRegions(inv[y : y + h, x : x + w])[0], x, y) for x, y, w, h in part]
 
         if self._pool is None or len(boxes) < self._threads:
             found = run(boxes)
         else:
-            found = [f for part in self._pool.map(run, [boxes[i :: self._threads] for i in range(self._threads)]) for f in part]
+            parts = [boxes[i :: self._threads] for i in range(self._threads)]
+            found = [f for part in self._pool.map(run, parts) for f in part]
         return [(regs, x, y) for regs, x, y in found if len(regs)]
 
-    def _filter(self, work: _Work, regions: list[tuple[tuple, int, int]]) -> Holes:
+    def _filter(self, work: _Work, regions: list[_Window]) -> Holes:
         """Filters (c), (a), (b) and (d) over the MSER regions: a cheap vectorised pass that keeps
         every region the exact filters could accept, then the exact filters, one detection per nest."""
         if not regions:
@@ -493,7 +508,7 @@ class _RegionTable:
     radius: np.ndarray  # equivalent radius sqrt(area / pi)
 
     @classmethod
-    def of(cls, windows: list[tuple[tuple, int, int]], gray: np.ndarray) -> "_RegionTable":
+    def of(cls, windows: list[_Window], gray: np.ndarray) -> "_RegionTable":
         """From (regions in window coords, x, y of the window) per window."""
         regions = [r for regs, _, _ in windows for r in regs]
         area = np.fromiter((len(r) for r in regions), np.int64, len(regions))
@@ -515,7 +530,8 @@ class _RegionTable:
             np.maximum.reduceat(pts[:, 0], start), np.maximum.reduceat(pts[:, 1], start),
         ])
         return cls(
-            pts, vals, start, area, sums(vals.astype(np.float64)) / area, cx, cy, bbox, np.column_stack([sxx, syy, sxy]),
+            pts, vals, start, area, sums(vals.astype(np.float64)) / area, cx, cy, bbox,
+            np.column_stack([sxx, syy, sxy]),
             np.column_stack([2 * np.sqrt(lam1), 2 * np.sqrt(lam2)]),
             np.degrees(0.5 * np.arctan2(2 * sxy, sxx - syy)),
             np.sqrt(area / math.pi),
