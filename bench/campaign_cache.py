@@ -39,14 +39,16 @@ def campaign_key(trees: int, frames: int, seed: int, scale: float) -> str:
     return f"t{trees}-f{frames}-s{seed}-x{scale:g}"
 
 
-def ensure_campaign(cache: Path, trees: int, frames: int, seed: int, scale: float = 1.0) -> tuple[Path, list[CachedFrame]]:
+def ensure_campaign(
+    cache: Path, trees: int, frames: int, seed: int, scale: float = 1.0
+) -> tuple[Path, list[CachedFrame]]:
     """(campaign folder, frames) generating them when the cache does not hold them yet."""
     folder = Path(cache) / f"campaign-{campaign_key(trees, frames, seed, scale)}"
     index = folder / INDEX
     if index.is_file():
         data = json.loads(index.read_text())
         return folder, [CachedFrame(**f) for f in data["frames"]]
-    from runtime.edges.frames import open_campaign
+    from runtime.edges.frames import SkippedFrame, open_campaign
     from sim.campaign import write_campaign
 
     tmp = folder.with_name(folder.name + ".partial")
@@ -60,7 +62,7 @@ def ensure_campaign(cache: Path, trees: int, frames: int, seed: int, scale: floa
     raw_dir.mkdir()
     for tree in campaign.trees:
         for item in tree.items():
-            if not hasattr(item, "pixels"):
+            if isinstance(item, SkippedFrame):
                 raise RuntimeError(f"bench campaign frame {item.tree_id}/{item.frame_id} unreadable: {item.reason}")
             name = f"{item.tree_id}_{item.frame_id}.npy"
             np.save(raw_dir / name, np.ascontiguousarray(item.pixels))

@@ -68,7 +68,7 @@ def run(args: argparse.Namespace) -> int:
 
         res = _read_result(args.from_json)
         res["ratios"] = ratios(res["configs"])
-        res["roofline"] = roofline(res, None)
+        res["roofline"] = roofline(res)
         res["checks"] = checks(res)
         return _write(args, res, old)
     frames = args.frames or (2 if args.tiny else 8)

@@ -102,7 +102,8 @@ def load_frames(seed: int, count: int, cache: Path | None = None) -> list[TestFr
             mask = z["mask"]
             frames.append(TestFrame(
                 s, z["rgb"], trunk_from_mask(mask, float(z["width_px"]), float(z["height_px"])),
-                Holes.from_circles(z["holes"], "truth"), str(z["lighting"]), str(z["state"]), float(z["hole_radius_px"]),
+                Holes.from_circles(z["holes"], "truth"), str(z["lighting"]), str(z["state"]),
+                float(z["hole_radius_px"]),
             ))
             continue
         t0 = time.perf_counter()
@@ -125,7 +126,9 @@ class DetectorResult:
     frames: list[dict]
 
 
-def run_detector(name: str, detector: Detector, frames: list[TestFrame], tolerance_px: float, repeats: int = 1) -> DetectorResult:
+def run_detector(
+    name: str, detector: Detector, frames: list[TestFrame], tolerance_px: float, repeats: int = 1
+) -> DetectorResult:
     per_frame, rows, times, healthy_fp = [], [], [], []
     for f in frames:
         calls = []

@@ -17,6 +17,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass
 from pathlib import Path
+from typing import cast
 
 log = logging.getLogger(__name__)
 
@@ -102,7 +103,7 @@ def random_yolo(tile: int = YOLO_TILE):
     model = build("yolov7-tiny", image_px=tile).eval()
     with torch.no_grad():
         for conv in model.head.m:
-            conv.weight.zero_()
+            cast(torch.nn.Conv2d, conv).weight.zero_()
     return model
 
 

@@ -20,6 +20,18 @@ def _dims(vi) -> list[int | None]:
     return [d.dim_value if d.HasField("dim_value") else None for d in vi.type.tensor_type.shape.dim]
 
 
+def _known(dim: int | None) -> int:
+    """The dimension; TypeError where shape inference left it open."""
+    if dim is None:
+        raise TypeError("dimension not resolved by shape inference")
+    return dim
+
+
+def _prod(dims: list[int | None]) -> int:
+    """Product of the dimensions; TypeError where one is open (as ``math.prod`` raises on None)."""
+    return math.prod(_known(d) for d in dims)
+
+
 def onnx_flops(path: str, input_hw: tuple[int, int], batch: int = 1) -> dict:
     """{"gflops": total, "by_op": {op: gflops}, "nodes": counted}; raises ImportError without onnx."""
     import onnx
@@ -48,14 +60,14 @@ def onnx_flops(path: str, input_hw: tuple[int, int], batch: int = 1) -> dict:
                 w = shapes[node.input[1]]
                 out = shapes[node.output[0]] if op == "Conv" else shapes[node.input[0]]
                 # Conv: out elements x (Cin/group x kh x kw); ConvTranspose: in elements x (Cout/group x k)
-                macs = math.prod(out) * math.prod(w[1:])
+                macs = _prod(out) * _prod(w[1:])
             elif op == "MatMul":
                 a, b = shapes[node.input[0]], shapes[node.input[1]]
-                macs = math.prod(a) * b[-1]
+                macs = _prod(a) * _known(b[-1])
             else:
                 a, b = shapes[node.input[0]], shapes[node.input[1]]
                 trans_b = any(at.name == "transB" and at.i for at in node.attribute)
-                macs = math.prod(a) * (b[0] if trans_b else b[-1])
+                macs = _prod(a) * _known(b[0] if trans_b else b[-1])
         except (KeyError, TypeError):
             continue  # a shape inference could not resolve; left out of the count
         counted += 1

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .campaign_cache import ensure_campaign
+from .campaign_cache import CachedFrame, ensure_campaign
 from .models_cache import (
     EDGE_INPUT_HW,
     THESIS_INPUT_HW,
@@ -85,17 +85,17 @@ class Settings:
     extra: dict = field(default_factory=dict)
 
 
-def percentile(values: list[float], q: float) -> float | None:
+def percentile(values: list[float | None], q: float) -> float | None:
     vals = [v for v in values if v is not None]
     return float(np.percentile(vals, q)) if vals else None
 
 
-def summarise(values: list[float]) -> dict:
+def summarise(values: list[float | None]) -> dict:
     vals = [float(v) for v in values if v is not None]
     if not vals:
         return {"n": 0, "median_ms": None, "p90_ms": None}
-    return {"n": len(vals), "median_ms": round(statistics.median(vals), 3), "p90_ms": round(percentile(vals, 90), 3),
-            "min_ms": round(min(vals), 3)}
+    return {"n": len(vals), "median_ms": round(statistics.median(vals), 3),
+            "p90_ms": round(float(np.percentile(vals, 90)), 3), "min_ms": round(min(vals), 3)}
 
 
 def machine_load() -> dict:
@@ -130,6 +130,7 @@ def run_worker(spec: dict, work: Path, settings: Settings) -> dict:
     spec_path.write_text(json.dumps(spec))
     spec["spawn_time"] = time.time()  # written again: the file write is not the worker's start-up
     spec_path.write_text(json.dumps(spec))
+    rc: int | str
     with open(log_path, "w") as log_fh:
         try:
             proc = subprocess.run([sys.executable, "-m", "bench.worker", str(spec_path)], cwd=PROJECT_ROOT,
@@ -144,7 +145,8 @@ def run_worker(spec: dict, work: Path, settings: Settings) -> dict:
     return {"status": "ok", **json.loads(result_path.read_text())}
 
 
-def _model_specs(cache: Path, kind: str, detector: str, engine: str, tiny: bool = False) -> tuple[dict, list[str], str | None]:
+def _model_specs(cache: Path, kind: str, detector: str, engine: str,
+                 tiny: bool = False) -> tuple[dict, list[str], str | None]:
     """Spec fields for the models; notes; a skip reason."""
     spec: dict = {}
     notes: list[str] = []
@@ -164,7 +166,7 @@ def _model_specs(cache: Path, kind: str, detector: str, engine: str, tiny: bool 
         if kind == "edge":  # the torch twin runs at the input size of the ORT model it stands beside
             twin = segmenter_file(cache, kind, tiny)
             if twin.path is not None:
-                hw = _flops_input(twin.path, None)[0]
+                hw = _flops_input(twin.path)[0]
         spec.update(seg_arch="deeplabv3" if kind == "thesis" else "lraspp", seg_input_hw=list(hw),
                     seg_weights="random", truth_mask=True)
         notes.append(f"segmenter in torch eager, random weights at {hw[0]}x{hw[1]} (speed does not depend on weights)")
@@ -175,8 +177,8 @@ def _model_specs(cache: Path, kind: str, detector: str, engine: str, tiny: bool 
         spec["yolo_model"] = str(Path(yolo.path).resolve())
         spec["yolo_weights"] = "random" if detector == "yolov7-torch" else yolo.weights
         if yolo.note or detector == "yolov7-torch":
-            notes.append(f"hole model: {'torch eager, random weights, layout of ' if detector == 'yolov7-torch' else ''}"
-                         f"{Path(yolo.path).name}" + (f": {yolo.note}" if yolo.note else ""))
+            eager = "torch eager, random weights, layout of " if detector == "yolov7-torch" else ""
+            notes.append(f"hole model: {eager}{Path(yolo.path).name}" + (f": {yolo.note}" if yolo.note else ""))
     return spec, notes, None
 
 
@@ -187,7 +189,30 @@ def run_bench(s: Settings) -> dict:
     load_start = machine_load()
     t0 = time.time()
     folder, frames = ensure_campaign(s.cache, s.trees, s.frames_per_tree, s.seed, s.scale)
-    res: dict = {
+    res = _header(s, t0, load_start, folder, frames)
+    frame_dicts = [f.__dict__ for f in frames]
+    gemm_spec = {"name": "gemm-peak", "engine": "gemm", "detector": "", "gemm_n": s.gemm_n,
+                 "gemm_repeats": 5 if s.tiny else 15}
+    gemm = run_worker(gemm_spec, work, s)
+    res["gemm"] = gemm.get("gemm") if gemm["status"] == "ok" else {"status": "failed", "reason": gemm["reason"]}
+    res["limits_applied"] = gemm.get("applied")
+    for row in CONFIGS:
+        if s.only and row[0] not in s.only:
+            continue
+        res["configs"][row[0]] = run_config(s, work, row, folder, frame_dicts)
+    if not s.tiny and gemm["status"] == "ok":  # again at the end: the load changes; keep the faster
+        res.update(_gemm_again(res["gemm"], gemm_spec, work, s))
+    res["ratios"] = ratios(res["configs"])
+    res["roofline"] = roofline(res)
+    res["load_at_end"] = machine_load()
+    res["wall_s"] = round(time.time() - t0, 1)
+    res["checks"] = checks(res)
+    return res
+
+
+def _header(s: Settings, t0: float, load_start: dict, folder: Path, frames: list[CachedFrame]) -> dict:
+    """The results dict before any measurement: command, machine, campaign, settings, targets."""
+    return {
         "format": "barkscan-bench", "version": 1,
         "command": " ".join(["barkscan", "bench"] + s.extra.get("argv", [])),
         "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime(t0)),
@@ -200,47 +225,43 @@ def run_bench(s: Settings) -> dict:
         "settings": {"repeats": s.repeats, "budget_s_per_config": s.budget_s, "threads": s.threads, "tiny": s.tiny},
         "targets": TARGETS, "configs": {},
     }
-    frame_dicts = [f.__dict__ for f in frames]
-    gemm_spec = {"name": "gemm-peak", "engine": "gemm", "detector": "", "gemm_n": s.gemm_n,
-                 "gemm_repeats": 5 if s.tiny else 15}
-    gemm = run_worker(gemm_spec, work, s)
-    res["gemm"] = gemm.get("gemm") if gemm["status"] == "ok" else {"status": "failed", "reason": gemm["reason"]}
-    res["limits_applied"] = gemm.get("applied")
-    for name, what, engine, detector, kind in CONFIGS:
-        if s.only and name not in s.only:
-            continue
-        log.info("bench %s: %s", name, what)
-        spec, notes, skip = _model_specs(s.cache, kind, detector, engine, s.tiny)
-        entry: dict = {"what": what, "engine": engine, "detector": detector, "segmenter": kind}
-        if skip:
-            entry.update(status="skipped", reason=skip)
-            log.info("bench %s: skipped (%s)", name, skip)
-            res["configs"][name] = entry
-            continue
-        spec.update(name=name, engine=engine, detector=detector, campaign=str(folder.resolve()), frames=frame_dicts,
-                    repeats=s.repeats, budget_s=s.budget_s)
-        out = run_worker(spec, work, s)
-        entry.update(notes=notes + out.get("notes", []), models={k: spec[k] for k in spec if k.endswith(("_model", "_weights"))})
-        if out["status"] != "ok":
-            entry.update(status="failed", reason=out["reason"])
-            log.warning("bench %s failed: %s", name, out["reason"])
-        else:
-            entry.update(analyse(out))
-            log.info("bench %s: e2e median %.1f ms, peak RSS %.0f MiB", name, entry["e2e"]["median_ms"] or -1,
-                     entry["peak_rss_mib"] or -1)
-        res["configs"][name] = entry
-    if not s.tiny and gemm["status"] == "ok":  # again at the end: the load changes; keep the faster
-        again = run_worker({**gemm_spec, "name": "gemm-peak-end"}, work, s)
-        if again["status"] == "ok":
-            res["gemm_at_start"] = res["gemm"]
-            res["gemm_at_end"] = again["gemm"]
-            res["gemm"] = max(res["gemm_at_start"], again["gemm"], key=lambda g: g["median_gflops"])
-    res["ratios"] = ratios(res["configs"])
-    res["roofline"] = roofline(res, s)
-    res["load_at_end"] = machine_load()
-    res["wall_s"] = round(time.time() - t0, 1)
-    res["checks"] = checks(res)
-    return res
+
+
+def run_config(s: Settings, work: Path, row: tuple[str, str, str, str, str], folder: Path,
+               frame_dicts: list[dict]) -> dict:
+    """One row of ``CONFIGS`` in its worker: its entry, skipped (with what is missing), failed (with
+    why) or with its statistics (``analyse``)."""
+    name, what, engine, detector, kind = row
+    log.info("bench %s: %s", name, what)
+    spec, notes, skip = _model_specs(s.cache, kind, detector, engine, s.tiny)
+    entry: dict = {"what": what, "engine": engine, "detector": detector, "segmenter": kind}
+    if skip:
+        entry.update(status="skipped", reason=skip)
+        log.info("bench %s: skipped (%s)", name, skip)
+        return entry
+    spec.update(name=name, engine=engine, detector=detector, campaign=str(folder.resolve()), frames=frame_dicts,
+                repeats=s.repeats, budget_s=s.budget_s)
+    out = run_worker(spec, work, s)
+    models = {k: spec[k] for k in spec if k.endswith(("_model", "_weights"))}
+    entry.update(notes=notes + out.get("notes", []), models=models)
+    if out["status"] != "ok":
+        entry.update(status="failed", reason=out["reason"])
+        log.warning("bench %s failed: %s", name, out["reason"])
+    else:
+        entry.update(analyse(out))
+        log.info("bench %s: e2e median %.1f ms, peak RSS %.0f MiB", name, entry["e2e"]["median_ms"] or -1,
+                 entry["peak_rss_mib"] or -1)
+    return entry
+
+
+def _gemm_again(gemm: dict, gemm_spec: dict, work: Path, s: Settings) -> dict:
+    """The GEMM peak measured again after the configurations: both, and the faster as ``gemm``;
+    nothing where the second run failed."""
+    again = run_worker({**gemm_spec, "name": "gemm-peak-end"}, work, s)
+    if again["status"] != "ok":
+        return {}
+    return {"gemm_at_start": gemm, "gemm_at_end": again["gemm"],
+            "gemm": max(gemm, again["gemm"], key=lambda g: g["median_gflops"])}
 
 
 def _git() -> dict:
@@ -321,7 +342,7 @@ def ratios(configs: dict) -> list[dict]:
     out = []
     for ours, base, what in PAIRS:
         a, b = configs.get(ours, {}), configs.get(base, {})
-        row = {"ours": ours, "baseline": base, "what": what}
+        row: dict = {"ours": ours, "baseline": base, "what": what}
         if a.get("status") != "ok" or b.get("status") != "ok":
             row["status"] = f"not measured ({ours}: {a.get('status', 'absent')}, {base}: {b.get('status', 'absent')})"
             out.append(row)
@@ -341,7 +362,7 @@ def ratios(configs: dict) -> list[dict]:
     return out
 
 
-def roofline(res: dict, s: Settings) -> dict:
+def roofline(res: dict) -> dict:
     """Per model: GFLOPs per frame, achieved GFLOP/s in its measured inference time, fraction of
     the measured fp32 GEMM peak."""
     peak = (res.get("gemm") or {}).get("median_gflops")
@@ -365,10 +386,11 @@ def roofline(res: dict, s: Settings) -> dict:
                 continue
             try:
                 if path not in seen:
-                    seen[path] = onnx_flops(path, *_flops_input(path, s))
+                    seen[path] = onnx_flops(path, *_flops_input(path))
                 fl = seen[path]
             except Exception as err:  # onnx missing or a graph it cannot infer
-                out["models"].append({"config": name, "model": Path(path).name, "error": f"{type(err).__name__}: {err}"})
+                out["models"].append({"config": name, "model": Path(path).name,
+                                      "error": f"{type(err).__name__}: {err}"})
                 continue
             per_run = fl["gflops"]
             runs = 1.0
@@ -385,7 +407,8 @@ def roofline(res: dict, s: Settings) -> dict:
                                   "infer_ms_median": ms, "achieved_gflops": round(rate, 2) if rate else None,
                                   "fraction_of_peak": round(rate / peak, 3) if rate and peak else None,
                                   "infer_ms_min": ms_min, "best_achieved_gflops": round(best, 2) if best else None,
-                                  "best_fraction_of_best_peak": round(best / best_peak, 3) if best and best_peak else None,
+                                  "best_fraction_of_best_peak": round(best / best_peak, 3)
+                                  if best and best_peak else None,
                                   "stage_cpu_ms_median": cpu_ms,
                                   "gflops_per_cpu_s": round(gf / (cpu_ms / 1e3), 2) if cpu_ms else None,
                                   "cpu_fraction_of_gemm": round(gf / (cpu_ms / 1e3) / cpu_peak, 3)
@@ -402,12 +425,13 @@ def _torch_twin(res: dict, cfg: dict) -> str | None:
     return None
 
 
-def _flops_input(path: str, s: Settings) -> tuple[tuple[int, int]]:
+def _flops_input(path: str) -> tuple[tuple[int, int]]:
+    """The model's input (h, w), as ``onnx_flops``'s arguments: the contract's, else the graph's."""
     from runtime.inference.session import open_session
 
     m = open_session(path, threads=1)
     if m.contract is not None and m.contract.input_hw:
-        return (tuple(m.contract.input_hw),)
+        return ((m.contract.input_hw[0], m.contract.input_hw[1]),)
     shape = m.session.get_inputs()[0].shape
     return ((int(shape[2]), int(shape[3])),)
 

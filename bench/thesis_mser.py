@@ -46,7 +46,7 @@ class ThesisMserDetector:
     def __init__(self, config: ThesisMserConfig | None = None) -> None:
         self.config = config or ThesisMserConfig()
         c = self.config
-        self._mser = cv2.MSER_create(delta=c.delta, min_area=c.min_area_px, max_area=c.max_area_px,
+        self._mser = cv2.MSER.create(delta=c.delta, min_area=c.min_area_px, max_area=c.max_area_px,
                                      max_variation=c.max_variation, min_diversity=c.min_diversity)
         self._clahe = cv2.createCLAHE(clipLimit=c.clahe_clip_limit, tileGridSize=(c.clahe_tiles, c.clahe_tiles))
 
@@ -61,7 +61,8 @@ class ThesisMserDetector:
         image_mean = float(cv2.mean(gray, trunk.mask.view(np.uint8))[0])
         h, w = gray.shape
         found = []
-        for pts in regions:
+        for region in regions:
+            pts = np.asarray(region)  # [n, 2] x, y
             xs, ys = pts[:, 0], pts[:, 1]
             vals = gray[ys, xs]
             mean_blob = float(vals.mean())

@@ -29,7 +29,7 @@ class TorchSegmenter:
 
         torch.manual_seed(0)
         self.model = build_model(arch).eval()
-        self.prep = Preprocessing(input_hw=tuple(input_hw), mean=IMAGENET_MEAN, std=IMAGENET_STD)
+        self.prep = Preprocessing(input_hw=(input_hw[0], input_hw[1]), mean=IMAGENET_MEAN, std=IMAGENET_STD)
         self.config = config or SegmentationConfig()
         self.steps: list[dict[str, float]] = []
 

@@ -17,10 +17,16 @@ import os
 import resource
 import sys
 import time
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 if TYPE_CHECKING:  # the runtime is imported in main(), timed as start-up
-    from runtime.records import DetectorSteps
+    from pathlib import Path
+
+    from runtime.edges.store import Store
+    from runtime.pipeline import HoleDetector, Pipeline
+    from runtime.records import DetectorSteps, Frame, FrameResult, TrunkMask
+
+    from .campaign_cache import CachedFrame
 
 T_MAIN = time.time()
 
@@ -74,7 +80,7 @@ class TruthTrunk:
 
     def __init__(self, inner) -> None:
         self.inner = inner
-        self.current = None
+        self.current: TrunkMask | None = None
 
     def __call__(self, rgb):
         self.inner(rgb)
@@ -131,6 +137,7 @@ def build(spec: dict, campaign):
             seg = TrunkSegmenter(cfg.segmentation)
         else:
             seg = TorchSegmenter(spec["seg_arch"], tuple(spec["seg_input_hw"]), cfg.segmentation)
+        det: HoleDetector
         if spec["detector"] == "mser":
             det = MserHoleDetector(cfg.holes.mser)
         elif spec["detector"] == "mser-thesis":
@@ -156,8 +163,48 @@ def main(spec_path: str) -> int:
         spec = json.load(fh)
     applied = pin_cores(spec["threads"])
     t_import0 = time.time()
+    set_threads(spec, applied)
+    result: dict = {"name": spec["name"], "applied": applied}
+    if spec["engine"] == "gemm":
+        from .roofline import gemm_peak_gflops
+
+        result["gemm"] = gemm_peak_gflops(spec.get("gemm_n", 2048), spec.get("gemm_repeats", 7))
+        result["rss_mib"] = proc_status()
+        return _write(spec, result)
+
+    import_runtime(spec)
+    t_import1 = time.time()
+    from pathlib import Path
+
+    from runtime.edges.frames import open_campaign
+
+    from .campaign_cache import CachedFrame
+
+    folder = Path(spec["campaign"])
+    pipe, seg, notes = build(spec, open_campaign(folder))
+    t_loaded = time.time()
+    rss_loaded = proc_status()
+    frames = [CachedFrame(**f) for f in spec["frames"]]
+    store = open_fresh_store(Path(spec["store"]))
+    timed = run_passes(spec, pipe, seg, folder, frames, store)
+    store.close()
+    t_end = time.time()
+    result.update({
+        "notes": notes, "passes": timed.passes, "runs": timed.runs,
+        "startup_s": startup_times(spec["spawn_time"], t_import0, t_import1, t_loaded, timed.first_result_time),
+        "rss_mib_after_load": rss_loaded, "rss_mib": proc_status(), "wall_s": round(t_end - T_MAIN, 2),
+    })
+    det = pipe.detector.inner
+    if isinstance(det, StepRecorder):  # without the warm-up frames; mser_ms/pair_ms: null but for the fusion
+        result["detector_steps"] = [dataclasses.asdict(s) for s in det.steps[timed.marks.get("det", 0):]]
+    result["segmenter_steps"] = segmenter_breakdown(seg, folder, frames, spec, timed.marks.get("seg", 0))
+    return _write(spec, result)
+
+
+def set_threads(spec: dict, applied: dict) -> None:
+    """Import OpenCV (and torch where the configuration runs it) and set their thread counts;
+    ``applied`` records what was set."""
     import cv2
-    import numpy as np
 
     cv2.setNumThreads(spec["threads"])
     applied["cv2.setNumThreads"] = spec["threads"]
@@ -171,82 +218,92 @@ def main(spec_path: str) -> int:
         except RuntimeError:
             pass
         applied["torch.set_num_threads"] = spec["threads"]
-    result: dict = {"name": spec["name"], "applied": applied}
-    if spec["engine"] == "gemm":
-        from .roofline import gemm_peak_gflops
 
-        result["gemm"] = gemm_peak_gflops(spec.get("gemm_n", 2048), spec.get("gemm_repeats", 7))
-        result["rss_mib"] = proc_status()
-        return _write(spec, result)
 
-    from pathlib import Path
+def import_runtime(spec: dict) -> None:
+    """Import what the run uses, so that these imports count as start-up imports, not model loading."""
+    import pathlib  # noqa: F401
 
-    import runtime.config  # noqa: F401  (imports count as start-up imports, not model loading)
+    import runtime.config  # noqa: F401
+    import runtime.edges.frames  # noqa: F401
+    import runtime.edges.store  # noqa: F401
     import runtime.pipeline  # noqa: F401
+    import runtime.records  # noqa: F401
     import runtime.stages.holes.mser  # noqa: F401
     import runtime.stages.holes.yolo  # noqa: F401
-    from runtime.edges.frames import open_campaign
-    from runtime.edges.store import Store
-    from runtime.records import Frame, TrunkMask
-    from runtime.stages.segmentation import trunk_extent
+    import runtime.stages.segmentation  # noqa: F401
 
-    from .campaign_cache import CachedFrame, load_raw, load_truth_mask
+    from . import campaign_cache  # noqa: F401
 
     if spec["engine"] == "torch" or spec["detector"] == "yolov7-torch":
         from . import torch_models  # noqa: F401
-    t_import1 = time.time()
-    folder = Path(spec["campaign"])
-    campaign = open_campaign(folder)
-    pipe, seg, notes = build(spec, campaign)
-    t_loaded = time.time()
-    rss_loaded = proc_status()
-    frames = [CachedFrame(**f) for f in spec["frames"]]
-    db = Path(spec["store"])
+
+
+def startup_times(spawn_time: float, t_import0: float, t_import1: float, t_loaded: float,
+                  t_first: float | None) -> dict:
+    """Start-up seconds, phase by phase, from the parent's spawn to the first result."""
+    return {"python_start": round(T_MAIN - spawn_time, 3),
+            "imports": round((t_import1 - t_import0), 3),
+            "model_load": round(t_loaded - t_import1, 3),
+            "to_pipeline_ready": round(t_loaded - spawn_time, 3),
+            "first_frame": round(t_first - t_loaded, 3) if t_first else None,
+            "to_first_result": round(t_first - spawn_time, 3) if t_first else None}
+
+
+def open_fresh_store(db: Path) -> Store:
+    """A new store at ``db``, an earlier run's database (and its WAL files) removed first."""
+    from pathlib import Path
+
+    from runtime.edges.store import Store
+
     for suffix in ("", "-wal", "-shm"):
         Path(str(db) + suffix).unlink(missing_ok=True)
-    store = Store.open(db)
+    return Store.open(db)
 
-    def truth_trunk(f: CachedFrame):
-        m = load_truth_mask(folder, f)
-        bbox, w, h = trunk_extent(m)
-        return TrunkMask(mask=m, bbox_xyxy=bbox, width_px=w, height_px=h, coverage=float(m.mean()))
 
+@dataclasses.dataclass(frozen=True)
+class TimedPasses:
+    """What the timed passes measured."""
+
+    runs: list[dict]  # one per timed frame (``run_record``)
+    passes: int  # whole passes done
+    first_result_time: float | None  # wall clock of the first frame's result, warm-up included
+    marks: dict[str, int]  # "seg" / "det": breakdown steps recorded before the first timed frame
+
+
+@dataclasses.dataclass(frozen=True)
+class FrameTimes:
+    """Wall ms of one frame's steps outside the pipeline, its end-to-end ms, and CPU ms."""
+
+    classification_ms: float
+    store_ms: float
+    e2e_ms: float
+    cpu_ms: dict[str, float | None]  # e2e, segmentation, hole_detection
+
+
+def run_passes(spec: dict, pipe: Pipeline, seg: object, folder: Path, frames: list[CachedFrame],
+               store: Store) -> TimedPasses:
+    """Warm up on the first frames until one reaches the segmenter (not counted), then run whole
+    passes over the frames, ``spec["repeats"]`` of them or fewer when ``spec["budget_s"]`` ends."""
+    detector = cast(CpuTimed, pipe.detector)
     runs: list[dict] = []
-    per_tree: dict[tuple[int, str], list] = {}
+    per_tree: dict[tuple[int, str], list[FrameResult]] = {}
     t_first = None
     budget_end = None
-    # warm-up: the first frames until one reaches the segmenter (not counted); then the passes
     plan = [(-1, f) for f in frames] + [(p, f) for p in range(spec["repeats"]) for f in frames]
     passes_done = 0
     warm = False
-    marks = {}
+    marks: dict[str, int] = {}
     for pass_no, f in plan:
         if pass_no < 0 and warm:
             continue
         if pass_no >= 0 and budget_end is None:
             budget_end = time.time() + spec["budget_s"]
-            marks = {"seg": len(getattr(seg, "steps", [])), "det": len(getattr(pipe.detector.inner, "steps", []))}
-        if pass_no > 0 and f is frames[0] and time.time() > budget_end:
+            marks = {"seg": len(getattr(seg, "steps", [])), "det": len(getattr(detector.inner, "steps", []))}
+        if pass_no > 0 and f is frames[0] and budget_end is not None and time.time() > budget_end:
             break  # whole passes only
-        pixels = np.array(load_raw(folder, f))
-        frame = Frame(frame_id=f.frame_id, tree_id=f.tree_id, pixels=pixels, pixel_format=f.pixel_format,
-                      capture_time_s=f.capture_time_s, distance_m=f.distance_m, distance_age_s=0.0,
-                      source=f.raw_npy)
-        if isinstance(pipe.segmenter.inner, TruthTrunk):
-            pipe.segmenter.inner.current = truth_trunk(f)
-        key = (pass_no, f.tree_id)
-        n_seg, n_det = len(pipe.segmenter.cpu_ms), len(pipe.detector.cpu_ms)
-        c0 = time.process_time()
-        t0 = time.perf_counter()
-        r = pipe.process(frame)
-        t1 = time.perf_counter()
-        per_tree.setdefault(key, []).append(r)
-        diag = pipe.diagnose(f.tree_id, per_tree[key])
-        t2 = time.perf_counter()
-        store.record_frame(spec["name"], r)
-        store.record_diagnosis(diag, spec["name"])
-        t3 = time.perf_counter()
-        c3 = time.process_time()
+        frame = load_frame(folder, f, pipe)
+        r, times = process_timed(spec["name"], pipe, frame, per_tree.setdefault((pass_no, f.tree_id), []), store)
         if t_first is None:
             t_first = time.time()
         if pass_no < 0:
@@ -254,35 +311,74 @@ def main(spec_path: str) -> int:
             continue
         if f is frames[-1]:
             passes_done = pass_no + 1
-        tm = r.timings
-        stages = {"debayer": tm.debayer_ms, "segmentation": tm.segment_ms, "hole_detection": tm.holes_ms,
-                  "area_gates": tm.quality_ms, "classification": (t2 - t1) * 1e3, "store": (t3 - t2) * 1e3}
-        e2e = (t3 - t0) * 1e3
-        stages["other"] = e2e - sum(v for v in stages.values() if v is not None)
-        seg_cpu = pipe.segmenter.cpu_ms[n_seg:]
-        det_cpu = pipe.detector.cpu_ms[n_det:]
-        cpu = {"e2e": (c3 - c0) * 1e3, "segmentation": seg_cpu[0] if seg_cpu else None,
-               "hole_detection": det_cpu[0] if det_cpu else None}
-        runs.append({"frame": f"{f.tree_id}/{f.frame_id}", "pass": pass_no, "usable": r.usable, "reason": r.reason,
-                     "n_holes": r.n_holes, "truth_holes": f.truth_holes, "e2e_ms": e2e, "stages_ms": stages,
-                     "cpu_ms": cpu, "pipeline_total_ms": tm.total_ms})
-    store.close()
-    t_end = time.time()
-    result.update({
-        "notes": notes, "passes": passes_done, "runs": runs,
-        "startup_s": {"python_start": round(T_MAIN - spec["spawn_time"], 3),
-                      "imports": round((t_import1 - t_import0), 3),
-                      "model_load": round(t_loaded - t_import1, 3),
-                      "to_pipeline_ready": round(t_loaded - spec["spawn_time"], 3),
-                      "first_frame": round(t_first - t_loaded, 3) if t_first else None,
-                      "to_first_result": round(t_first - spec["spawn_time"], 3) if t_first else None},
-        "rss_mib_after_load": rss_loaded, "rss_mib": proc_status(), "wall_s": round(t_end - T_MAIN, 2),
-    })
-    det = pipe.detector.inner
-    if isinstance(det, StepRecorder):  # without the warm-up frames; mser_ms/pair_ms: null but for the fusion
-        result["detector_steps"] = [dataclasses.asdict(s) for s in det.steps[marks.get("det", 0):]]
-    result["segmenter_steps"] = segmenter_breakdown(seg, folder, frames, spec, marks.get("seg", 0))
-    return _write(spec, result)
+        runs.append(run_record(f, pass_no, r, times))
+    return TimedPasses(runs, passes_done, t_first, marks)
+
+
+def load_frame(folder: Path, f: CachedFrame, pipe: Pipeline) -> Frame:
+    """The cached frame as the camera gives it; a ``TruthTrunk`` segmenter gets the sim's trunk
+    for it (untimed)."""
+    import numpy as np
+
+    from runtime.records import Frame
+
+    from .campaign_cache import load_raw
+
+    pixels = np.array(load_raw(folder, f))
+    frame = Frame(frame_id=f.frame_id, tree_id=f.tree_id, pixels=pixels, pixel_format=f.pixel_format,
+                  capture_time_s=f.capture_time_s, distance_m=f.distance_m, distance_age_s=0.0,
+                  source=f.raw_npy)
+    segmenter = cast(CpuTimed, pipe.segmenter)
+    if isinstance(segmenter.inner, TruthTrunk):
+        segmenter.inner.current = truth_trunk(folder, f)
+    return frame
+
+
+def truth_trunk(folder: Path, f: CachedFrame) -> TrunkMask:
+    """The simulator's trunk mask of the frame as the segmenter's record."""
+    from runtime.records import TrunkMask
+    from runtime.stages.segmentation import trunk_extent
+
+    from .campaign_cache import load_truth_mask
+
+    m = load_truth_mask(folder, f)
+    bbox, w, h = trunk_extent(m)
+    return TrunkMask(mask=m, bbox_xyxy=bbox, width_px=w, height_px=h, coverage=float(m.mean()))
+
+
+def process_timed(name: str, pipe: Pipeline, frame: Frame, tree_results: list[FrameResult],
+                  store: Store) -> tuple[FrameResult, FrameTimes]:
+    """Process the frame, diagnose its tree with it (``tree_results`` gets the result) and store
+    both, timing each step; the frame's result and its times."""
+    segmenter, detector = cast(CpuTimed, pipe.segmenter), cast(CpuTimed, pipe.detector)
+    n_seg, n_det = len(segmenter.cpu_ms), len(detector.cpu_ms)
+    c0 = time.process_time()
+    t0 = time.perf_counter()
+    r = pipe.process(frame)
+    t1 = time.perf_counter()
+    tree_results.append(r)
+    diag = pipe.diagnose(frame.tree_id, tree_results)
+    t2 = time.perf_counter()
+    store.record_frame(name, r)
+    store.record_diagnosis(diag, name)
+    t3 = time.perf_counter()
+    c3 = time.process_time()
+    seg_cpu = segmenter.cpu_ms[n_seg:]
+    det_cpu = detector.cpu_ms[n_det:]
+    cpu = {"e2e": (c3 - c0) * 1e3, "segmentation": seg_cpu[0] if seg_cpu else None,
+           "hole_detection": det_cpu[0] if det_cpu else None}
+    return r, FrameTimes((t2 - t1) * 1e3, (t3 - t2) * 1e3, (t3 - t0) * 1e3, cpu)
+
+
+def run_record(f: CachedFrame, pass_no: int, r: FrameResult, times: FrameTimes) -> dict:
+    """One timed frame as the result JSON holds it: stage ms ("other": the rest of e2e), CPU ms."""
+    tm = r.timings
+    stages = {"debayer": tm.debayer_ms, "segmentation": tm.segment_ms, "hole_detection": tm.holes_ms,
+              "area_gates": tm.quality_ms, "classification": times.classification_ms, "store": times.store_ms}
+    stages["other"] = times.e2e_ms - sum(v for v in stages.values() if v is not None)
+    return {"frame": f"{f.tree_id}/{f.frame_id}", "pass": pass_no, "usable": r.usable, "reason": r.reason,
+            "n_holes": r.n_holes, "truth_holes": f.truth_holes, "e2e_ms": times.e2e_ms, "stages_ms": stages,
+            "cpu_ms": times.cpu_ms, "pipeline_total_ms": tm.total_ms}
 
 
 def segmenter_breakdown(seg, folder, frames, spec, first: int = 0) -> list[dict]:

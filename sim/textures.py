@@ -107,7 +107,8 @@ def bark_tile_levels(variant: int) -> tuple[np.ndarray, ...]:
     hue = hue * (1.0 - crack) + 0.2 * crack
     red, blue = 1.0 + 0.32 * (hue - 0.4), 1.0 - 0.3 * (hue - 0.4)
     planes = [bright * red, bright, bright * blue, height]
-    level0 = np.dstack([np.clip(p * 255.0 / (TILE_ALBEDO_SCALE if k < 3 else 1.0), 0, 255) for k, p in enumerate(planes)])
+    level0 = np.dstack([np.clip(p * 255.0 / (TILE_ALBEDO_SCALE if k < 3 else 1.0), 0, 255)
+                        for k, p in enumerate(planes)])
     return _mip_levels(level0.astype(np.uint8), 4)
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import cv2
 
+from runtime.errors import ModelError
 from runtime.inference.contract import ModelContract
 from runtime.inference.session import open_session
 
@@ -56,7 +57,7 @@ class _Measured:
     stage_ms: float  # the whole trunk stage on a 5 MP frame
 
 
-def _measure(onnx_path: Path, hw: tuple[int, ...], val: tuple[Sample, ...], test: tuple[Sample, ...],
+def _measure(onnx_path: Path, hw: tuple[int, int], val: tuple[Sample, ...], test: tuple[Sample, ...],
              extra: Sequence[tuple[str, tuple[Sample, ...]]]) -> _Measured:
     log.info("scoring %s on %d val + %d test images at full resolution", onnx_path, len(val), len(test))
     s_val, s_test = evaluate_onnx(onnx_path, val), evaluate_onnx(onnx_path, test)
@@ -69,7 +70,7 @@ def _measure(onnx_path: Path, hw: tuple[int, ...], val: tuple[Sample, ...], test
 
 
 def _what_it_is(onnx_path: Path, info: dict, contract: ModelContract, parity: Parity,
-                hw: tuple[int, ...]) -> list[str]:
+                hw: tuple[int, int]) -> list[str]:
     """Title, the synthetic-data warning, and the model's contract and training."""
     hist = info.get("history") or []
     cfg = info.get("config") or {}
@@ -113,7 +114,7 @@ def _scores_section(m: _Measured, test: tuple[Sample, ...],
     ]
 
 
-def _speed_section(onnx_path: Path, hw: tuple[int, ...], m: _Measured, test: tuple[Sample, ...]) -> list[str]:
+def _speed_section(onnx_path: Path, hw: tuple[int, int], m: _Measured, test: tuple[Sample, ...]) -> list[str]:
     """Latency of the model and of the stage, file size, and the input-size table (measured here)."""
     return [
         "## Speed and size", "",
@@ -134,13 +135,14 @@ def _speed_section(onnx_path: Path, hw: tuple[int, ...], m: _Measured, test: tup
     ]
 
 
-def _int8_section(onnx_path: Path, int8_path: Path, hw: tuple[int, ...], s_test: Scores,
+def _int8_section(onnx_path: Path, int8_path: Path, hw: tuple[int, int], s_test: Scores,
                   test: tuple[Sample, ...]) -> list[str]:
     """The int8 variant against fp32: test mIoU, latency (best of interleaved rounds), size."""
     s8 = evaluate_onnx(int8_path, test)
     rounds = [(latency_ms(onnx_path, hw), latency_ms(int8_path, hw)) for _ in range(3)]  # interleaved
     lat, lat8 = min(r[0] for r in rounds), min(r[1] for r in rounds)
-    quant = (open_session(int8_path, threads=1).contract.extra or {}).get("quantization", "static QDQ")
+    int8_contract = open_session(int8_path, threads=1).contract
+    quant = ((int8_contract.extra if int8_contract else None) or {}).get("quantization", "static QDQ")
     return ["", "## int8 variant", "",
             f"`{Path(int8_path).name}`: {quant}; {_mb(Path(int8_path))}. Latencies: best of 3 "
             "interleaved rounds of fp32 and int8.", "",
@@ -150,7 +152,7 @@ def _int8_section(onnx_path: Path, int8_path: Path, hw: tuple[int, ...], s_test:
             f"int8 loses {s_test.miou - s8.miou:.4f} test mIoU; speed-up x{lat / lat8:.2f}."]
 
 
-def _reproduce_section(onnx_path: Path, info: dict, hw: tuple[int, ...], int8: bool) -> list[str]:
+def _reproduce_section(onnx_path: Path, info: dict, hw: tuple[int, int], int8: bool) -> list[str]:
     cfg = info.get("config") or {}
     return ["", "## Reproduce", "", "```",
             "barkscan train segmentation --data DATA --arch " + info["arch"] + f" --size {hw[0]}x{hw[1]} "
@@ -167,7 +169,9 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
     ``info`` is the training checkpoint's metadata; ``val`` and ``test`` the held-out splits,
     ``extra`` whole datasets scored as further test sets."""
     onnx_path = Path(onnx_path)
-    hw = tuple(contract.input_hw)
+    if contract.input_hw is None:
+        raise ModelError(f"{onnx_path}: the contract declares no input size")
+    hw = (contract.input_hw[0], contract.input_hw[1])
     measured = _measure(onnx_path, hw, val, test, extra)
     lines = _what_it_is(onnx_path, info, contract, parity, hw) + _scores_section(measured, test, extra)
     lines += _speed_section(onnx_path, hw, measured, test)
@@ -179,8 +183,8 @@ def write_card(onnx_path: Path, info: dict, contract: ModelContract, parity: Par
     return card
 
 
-def _candidate_sizes(hw: tuple[int, ...]) -> list[tuple[int, int]]:
-    sizes = {(128, 104), (160, 128), (192, 160), (256, 208), (320, 256), tuple(hw)}
+def _candidate_sizes(hw: tuple[int, int]) -> list[tuple[int, int]]:
+    sizes = {(128, 104), (160, 128), (192, 160), (256, 208), (320, 256), hw}
     return sorted(sizes)
 
 

@@ -10,6 +10,7 @@ output of layer 4 (stride 8, 40 ch), the high-level branch the last layer (strid
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 import torch.nn.functional as F
 from torch import Tensor, nn
@@ -136,8 +137,8 @@ class LRASPP(nn.Module):
         stages = [0] + [i for i, m in enumerate(self.backbone) if getattr(m, "is_downsampling", False)]
         stages.append(len(self.backbone) - 1)
         self.low_pos, self.high_pos = stages[-4], stages[-1]
-        self.classifier = LRASPPHead(self.backbone[self.low_pos].out_channels,
-                                     self.backbone[self.high_pos].out_channels, num_classes, inter_channels)
+        low, high = (cast("ConvBNAct | InvertedResidual", self.backbone[i]) for i in (self.low_pos, self.high_pos))
+        self.classifier = LRASPPHead(low.out_channels, high.out_channels, num_classes, inter_channels)
 
     def forward(self, images: Tensor) -> dict[str, Tensor]:
         x, low = images, None

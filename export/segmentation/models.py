@@ -56,7 +56,8 @@ def load_weights(model: nn.Module, arch: str, state: dict, where: str) -> None:
     if missing or unexpected:
         raise ModelError(f"{where}: weights do not fit architecture {arch!r} ({len(missing)} missing, e.g. "
                          f"{missing[:2]}; {len(unexpected)} unexpected, e.g. {unexpected[:2]})")
-    wrong = [(k, tuple(v.shape), tuple(own[k].shape)) for k, v in state.items() if tuple(v.shape) != tuple(own[k].shape)]
+    wrong = [(k, tuple(v.shape), tuple(own[k].shape)) for k, v in state.items()
+             if tuple(v.shape) != tuple(own[k].shape)]
     if wrong:
         k, got, want = wrong[0]
         raise ModelError(f"{where}: {len(wrong)} tensors have the wrong shape for {arch!r}, e.g. {k} {got} "

@@ -73,12 +73,24 @@ def model_from_checkpoint(path: Path, arch: str | None = None, input_hw: tuple[i
     return model.eval(), info
 
 
+def _hw(values: list) -> tuple[int, int]:
+    """A checkpoint's ``[h, w]`` as the contract's (h, w)."""
+    h, w = values
+    return int(h), int(w)
+
+
+def _rgb(values: list) -> tuple[float, float, float]:
+    """A checkpoint's per-channel ``[r, g, b]`` as the contract's triple."""
+    r, g, b = values
+    return float(r), float(g), float(b)
+
+
 def contract_for(info: dict, training_data: str) -> ModelContract:
     extra = {k: str(info[k]) for k in ("epoch", "best_val_miou") if k in info}
     return ModelContract(
         task="segmentation", output_kind="binary_logits", input_name="images", output_name="out",
-        input_hw=tuple(int(v) for v in info["input_hw"]), stride=8, color="RGB", scale=1.0 / 255.0,
-        mean=tuple(float(v) for v in info["mean"]), std=tuple(float(v) for v in info["std"]),
+        input_hw=_hw(info["input_hw"]), stride=8, color="RGB", scale=1.0 / 255.0,
+        mean=_rgb(info["mean"]), std=_rgb(info["std"]),
         class_names=(str(info.get("category") or "trunk"),), architecture=ARCHS[info["arch"]],
         training_data=training_data, git_revision=git_revision(),
         date=dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ"), extra=extra)
@@ -151,7 +163,7 @@ def export_model(model: torch.nn.Module, info: dict, out: Path, images: list[np.
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.stem + ".partial.onnx")
-    hw = tuple(int(v) for v in info["input_hw"])
+    hw = _hw(info["input_hw"])
     contract = contract_for(info, training_data)
     try:
         to_onnx(model, tmp, hw)

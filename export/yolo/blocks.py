@@ -89,7 +89,8 @@ class RepConv(nn.Module):
 
     def __init__(self, c1: int, c2: int, k: int = 3, s: int = 1, act: str = "silu"):
         super().__init__()
-        self.dense = nn.Sequential(nn.Conv2d(c1, c2, k, s, k // 2, bias=False), nn.BatchNorm2d(c2, eps=1e-3, momentum=0.03))
+        self.dense = nn.Sequential(nn.Conv2d(c1, c2, k, s, k // 2, bias=False),
+                                   nn.BatchNorm2d(c2, eps=1e-3, momentum=0.03))
         self.point = nn.Sequential(nn.Conv2d(c1, c2, 1, s, 0, bias=False), nn.BatchNorm2d(c2, eps=1e-3, momentum=0.03))
         self.identity = nn.BatchNorm2d(c2, eps=1e-3, momentum=0.03) if c1 == c2 and s == 1 else None
         self.act = make_act(act)

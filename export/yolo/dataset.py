@@ -90,7 +90,8 @@ def read_labels(path: Path, nc: int) -> np.ndarray:
             continue
         fields = line.split()
         if len(fields) != 5:
-            raise InputError(f"{path}:{lineno}: expected 5 values 'class cx cy w h', got {len(fields)}: {line.strip()!r}")
+            raise InputError(f"{path}:{lineno}: expected 5 values 'class cx cy w h', got {len(fields)}: "
+                             f"{line.strip()!r}")
         try:
             values = [float(v) for v in fields]
         except ValueError as err:
@@ -114,7 +115,9 @@ def list_images(folder: Path) -> list[Path]:
     return files
 
 
-def load_split(spec: DataSpec, split: str, limit: int | None = None) -> tuple[list[np.ndarray], list[np.ndarray], list[Path]]:
+def load_split(
+    spec: DataSpec, split: str, limit: int | None = None
+) -> tuple[list[np.ndarray], list[np.ndarray], list[Path]]:
     """RGB images and their labels as [n, 5] class, cx, cy, w, h in pixels."""
     if split not in spec.splits:
         raise InputError(f"{spec.root}: dataset has no {split!r} split")
@@ -159,12 +162,14 @@ def _crop(img: np.ndarray, lab: np.ndarray, x0: int, y0: int, w: int, h: int) ->
         return out, lab
     xyxy = np.column_stack([lab[:, 1] - lab[:, 3] / 2, lab[:, 2] - lab[:, 4] / 2,
                             lab[:, 1] + lab[:, 3] / 2, lab[:, 2] + lab[:, 4] / 2]) - [x0, y0, x0, y0]
-    clipped = np.column_stack([xyxy[:, 0].clip(0, w), xyxy[:, 1].clip(0, h), xyxy[:, 2].clip(0, w), xyxy[:, 3].clip(0, h)])
+    clipped = np.column_stack([xyxy[:, 0].clip(0, w), xyxy[:, 1].clip(0, h),
+                               xyxy[:, 2].clip(0, w), xyxy[:, 3].clip(0, h)])
     area0 = (xyxy[:, 2] - xyxy[:, 0]) * (xyxy[:, 3] - xyxy[:, 1])
     area1 = (clipped[:, 2] - clipped[:, 0]).clip(0) * (clipped[:, 3] - clipped[:, 1]).clip(0)
     keep = area1 >= 0.6 * area0
     c = clipped[keep]
-    new = np.column_stack([lab[keep, 0], (c[:, 0] + c[:, 2]) / 2, (c[:, 1] + c[:, 3]) / 2, c[:, 2] - c[:, 0], c[:, 3] - c[:, 1]])
+    new = np.column_stack([lab[keep, 0], (c[:, 0] + c[:, 2]) / 2, (c[:, 1] + c[:, 3]) / 2,
+                           c[:, 2] - c[:, 0], c[:, 3] - c[:, 1]])
     return out, new.astype(np.float32).reshape(-1, 5)
 
 

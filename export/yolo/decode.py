@@ -11,8 +11,13 @@ Raw map rows are logits ``[x, y, w, h, obj, cls...]``; decoding (as the official
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import torch
 from torch import nn
+
+if TYPE_CHECKING:
+    from .model import YoloModel
 
 
 def decode_maps(raw: list[torch.Tensor], anchors: torch.Tensor, strides=(8, 16, 32)) -> torch.Tensor:
@@ -39,7 +44,7 @@ class RawExport(nn.Module):
 
 
 class GridExport(nn.Module):
-    def __init__(self, model: nn.Module):
+    def __init__(self, model: YoloModel):
         super().__init__()
         self.model = model
 
@@ -66,7 +71,9 @@ class _OrtNms(torch.autograd.Function):
 class End2EndExport(nn.Module):
     """Grid decode + class-offset boxes (``max_wh``) + ONNX NMS, as the official ONNX_ORT module."""
 
-    def __init__(self, model: nn.Module, max_det: int = 100, iou: float = 0.45, conf: float = 0.25,
+    convert: torch.Tensor  # buffer, registered in __init__
+
+    def __init__(self, model: YoloModel, max_det: int = 100, iou: float = 0.45, conf: float = 0.25,
                  max_wh: int = 640):
         super().__init__()
         self.model = model

@@ -21,6 +21,7 @@ import cv2
 import numpy as np
 
 from offline.evaluate import MatchCounts, match_holes
+from runtime.errors import InputError
 from runtime.records import Holes, TrunkMask
 from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 
@@ -33,7 +34,8 @@ def _truth_index(folder: Path) -> dict[str, dict]:
     truth = folder.parent.parent / "truth.json"
     if not truth.is_file():
         return {}
-    return {str((folder.parent.parent / t["file"]).resolve()): t for t in json.loads(truth.read_text()).get("tiles", [])}
+    tiles = json.loads(truth.read_text()).get("tiles", [])
+    return {str((folder.parent.parent / t["file"]).resolve()): t for t in tiles}
 
 
 def _counts_dict(c: MatchCounts) -> dict:
@@ -59,10 +61,14 @@ def evaluate_tiles(model: Path, data: str | Path, split: str = "test", threads: 
     for folder in spec.splits[split]:
         index = _truth_index(folder)
         for f in list_images(folder):
-            rgb = cv2.cvtColor(cv2.imread(str(f)), cv2.COLOR_BGR2RGB)
+            bgr = cv2.imread(str(f))
+            if bgr is None:
+                raise InputError(f"{f}: not a readable image")
+            rgb = cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
             h, w = rgb.shape[:2]
             lab = read_labels(label_path(f), spec.nc)
-            truth = Holes.from_circles(np.column_stack([lab[:, 1] * w, lab[:, 2] * h, (lab[:, 3] * w + lab[:, 4] * h) / 4]))
+            truth_radius_px = (lab[:, 3] * w + lab[:, 4] * h) / 4
+            truth = Holes.from_circles(np.column_stack([lab[:, 1] * w, lab[:, 2] * h, truth_radius_px]))
             info = index.get(str(f.resolve()), {})
             radius = expected_hole_radius_px(fx, info["distance_m"]) if fx and info.get("distance_m") else None
             trunk = TrunkMask(np.ones((h, w), bool), (0, 0, w, h), float(w), float(h), 1.0)
@@ -110,7 +116,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--threads", type=int, default=2)
     args = p.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    out = {"model": str(args.model)}
+    out: dict[str, object] = {"model": str(args.model)}
     if args.data:
         out["accuracy"] = evaluate_tiles(args.model, args.data, args.split, args.threads, tuple(args.conf))
     if args.frames:

@@ -14,6 +14,8 @@ import logging
 
 import numpy as np
 
+from runtime.errors import InputError
+
 from .dataset import DataSpec, label_path, list_images, read_labels
 
 log = logging.getLogger(__name__)
@@ -27,7 +29,10 @@ def label_box_px(spec: DataSpec, split: str = "train") -> float:
             if len(lab):
                 import cv2
 
-                h, w = cv2.imread(str(f), cv2.IMREAD_UNCHANGED).shape[:2]
+                img = cv2.imread(str(f), cv2.IMREAD_UNCHANGED)
+                if img is None:
+                    raise InputError(f"{f}: not a readable image")
+                h, w = img.shape[:2]
                 sizes += list((lab[:, 3] * w + lab[:, 4] * h) / 2)
     return float(np.median(sizes)) if sizes else 0.0
 

@@ -11,9 +11,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import torch
 from torch import nn
+
+if TYPE_CHECKING:
+    from .model import YoloModel
 
 
 @dataclass(frozen=True)
@@ -43,7 +47,7 @@ def bbox_ciou(a: torch.Tensor, b: torch.Tensor, eps: float = 1e-7) -> torch.Tens
 
 
 class YoloLoss:
-    def __init__(self, model: nn.Module, image_px: int, gains: LossGains = LossGains()):
+    def __init__(self, model: YoloModel, image_px: int, gains: LossGains = LossGains()):
         head = model.head
         self.na, self.nc, self.nl = head.na, head.nc, head.nl
         self.anchors = head.anchors  # pixels
@@ -98,9 +102,10 @@ class YoloLoss:
         off = torch.tensor([[0, 0], [1, 0], [0, 1], [-1, 0], [0, -1]], dtype=torch.float32) * g
         gxy = t[:, 2:4]
         gxi = torch.tensor([nx, ny], dtype=torch.float32) - gxy
-        j, k = ((gxy % 1 < g) & (gxy > 1)).T
-        l, m = ((gxi % 1 < g) & (gxi > 1)).T
-        sel = torch.stack((torch.ones_like(j), j, k, l, m))
+        # also the neighbouring cell on the side of the centre: left, top, right, bottom
+        left, top = ((gxy % 1 < g) & (gxy > 1)).T
+        right, bottom = ((gxi % 1 < g) & (gxi > 1)).T
+        sel = torch.stack((torch.ones_like(left), left, top, right, bottom))
         t = t.repeat((5, 1, 1))[sel]
         offsets = (torch.zeros_like(gxy)[None] + off[:, None])[sel]
         b, c = t[:, 0].long(), t[:, 1].long()

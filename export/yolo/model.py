@@ -9,6 +9,7 @@ layout and the official default export layout). Decoding to boxes lives in :mod:
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import torch
 from torch import nn
@@ -20,34 +21,36 @@ OFFICIAL_ANCHORS = {
     "yolov7": ((12, 16, 19, 36, 40, 28), (36, 75, 76, 55, 72, 146), (142, 110, 192, 243, 459, 401)),
 }
 STRIDES = (8, 16, 32)
+# one layer: (from: -1 previous, an absolute index, or a list of them), module name, its arguments
+Row = tuple[int | list[int], str, tuple[int, ...]]
 
 
-def _elan_tiny(c: int, out: int) -> list:
+def _elan_tiny(c: int, out: int) -> list[Row]:
     """yolov7-tiny ELAN: two 1x1 branches, two 3x3 on the second, concat of four, 1x1."""
     return [(-1, "Conv", (c, 1, 1)), (-2, "Conv", (c, 1, 1)), (-1, "Conv", (c, 3, 1)), (-1, "Conv", (c, 3, 1)),
             ([-1, -2, -3, -4], "Concat", ()), (-1, "Conv", (out, 1, 1))]
 
 
-def _elan(c: int, out: int) -> list:
+def _elan(c: int, out: int) -> list[Row]:
     """yolov7 backbone ELAN: 1x1, 1x1 + four 3x3, concat of -1, -3, -5, -6, 1x1."""
     return [(-1, "Conv", (c, 1, 1)), (-2, "Conv", (c, 1, 1))] + [(-1, "Conv", (c, 3, 1))] * 4 + [
         ([-1, -3, -5, -6], "Concat", ()), (-1, "Conv", (out, 1, 1))]
 
 
-def _elan_head(c: int, c3: int, out: int) -> list:
+def _elan_head(c: int, c3: int, out: int) -> list[Row]:
     """yolov7 head ELAN-H: concat of all six branch outputs."""
     return [(-1, "Conv", (c, 1, 1)), (-2, "Conv", (c, 1, 1))] + [(-1, "Conv", (c3, 3, 1))] * 4 + [
         ([-1, -2, -3, -4, -5, -6], "Concat", ()), (-1, "Conv", (out, 1, 1))]
 
 
-def _mp_down(c: int) -> list:
+def _mp_down(c: int) -> list[Row]:
     """yolov7 transition: max-pool branch + strided-conv branch, concatenated."""
     return [(-1, "MP", ()), (-1, "Conv", (c, 1, 1)), (-3, "Conv", (c, 1, 1)), (-1, "Conv", (c, 3, 2)),
             ([-1, -3], "Concat", ())]
 
 
-def tiny_table() -> list:
-    t = [(-1, "Conv", (32, 3, 2)), (-1, "Conv", (64, 3, 2))]  # 0-P1/2, 1-P2/4
+def tiny_table() -> list[Row]:
+    t: list[Row] = [(-1, "Conv", (32, 3, 2)), (-1, "Conv", (64, 3, 2))]  # 0-P1/2, 1-P2/4
     t += _elan_tiny(32, 64)  # 7
     t += [(-1, "MP", ())] + _elan_tiny(64, 128)  # 8-P3/8 .. 14
     t += [(-1, "MP", ())] + _elan_tiny(128, 256)  # 15-P4/16 .. 21
@@ -60,15 +63,18 @@ def tiny_table() -> list:
     t += _elan_tiny(64, 128)  # 47
     t += [(-1, "Conv", (64, 1, 1)), (-1, "Upsample", ()), (14, "Conv", (64, 1, 1)), ([-1, -2], "Concat", ())]
     t += _elan_tiny(32, 64)  # 57
-    t += [(-1, "Conv", (128, 3, 2)), ([-1, 47], "Concat", ())] + _elan_tiny(64, 128)  # 65
-    t += [(-1, "Conv", (256, 3, 2)), ([-1, 37], "Concat", ())] + _elan_tiny(128, 256)  # 73
+    t += [(-1, "Conv", (128, 3, 2)), ([-1, 47], "Concat", ())]
+    t += _elan_tiny(64, 128)  # 65
+    t += [(-1, "Conv", (256, 3, 2)), ([-1, 37], "Concat", ())]
+    t += _elan_tiny(128, 256)  # 73
     t += [(57, "Conv", (128, 3, 1)), (65, "Conv", (256, 3, 1)), (73, "Conv", (512, 3, 1))]  # 74, 75, 76
     t += [([74, 75, 76], "IDetect", ())]
     return t
 
 
-def yolov7_table() -> list:
-    t = [(-1, "Conv", (32, 3, 1)), (-1, "Conv", (64, 3, 2)), (-1, "Conv", (64, 3, 1)), (-1, "Conv", (128, 3, 2))]
+def yolov7_table() -> list[Row]:
+    t: list[Row] = [(-1, "Conv", (32, 3, 1)), (-1, "Conv", (64, 3, 2)), (-1, "Conv", (64, 3, 1)),
+                    (-1, "Conv", (128, 3, 2))]
     t += _elan(64, 256)  # 11
     t += _mp_down(128) + _elan(128, 512)  # 16-P3/8, 24
     t += _mp_down(256) + _elan(256, 1024)  # 29-P4/16, 37
@@ -79,9 +85,11 @@ def yolov7_table() -> list:
     t += [(-1, "Conv", (128, 1, 1)), (-1, "Upsample", ()), (24, "Conv", (128, 1, 1)), ([-1, -2], "Concat", ())]
     t += _elan_head(128, 64, 128)  # 75
     t += [(-1, "MP", ()), (-1, "Conv", (128, 1, 1)), (-3, "Conv", (128, 1, 1)), (-1, "Conv", (128, 3, 2)),
-          ([-1, -3, 63], "Concat", ())] + _elan_head(256, 128, 256)  # 88
+          ([-1, -3, 63], "Concat", ())]
+    t += _elan_head(256, 128, 256)  # 88
     t += [(-1, "MP", ()), (-1, "Conv", (256, 1, 1)), (-3, "Conv", (256, 1, 1)), (-1, "Conv", (256, 3, 2)),
-          ([-1, -3, 51], "Concat", ())] + _elan_head(512, 256, 512)  # 101
+          ([-1, -3, 51], "Concat", ())]
+    t += _elan_head(512, 256, 512)  # 101
     t += [(75, "RepConv", (256, 3, 1)), (88, "RepConv", (512, 3, 1)), (101, "RepConv", (1024, 3, 1))]
     t += [([102, 103, 104], "IDetect", ())]
     return t
@@ -93,6 +101,9 @@ ARCHITECTURES = {"yolov7-tiny": (tiny_table, "leaky"), "yolov7": (yolov7_table, 
 class IDetect(nn.Module):
     """Three-scale detection head with implicit add/multiply; returns raw maps [B, na, ny, nx, no]."""
 
+    anchors: torch.Tensor  # buffers, registered in __init__
+    stride: torch.Tensor
+
     def __init__(self, nc: int, anchors: torch.Tensor, ch: list[int]):
         super().__init__()
         self.nc, self.no, self.nl, self.na = nc, nc + 5, anchors.shape[0], anchors.shape[1]
@@ -103,7 +114,8 @@ class IDetect(nn.Module):
         self.im = nn.ModuleList(ImplicitM(self.no * self.na) for _ in ch)
 
     def init_biases(self, image_px: int = 640) -> None:
-        for conv, s in zip(self.m, STRIDES):
+        for conv, s in zip(cast("list[nn.Conv2d]", self.m), STRIDES):
+            assert conv.bias is not None  # nn.Conv2d has one by default
             b = conv.bias.detach().view(self.na, -1)
             b[:, 4] += math.log(8 / (image_px / s) ** 2)
             b[:, 5:] += math.log(0.6 / max(self.nc - 0.99, 0.01))
@@ -128,10 +140,11 @@ class YoloModel(nn.Module):
 
     @property
     def head(self) -> IDetect:
-        return self.layers[-1]
+        return cast(IDetect, self.layers[-1])
 
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
         saved: dict[int, torch.Tensor] = {}
+        inp: torch.Tensor | list[torch.Tensor]
         for i, (layer, src) in enumerate(zip(self.layers, self.sources)):
             if isinstance(src, list):
                 inp = [x if j == -1 else saved[j] for j in src]
@@ -140,7 +153,7 @@ class YoloModel(nn.Module):
             x = layer(inp)
             if i in self.keep:
                 saved[i] = x
-        return x
+        return cast("list[torch.Tensor]", x)  # the head's output
 
 
 def build(arch: str = "yolov7-tiny", nc: int = 1, anchors=None, names: tuple[str, ...] = ("hole",),
@@ -152,27 +165,30 @@ def build(arch: str = "yolov7-tiny", nc: int = 1, anchors=None, names: tuple[str
     anchors = OFFICIAL_ANCHORS[arch] if anchors is None else anchors
     anchor_t = torch.tensor(anchors, dtype=torch.float32).view(3, -1, 2)
     channels: list[int] = []
-    layers, sources = [], []
+    layers: list[nn.Module] = []
+    sources: list[int | list[int]] = []
     for i, (src, kind, args) in enumerate(table_fn()):
         # absolute layer indices, so forward needs no relative arithmetic
         absolute = [i + j if j < 0 else j for j in src] if isinstance(src, list) else (i + src if src < 0 else src)
-        cin = [channels[j] for j in absolute] if isinstance(absolute, list) else (channels[absolute] if i else 3)
+        # input channels per source; the first layer reads the image
+        cins = [channels[j] for j in (absolute if isinstance(absolute, list) else [absolute])] if i else [3]
+        layer: nn.Module
         if kind == "Conv":
-            layer, cout = Conv(cin, args[0], args[1], args[2], act=act), args[0]
+            layer, cout = Conv(cins[0], args[0], args[1], args[2], act=act), args[0]
         elif kind == "RepConv":
-            layer, cout = RepConv(cin, args[0], args[1], args[2], act=act), args[0]
+            layer, cout = RepConv(cins[0], args[0], args[1], args[2], act=act), args[0]
         elif kind == "SPPCSPC":
-            layer, cout = SPPCSPC(cin, args[0], act=act), args[0]
+            layer, cout = SPPCSPC(cins[0], args[0], act=act), args[0]
         elif kind == "MP":
-            layer, cout = MP(), cin
+            layer, cout = MP(), cins[0]
         elif kind == "SP":
-            layer, cout = SP(args[0]), cin
+            layer, cout = SP(args[0]), cins[0]
         elif kind == "Upsample":
-            layer, cout = Upsample(), cin
+            layer, cout = Upsample(), cins[0]
         elif kind == "Concat":
-            layer, cout = Concat(), sum(cin)
+            layer, cout = Concat(), sum(cins)
         elif kind == "IDetect":
-            layer, cout = IDetect(nc, anchor_t, cin), 0
+            layer, cout = IDetect(nc, anchor_t, cins), 0
         else:  # pragma: no cover - tables are fixed above
             raise ValueError(kind)
         if i == 0:

@@ -45,7 +45,7 @@ def contract_for(model, layout: str, image_hw: tuple[int, int], hole_px: float |
     for k, v in (end2end or {}).items():
         extra[f"end2end_{k}"] = str(v)
     return ModelContract(task="holes", output_kind=LAYOUTS[layout], input_name="images", output_name="output",
-                         input_hw=tuple(image_hw), stride=32, color="RGB", scale=1.0 / 255.0,
+                         input_hw=(image_hw[0], image_hw[1]), stride=32, color="RGB", scale=1.0 / 255.0,
                          class_names=tuple(model.names), architecture=model.arch, training_data=training_data,
                          git_revision=git_revision(), date=_dt.date.today().isoformat(), extra=extra)
 
@@ -75,6 +75,7 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
     was_training = model.training
     model.eval()
     e2e = None
+    wrapper: torch.nn.Module
     if layout == "raw":
         wrapper, outputs = RawExport(model), ["output", "output_p4", "output_p5"]
     elif layout == "grid":

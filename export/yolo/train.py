@@ -22,7 +22,7 @@ from .dataset import Augment, DataSpec, TrainView, all_box_wh, load_data_yaml, l
 from .decode import decode_maps
 from .loss import YoloLoss
 from .metrics import Evaluator, cxcywh_to_xyxy, nms
-from .model import OFFICIAL_ANCHORS, build
+from .model import OFFICIAL_ANCHORS, YoloModel, build
 
 log = logging.getLogger(__name__)
 
@@ -55,7 +55,7 @@ class TrainSettings:
 class Ema:
     """Exponential moving average of the weights (decay ramps up with the number of updates)."""
 
-    def __init__(self, model: torch.nn.Module, decay: float = 0.9999, tau: float = 2000.0, updates: int = 0):
+    def __init__(self, model: YoloModel, decay: float = 0.9999, tau: float = 2000.0, updates: int = 0):
         self.model = copy.deepcopy(model).eval()
         self.decay, self.tau, self.updates = decay, tau, updates
         for p in self.model.parameters():
@@ -72,14 +72,15 @@ class Ema:
 
 
 def param_groups(model: torch.nn.Module, weight_decay: float) -> list[dict]:
-    decay, no_decay = [], []
+    decay: list[torch.nn.Parameter] = []
+    no_decay: list[torch.nn.Parameter] = []
     for name, p in model.named_parameters():
         (decay if p.ndim == 4 and name.endswith("weight") else no_decay).append(p)
     return [{"params": decay, "weight_decay": weight_decay}, {"params": no_decay, "weight_decay": 0.0}]
 
 
 @torch.no_grad()
-def predict(model: torch.nn.Module, image: np.ndarray, conf: float = 0.001, iou: float = 0.6,
+def predict(model: YoloModel, image: np.ndarray, conf: float = 0.001, iou: float = 0.6,
             max_candidates: int = 3000) -> tuple[np.ndarray, np.ndarray]:
     """xyxy boxes (px) and scores of one RGB image (padded to /32 at native scale)."""
     was_training = model.training
@@ -95,7 +96,7 @@ def predict(model: torch.nn.Module, image: np.ndarray, conf: float = 0.001, iou:
     return boxes[keep], score[sel][keep]
 
 
-def evaluate(model: torch.nn.Module, images: list[np.ndarray], labels: list[np.ndarray]) -> Evaluator:
+def evaluate(model: YoloModel, images: list[np.ndarray], labels: list[np.ndarray]) -> Evaluator:
     ev = Evaluator(0.5)
     for img, lab in zip(images, labels):
         boxes, scores = predict(model, img)
@@ -119,7 +120,7 @@ def load_checkpoint(path: str | Path) -> dict:
     return ckpt
 
 
-def model_from_checkpoint(ckpt: dict, weights: str = "ema") -> torch.nn.Module:
+def model_from_checkpoint(ckpt: dict, weights: str = "ema") -> YoloModel:
     model = build(**ckpt["model_kwargs"])
     model.load_state_dict(ckpt[weights])
     return model.eval()
@@ -153,7 +154,7 @@ class _Clock:
 class _Run:
     """What the epochs step: the model, its EMA, the optimiser and the loss, and the schedule's length."""
 
-    model: torch.nn.Module
+    model: YoloModel
     ema: Ema
     opt: torch.optim.Optimizer
     loss_fn: YoloLoss
@@ -188,7 +189,7 @@ def _optimizer(s: TrainSettings, model: torch.nn.Module) -> torch.optim.Optimize
     raise ValueError(f"optimizer {s.optimizer!r} must be sgd or adam")
 
 
-def _restore(s: TrainSettings, ckpt: dict, model: torch.nn.Module, opt: torch.optim.Optimizer,
+def _restore(s: TrainSettings, ckpt: dict, model: YoloModel, opt: torch.optim.Optimizer,
              resume: str | None) -> tuple[Ema, int, float, list, float]:
     """Weights, EMA and (same optimiser) its state from ``ckpt``; returns the EMA, the epoch to
     start at, the best mAP, the history and the time already spent."""
@@ -241,7 +242,7 @@ def _train_epoch(s: TrainSettings, run: _Run, view: TrainView, epoch: int) -> tu
     return mean, False
 
 
-def _validation_row(ema_model: torch.nn.Module, data: _Data, epoch: int, mean: np.ndarray,
+def _validation_row(ema_model: YoloModel, data: _Data, epoch: int, mean: np.ndarray,
                     t_epoch: float) -> tuple[dict, float]:
     """The epoch's history row (loss, val scores at conf 0.25 and at the best-F1 conf) and its mAP@0.5."""
     ev = evaluate(ema_model, data.val_imgs, data.val_labs)

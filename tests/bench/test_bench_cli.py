@@ -15,7 +15,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-CONFIGS = ("mser", "yolov7-fp32", "yolov7-int8", "fusion", "deeplabv3-ort", "thesis-torch", "mser-torch", "yolov7-torch")
+CONFIGS = ("mser", "yolov7-fp32", "yolov7-int8", "fusion", "deeplabv3-ort", "thesis-torch", "mser-torch",
+           "yolov7-torch")
 STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classification", "store")
 
 

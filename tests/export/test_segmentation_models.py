@@ -71,7 +71,8 @@ def test_torchvision_deeplabv3_state_dict_loads_strict(aux, count):
     if aux:  # a thesis checkpoint with the aux head also loads into the export model, which has none
         plain = build_model("deeplabv3")
         load_weights(plain, "deeplabv3", state, "thesis.pth")
-        assert torch.equal(plain.state_dict()["backbone.layer4.2.conv3.weight"], state["backbone.layer4.2.conv3.weight"])
+        key = "backbone.layer4.2.conv3.weight"
+        assert torch.equal(plain.state_dict()[key], state[key])
 
 
 def test_lraspp_has_torchvision_names_and_shapes():

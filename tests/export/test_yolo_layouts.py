@@ -197,7 +197,8 @@ def test_tiled_frame_gives_the_same_holes_in_every_layout_and_batching(files, ot
     assert len(ref) >= 3
     holes = _detector(files[other], 0.55, batch=4)(img, trunk, hole_radius_px=HOLE_PX / 2)
     if other.startswith("end2end"):  # score = obj x cls there; compare positions of the confident ones
-        ref = base.__class__(YoloConfig(model=files["grid"], conf_threshold=0.0, overlap_px=16))(img, trunk, HOLE_PX / 2)
+        grid_cfg = YoloConfig(model=files["grid"], conf_threshold=0.0, overlap_px=16)
+        ref = base.__class__(grid_cfg)(img, trunk, HOLE_PX / 2)
         top = holes.circles[holes.score >= 0.6]
         for c in top:
             assert np.min(np.abs(ref.circles - c).max(1)) < 0.02
@@ -222,7 +223,8 @@ def test_detections_outside_the_trunk_mask_are_dropped(files):
 def test_metadata_carries_the_contract(files):
     det = _detector(files["raw"], 0.5)
     c = det.model.contract
-    assert (c.task, c.output_kind, c.input_hw, c.stride, c.class_names) == ("holes", "yolov7_raw", (64, 64), 32, ("hole",))
+    assert (c.task, c.output_kind, c.input_hw, c.stride, c.class_names) == (
+        "holes", "yolov7_raw", (64, 64), 32, ("hole",))
     assert c.scale == pytest.approx(1 / 255)
     np.testing.assert_allclose(det.layout.anchors.reshape(3, 6), np.array(ANCHORS, np.float32))
     assert _detector(files["official_raw"], 0.5).model.contract is None

@@ -32,7 +32,8 @@ def test_scaling_to_the_frame_and_refusing_other_aspect_ratios(project_root):
     ("fx_px: 1\n", "fy_px: missing required key"),
     ("[1, 2]\n", "expected a mapping"),
     ("fx_px: 1\nfy_px: 1\ncx_px: 0\ncy_px: 0\nwidth_px: 10\nheight_px: ten\n", "height_px: expected a number"),
-    ("fx_px: 1\nfy_px: 1\ncx_px: 0\ncy_px: 0\nwidth_px: 10\nheight_px: 10\nbayer_pattern: RGGB\n", "bayer_pattern: 'RGGB'"),
+    ("fx_px: 1\nfy_px: 1\ncx_px: 0\ncy_px: 0\nwidth_px: 10\nheight_px: 10\nbayer_pattern: RGGB\n",
+     "bayer_pattern: 'RGGB'"),
     ("fx_px: [\n", "not valid YAML"),
 ])
 def test_bad_calibration_names_file_and_key(tmp_path, text, match):

@@ -42,7 +42,8 @@ def test_campaign_layout(campaign):
             assert img.ndim == 2 and img.shape == (cam["height_px"], cam["width_px"]) and img.dtype == np.uint8
             truth = json.loads((campaign / "truth" / tree_id / r["file"].replace(".png", ".json")).read_text())
             assert truth["distance_m"] == pytest.approx(float(r["distance_m"]), abs=1e-4)
-            mask = cv2.imread(str(campaign / "truth" / tree_id / r["file"].replace(".png", "_mask.png")), cv2.IMREAD_UNCHANGED)
+            mask_path = campaign / "truth" / tree_id / r["file"].replace(".png", "_mask.png")
+            mask = cv2.imread(str(mask_path), cv2.IMREAD_UNCHANGED)
             assert mask.shape == img.shape
             rows_px = (mask > 0).sum(axis=1)
             assert truth["trunk_height_px"] == pytest.approx((rows_px > 0).sum())

@@ -99,7 +99,8 @@ def folder(tmp_path):
     (d / "broken.png").write_bytes(b"\x89PNG\r\n\x1a\n garbage")
     (d / "empty.jpg").write_bytes(b"")
     _png(d / "deep.png", np.zeros((8, 8), np.uint16))
-    (d / "frames.csv").write_text("file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,yaw_rad,lat_deg,lon_deg\n"
+    (d / "frames.csv").write_text("file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,yaw_rad,"
+                                  "lat_deg,lon_deg\n"
                                   "f0.png,1.0,1.5,1,2,-2,0,0,0.5,49.0,13.0\n"
                                   "f1.png,2.0,oops,,,,,,,,\n")
     return d

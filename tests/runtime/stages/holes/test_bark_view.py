@@ -127,10 +127,12 @@ def test_dark_against_the_bark_around_it_in_a_sunlit_patch(seed):
     full = TrunkMask(np.ones(img.shape, bool), (0, 0, img.shape[1], img.shape[0]), float(img.shape[1]),
                      float(img.shape[0]), 1.0)
     trunk_ref = MserHoleDetector(MserConfig(bark_plane_shape=False))(rgb, full, hole_radius_px=4.0)
-    ring_ref = MserHoleDetector(MserConfig(bark_plane_shape=False, dark_reference="ring"))(rgb, full, hole_radius_px=4.0)
+    ring_ref = MserHoleDetector(MserConfig(bark_plane_shape=False, dark_reference="ring"))(rgb, full,
+                                                                                         hole_radius_px=4.0)
     near = lambda holes: np.hypot(holes.xy_px[:, 0] - 150, holes.xy_px[:, 1] - 80) <= 4  # noqa: E731
     assert near(trunk_ref).sum() == 0, trunk_ref.circles
     assert near(ring_ref).sum() == 1 and len(ring_ref) == 1, ring_ref.circles
     for ref in ("trunk", "ring"):
-        holes = MserHoleDetector(MserConfig(bark_plane_shape=False, dark_reference=ref))(to_rgb(plain), full, hole_radius_px=4.0)
+        detector = MserHoleDetector(MserConfig(bark_plane_shape=False, dark_reference=ref))
+        holes = detector(to_rgb(plain), full, hole_radius_px=4.0)
         assert near(holes).sum() == 1 and len(holes) == 1, (ref, holes.circles)

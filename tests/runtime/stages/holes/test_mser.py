@@ -149,12 +149,14 @@ def test_nested_regions_give_one_detection():
 def test_many_holes_none_doubled():
     img = bark(6, 300, 300)
     rng = np.random.default_rng(6)
-    pts = [(40 + 45 * i + int(rng.integers(-5, 5)), 40 + 45 * j + int(rng.integers(-5, 5))) for i in range(5) for j in range(5)]
+    pts = [(40 + 45 * i + int(rng.integers(-5, 5)), 40 + 45 * j + int(rng.integers(-5, 5)))
+           for i in range(5) for j in range(5)]
     for p in pts:
         cv2.circle(img, p, 4, 35, -1)
     holes = MserHoleDetector()(to_rgb(img), trunk(np.ones((300, 300), bool)), 4.0)
     assert len(holes) == len(pts)
-    d = np.hypot(holes.xy_px[:, None, 0] - np.asarray(pts)[None, :, 0], holes.xy_px[:, None, 1] - np.asarray(pts)[None, :, 1])
+    d = np.hypot(holes.xy_px[:, None, 0] - np.asarray(pts)[None, :, 0],
+                 holes.xy_px[:, None, 1] - np.asarray(pts)[None, :, 1])
     assert (d.min(axis=1) <= 2).all() and (d.argmin(axis=1) == d.argmin(axis=1)).all()
     assert len(set(d.argmin(axis=1))) == len(pts)
 
@@ -169,12 +171,14 @@ def test_near_looks_only_around_the_given_points_and_finds_the_same_holes_there(
     rgb, tr, det = to_rgb(img), trunk(np.ones((300, 300), bool)), MserHoleDetector()
     everywhere = det(rgb, tr, 4.0)
     asked = np.asarray([(p[0] + 1.5, p[1] - 1.0) for p in pts[::3]], np.float32)  # every third hole, a bit off
-    got = det.near(rgb, tr, 4.0, Holes(asked, np.full(len(asked), 4.0, np.float32), np.ones(len(asked), np.float32), "yolov7"), 3.0)
+    candidates = Holes(asked, np.full(len(asked), 4.0, np.float32), np.ones(len(asked), np.float32), "yolov7")
+    got = det.near(rgb, tr, 4.0, candidates, 3.0)
     assert len(got) == len(asked)
     for xy, s in zip(got.xy_px, got.score):  # the very holes (and scores) the full search finds there
         k = np.argmin(np.hypot(*(everywhere.xy_px - xy).T))
         assert np.allclose(everywhere.xy_px[k], xy, atol=1e-3) and everywhere.score[k] == pytest.approx(s, abs=1e-5)
-    assert np.hypot(got.xy_px[:, None, 0] - asked[None, :, 0], got.xy_px[:, None, 1] - asked[None, :, 1]).min(1).max() <= 4
+    off_px = np.hypot(got.xy_px[:, None, 0] - asked[None, :, 0], got.xy_px[:, None, 1] - asked[None, :, 1])
+    assert off_px.min(1).max() <= 4
     assert len(det.near(rgb, tr, 4.0, Holes.empty("yolov7"), 3.0)) == 0
 
 
@@ -283,7 +287,8 @@ def test_working_scale_downsamples_only(hole_r, target, scale):
 
 @pytest.mark.parametrize(
     "shape, c_min, c_max",
-    [("disc r=2", 0.6, 0.8), ("disc r=6", 0.85, 1.0), ("line 1x15", 0.0, 0.1), ("ellipse 8x2", 0.2, 0.45), ("square 5", 0.65, 0.8)],
+    [("disc r=2", 0.6, 0.8), ("disc r=6", 0.85, 1.0), ("line 1x15", 0.0, 0.1), ("ellipse 8x2", 0.2, 0.45),
+     ("square 5", 0.65, 0.8)],
 )
 def test_circularity_of_digital_shapes(shape, c_min, c_max):
     img = np.zeros((40, 40), np.uint8)

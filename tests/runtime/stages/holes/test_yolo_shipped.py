@@ -30,7 +30,8 @@ def _band(f) -> tuple[TrunkMask, Holes]:
     mask = np.zeros_like(f.trunk_mask)
     mask[y0:y0 + 600] = f.trunk_mask[y0:y0 + 600]
     cols = np.nonzero(mask.any(0))[0]
-    trunk = TrunkMask(mask, (int(cols[0]), y0, int(cols[-1]) + 1, y0 + 600), float(len(cols)), 600.0, float(mask.mean()))
+    bbox_xyxy = (int(cols[0]), y0, int(cols[-1]) + 1, y0 + 600)
+    trunk = TrunkMask(mask, bbox_xyxy, float(len(cols)), 600.0, float(mask.mean()))
     truth = f.holes[(f.holes[:, 1] >= y0) & (f.holes[:, 1] < y0 + 600)]
     return trunk, Holes.from_circles(truth[mask[truth[:, 1].astype(int), truth[:, 0].astype(int)]], "truth")
 
