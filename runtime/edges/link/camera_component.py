@@ -5,7 +5,10 @@ burst per tree), MAV_CMD_REQUEST_MESSAGE for CAMERA_INFORMATION (flags CAPTURE_I
 which ArduPilot will not trigger) and CAMERA_CAPTURE_STATUS, and sends CAMERA_IMAGE_CAPTURED for
 every frame it processes. Start and stop become ``CaptureEvent``s for the processing loop, which
 decides which tree a frame belongs to. Commands for other components are ignored; a command for
-us that we do not implement gets MAV_RESULT_UNSUPPORTED.
+us that we do not implement gets MAV_RESULT_UNSUPPORTED, one with parameters that make no sense
+MAV_RESULT_DENIED (and is counted as malformed). A pose whose position does not fit
+CAMERA_IMAGE_CAPTURED's integer fields is sent without position (zeros, as MAVLink has it for
+unknown) and counted (``position_withheld``).
 """
 
 from __future__ import annotations
@@ -19,10 +22,13 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
-from runtime.edges.link.connection import Link, MavMessage
+from runtime.edges.link.connection import Link, MavMessage, log_counted
 from runtime.records import Pose
 
 log = logging.getLogger(__name__)
+
+INT32_MAX = 2**31 - 1
+NO_ROTATION = [1.0, 0.0, 0.0, 0.0]  # w, x, y, z
 
 
 @dataclass(frozen=True)
@@ -45,6 +51,7 @@ class CameraComponent:
         self.capturing = False
         self.image_index = 0
         self.commands = 0
+        self.position_withheld = 0  # CAMERA_IMAGE_CAPTURED sent without a position that did not fit
         self._boot = time.monotonic()
         link.on("COMMAND_LONG", self.on_command)
 
@@ -76,6 +83,9 @@ class CameraComponent:
             self._post(CaptureEvent("stop", t, self.mission_seq()))
             self.capturing = False
             self._ack(msg, m.MAV_RESULT_ACCEPTED)
+        elif cmd == m.MAV_CMD_REQUEST_MESSAGE and not math.isfinite(msg.param1):
+            self._ack(msg, m.MAV_RESULT_DENIED)
+            raise ValueError(f"REQUEST_MESSAGE for message id {msg.param1}")
         elif cmd == m.MAV_CMD_REQUEST_MESSAGE and int(msg.param1) == m.MAVLINK_MSG_ID_CAMERA_INFORMATION:
             self._ack(msg, m.MAV_RESULT_ACCEPTED)
             self.send_information()
@@ -116,18 +126,38 @@ class CameraComponent:
 
     def image_captured(self, pose: Pose | None, ok: bool = True, url: str = "") -> None:
         m = self.link.mav
-        lat = int(pose.lat_deg * 1e7) if pose and pose.lat_deg is not None else 0
-        lon = int(pose.lon_deg * 1e7) if pose and pose.lon_deg is not None else 0
-        alt = int(pose.alt_m * 1000) if pose and pose.alt_m is not None else 0
-        rel = int(-pose.down_m * 1000) if pose else 0
-        q = _quaternion(pose) if pose else [1.0, 0.0, 0.0, 0.0]
+        position = _position(pose) if pose else (0, 0, 0, 0)
+        if position is None:
+            position = (0, 0, 0, 0)
+            self.position_withheld += 1
+            log_counted(log, self.position_withheld, "CAMERA_IMAGE_CAPTURED %d sent without position: %s does "
+                        "not fit its fields (%d so far)", self.image_index, pose, self.position_withheld)
+        q = _quaternion(pose) if pose else NO_ROTATION
+        lat, lon, alt, rel = position
         self.link.send(m.MAVLink_camera_image_captured_message(
-            self._boot_ms(), int(time.time() * 1e6), 1, lat, lon, alt, rel, q, self.image_index,
+            self._boot_ms(), int(time.time() * 1e6), 1, lat, lon, alt, rel, q, self.image_index & INT32_MAX,
             1 if ok else 0, url.encode()[:205]), component=self.link.config.camera_component_id)
         self.image_index += 1
 
 
+def _position(p: Pose) -> tuple[int, int, int, int] | None:
+    """lat, lon (1e-7 degrees), alt (AMSL) and relative altitude (mm), as CAMERA_IMAGE_CAPTURED's
+    int32 fields carry them (0 where the pose has none); None if a value is not finite or does not fit."""
+    scaled = (p.lat_deg, 1e7), (p.lon_deg, 1e7), (p.alt_m, 1e3), (-p.down_m, 1e3)
+    values = []
+    for value, scale in scaled:
+        if value is None:
+            values.append(0)
+            continue
+        if not math.isfinite(value) or abs(value * scale) > INT32_MAX:
+            return None
+        values.append(int(value * scale))
+    return values[0], values[1], values[2], values[3]
+
+
 def _quaternion(p: Pose) -> list[float]:
+    if not all(math.isfinite(a) for a in (p.roll_rad, p.pitch_rad, p.yaw_rad)):
+        return NO_ROTATION
     cr, sr = math.cos(p.roll_rad / 2), math.sin(p.roll_rad / 2)
     cp, sp = math.cos(p.pitch_rad / 2), math.sin(p.pitch_rad / 2)
     cy, sy = math.cos(p.yaw_rad / 2), math.sin(p.yaw_rad / 2)

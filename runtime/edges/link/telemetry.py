@@ -4,14 +4,18 @@ DISTANCE_SENSOR (forward-facing only, cm -> m), LOCAL_POSITION_NED, GLOBAL_POSIT
 ATTITUDE and MISSION_CURRENT are kept in short time-ordered histories. ``at(t)`` gives the
 sample of each kind nearest to ``t`` (a frame's capture time, ``time.monotonic()``) with its age;
 a sample older than the configured limit is *stale*: reported as such and not used (None).
-Messages that make no sense (NaN, a distance outside the sensor's own range) are counted as
-malformed and dropped.
+
+Every number from the autopilot is checked before it is kept: finite, and physically plausible
+for a drone under the canopy (the limits below). A message that fails is dropped and counted per
+kind (``rejected``) and raises ValueError, which the link counts as malformed and logs
+rate-limited: one bad packet is never kept, and never reaches a message we send.
 """
 
 from __future__ import annotations
 
 import bisect
 import collections
+import math
 import threading
 from dataclasses import dataclass
 from typing import Any
@@ -20,6 +24,18 @@ from runtime.edges.link.connection import Handler, Link, MavMessage, finite, mav
 from runtime.records import Pose
 
 HISTORY = 256
+
+# Plausibility limits. Wider than any flight of this drone, tight enough that every value kept
+# fits the fields we send it on in (CAMERA_IMAGE_CAPTURED: int32 mm and 1e-7 degrees).
+DISTANCE_MAX_CM = 10_000  # a forward LiDAR reading beyond 100 m is no trunk in front of the nozzle
+LOCAL_HORIZONTAL_MAX_M = 100_000.0  # |north|, |east| from the EKF origin
+LOCAL_VERTICAL_MAX_M = 10_000.0  # |down|
+ALTITUDE_MM = (-1_000_000, 20_000_000)  # GLOBAL_POSITION_INT.alt (AMSL): -1 km .. 20 km
+LATITUDE_MAX_DEGE7 = 900_000_000
+LONGITUDE_MAX_DEGE7 = 1_800_000_000
+ANGLE_MAX_RAD = math.tau + 1e-3  # yaw comes in [-pi, pi] or [0, 2 pi); the margin covers float32 rounding
+MISSION_SEQ_MAX = 65_535
+KINDS = ("distance", "local", "global", "attitude", "mission")
 
 
 @dataclass(frozen=True)
@@ -74,8 +90,9 @@ class Telemetry:
         self.distance_max_age_s = distance_max_age_s
         self.pose_max_age_s = pose_max_age_s
         self._lock = threading.Lock()
-        self._h = {k: _History() for k in ("distance", "local", "global", "attitude", "mission")}
+        self._h = {k: _History() for k in KINDS}
         self.malformed = 0
+        self.rejected = dict.fromkeys(KINDS, 0)  # messages dropped as implausible, per kind
         self._forward = mavutil().mavlink.MAV_SENSOR_ROTATION_NONE  # the orientation of the forward LiDAR
 
     def attach(self, link: Link) -> None:
@@ -92,34 +109,43 @@ class Telemetry:
         with self._lock:
             self._h[kind].add(t, value)
 
-    def _bad(self, what: str) -> None:
+    def _bad(self, kind: str, what: str) -> None:
         self.malformed += 1
+        self.rejected[kind] += 1
         raise ValueError(what)
 
     def on_distance(self, msg: MavMessage, t: float) -> None:
         if msg.orientation != self._forward:
             return  # not the forward LiDAR
-        if not (msg.min_distance <= msg.current_distance <= msg.max_distance) or msg.max_distance == 0:
-            self._bad(f"distance {msg.current_distance} cm outside the sensor range "
-                      f"[{msg.min_distance}, {msg.max_distance}]")
-        self._add("distance", t, msg.current_distance / 100.0)
+        lo, hi, cm = msg.min_distance, msg.max_distance, msg.current_distance
+        if not (_integers(lo, hi, cm) and 0 <= lo <= cm <= hi and 0 < hi and cm <= DISTANCE_MAX_CM):
+            self._bad("distance", f"distance {cm} cm outside the sensor range [{lo}, {hi}] "
+                      f"or beyond {DISTANCE_MAX_CM} cm")
+        self._add("distance", t, cm / 100.0)
 
     def on_local(self, msg: MavMessage, t: float) -> None:
-        if not finite(msg.x, msg.y, msg.z):
-            self._bad("LOCAL_POSITION_NED with non-finite position")
-        self._add("local", t, (float(msg.x), float(msg.y), float(msg.z)))
+        x, y, z = msg.x, msg.y, msg.z
+        if not (finite(x, y, z) and abs(x) <= LOCAL_HORIZONTAL_MAX_M and abs(y) <= LOCAL_HORIZONTAL_MAX_M
+                and abs(z) <= LOCAL_VERTICAL_MAX_M):
+            self._bad("local", f"LOCAL_POSITION_NED x, y, z = {x}, {y}, {z} m: not finite or implausible")
+        self._add("local", t, (float(x), float(y), float(z)))
 
     def on_global(self, msg: MavMessage, t: float) -> None:
-        if not (-90e7 <= msg.lat <= 90e7 and -180e7 <= msg.lon <= 180e7):
-            self._bad(f"GLOBAL_POSITION_INT lat/lon out of range: {msg.lat}, {msg.lon}")
-        self._add("global", t, (msg.lat / 1e7, msg.lon / 1e7, msg.alt / 1000.0))
+        lat, lon, alt = msg.lat, msg.lon, msg.alt
+        if not (_integers(lat, lon, alt) and abs(lat) <= LATITUDE_MAX_DEGE7 and abs(lon) <= LONGITUDE_MAX_DEGE7
+                and ALTITUDE_MM[0] <= alt <= ALTITUDE_MM[1]):
+            self._bad("global", f"GLOBAL_POSITION_INT lat, lon, alt = {lat}, {lon} degE7, {alt} mm out of range")
+        self._add("global", t, (lat / 1e7, lon / 1e7, alt / 1000.0))
 
     def on_attitude(self, msg: MavMessage, t: float) -> None:
-        if not finite(msg.roll, msg.pitch, msg.yaw):
-            self._bad("ATTITUDE with non-finite angles")
-        self._add("attitude", t, (float(msg.roll), float(msg.pitch), float(msg.yaw)))
+        angles = (msg.roll, msg.pitch, msg.yaw)
+        if not (finite(*angles) and all(abs(a) <= ANGLE_MAX_RAD for a in angles)):
+            self._bad("attitude", f"ATTITUDE roll, pitch, yaw = {angles} rad: not finite or beyond 2 pi")
+        self._add("attitude", t, tuple(float(a) for a in angles))
 
     def on_mission(self, msg: MavMessage, t: float) -> None:
+        if not (_integers(msg.seq) and 0 <= msg.seq <= MISSION_SEQ_MAX):
+            self._bad("mission", f"MISSION_CURRENT seq {msg.seq} out of range")
         self._add("mission", t, int(msg.seq))
 
     def at(self, t: float) -> TelemetrySnapshot:
@@ -155,3 +181,8 @@ class Telemetry:
     def mission_seq(self) -> int | None:
         with self._lock:
             return self._h["mission"].latest()[0]
+
+
+def _integers(*values: object) -> bool:
+    """True when every value is an int (what pymavlink decodes integer fields to; not a bool)."""
+    return all(isinstance(v, int) and not isinstance(v, bool) for v in values)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import threading
 import time
@@ -10,7 +11,9 @@ import pytest
 
 from devtools.rig import free_udp_port
 from runtime.edges.link import CameraComponent, Link, LinkConfig, Telemetry, mavutil
+from runtime.edges.link.connection import check_url
 from runtime.edges.spray import CommandSender
+from runtime.errors import LinkError
 
 mu = mavutil()
 m = mu.mavlink
@@ -201,3 +204,29 @@ def test_tree_marker_is_a_closed_choice_named_with_its_file(tmp_path):
     with pytest.raises(ConfigError) as err:
         load_config(f)
     assert str(err.value) == f"{f}: link.tree_marker: 'missions' is not allowed; allowed: 'capture', 'mission'"
+
+
+@pytest.mark.parametrize("url,said", [
+    ("udpout:no-such-host.invalid:14550", "cannot resolve host 'no-such-host.invalid'"),
+    ("udpout:127.0.0.1:0", "expected udpout:HOST:PORT with a port 1-65535"),
+    ("tcp:127.0.0.1:http", "expected tcp:HOST:PORT with a port 1-65535"),
+    ("udpin:14550", "expected udpin:HOST:PORT with a port 1-65535"),
+    ("serial:/dev/ttyAMA0", "unknown scheme 'serial'"),
+    ("/dev/ttyBARKSCAN9", "no such serial device"),
+    (__file__, "not a serial device"),  # pymavlink would replay a file as a log (or run it, under /bin/)
+    pytest.param("/dev/null", "a serial link needs pyserial",
+                 marks=pytest.mark.skipif(importlib.util.find_spec("serial") is not None, reason="pyserial installed")),
+])
+def test_a_url_that_cannot_work_is_refused_before_anything_opens(url, said):
+    """pymavlink would resolve a udpout host only at the first send (dropping every packet if it
+    cannot), and take a file name for a log to replay or a program to run."""
+    link = Link(LinkConfig(url=url))
+    with pytest.raises(LinkError) as err:
+        link.open()
+    assert str(err.value).startswith(f"link.url: {url!r}: ") and said in str(err.value)
+    assert link.conn is None
+
+
+def test_the_urls_the_service_opens_pass_the_check():
+    assert check_url(f"udpout:localhost:{free_udp_port()}") == "network"
+    assert check_url("udpin:0.0.0.0:14550") == check_url("tcp:127.0.0.1:5760") == "network"

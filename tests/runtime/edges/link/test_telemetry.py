@@ -34,3 +34,67 @@ def test_telemetry_nearest_in_time_and_stale():
     with pytest.raises(ValueError):
         tel.on_local(_Msg(x=float("nan"), y=0.0, z=0.0), 12.0)
     assert tel.malformed == 2 and tel.at(12.0).distance_m is None
+
+
+def _distance(cm: int, lo: int = 10, hi: int = 4000) -> _Msg:
+    return _Msg(orientation=0, min_distance=lo, max_distance=hi, current_distance=cm)
+
+
+def _local(x: float = 5.0, y: float = 0.0, z: float = -1.5) -> _Msg:
+    return _Msg(x=x, y=y, z=z)
+
+
+def _global(lat: int = 500_000_000, lon: int = 145_000_000, alt: int = 400_000) -> _Msg:
+    return _Msg(lat=lat, lon=lon, alt=alt)
+
+
+def _attitude(roll: float = 0.0, pitch: float = 0.0, yaw: float = 1.57) -> _Msg:
+    return _Msg(roll=roll, pitch=pitch, yaw=yaw)
+
+
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize("handler,msg,kind", [
+    ("on_distance", _distance(4001), "distance"),  # beyond the sensor's own maximum
+    ("on_distance", _distance(5, lo=10), "distance"),  # below its minimum
+    ("on_distance", _distance(0, lo=0, hi=0), "distance"),  # a sensor without a range
+    ("on_distance", _distance(20_000, hi=65_535), "distance"),  # within the sensor's claim, beyond 100 m
+    ("on_local", _local(x=NAN), "local"),
+    ("on_local", _local(y=-INF), "local"),
+    ("on_local", _local(z=3e6), "local"),  # finite, 3000 km down: crashed CAMERA_IMAGE_CAPTURED once
+    ("on_local", _local(x=1.5e5), "local"),
+    ("on_global", _global(lat=900_000_001), "global"),
+    ("on_global", _global(lon=-1_800_000_001), "global"),
+    ("on_global", _global(alt=-2_000_000), "global"),  # 2 km below sea level
+    ("on_global", _global(alt=2**31 - 1), "global"),
+    ("on_attitude", _attitude(roll=NAN), "attitude"),
+    ("on_attitude", _attitude(yaw=INF), "attitude"),
+    ("on_attitude", _attitude(pitch=7.0), "attitude"),
+    ("on_mission", _Msg(seq=-1), "mission"),
+    ("on_mission", _Msg(seq=70_000), "mission"),
+    ("on_mission", _Msg(seq=2.5), "mission"),
+])
+def test_implausible_values_are_dropped_and_counted_per_kind(handler, msg, kind):
+    tel = Telemetry()
+    with pytest.raises(ValueError):
+        getattr(tel, handler)(msg, 1.0)
+    assert tel.rejected[kind] == 1 and sum(tel.rejected.values()) == 1 == tel.malformed
+    assert all(len(h.times) == 0 for h in tel._h.values())  # nothing of it was kept
+
+
+@pytest.mark.parametrize("handler,msg", [
+    ("on_distance", _distance(10)),
+    ("on_distance", _distance(4000)),
+    ("on_distance", _distance(0, lo=0, hi=10_000)),
+    ("on_local", _local(x=-99_999.0, y=99_999.0, z=-9_999.0)),
+    ("on_global", _global(lat=-900_000_000, lon=1_800_000_000, alt=-999_999)),
+    ("on_global", _global(alt=19_999_999)),
+    ("on_attitude", _attitude(roll=-3.1415927, pitch=1.5707964, yaw=6.2831855)),  # float32 pi, pi/2, 2 pi
+    ("on_mission", _Msg(seq=0)),
+    ("on_mission", _Msg(seq=65_535)),
+])
+def test_extreme_but_plausible_values_are_kept(handler, msg):
+    tel = Telemetry()
+    getattr(tel, handler)(msg, 1.0)
+    assert sum(tel.rejected.values()) == 0 and sum(len(h.times) for h in tel._h.values()) == 1
