@@ -5,6 +5,9 @@ thesis-style table, trees.csv, frames.csv, report.html and trees.geojson.
 Re-running on the same input and config resumes: frames already in the store under the same
 run key (campaign folder + detector + config + model files) are not processed again and nothing
 is duplicated; ``--fresh`` processes everything again (rows are replaced, not added).
+
+A tree that campaign.json lists but that has no folder is not dropped: the report shows it as
+``unknown`` with the reason (``MISSING_REASON``).
 """
 
 from __future__ import annotations
@@ -25,6 +28,8 @@ if TYPE_CHECKING:  # the runtime is imported where it is used: the command line 
     from runtime.records import FrameResult, TreeDiagnosis
 
 log = logging.getLogger(__name__)
+
+MISSING_REASON = "listed in campaign.json, folder missing"
 
 
 def add_arguments(p) -> None:
@@ -48,6 +53,7 @@ class CampaignRun:
     diagnoses: list[TreeDiagnosis] = field(default_factory=list)
     frames: dict[str, list[FrameResult]] = field(default_factory=dict)  # by tree_id, in capture order
     crops: dict[str, list[tuple[FrameResult, np.ndarray]]] = field(default_factory=dict)  # by tree_id: BGR crops
+    missing: dict[str, str] = field(default_factory=dict)  # trees not diagnosed: tree_id -> reason
     processed: int = 0
     resumed: int = 0
     seconds: float = 0.0
@@ -102,7 +108,7 @@ def diagnose_campaign(pipe, campaign, store=None, run_key: str = "", fresh: bool
     """Run every tree of ``campaign`` through ``pipe``; store each result before moving on."""
     from offline.report import evidence_crop
 
-    run = CampaignRun(run_key)
+    run = CampaignRun(run_key, missing={t: MISSING_REASON for t in campaign.missing})
     t0 = time.monotonic()
     stored = {}
     if store is not None and not fresh:
@@ -178,7 +184,7 @@ def report_plots(pipe, run: CampaignRun) -> list:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
         fits = data["detectors"][pipe.detector_name]
         evidence = load_evidence(path, data).get(pipe.detector_name)
-    except (OSError, KeyError, TypeError, InputError, yaml.YAMLError):
+    except (OSError, ValueError, KeyError, TypeError, InputError, yaml.YAMLError):
         return []
     trees = [t.to_plain() for t in evidence.trees] if evidence is not None else []
     ds = [d for d in run.diagnoses if d.hpa_per_m2 is not None]
@@ -192,9 +198,9 @@ def write_report(out: Path, pipe, run: CampaignRun, meta: dict) -> list[Path]:
 
     out.mkdir(parents=True, exist_ok=True)
     written = [out / "trees.csv", out / "frames.csv", out / "report.html"]
-    write_trees_csv(written[0], run.diagnoses)
+    write_trees_csv(written[0], run.diagnoses, run.missing)
     write_frames_csv(written[1], [r for d in run.diagnoses for r in run.frames[d.tree_id]])
-    write_html(written[2], run.diagnoses, run.frames, run.crops, report_plots(pipe, run), meta)
+    write_html(written[2], run.diagnoses, run.frames, run.crops, report_plots(pipe, run), meta, run.missing)
     if write_geojson(out / "trees.geojson", run.diagnoses):
         written.append(out / "trees.geojson")
     return written
@@ -226,10 +232,13 @@ def run(args) -> int:
             "classifier": pipe.classifier.name, "store": str(store_path), "run key": key,
             "frames processed": result.processed, "frames resumed from store": result.resumed,
             "seconds": f"{result.seconds:.1f}"}
+    if result.missing:
+        meta["trees listed but missing"] = ", ".join(result.missing)
     files = write_report(out, pipe, result, meta)
-    print(format_table(result.diagnoses))
+    print(format_table(result.diagnoses, result.missing))
     bad = [r for rs in result.frames.values() for r in rs if not r.usable]
-    print(f"\n{len(result.diagnoses)} trees, {sum(map(len, result.frames.values()))} frames "
+    gone = f" (and {len(result.missing)} listed but missing, see trees.csv)" if result.missing else ""
+    print(f"\n{len(result.diagnoses)} trees{gone}, {sum(map(len, result.frames.values()))} frames "
           f"({len(bad)} not counted, see frames.csv), {result.processed} processed, {result.resumed} resumed, "
           f"{result.seconds:.1f} s; report: {', '.join(str(f) for f in files)}")
     return 0

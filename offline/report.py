@@ -1,6 +1,10 @@
 """Run reports: the thesis-style table on the terminal, trees.csv, frames.csv, report.html (table,
 per-tree evidence crops with the detected holes drawn, the calibration plot, embedded as base64
 PNG so the file stands alone) and trees.geojson when positions are known.
+
+A tree the campaign lists but that has no folder is reported too, never dropped: state
+``unknown`` with its reason (``missing``: tree id -> reason). trees.csv then gains a last column,
+``reason`` (empty for diagnosed trees), so that a report without such trees keeps its columns.
 """
 
 from __future__ import annotations
@@ -20,6 +24,7 @@ from offline.charts import png_bytes
 from runtime.records import FrameResult, TreeDiagnosis
 
 TREE_COLUMNS = ("tree_id", "images", "hpa_per_m2", "p_healthy", "p_infested", "confidence", "state")
+REASON_COLUMN = "reason"  # trees.csv's last column when some tree could not be diagnosed
 FRAME_COLUMNS = ("tree_id", "frame_id", "capture_time_s", "usable", "reason", "distance_m", "trunk_width_px",
                  "trunk_height_px", "area_m2", "n_holes", "hpa_per_m2", "detector", "debayer_ms", "segment_ms",
                  "quality_ms", "holes_ms", "total_ms")
@@ -36,13 +41,15 @@ def _hpa(v: float | None) -> str:
     return "-" if v is None else f"{v:.2f}"
 
 
-def format_table(diagnoses: Sequence[TreeDiagnosis]) -> str:
-    """Thesis table 5.1: tree, images, hpa, p_h, p_i, CM, state."""
+def format_table(diagnoses: Sequence[TreeDiagnosis], missing: Mapping[str, str] | None = None) -> str:
+    """Thesis table 5.1: tree, images, hpa, p_h, p_i, CM, state; then the trees not diagnosed."""
     head = f"{'tree':<12} {'imgs':>4} {'hpa':>8} {'p_h':>9} {'p_i':>9} {'CM':>6}  state"
     lines = [head, "-" * len(head)]
     for d in diagnoses:
         lines.append(f"{d.tree_id:<12} {d.images:>4} {_hpa(d.hpa_per_m2):>8} {_p(d.p_healthy):>9} "
                      f"{_p(d.p_infested):>9} {d.confidence:>6.3f}  {d.state}")
+    for tree_id, reason in (missing or {}).items():
+        lines.append(f"{tree_id:<12} {0:>4} {'-':>8} {'-':>9} {'-':>9} {'-':>6}  unknown: {reason}")
     return "\n".join(lines)
 
 
@@ -54,13 +61,18 @@ def _num(v) -> str:
     return str(v)
 
 
-def write_trees_csv(path: Path, diagnoses: Sequence[TreeDiagnosis]) -> None:
+def write_trees_csv(path: Path, diagnoses: Sequence[TreeDiagnosis], missing: Mapping[str, str] | None = None) -> None:
+    """One row per diagnosed tree, then one per tree in ``missing`` (no frames: empty numbers,
+    state unknown, the reason in the extra last column that only such trees add)."""
+    extra = [""] if missing else []
     with open(path, "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow(TREE_COLUMNS)
+        w.writerow(TREE_COLUMNS + ((REASON_COLUMN,) if missing else ()))
         for d in diagnoses:
             w.writerow([d.tree_id, d.images, _num(d.hpa_per_m2), _num(d.p_healthy), _num(d.p_infested),
-                        _num(d.confidence), d.state])
+                        _num(d.confidence), d.state] + extra)
+        for tree_id, reason in (missing or {}).items():
+            w.writerow([tree_id, 0, "", "", "", "", "unknown", reason])
 
 
 def write_frames_csv(path: Path, results: Sequence[FrameResult]) -> None:
@@ -113,7 +125,7 @@ def _img_tag(img: np.ndarray, alt: str) -> str:
 
 def write_html(path: Path, diagnoses: Sequence[TreeDiagnosis], frames: Mapping[str, Sequence[FrameResult]],
                crops: Mapping[str, Sequence[tuple[FrameResult, np.ndarray]]], plots: Sequence[tuple[str, np.ndarray]],
-               meta: Mapping[str, str]) -> None:
+               meta: Mapping[str, str], missing: Mapping[str, str] | None = None) -> None:
     esc = html.escape
     out = ["<!doctype html><html><head><meta charset='utf-8'><title>barkscan report</title><style>",
            "body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{padding:3px 8px;"
@@ -128,6 +140,9 @@ def write_html(path: Path, diagnoses: Sequence[TreeDiagnosis], frames: Mapping[s
                    f"<td>{d.frames_total}</td><td>{d.holes_total}</td><td>{d.area_m2:.3f}</td><td>{_hpa(d.hpa_per_m2)}</td>"
                    f"<td>{_p(d.p_healthy)}</td><td>{_p(d.p_infested)}</td><td>{d.confidence:.3f}</td>"
                    f"<td class='l {d.state}'>{d.state}</td></tr>")
+    for tree_id, reason in (missing or {}).items():
+        out.append(f"<tr><td class=l>{esc(tree_id)}</td><td>0</td><td>0</td><td>0</td><td>-</td><td>-</td><td>-</td>"
+                   f"<td>-</td><td>-</td><td class='l unknown'>unknown: {esc(reason)}</td></tr>")
     out.append("</table>")
     if plots:
         out.append("<h2>Calibration</h2>")

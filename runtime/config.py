@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import typing
+from collections.abc import Hashable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -46,7 +47,7 @@ class Config:
     link: LinkConfig = field(default_factory=LinkConfig)
     spray: SprayConfig = field(default_factory=SprayConfig)
     service: ServiceConfig = field(default_factory=ServiceConfig)
-    source_file: str = field(default="<defaults>", compare=False)
+    source_file: str = field(default="<defaults>", compare=False, metadata={"internal": True})  # set by load_config
 
 
 def _resolve_paths(data: dict, cls: type, base: Path) -> dict:
@@ -76,6 +77,23 @@ def parse_config(data: dict | None, where: str, base: Path) -> Config:
     return dataclasses.replace(cfg, source_file=where)
 
 
+class _ConfigLoader(yaml.SafeLoader):
+    """``yaml.SafeLoader`` that refuses a key given twice in one mapping (plain YAML keeps the
+    last one silently: a section written twice would lose the first one's settings)."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict:
+        seen: set = set()
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":  # `<<: *anchor`: its keys may be overridden here
+                continue
+            key = self.construct_object(key_node, deep=deep)
+            if isinstance(key, Hashable) and key in seen:
+                raise yaml.constructor.ConstructorError(None, None, f"key {key!r} given twice",
+                                                        key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
 def _read_yaml(file: Path) -> dict:
     where = str(file)
     try:
@@ -87,11 +105,19 @@ def _read_yaml(file: Path) -> dict:
     except OSError as err:
         raise ConfigError(f"{where}: cannot read config file ({err.strerror})") from err
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_ConfigLoader)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise ConfigError(f"{where}: not valid YAML{at}") from err
+        if isinstance(err, yaml.reader.ReaderError):
+            at = f" at character {err.position + 1}"
+        problem = getattr(err, "problem", None) or getattr(err, "reason", None)
+        why = f" ({' '.join(str(problem).split())})" if problem else ""
+        raise ConfigError(f"{where}: not valid YAML{at}{why}") from err
+    except RecursionError as err:
+        raise ConfigError(f"{where}: not valid YAML (nested too deep)") from err
+    except ValueError as err:  # e.g. an integer of thousands of digits
+        raise ConfigError(f"{where}: not valid YAML ({str(err).split(';')[0]})") from err
     if data is not None and not isinstance(data, dict):
         raise ConfigError(f"{where}: top level must be a mapping of sections, got {type(data).__name__}")
     return data or {}

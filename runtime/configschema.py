@@ -2,8 +2,11 @@
 
 ``build(cls, data, where)`` walks the dataclass fields: unknown keys, wrong types and values
 outside a ``Literal`` are ConfigError messages of the form
-``config.yml: holes.mser.delta: expected int, got 'five'``. Fields may declare bounds with
-``field(metadata={"min": 0, "max": 1})``.
+``config.yml: holes.mser.delta: expected an integer, got 'five'``. Fields may declare bounds with
+``field(metadata={"min": 0, "max": 1})`` (inclusive) or ``{"above": 0}`` (exclusive: only positive
+values make sense); a tuple's bounds hold for each of its values. ``{"internal": True}`` marks a
+field no file may set (the config's own ``source_file``). Values are shown shortened, so
+that a huge number or a long string still gives one short line.
 """
 
 from __future__ import annotations
@@ -21,6 +24,14 @@ from .errors import ConfigError
 
 def _fail(where: str, key: str, msg: str) -> ConfigError:
     return ConfigError(f"{where}: {key or '<top>'}: {msg}")
+
+
+def _show(value: Any, limit: int = 60) -> str:
+    """``repr(value)``, cut to ``limit`` characters; an integer too long to print says its length."""
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10 ** limit:
+        return f"an integer of more than {limit} digits"
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 def _convert(tp: Any, value: Any, where: str, key: str) -> Any:
@@ -63,7 +74,7 @@ def _convert_union(tp: Any, value: Any, where: str, key: str) -> Any:
 def _convert_literal(tp: Any, value: Any, where: str, key: str) -> Any:
     allowed = get_args(tp)
     if value not in allowed:
-        raise _fail(where, key, f"{value!r} is not allowed; allowed: {', '.join(map(repr, allowed))}")
+        raise _fail(where, key, f"{_show(value)} is not allowed; allowed: {', '.join(map(repr, allowed))}")
     return value
 
 
@@ -71,7 +82,7 @@ def _convert_tuple(tp: Any, value: Any, where: str, key: str) -> tuple[Any, ...]
     """A YAML list as ``tuple[T, ...]`` (any length) or ``tuple[A, B, ...]`` (exactly that many)."""
     args = get_args(tp)
     if not isinstance(value, (list, tuple)):
-        raise _fail(where, key, f"expected a list, got {value!r}")
+        raise _fail(where, key, f"expected a list, got {_show(value)}")
     if len(args) == 2 and args[1] is Ellipsis:
         return tuple(_convert(args[0], v, where, f"{key}[{i}]") for i, v in enumerate(value))
     if len(value) != len(args):
@@ -82,39 +93,43 @@ def _convert_tuple(tp: Any, value: Any, where: str, key: str) -> tuple[Any, ...]
 def _convert_dict(tp: Any, value: Any, where: str, key: str) -> dict[Any, Any]:
     kt, vt = get_args(tp) or (str, Any)
     if not isinstance(value, dict):
-        raise _fail(where, key, f"expected a mapping, got {value!r}")
+        raise _fail(where, key, f"expected a mapping, got {_show(value)}")
     return {_convert(kt, k, where, key): _convert(vt, v, where, f"{key}.{k}") for k, v in value.items()}
 
 
 def _convert_bool(value: Any, where: str, key: str) -> bool:
     if not isinstance(value, bool):
-        raise _fail(where, key, f"expected true or false, got {value!r}")
+        raise _fail(where, key, f"expected true or false, got {_show(value)}")
     return value
 
 
 def _convert_int(value: Any, where: str, key: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int):
-        raise _fail(where, key, f"expected an integer, got {value!r}")
+        raise _fail(where, key, f"expected an integer, got {_show(value)}")
     return value
 
 
 def _convert_float(value: Any, where: str, key: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise _fail(where, key, f"expected a number, got {value!r}")
-    if not math.isfinite(value):
-        raise _fail(where, key, f"expected a finite number, got {value!r}")
-    return float(value)
+        raise _fail(where, key, f"expected a number, got {_show(value)}")
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond any float
+        number = math.inf
+    if not math.isfinite(number):
+        raise _fail(where, key, f"expected a finite number, got {_show(value)}")
+    return number
 
 
 def _convert_str(value: Any, where: str, key: str) -> str:
     if not isinstance(value, str):
-        raise _fail(where, key, f"expected a string, got {value!r}")
+        raise _fail(where, key, f"expected a string, got {_show(value)}")
     return value
 
 
 def _convert_path(value: Any, where: str, key: str) -> Path:
-    if not isinstance(value, (str, Path)):
-        raise _fail(where, key, f"expected a path, got {value!r}")
+    if not isinstance(value, (str, Path)) or str(value) == "":
+        raise _fail(where, key, f"expected a path, got {_show(value)}")
     return Path(value)
 
 
@@ -124,13 +139,21 @@ _SCALARS: tuple[tuple[type, Callable[[Any, str, str], Any]], ...] = (
 
 
 def _check_bounds(f: dataclasses.Field, value: Any, where: str, key: str) -> None:
-    lo, hi = f.metadata.get("min"), f.metadata.get("max")
-    if value is None or isinstance(value, (str, bool, tuple, dict)):
+    """The field's ``min`` / ``max`` (inclusive) and ``above`` (exclusive) bounds on a number, or
+    on each number of a tuple."""
+    if isinstance(value, tuple):
+        for i, v in enumerate(value):
+            _check_bounds(f, v, where, f"{key}[{i}]")
         return
+    if value is None or isinstance(value, (str, bool, dict, Path)):
+        return
+    lo, hi, above = f.metadata.get("min"), f.metadata.get("max"), f.metadata.get("above")
     if lo is not None and value < lo:
-        raise _fail(where, key, f"{value!r} is below the minimum {lo}")
+        raise _fail(where, key, f"{_show(value)} is below the minimum {lo}")
+    if above is not None and not value > above:
+        raise _fail(where, key, f"{_show(value)} is not above {above}")
     if hi is not None and value > hi:
-        raise _fail(where, key, f"{value!r} is above the maximum {hi}")
+        raise _fail(where, key, f"{_show(value)} is above the maximum {hi}")
 
 
 def build(cls: type, data: Any, where: str = "config", prefix: str = "") -> Any:
@@ -138,9 +161,9 @@ def build(cls: type, data: Any, where: str = "config", prefix: str = "") -> Any:
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise _fail(where, prefix, f"expected a mapping of keys, got {data!r}")
+        raise _fail(where, prefix, f"expected a mapping of keys, got {_show(data)}")
     hints = get_type_hints(cls)
-    known = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    known = {f.name: f for f in dataclasses.fields(cls) if f.init and not f.metadata.get("internal")}
     unknown = sorted(set(data) - set(known))
     if unknown:
         name = f"{prefix}.{unknown[0]}" if prefix else str(unknown[0])

@@ -42,8 +42,8 @@ def intrinsics_from_mapping(data: dict, where: str) -> CameraCalibration:
     values: dict[str, int | float] = {}
     for k in _REQUIRED:
         v = data[k]
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise ConfigError(f"{where}: {k}: expected a number, got {v!r}")
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not -1e12 < v < 1e12:  # NaN, inf, absurd
+            raise ConfigError(f"{where}: {k}: expected a number (finite, not absurd), got {str(v)[:60]!r}")
         values[k] = v
     try:
         intr = Intrinsics(fx_px=float(values["fx_px"]), fy_px=float(values["fy_px"]), cx_px=float(values["cx_px"]),
@@ -67,7 +67,9 @@ def load_calibration(path: str | os.PathLike) -> CameraCalibration:
         raise ConfigError(f"{where}: intrinsics file not found") from err
     except OSError as err:
         raise ConfigError(f"{where}: cannot read intrinsics file ({err.strerror})") from err
-    except yaml.YAMLError as err:
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"{where}: intrinsics file is not a text (UTF-8) file") from err
+    except (yaml.YAMLError, ValueError, RecursionError) as err:
         raise ConfigError(f"{where}: intrinsics file is not valid YAML") from err
     return intrinsics_from_mapping(data, where)
 

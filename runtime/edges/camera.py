@@ -40,13 +40,21 @@ class CameraConfig:
     frame_rate_hz: float = field(default=10.0, metadata={"min": 0.1, "max": 200.0})
     trigger: Literal["free", "software"] = "free"
     packet_size_bytes: int = field(default=0, metadata={"min": 0, "max": 65000})  # 0 = negotiate
-    throughput_limit_bytes_s: int = field(default=0, metadata={"min": 0})  # 0 = leave as is
+    # 0 = leave as is; the ceiling is far above any GigE link (int64 in GenICam)
+    throughput_limit_bytes_s: int = field(default=0, metadata={"min": 0, "max": 10_000_000_000})
     packet_resend: bool = True
     buffers: int = field(default=4, metadata={"min": 2, "max": 64})
     pop_timeout_s: float = field(default=0.5, metadata={"min": 0.01, "max": 10.0})
     stall_timeout_s: float = field(default=3.0, metadata={"min": 0.1, "max": 60.0})
     reconnect_min_s: float = field(default=0.5, metadata={"min": 0.01, "max": 60.0})
     reconnect_max_s: float = field(default=8.0, metadata={"min": 0.01, "max": 600.0})
+
+    def __post_init__(self) -> None:
+        if self.device_id is not None and not self.device_id.strip():
+            raise ValueError("device_id: an empty id names no camera; null opens the first one found")
+        if self.reconnect_min_s > self.reconnect_max_s:
+            raise ValueError(f"reconnect_min_s ({self.reconnect_min_s}) must not exceed reconnect_max_s "
+                             f"({self.reconnect_max_s})")
 
 
 @dataclass

@@ -49,8 +49,14 @@ class FramesConfig:
 
     # format of the images; None = RGB8 for 3-channel files, else the campaign's or calibration's Bayer pattern
     pixel_format: PixelFormat | None = None
-    fixed_distance_m: float | None = field(default=None, metadata={"min": 0.0})  # used when no sidecar value
-    sidecar: str = SIDECAR
+    # camera-trunk distance used when no sidecar value (a LiDAR's working range, not 0)
+    fixed_distance_m: float | None = field(default=None, metadata={"above": 0.0, "max": 100.0})
+    sidecar: str = SIDECAR  # file name of the per-frame sidecar inside each tree folder
+
+    def __post_init__(self) -> None:
+        name = self.sidecar
+        if not name.strip() or name in (".", "..") or "/" in name or "\\" in name:
+            raise ValueError(f"sidecar: {name!r} is not a file name (one name, found in each tree folder)")
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ import re
 import sqlite3
 import threading
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -42,7 +42,7 @@ SCHEMA_VERSION = 1
 @dataclass(frozen=True)
 class StoreConfig:
     path: Path | None = None  # None = REPORT_DIR/barkscan.sqlite for `diagnose`, out/barkscan.sqlite onboard
-    busy_timeout_s: float = 10.0
+    busy_timeout_s: float = field(default=10.0, metadata={"min": 0.0, "max": 3600.0})  # wait on a locked database
 
 
 _SCHEMA = (

@@ -57,10 +57,15 @@ class ClassifierConfig:
     cm_infested: float = field(default=0.8, metadata={"min": 0.5, "max": 1.0})
     cm_healthy: float = field(default=0.2, metadata={"min": 0.0, "max": 0.5})
     prior_infested: float = field(default=0.5, metadata={"min": 1e-6, "max": 1 - 1e-6})
-    min_images: int = field(default=1, metadata={"min": 0})  # usable frames needed to call a tree healthy
-    min_area_m2: float = field(default=0.1, metadata={"min": 0.0})  # bark needed to call a tree healthy
+    min_images: int = field(default=1, metadata={"min": 0, "max": 10000})  # usable frames needed to call a tree healthy
+    min_area_m2: float = field(default=0.1, metadata={"min": 0.0, "max": 1000.0})  # bark needed to call a tree healthy
     # holes count as evidence from this detector score on; None = the calibration's fitted value
     min_hole_score: float | None = field(default=None, metadata={"min": 0.0, "max": 1.0})
+
+    def __post_init__(self) -> None:
+        if not self.cm_healthy < self.cm_infested:
+            raise ValueError(f"cm_healthy ({self.cm_healthy}) must be below cm_infested ({self.cm_infested}): "
+                             f"a confidence cannot call a tree both healthy and infested")
 
 
 @dataclass(frozen=True)
@@ -311,23 +316,72 @@ def fits_to_plain(folded: tuple[FoldedNormal, FoldedNormal], gamma: tuple[GammaR
     }
 
 
-def _num(d: Any, key: str, where: str) -> float:
-    v = d.get(key) if isinstance(d, dict) else None
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise ConfigError(f"{where}.{key}: expected a number, got {v!r}")
-    return float(v)
+def _num(d: Any, key: str, where: str, lo: float | None = None, above: float | None = None,
+         hi: float | None = None) -> float:
+    """``d[key]`` as a finite float within the bounds (``lo``, ``hi`` inclusive, ``above``
+    exclusive); ConfigError naming ``where.key`` otherwise."""
+    if d is None:
+        raise ConfigError(f"{where}: missing")
+    if not isinstance(d, dict):
+        raise ConfigError(f"{where}: expected a mapping with {key!r}, got {_short(d)}")
+    if key not in d:
+        raise ConfigError(f"{where}.{key}: missing")
+    v = d[key]
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise ConfigError(f"{where}.{key}: expected a number, got {_short(v)}")
+    try:
+        x = float(v)
+    except OverflowError:  # an integer beyond any float
+        x = math.inf
+    if not math.isfinite(x):
+        raise ConfigError(f"{where}.{key}: expected a finite number, got {_short(v)}")
+    if lo is not None and x < lo:
+        raise ConfigError(f"{where}.{key}: {x!r} is below the minimum {lo}")
+    if above is not None and not x > above:
+        raise ConfigError(f"{where}.{key}: must be above {above}, got {x!r}")
+    if hi is not None and x > hi:
+        raise ConfigError(f"{where}.{key}: {x!r} is above the maximum {hi}")
+    return x
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10 ** limit:
+        return f"an integer of more than {limit} digits"
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _read_calibration(path: str) -> Any:
+    """The parsed calibration file (JSON by its suffix, else YAML); ConfigError in one line."""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except FileNotFoundError as err:
+        raise ConfigError(f"{path}: classifier calibration not found (fit one: barkscan calib classifier)") from err
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"{path}: classifier calibration is not a text (UTF-8) file: byte {err.start} "
+                          f"cannot be decoded") from err
+    except OSError as err:
+        raise ConfigError(f"{path}: classifier calibration unreadable ({err.strerror or err})") from err
+    try:
+        return json.loads(text) if path.endswith(".json") else yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(err, "problem", None) or getattr(err, "reason", None)
+        why = f" ({' '.join(str(problem).split())})" if problem else ""
+        raise ConfigError(f"{path}: classifier calibration is not valid YAML{at}{why}") from err
+    except RecursionError as err:
+        raise ConfigError(f"{path}: classifier calibration is not valid YAML (nested too deep)") from err
+    except ValueError as err:  # JSON syntax, or an integer of thousands of digits
+        raise ConfigError(f"{path}: classifier calibration unreadable ({' '.join(str(err).split())})") from err
 
 
 def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
-    """The configured classifier with its fit for ``detector`` from ``cfg.calibration``."""
+    """The configured classifier with its fit for ``detector`` from ``cfg.calibration``. Every
+    problem of the file (unreadable, not a calibration, no fit for the detector, a fit parameter
+    missing, not finite or outside its domain) is one ConfigError line naming the file and key."""
     path = os.fspath(cfg.calibration)
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-        data = json.loads(text) if path.endswith(".json") else yaml.safe_load(text)
-    except FileNotFoundError as err:
-        raise ConfigError(f"{path}: classifier calibration not found (fit one: barkscan calib classifier)") from err
-    except (OSError, ValueError, yaml.YAMLError) as err:
-        raise ConfigError(f"{path}: classifier calibration unreadable ({err})") from err
+    data = _read_calibration(path)
     if isinstance(data, dict) and data.get("format") == EVIDENCE_FORMAT:
         raise ConfigError(f"{path}: this is a classifier's training evidence, not its calibration; "
                           f"classifier.calibration names the fits file (e.g. calib/classifier.yaml)")
@@ -336,9 +390,12 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
     if data.get("version", 1) not in CALIBRATION_VERSIONS:
         raise ConfigError(f"{path}: classifier calibration version {data.get('version')!r} is not one this "
                           f"barkscan reads ({', '.join(map(str, CALIBRATION_VERSIONS))})")
-    fits = (data.get("detectors") or {}).get(detector)
+    detectors = data.get("detectors") or {}
+    if not isinstance(detectors, dict):
+        raise ConfigError(f"{path}: detectors: expected a mapping of detector name to fits, got {_short(detectors)}")
+    fits = detectors.get(detector)
     if not isinstance(fits, dict):
-        have = ", ".join(sorted(data.get("detectors") or {})) or "none"
+        have = ", ".join(sorted(map(str, detectors))) or "none"
         raise ConfigError(f"{path}: detectors.{detector}: no fit for this detector (have: {have}); "
                           f"fit one with barkscan calib classifier --detector {detector}")
     where = f"{path}: detectors.{detector}.{cfg.kind}"
@@ -347,15 +404,15 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
         raise ConfigError(f"{where}: missing; allowed kinds: {', '.join(KINDS)}")
     score = cfg.min_hole_score
     if score is None:
-        score = _num(fits, "min_hole_score", f"{path}: detectors.{detector}") if "min_hole_score" in fits else 0.0
-    if cfg.kind == "folded-normal":
-        fh, fi = (FoldedNormal(_num(model.get(k), "c", f"{where}.{k}"), _num(model.get(k), "loc", f"{where}.{k}"),
-                               _num(model.get(k), "scale", f"{where}.{k}")) for k in ("healthy", "infested"))
+        score = (_num(fits, "min_hole_score", f"{path}: detectors.{detector}", lo=0.0, hi=1.0)
+                 if "min_hole_score" in fits else 0.0)
+    if cfg.kind == "folded-normal":  # scipy.stats.foldnorm's domain: c >= 0, scale > 0
+        fh, fi = (FoldedNormal(_num(model.get(k), "c", f"{where}.{k}", lo=0.0),
+                               _num(model.get(k), "loc", f"{where}.{k}"),
+                               _num(model.get(k), "scale", f"{where}.{k}", above=0.0)) for k in ("healthy", "infested"))
         return FoldedNormalClassifier(fh, fi, cfg.prior_infested, score)
-    h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}"), _num(model.get(k), "rate_m2", f"{where}.{k}"))
-            for k in ("healthy", "infested"))
-    gain = _num(model, "sun_gain", where) if "sun_gain" in model else 0.0
-    cap = _num(model, "sun_cap_pct", where) if "sun_cap_pct" in model else SHADOW_CAP_PCT
-    if cap <= 0:
-        raise ConfigError(f"{where}.sun_cap_pct: must be above 0, got {cap}")
+    h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}", above=0.0),  # a Gamma needs shape, rate > 0
+                      _num(model.get(k), "rate_m2", f"{where}.{k}", above=0.0)) for k in ("healthy", "infested"))
+    gain = _num(model, "sun_gain", where, lo=0.0) if "sun_gain" in model else 0.0
+    cap = _num(model, "sun_cap_pct", where, above=0.0) if "sun_cap_pct" in model else SHADOW_CAP_PCT
     return PoissonGammaClassifier(h, i, cfg.prior_infested, score, gain, cap)

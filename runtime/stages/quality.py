@@ -23,18 +23,23 @@ from runtime.stages.area import expected_hole_radius_px
 class QualityConfig:
     """Gates a frame must pass to count. Fractions are of the trunk's pixels; levels are 0-255."""
 
-    max_distance_age_s: float = field(default=0.5, metadata={"min": 0.0})  # older LiDAR reading = stale
-    min_distance_m: float = field(default=0.3, metadata={"min": 0.0})
-    max_distance_m: float = field(default=8.0, metadata={"min": 0.0})
+    max_distance_age_s: float = field(default=0.5, metadata={"min": 0.0, "max": 60.0})  # older LiDAR reading = stale
+    min_distance_m: float = field(default=0.3, metadata={"min": 0.0, "max": 100.0})
+    max_distance_m: float = field(default=8.0, metadata={"above": 0.0, "max": 100.0})
     hole_diameter_m: float = field(default=2.5e-3, metadata={"min": 1e-4, "max": 0.05})  # Ips typographus
-    min_hole_radius_px: float = field(default=1.0, metadata={"min": 0.0})  # holes smaller cannot be seen
+    min_hole_radius_px: float = field(default=1.0, metadata={"min": 0.0, "max": 100.0})  # holes smaller cannot be seen
     min_trunk_coverage: float = field(default=0.02, metadata={"min": 0.0, "max": 1.0})  # of the frame
-    min_trunk_width_px: float = field(default=16.0, metadata={"min": 0.0})
+    min_trunk_width_px: float = field(default=16.0, metadata={"min": 0.0, "max": 10000.0})
     clip_level: int = field(default=250, metadata={"min": 1, "max": 255})
     max_clipped_fraction: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
     min_mean_level: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})
-    min_sharpness: float = field(default=0.45, metadata={"min": 0.0})  # 0 disables; sharp sim bark 0.7-1.5
-    sample_width_px: int = field(default=512, metadata={"min": 32})  # exposure/blur measured at this width
+    min_sharpness: float = field(default=0.45, metadata={"min": 0.0, "max": 10.0})  # 0 disables; sharp sim bark 0.7-1.5
+    sample_width_px: int = field(default=512, metadata={"min": 32, "max": 16384})  # exposure/blur measured here
+
+    def __post_init__(self) -> None:
+        if self.min_distance_m >= self.max_distance_m:
+            raise ValueError(f"min_distance_m ({self.min_distance_m}) must be below max_distance_m "
+                             f"({self.max_distance_m})")
 
 
 def check_distance(frame: Frame, cfg: QualityConfig, intr: Intrinsics) -> str | None:

@@ -50,7 +50,8 @@ class SegmentationConfig:
     min_coverage: float = field(default=0.01, metadata={"min": 0.0, "max": 1.0})  # of the image, else empty
     close_area_ratio: float = field(default=0.7, metadata={"min": 0.0, "max": 1.0})  # "nearly as large"
     fill_holes: bool = True
-    input_hw: tuple[int, int] | None = None  # only for models whose contract has no fixed input size
+    # (height, width) in px, only for models whose contract has no fixed input size
+    input_hw: tuple[int, int] | None = field(default=None, metadata={"min": 32, "max": 8192})
 
 
 @dataclass(frozen=True)

@@ -197,3 +197,78 @@ def test_run_key_changes_only_with_what_the_detector_uses(tmp_path):
     assert key("fusion", mser={"delta": 3}) != key("fusion")
     assert key("mser", detector="yolov7") == key("mser")
     assert len({key("mser"), key("yolov7"), key("fusion")}) == 3
+
+
+def _tiny_campaign(root, listed, present, positions=True):
+    """campaign.json listing ``listed``; one frame (3 holes, distance 1 m) in each of ``present``."""
+    root.mkdir(parents=True)
+    (root / "campaign.json").write_text(json.dumps({"format": "barkscan-campaign", "trees": list(listed)}))
+    for t, tree in enumerate(present):
+        (root / tree).mkdir()
+        rgb, _ = trunk_frame(3, seed=t, distance_m=1.0)
+        cv2.imwrite(str(root / tree / "f0.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+        pos = f"{t * 5},0,-2,0,0,0,49.05,13.78" if positions else ",,,,,,,"
+        (root / tree / "frames.csv").write_text("file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,"
+                                                f"yaw_rad,lat_deg,lon_deg\nf0.png,{t},1.0,{pos}\n")
+    return root
+
+
+def _diagnose_in_process(tmp_path, camp, capsys):
+    import argparse
+
+    from offline.diagnose import add_arguments, run
+    from tests.support.pipeline import test_config
+
+    cfg = test_config(tmp_path)  # writes the tiny trunk model and the test calibration
+    conf = tmp_path / "c.yml"
+    conf.write_text(yaml.safe_dump({"segmentation": {"model": str(cfg.segmentation.model)},
+                                    "classifier": {"calibration": str(cfg.classifier.calibration)},
+                                    "holes": {"detector": "mser"}}))
+    p = argparse.ArgumentParser()
+    add_arguments(p)
+    out = tmp_path / "report"
+    assert run(p.parse_args([str(camp), "--out", str(out), "--config", str(conf)])) == 0
+    return out, capsys.readouterr().out
+
+
+def test_a_listed_tree_without_a_folder_is_reported_unknown_with_its_reason(tmp_path, capsys):
+    camp = _tiny_campaign(tmp_path / "camp", ["tree_a", "tree_b", "tree_c"], ["tree_a", "tree_c"])
+    out, stdout = _diagnose_in_process(tmp_path, camp, capsys)
+    with open(out / "trees.csv", newline="") as fh:
+        assert fh.readline().strip() == "tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state,reason"
+    rows = {r["tree_id"]: r for r in _csv(out / "trees.csv")}
+    assert list(rows) == ["tree_a", "tree_c", "tree_b"]  # the diagnosed trees, then those that could not be
+    assert rows["tree_b"] == {"tree_id": "tree_b", "images": "0", "hpa_per_m2": "", "p_healthy": "", "p_infested": "",
+                              "confidence": "", "state": "unknown", "reason": "listed in campaign.json, folder missing"}
+    assert rows["tree_a"]["reason"] == "" and rows["tree_a"]["images"] == "1"
+    assert {r["tree_id"] for r in _csv(out / "frames.csv")} == {"tree_a", "tree_c"}
+    html = (out / "report.html").read_text()
+    assert "tree_b" in html and "unknown: listed in campaign.json, folder missing" in html
+    geo = json.loads((out / "trees.geojson").read_text())
+    assert {f["properties"]["tree_id"] for f in geo["features"]} == {"tree_a", "tree_c"}  # no position: no point
+    line = next(ln for ln in stdout.splitlines() if ln.startswith("tree_b"))
+    assert line.split()[:2] == ["tree_b", "0"] and line.endswith("unknown: listed in campaign.json, folder missing")
+    assert "2 trees (and 1 listed but missing, see trees.csv)" in stdout
+
+
+def test_without_missing_trees_the_report_keeps_its_columns(tmp_path, capsys):
+    camp = _tiny_campaign(tmp_path / "camp", ["tree_a"], ["tree_a"], positions=False)
+    out, stdout = _diagnose_in_process(tmp_path, camp, capsys)
+    with open(out / "trees.csv", newline="") as fh:
+        assert fh.readline().strip() == "tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state"
+    assert not (out / "trees.geojson").exists() and "listed but missing" not in stdout
+
+
+def test_report_writers_take_missing_trees_alone(tmp_path):
+    """A campaign whose diagnosed trees are none at all still writes every file (no crash on empties)."""
+    from offline.report import format_table, write_geojson, write_html, write_trees_csv
+
+    missing = {"tree_x": "listed in campaign.json, folder missing"}
+    write_trees_csv(tmp_path / "t.csv", [], missing)
+    assert _csv(tmp_path / "t.csv") == [{"tree_id": "tree_x", "images": "0", "hpa_per_m2": "", "p_healthy": "",
+                                         "p_infested": "", "confidence": "", "state": "unknown",
+                                         "reason": "listed in campaign.json, folder missing"}]
+    write_html(tmp_path / "r.html", [], {}, {}, [], {"campaign": "x"}, missing)
+    assert "tree_x" in (tmp_path / "r.html").read_text()
+    assert write_geojson(tmp_path / "t.geojson", []) is False
+    assert format_table([], missing).splitlines()[-1].startswith("tree_x")

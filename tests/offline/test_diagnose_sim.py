@@ -12,8 +12,8 @@ import sys
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-MODELS = [f for f in sorted(os.listdir(os.path.join(ROOT, "models"))) if f.startswith("trunk-") and f.endswith(".onnx")] \
-    if os.path.isdir(os.path.join(ROOT, "models")) else []
+MODELS = [f for f in sorted(os.listdir(os.path.join(ROOT, "models")))
+          if f.startswith("trunk-") and f.endswith(".onnx")] if os.path.isdir(os.path.join(ROOT, "models")) else []
 
 pytestmark = [
     pytest.mark.slow,

@@ -26,7 +26,8 @@ def scene(draw):
     truth = draw(circles)
     det = draw(circles)
     # some detections near true holes, so that matching has work to do
-    near = draw(st.lists(st.tuples(st.integers(0, max(0, len(truth) - 1)), st.floats(-4, 4), st.floats(-4, 4)), max_size=10))
+    near = draw(st.lists(st.tuples(st.integers(0, max(0, len(truth) - 1)), st.floats(-4, 4), st.floats(-4, 4)),
+                         max_size=10))
     if truth:
         det += [(truth[j][0] + dx, truth[j][1] + dy, 3.0) for j, dx, dy in near]
     sc = draw(st.lists(scores, min_size=len(det), max_size=len(det)))

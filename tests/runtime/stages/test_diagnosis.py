@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import yaml
@@ -206,3 +208,110 @@ def test_runtime_diagnosis_does_not_import_scipy():
     code = "import sys, runtime.pipeline; print(any(m == 'scipy' or m.startswith('scipy.') for m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def _fits_file(tmp_path, edit=None, name="c.yaml"):
+    """A calibration with the test fits for mser, after ``edit(data)``."""
+    import copy
+
+    data = {"format": "barkscan-classifier", "version": 2,
+            "detectors": {"mser": copy.deepcopy(fits_to_plain((FN.healthy, FN.infested), (HEALTHY, INFESTED)))}}
+    data["detectors"]["mser"]["min_hole_score"] = 0.5
+    if edit is not None:
+        edit(data)
+    f = tmp_path / name
+    f.write_text(yaml.safe_dump(data))
+    return f
+
+
+def _set(path: str, value):
+    def edit(data):
+        node = data
+        *parents, leaf = path.split(".")
+        for p in parents:
+            node = node[p]
+        node[leaf] = value
+    return edit
+
+
+def _drop(path: str):
+    def edit(data):
+        node = data
+        *parents, leaf = path.split(".")
+        for p in parents:
+            node = node[p]
+        del node[leaf]
+    return edit
+
+
+PG_AT, FN_AT = "detectors.mser.poisson-gamma", "detectors.mser.folded-normal"
+# (case, edit of the file's data or raw bytes, kind, what the one line says after the file name)
+BAD_CALIBRATIONS = [
+    ("binary", bytes(range(256)) * 4, "poisson-gamma", "classifier calibration is not a text (UTF-8) file: byte 128"),
+    ("latin-1 text", "format: barkscan-classifier # caf\xe9\n".encode("latin-1"), "poisson-gamma",
+     "not a text (UTF-8) file"),
+    ("control characters", b"format: barkscan-classifier\x00\x01\n", "poisson-gamma",
+     "classifier calibration is not valid YAML"),
+    ("bad YAML", b"detectors: [unclosed\n", "poisson-gamma", "classifier calibration is not valid YAML at line 2"),
+    ("a list", b"- barkscan-classifier\n", "poisson-gamma", "not a classifier calibration"),
+    ("a string", b"barkscan-classifier\n", "poisson-gamma", "not a classifier calibration"),
+    ("empty", b"", "poisson-gamma", "not a classifier calibration"),
+    ("detectors a list", _set("detectors", ["mser"]), "poisson-gamma", "detectors: expected a mapping"),
+    ("no detector", _drop("detectors.mser"), "poisson-gamma", "detectors.mser: no fit for this detector (have: none)"),
+    ("no kind", _drop(PG_AT), "poisson-gamma", f"{PG_AT}: missing; allowed kinds"),
+    ("no class", _drop(f"{PG_AT}.healthy"), "poisson-gamma", f"{PG_AT}.healthy: missing"),
+    ("no parameter", _drop(f"{PG_AT}.infested.rate_m2"), "poisson-gamma", f"{PG_AT}.infested.rate_m2: missing"),
+    ("shape nan", _set(f"{PG_AT}.healthy.shape", math.nan), "poisson-gamma",
+     f"{PG_AT}.healthy.shape: expected a finite number, got nan"),
+    ("shape 0", _set(f"{PG_AT}.healthy.shape", 0.0), "poisson-gamma", f"{PG_AT}.healthy.shape: must be above 0"),
+    ("shape negative", _set(f"{PG_AT}.infested.shape", -1.0), "poisson-gamma",
+     f"{PG_AT}.infested.shape: must be above 0.0, got -1.0"),
+    ("rate 0", _set(f"{PG_AT}.infested.rate_m2", 0), "poisson-gamma", f"{PG_AT}.infested.rate_m2: must be above 0"),
+    ("rate text", _set(f"{PG_AT}.infested.rate_m2", "fast"), "poisson-gamma",
+     f"{PG_AT}.infested.rate_m2: expected a number, got 'fast'"),
+    ("rate huge integer", _set(f"{PG_AT}.infested.rate_m2", 10 ** 400), "poisson-gamma",
+     f"{PG_AT}.infested.rate_m2: expected a finite number, got an integer of more than 60 digits"),
+    ("sun gain negative", _set(f"{PG_AT}.sun_gain", -1.0), "poisson-gamma", f"{PG_AT}.sun_gain: -1.0 is below"),
+    ("sun cap 0", _set(f"{PG_AT}.sun_cap_pct", 0.0), "poisson-gamma", f"{PG_AT}.sun_cap_pct: must be above 0"),
+    ("min score above 1", _set("detectors.mser.min_hole_score", 2.0), "poisson-gamma",
+     "detectors.mser.min_hole_score: 2.0 is above the maximum 1"),
+    ("scale 0", _set(f"{FN_AT}.healthy.scale", 0.0), "folded-normal", f"{FN_AT}.healthy.scale: must be above 0"),
+    ("scale inf", _set(f"{FN_AT}.infested.scale", math.inf), "folded-normal",
+     f"{FN_AT}.infested.scale: expected a finite number, got inf"),
+    ("c negative", _set(f"{FN_AT}.healthy.c", -0.5), "folded-normal",
+     f"{FN_AT}.healthy.c: -0.5 is below the minimum 0"),
+    ("loc nan", _set(f"{FN_AT}.healthy.loc", math.nan), "folded-normal",
+     f"{FN_AT}.healthy.loc: expected a finite number, got nan"),
+]
+
+
+@pytest.mark.parametrize("case, bad, kind, says", BAD_CALIBRATIONS, ids=[c[0] for c in BAD_CALIBRATIONS])
+def test_a_bad_calibration_is_one_line_naming_file_and_key(tmp_path, case, bad, kind, says):
+    if isinstance(bad, bytes):
+        f = tmp_path / "c.yaml"
+        f.write_bytes(bad)
+    else:
+        f = _fits_file(tmp_path, bad)
+    with pytest.raises(ConfigError) as err:
+        load_classifier(ClassifierConfig(kind=kind, calibration=f), "mser")
+    msg = str(err.value)
+    assert msg.startswith(f"{f}: ") and says in msg and "\n" not in msg, msg
+
+
+def test_a_good_calibration_and_a_json_one_still_load(tmp_path):
+    import json
+
+    f = _fits_file(tmp_path)
+    assert load_classifier(ClassifierConfig(calibration=f), "mser").min_hole_score == 0.5
+    j = tmp_path / "c.json"
+    j.write_text(json.dumps(yaml.safe_load(f.read_text())))
+    assert load_classifier(ClassifierConfig(kind="folded-normal", calibration=j), "mser").name == "folded-normal"
+    j.write_text("{not json")
+    with pytest.raises(ConfigError, match=r"c\.json: classifier calibration unreadable \(Expecting property name"):
+        load_classifier(ClassifierConfig(calibration=j), "mser")
+
+
+def test_the_shipped_calibration_loads_for_every_detector_and_kind(project_root):
+    for kind in ("poisson-gamma", "folded-normal"):
+        for det in ("mser", "yolov7", "fusion"):
+            load_classifier(ClassifierConfig(kind=kind, calibration=project_root / "calib" / "classifier.yaml"), det)
