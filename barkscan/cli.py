@@ -24,6 +24,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "diagnose": ("offline.diagnose", "diagnose every tree of a campaign folder, write a report"),
     "demo": ("devtools.demo", "generate a small sim campaign and diagnose it with the shipped models"),
     "serve": ("runtime.service_cli", "run the onboard service (camera, MAVLink, spray)"),
+    "valve-off": ("runtime.valve_cli", "close the paint valve (systemd ExecStopPost after every exit of serve)"),
     "fly-sim": ("devtools.fly_sim", "fly a simulated mission on loopback with the whole onboard loop"),
     "bench": ("bench.cli", "benchmark speed and memory per stage on 2 cores"),
 }

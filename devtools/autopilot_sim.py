@@ -208,7 +208,8 @@ class Autopilot:
                                                                msg.param5, msg.param6)))
         tree = self.world.tree_in_view(self.north)
         answered = self.nacked >= self.a.nack_first
-        self.spray_cmds.append({"tree": tree, "command": msg.command, "param1": msg.param1, "param2": msg.param2,
+        self.spray_cmds.append({"t": round(time.monotonic() - self.t0, 3), "tree": tree, "command": msg.command,
+                                "param1": msg.param1, "param2": msg.param2,
                                 "confirmation": msg.confirmation, "on": on, "acked": answered})
         if not answered:  # as if the ACK were lost: the companion must resend
             self.nacked += 1

@@ -126,6 +126,22 @@ class FlightRig:
             os.kill(self.service.pid, signal.SIGKILL)
             self.service.wait(10)
 
+    def valve_off(self, timeout_s: float = 30.0) -> subprocess.CompletedProcess[str]:
+        """What systemd's ExecStopPost does after the service exits: ``barkscan valve-off``."""
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        return subprocess.run([sys.executable, "-m", "barkscan", "valve-off", "--config", str(self.config)],
+                              capture_output=True, text=True, cwd=PROJECT_ROOT, env=env, timeout=timeout_s)
+
+    def wait_for_log(self, text: str, timeout_s: float, poll_s: float = 0.01) -> bool:
+        """True once ``text`` appears in the service log (within ``timeout_s``)."""
+        end = time.monotonic() + timeout_s
+        log = self.out / "service.log"
+        while time.monotonic() < end:
+            if log.is_file() and text in log.read_text(errors="replace"):
+                return True
+            time.sleep(poll_s)
+        return False
+
     def stop_service(self, timeout_s: float = 20.0) -> int | None:
         if self.service is None:
             return None

@@ -128,6 +128,7 @@ link:
   autopilot_component_id: 1
   heartbeat_hz: 1.0
   signing_key_file: null
+  signing_passphrase_file: null
   signing_link_id: 1
   distance_max_age_s: 0.5
   pose_max_age_s: 1.0

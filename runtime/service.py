@@ -27,13 +27,14 @@ from typing import TYPE_CHECKING, Protocol
 from runtime.edges.acquisition import AcquisitionThread, DropOldestQueue
 from runtime.edges.camera import FrameSource
 from runtime.edges.link.report import clip_statustext
-from runtime.errors import StoreError
+from runtime.errors import LinkError, StoreError
 from runtime.records import Frame, FrameResult, TreeDiagnosis
 
 if TYPE_CHECKING:
     from runtime.config import Config
     from runtime.edges.link import CaptureEvent, Telemetry, TelemetrySnapshot
     from runtime.edges.notify import Notifier
+    from runtime.edges.spray import SprayView
     from runtime.edges.store import Store
 
 log = logging.getLogger(__name__)
@@ -62,9 +63,10 @@ class ServiceConfig:
     notify: bool = True  # sd_notify when $NOTIFY_SOCKET is set
     run_key: str = ""  # names the flight in the store; "" = today's UTC date (a restart resumes it)
     buffer_frames: int = field(default=2, metadata={"min": 1, "max": 16})
-    status_interval_s: float = field(default=2.0, metadata={"min": 0.1})
-    max_images_per_tree: int = field(default=0, metadata={"min": 0})  # 0 = until STOP_CAPTURE
-    mission_range_m: float = field(default=8.0, metadata={"min": 0.1})  # tree_marker mission: frames count nearer
+    status_interval_s: float = field(default=2.0, metadata={"min": 0.1, "max": 3600.0})
+    max_images_per_tree: int = field(default=0, metadata={"min": 0, "max": 10000})  # 0 = until STOP_CAPTURE
+    # tree_marker mission: frames count nearer
+    mission_range_m: float = field(default=8.0, metadata={"min": 0.1, "max": 100.0})
 
 
 @dataclass
@@ -76,6 +78,7 @@ class Inspection:
     results: list[FrameResult] = field(default_factory=list)
     last_t: float = -math.inf
     start_s: float = -math.inf  # START_CAPTURE arrival; frames captured earlier are not this tree's
+    mission_seq: int | None = None  # the mission item the tree was inspected at, when known
 
 
 class TreeLedger:
@@ -151,13 +154,17 @@ class Service:
         self.trees = TreeLedger(self.store, self.run_key)
         self.ledger = SprayLedger(self.store, self.run_key)
         self.link = Link(cfg.link, self._io_stop)
+        try:
+            self.link.open()  # before any thread starts: a bad URL or key is the one error reported
+        except LinkError as err:
+            raise LinkError(f"{cfg.source_file}: {err}") from err
         self.telemetry = Telemetry(cfg.link.distance_max_age_s, cfg.link.pose_max_age_s)
         self.telemetry.attach(self.link)
         self.camera = CameraComponent(self.link, self.telemetry.mission_seq)
         self.reporter = Reporter(self.link)
         self.sprayer = Sprayer(cfg.spray, self.link, self.ledger, self.reporter.text, self._io_stop,
                                cfg.link.autopilot_component_id,
-                               distance_now=lambda: self.telemetry.latest_distance(time.monotonic()))
+                               view_now=self._spray_view)
         self.link.start()
         self.sprayer.start()
         self.source, self.processor = self._source_and_processor()
@@ -184,7 +191,15 @@ class Service:
             self._processor = Pipeline.from_config(self.cfg)
         return source, self._processor
 
+    def _spray_view(self) -> SprayView:
+        """What is in front of the nozzle now, for the spray thread's last check before ON."""
+        from runtime.edges.spray import SprayView
+
+        now = time.monotonic()
+        return SprayView(self.telemetry.mission_seq(), self.telemetry.latest_distance(now), self.telemetry.at(now).pose)
+
     def _recover(self) -> None:
+        self.sprayer.close_left_open()  # before READY: no valve stays open across an exit
         for tree_id in self.ledger.close_interrupted():
             self.reporter.text(clip_statustext(f"tree {tree_id} spray interrupted by restart"), "warning")
         for tree_id, number, text in self.trees.in_state("diagnosed"):
@@ -251,6 +266,8 @@ class Service:
                 return None  # still the previous tree's trunk: wait for the LiDAR to see past it
             if seq is not None and self.current is None and seq not in self._done:
                 self._open(seq, 0.0, 0)
+                if self.current is not None:
+                    self.current.mission_seq = seq
         return self.current
 
     def _apply_events(self, until_s: float) -> None:
@@ -267,6 +284,8 @@ class Service:
                 self._open(number, ev.interval_s, ev.total_images)
                 if self.current is not None:
                     self.current.start_s = ev.t_s
+                    self.current.mission_seq = ev.mission_seq if ev.mission_seq is not None \
+                        else self.telemetry.mission_seq()
             elif self.current is not None:
                 self._close()
 
@@ -293,6 +312,7 @@ class Service:
 
     def _close(self) -> None:
         from runtime.edges.link import diagnosis_text
+        from runtime.edges.spray import SprayTarget
 
         insp, self.current = self.current, None
         if insp is None:
@@ -305,8 +325,9 @@ class Service:
         self.trees.set(insp.tree_id, insp.number, "reported")
         self._done.add(insp.number)
         self.last_text = text
-        outcome = self.sprayer.consider(insp.tree_id, str(insp.number), diag,
-                                        self.telemetry.latest_distance(time.monotonic()))
+        seen = [r.pose for r in insp.results if r.usable and r.pose is not None]
+        target = SprayTarget(insp.tree_id, str(insp.number), insp.mission_seq, seen[-1] if seen else None)
+        outcome = self.sprayer.consider(target, diag, self.telemetry.latest_distance(time.monotonic()))
         log.info("%s (%d frames; spray: %s)", text, len(insp.results), outcome)
 
     # ------------------------------------------------------------------ systemd
@@ -326,27 +347,48 @@ class Service:
                              f"last: {self.last_text}")
 
     def counters(self) -> dict[str, int | None]:
-        cam = getattr(self.source, "counters", None)
-        return {"processed": self.processed, "idle": self.idle, "throttled": self.throttled,
-                "buffer_dropped": self.buffer.dropped, "camera_frames": getattr(cam, "frames", None),
-                "camera_dropped": getattr(cam, "dropped", None), "link_bad_data": self.link.counters.bad_data,
-                "link_rejected_signature": self.link.counters.rejected_signature,
-                "link_malformed": self.link.counters.malformed}
+        """What was counted so far (None where that part never started): frames, drops, and every
+        packet or value from outside that was rejected, per kind."""
+        cam = getattr(getattr(self, "source", None), "counters", None)
+        buffer = getattr(self, "buffer", None)
+        link = getattr(self, "link", None)
+        lc = link.counters if link is not None else None
+        telemetry = getattr(self, "telemetry", None)
+        camera = getattr(self, "camera", None)
+        out: dict[str, int | None] = {
+            "processed": self.processed, "idle": self.idle, "throttled": self.throttled,
+            "buffer_dropped": buffer.dropped if buffer is not None else None,
+            "camera_frames": getattr(cam, "frames", None), "camera_dropped": getattr(cam, "dropped", None)}
+        for name in ("bad_data", "rejected_signature", "malformed", "handler_failed", "unsendable"):
+            out[f"link_{name}"] = getattr(lc, name) if lc is not None else None
+        out["camera_position_withheld"] = camera.position_withheld if camera is not None else None
+        if telemetry is not None:
+            out.update({f"telemetry_rejected_{kind}": n for kind, n in telemetry.rejected.items()})
+        return out
 
     # ------------------------------------------------------------------ shutdown
     def shutdown(self) -> None:
         """After SIGTERM: the frame in hand is done; finish spray jobs, stop I/O, close the store.
         An open tree stays open in the ledger and resumes on the next start."""
-        self.notifier.stopping()
+        self._shutdown_step("notify stopping", self.notifier.stopping)
         if hasattr(self, "sprayer"):
-            self.sprayer.finish()
+            self._shutdown_step("spray", self.sprayer.finish)
         self._io_stop.set()
-        for thread in (getattr(self, "acquisition", None),):
-            if thread is not None:
-                thread.join(5)
+        acquisition = getattr(self, "acquisition", None)
+        if acquisition is not None and acquisition.ident is not None:
+            self._shutdown_step("acquisition", lambda: acquisition.join(5))
         if hasattr(self, "link"):
-            self.link.join(3)
+            self._shutdown_step("link", lambda: self.link.join(3))
         if hasattr(self, "store"):
-            log.info("service stopped: %s", self.counters() if hasattr(self, "buffer") else {})
-            self.store.close()
-        self.notifier.close()
+            log.info("service stopped: %s", self.counters())
+            self._shutdown_step("store", self.store.close)
+        self._shutdown_step("notify close", self.notifier.close)
+
+    @staticmethod
+    def _shutdown_step(what: str, step: Callable[[], object]) -> None:
+        """One step of a shutdown, which may follow a start that failed half-way: a step that fails
+        is logged and the next one runs; it never replaces the error the service stops for."""
+        try:
+            step()
+        except Exception:
+            log.exception("shutdown: %s failed", what)

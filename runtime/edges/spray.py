@@ -27,9 +27,13 @@ from typing import Any, Literal
 from runtime.edges.link.connection import Link, MavMessage, mavutil
 from runtime.edges.link.report import clip_statustext
 from runtime.edges.store import Store
-from runtime.records import TreeDiagnosis
+from runtime.edges.valve import ValveGuard, ValveLedger, close_left_open
+from runtime.records import Pose, TreeDiagnosis
 
 log = logging.getLogger(__name__)
+
+# outcomes after which no valve command was sent: a later pass over the tree may spray it
+RETRYABLE = ("tree left", "skipped")
 
 # MAV_RESULT codes as the ledger and the reports word them
 RESULT_NAMES = {0: "accepted", 1: "temporarily rejected", 2: "denied", 3: "unsupported", 4: "failed",
@@ -46,9 +50,20 @@ class SprayConfig:
     actuator_index: int = field(default=1, metadata={"min": 1, "max": 6})  # DO_SET_ACTUATOR param 1..6
     pwm_on_us: int = field(default=1900, metadata={"min": 500, "max": 2500})
     pwm_off_us: int = field(default=1100, metadata={"min": 500, "max": 2500})
-    pulse_s: float = field(default=0.5, metadata={"min": 0.0, "max": 10.0})
+    pulse_s: float = field(default=0.5, metadata={"above": 0.0, "max": 10.0})  # a 0 s pulse paints nothing
     ack_timeout_s: float = field(default=1.0, metadata={"min": 0.05, "max": 10.0})
     retries: int = field(default=3, metadata={"min": 0, "max": 10})
+    # the valve is never open longer than this, whatever the spray thread does (runtime/edges/valve.py)
+    max_on_s: float = field(default=2.0, metadata={"min": 0.1, "max": 30.0})
+    # a spray goes only to the tree in front: the drone within this of where the tree was seen
+    max_drift_m: float = field(default=0.5, metadata={"min": 0.05, "max": 10.0})
+
+    def __post_init__(self) -> None:
+        if not self.max_on_s > self.pulse_s:
+            raise ValueError(f"spray.max_on_s ({self.max_on_s}) must be longer than spray.pulse_s ({self.pulse_s})")
+        if self.actuator == "servo" and self.pwm_on_us == self.pwm_off_us:
+            raise ValueError(f"spray.pwm_on_us and spray.pwm_off_us are both {self.pwm_on_us}: "
+                             "the servo would never move")
 
 
 def decide(diag: TreeDiagnosis, distance_m: float | None, cfg: SprayConfig) -> tuple[bool, str]:
@@ -89,17 +104,22 @@ class SprayLedger:
 
     SCHEMA = """CREATE TABLE IF NOT EXISTS spray (
         run_key TEXT NOT NULL, tree_id TEXT NOT NULL, intent_utc TEXT NOT NULL, cm REAL, distance_m REAL,
-        command INTEGER, outcome TEXT, detail TEXT, attempts INTEGER, done_utc TEXT,
+        command INTEGER, outcome TEXT, detail TEXT, attempts INTEGER, done_utc TEXT, valve TEXT, valve_utc TEXT,
         PRIMARY KEY (run_key, tree_id))"""
 
     def __init__(self, store: Store, run_key: str) -> None:
         self.store = store
         self.run_key = run_key
         store.ensure_table(self.SCHEMA)
+        self.valve = ValveLedger(store)
 
     def record_intent(self, tree_id: str, cm: float, distance_m: float | None, command: int) -> bool:
-        """True if this is the first intent for ``tree_id`` (then, and only then, spray)."""
+        """True if this is the first intent for ``tree_id`` (then, and only then, spray), or if
+        the tree's earlier intent ended without a valve command (``RETRYABLE``: a later pass)."""
         with self.store.transaction() as c:
+            retryable = ",".join("?" * len(RETRYABLE))
+            c.execute(f"DELETE FROM spray WHERE run_key=? AND tree_id=? AND outcome IN ({retryable}) AND valve IS NULL",
+                      (self.run_key, tree_id, *RETRYABLE))
             cur = c.execute("INSERT OR IGNORE INTO spray (run_key, tree_id, intent_utc, cm, distance_m, command) "
                             "VALUES (?,?,?,?,?,?)", (self.run_key, tree_id, _utc(), cm, distance_m, command))
             return cur.rowcount == 1
@@ -169,36 +189,87 @@ class CommandSender:
         return "no ack", attempts
 
 
+@dataclass(frozen=True)
+class SprayTarget:
+    """The tree a verdict is for, as the drone saw it: its mission item (None if unknown) and the
+    vehicle pose of its last frame (None without position telemetry)."""
+
+    tree_id: str
+    label: str
+    mission_seq: int | None = None
+    pose: Pose | None = None
+
+
+@dataclass(frozen=True)
+class SprayView:
+    """What is in front of the nozzle now: the current mission item, a fresh forward distance (m)
+    and a fresh vehicle pose, each None when unknown or stale."""
+
+    mission_seq: int | None = None
+    distance_m: float | None = None
+    pose: Pose | None = None
+
+
+def tree_in_front(target: SprayTarget, view: SprayView, cfg: SprayConfig) -> str | None:
+    """None if ``target`` is still the tree in front of the nozzle, else why not — pure. The same
+    mission item (when both are known), a fresh distance within ``max_range_m``, and the drone
+    within ``max_drift_m`` of where it saw the tree (when that is known)."""
+    if target.mission_seq is not None and view.mission_seq is not None and view.mission_seq != target.mission_seq:
+        return f"tree left (mission item {view.mission_seq})"
+    if view.distance_m is None:
+        return "no fresh distance"
+    if view.distance_m > cfg.max_range_m:
+        return f"out of range {view.distance_m:.1f}m"
+    if target.pose is not None:
+        if view.pose is None:
+            return "tree left (no fresh position)"
+        drift = math.hypot(view.pose.north_m - target.pose.north_m, view.pose.east_m - target.pose.east_m)
+        if not drift <= cfg.max_drift_m:
+            return f"tree left (moved {drift:.1f}m)"
+    return None
+
+
 class Sprayer(threading.Thread):
     """Runs spray jobs on its own thread so that waiting for ACKs never stalls processing.
 
-    ``consider`` (processing thread) decides, stores the intent, queues the job; the thread
-    commands on, waits the pulse, commands off, stores and reports the outcome."""
+    ``consider`` (processing thread) decides, stores the intent, queues the job; the thread checks
+    that the tree is still the one in front (``tree_in_front``), commits the valve state, commands
+    on, waits the pulse and commands off in a ``finally``, then stores and reports the outcome.
+    ``ValveGuard`` closes the valve on its own past ``max_on_s``; ``close_left_open`` at start-up
+    and ``ensure_closed`` at shutdown close what an earlier exit may have left open."""
 
     def __init__(self, cfg: SprayConfig, link: Link, ledger: SprayLedger, report: Callable[[str, str], None],
                  stop: threading.Event, target_component: int = 1,
-                 distance_now: Callable[[], float | None] = lambda: None) -> None:
+                 view_now: Callable[[], SprayView] = SprayView) -> None:
         super().__init__(name="spray", daemon=True)
         self.cfg = cfg
+        self.link = link
         self.ledger = ledger
         self.report = report  # report(text, severity)
-        self.distance_now = distance_now  # fresh forward distance (m) or None, checked again before "on"
+        self.view_now = view_now  # what is in front of the nozzle, checked again right before "on"
         self.stop_event = stop
+        self.target_component = target_component
         self.sender = CommandSender(link, target_component, threading.Event())
-        self._jobs: queue.Queue[tuple[str, str] | None] = queue.Queue()
+        self._send_lock = threading.Lock()
+        self.guard = ValveGuard(cfg.max_on_s, self._off_now, report, stop)
+        self._jobs: queue.Queue[SprayTarget | None] = queue.Queue()
         self.outcomes: dict[str, str] = {}
 
-    def consider(self, tree_id: str, label: str, diag: TreeDiagnosis, distance_m: float | None) -> str:
+    def start(self) -> None:
+        self.guard.start()
+        super().start()
+
+    def consider(self, target: SprayTarget, diag: TreeDiagnosis, distance_m: float | None) -> str:
         spray, why = decide(diag, distance_m, self.cfg)
         if not spray:
             if diag.confidence >= self.cfg.threshold_cm:
-                self.report(clip_statustext(f"tree {label} no spray: {why}"), "notice")
+                self.report(clip_statustext(f"tree {target.label} no spray: {why}"), "notice")
             return f"no spray: {why}"
         command, _ = actuator_params(self.cfg, True)
-        if not self.ledger.record_intent(tree_id, diag.confidence, distance_m, command):
-            log.info("tree %s already has a spray record; not commanding again", tree_id)
+        if not self.ledger.record_intent(target.tree_id, diag.confidence, distance_m, command):
+            log.info("tree %s already has a spray record; not commanding again", target.tree_id)
             return "already sprayed"
-        self._jobs.put((tree_id, label))
+        self._jobs.put(target)
         return "queued"
 
     def run(self) -> None:
@@ -211,22 +282,47 @@ class Sprayer(threading.Thread):
                 continue
             if job is None:
                 return
-            self._spray(*job)
+            try:
+                self._spray(job)
+            except Exception:  # the valve is closed by _spray's finally; the next tree still gets its job
+                log.exception("tree %s: spray job failed", job.tree_id)
+                self.outcomes[job.tree_id] = "failed"
 
-    def _spray(self, tree_id: str, label: str) -> None:
-        cfg = self.cfg
-        distance = self.distance_now()
-        if distance is None or distance > cfg.max_range_m:  # the drone moved on while the job waited
-            why = "no fresh distance" if distance is None else f"out of range {distance:.1f}m"
-            self.ledger.record_outcome(tree_id, "skipped", why, 0)
-            self.outcomes[tree_id] = "skipped"
-            self.report(clip_statustext(f"tree {label} no spray: {why}"), "notice")
+    def _command(self, on: bool) -> tuple[str, int]:
+        cmd, params = actuator_params(self.cfg, on)
+        with self._send_lock:
+            return self.sender.send(cmd, params, self.cfg.ack_timeout_s, self.cfg.retries)
+
+    def _off_now(self) -> None:
+        """OFF once, without waiting for its ACK (the guard's path: it must not block)."""
+        cmd, params = actuator_params(self.cfg, False)
+        cfg = self.link.config
+        self.link.send(self.link.mav.MAVLink_command_long_message(cfg.system_id, self.target_component, cmd, 0,
+                                                                  *params))
+
+    def _spray(self, target: SprayTarget) -> None:
+        cfg, tree_id, label = self.cfg, target.tree_id, target.label
+        why = tree_in_front(target, self.view_now(), cfg)
+        if why is not None:  # the drone moved on while the verdict was made or the job waited
+            outcome = "tree left" if why.startswith("tree left") else "skipped"
+            self.ledger.record_outcome(tree_id, outcome, why, 0)
+            self.outcomes[tree_id] = outcome
+            self.report(clip_statustext(f"tree {label} not sprayed: {why}"), "notice")
             return
-        cmd_on, p_on = actuator_params(cfg, True)
-        on, tries_on = self.sender.send(cmd_on, p_on, cfg.ack_timeout_s, cfg.retries)
-        time.sleep(cfg.pulse_s)  # the paint pulse; finishing it beats leaving the valve open
-        cmd_off, p_off = actuator_params(cfg, False)
-        off, tries_off = self.sender.send(cmd_off, p_off, cfg.ack_timeout_s, cfg.retries)
+        self.ledger.valve.set(self.ledger.run_key, tree_id, "opening")  # durable before the first byte of ON
+        self.guard.opened()
+        on, tries_on, off, tries_off = "not sent", 0, "not sent", 0
+        try:
+            on, tries_on = self._command(True)
+            if on == "accepted":
+                self.ledger.valve.set(self.ledger.run_key, tree_id, "open")
+                log.info("tree %s: valve open", tree_id)
+            time.sleep(cfg.pulse_s)  # the paint pulse; finishing it beats leaving the valve open
+        finally:  # OFF even when ON got no ACK: the ON may have arrived and only its ACK been lost
+            off, tries_off = self._command(False)
+            if off == "accepted":
+                self.guard.closed()
+            self.ledger.valve.set(self.ledger.run_key, tree_id, "closed" if off == "accepted" else "close failed")
         if on == "accepted" and off == "accepted":
             outcome, text, sev = "sprayed", f"tree {label} SPRAYED (on: try {tries_on})", "warning"
         elif on == "accepted":
@@ -239,7 +335,22 @@ class Sprayer(threading.Thread):
         self.report(clip_statustext(text), sev)
         log.info("tree %s spray %s: on %s after %d, off %s after %d", tree_id, outcome, on, tries_on, off, tries_off)
 
+    def close_left_open(self) -> list[tuple[str, str, str]]:
+        """At start-up, before READY: OFF for any valve an earlier exit may have left open."""
+        return close_left_open(self.ledger.valve, lambda: self._command(False)[0],
+                               lambda text, sev: self.report(clip_statustext(text), sev))
+
+    def ensure_closed(self) -> None:
+        """At shutdown, after ``finish``: OFF if the valve may still be open (e.g. a job cut off)."""
+        if self.guard.may_be_open:
+            off, _ = self._command(False)
+            if off == "accepted":
+                self.guard.closed()
+            log.warning("shutdown with the valve possibly open: OFF %s", off)
+
     def finish(self, timeout_s: float = 10.0) -> None:
-        """Let queued jobs finish (SIGTERM), then end the thread."""
-        self._jobs.put(None)
-        self.join(timeout_s)
+        """Let queued jobs finish (SIGTERM), then end the thread and close the valve if needed."""
+        if self.is_alive():
+            self._jobs.put(None)
+            self.join(timeout_s)
+        self.ensure_closed()

@@ -65,14 +65,16 @@ def test_spray_is_skipped_when_the_drone_left_range_before_the_command(tmp_path)
     import threading
 
     from runtime.edges.link import Link, LinkConfig
-    from runtime.edges.spray import Sprayer
+    from runtime.edges.spray import Sprayer, SprayTarget, SprayView
 
     store = Store.open(tmp_path / "s.sqlite")
     texts = []
     sprayer = Sprayer(SprayConfig(armed=True, max_range_m=4.0), Link(LinkConfig()), SprayLedger(store, "r"),
-                      lambda text, sev: texts.append(text), threading.Event(), 1, distance_now=lambda: 9.0)
-    assert sprayer.consider("7", "7", diag(0.95), 1.5) == "queued"  # in range when decided
-    sprayer._spray("7", "7")  # ... but not any more when the job runs: nothing is sent
-    assert sprayer.outcomes == {"7": "skipped"} and texts == ["tree 7 no spray: out of range 9.0m"]
-    assert sprayer.consider("7", "7", diag(0.95), 1.5) == "already sprayed"  # and never retried
+                      lambda text, sev: texts.append(text), threading.Event(), 1,
+                      view_now=lambda: SprayView(None, 9.0, None))
+    target = SprayTarget("7", "7")
+    assert sprayer.consider(target, diag(0.95), 1.5) == "queued"  # in range when decided
+    sprayer._spray(target)  # ... but not any more when the job runs: nothing is sent
+    assert sprayer.outcomes == {"7": "skipped"} and texts == ["tree 7 not sprayed: out of range 9.0m"]
+    assert SprayLedger(store, "r").valve.may_be_open() == []
     store.close()
