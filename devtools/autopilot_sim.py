@@ -65,6 +65,8 @@ def _args(argv):
     p.add_argument("--key", type=Path, default=None, help="MAVLink signing key file")
     p.add_argument("--garbage", action="store_true", help="also send garbage and malformed messages")
     p.add_argument("--nack-first", type=int, default=0, help="ignore the first N spray commands (no ACK)")
+    p.add_argument("--lose-start", type=int, action="append", default=[], metavar="TREE",
+                   help="never deliver IMAGE_START_CAPTURE for this tree (every copy lost on the link)")
     p.add_argument("--wait-camera", type=float, default=60.0, help="s to wait for the camera heartbeat")
     p.add_argument("--summary", type=Path, default=None)
     return p.parse_args(argv)
@@ -247,7 +249,8 @@ class Autopilot:
             return
         start_images = self.images
         self.camera_gap = False
-        self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
+        if k not in self.a.lose_start:
+            self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
         end = time.monotonic() + self.a.hold
         while self.images - start_images < self.a.images and time.monotonic() < end:
             self.pump(0.05)

@@ -55,7 +55,7 @@ class FlightRig:
                  signing: bool = False, garbage: bool = False, armed: bool = True, nack_first: int = 0,
                  classifier: Path | None = None, extra: dict | None = None, hold_s: float = 20.0,
                  tree_marker: str = "capture", lighting: str = "drawn",
-                 infested_density_per_m2: float | None = None) -> None:
+                 infested_density_per_m2: float | None = None, lose_start: tuple[int, ...] = ()) -> None:
         from runtime.config import DEFAULT_CONFIG, load_config
 
         base = load_config(None)  # paths resolved against the project root
@@ -68,6 +68,7 @@ class FlightRig:
             self.key = self.out / "signing.key"
             self.key.write_text(os.urandom(32).hex())
         self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
+        self.lose_start = tuple(lose_start)  # trees whose IMAGE_START_CAPTURE the autopilot never delivers
         self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
         cfg: dict[str, Any] = {
@@ -113,6 +114,7 @@ class FlightRig:
         args += ["--key", str(self.key)] if self.key else []
         args += ["--garbage"] if self.garbage else []
         args += ["--nack-first", str(self.nack_first)] if self.nack_first else []
+        args += [a for k in self.lose_start for a in ("--lose-start", str(k))]
         args += ["--mode", "mission"] if self.tree_marker == "mission" else []
         self.autopilot = self._popen(args, "autopilot.log")
 

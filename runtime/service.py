@@ -39,6 +39,8 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
+START_GRACE_S = 1.0  # a trunk in range this long with no IMAGE_START_CAPTURE: the START was lost
+
 
 def camera_source(cfg: Config, telemetry: Telemetry, stop: threading.Event) -> FrameSource:
     """The default frame source: the configured GigE camera (Aravis)."""
@@ -137,6 +139,7 @@ class Service:
         self._done: set[int] = set()  # tree numbers diagnosed in this run
         self._mission_seq: int | None = None
         self._need_gap = True
+        self._near_since: float | None = None  # since when a trunk is in range with no inspection open
         self._next_watchdog = 0.0
         self._next_status = 0.0
         self._status_count = 0
@@ -228,7 +231,7 @@ class Service:
             return
         t = frame.capture_time_s
         snap = self.telemetry.at(t)
-        insp = self._inspection_for(snap)
+        insp = self._inspection_for(snap, t)
         if insp is None:
             self.idle += 1
             return
@@ -251,23 +254,45 @@ class Service:
         if cap and len(insp.results) >= cap:
             self._close()
 
-    def _inspection_for(self, snap: TelemetrySnapshot) -> Inspection | None:
-        if self.cfg.link.tree_marker == "mission":
-            seq = snap.mission_seq
-            if seq != self._mission_seq:  # the item changes as the drone leaves: the old trunk is still ahead
-                self._mission_seq, self._need_gap = seq, True
-                if self.current is not None:
-                    self._close()
-            near = snap.distance_m is not None and snap.distance_m <= self.cfg.service.mission_range_m
-            if not near:
-                self._need_gap = False
-                return None  # between trees (take-off, transit, the way home): no trunk ahead
-            if self._need_gap:
-                return None  # still the previous tree's trunk: wait for the LiDAR to see past it
-            if seq is not None and self.current is None and seq not in self._done:
-                self._open(seq, 0.0, 0)
-                if self.current is not None:
-                    self.current.mission_seq = seq
+    def _inspection_for(self, snap: TelemetrySnapshot, t: float) -> Inspection | None:
+        """The inspection a frame captured at ``t`` belongs to. Both tree markers watch the mission
+        item and the LiDAR: when the item changes the old trunk may still be ahead, so a new tree
+        starts only once the LiDAR has seen past it (a gap)."""
+        mission = self.cfg.link.tree_marker == "mission"
+        seq = snap.mission_seq
+        if seq != self._mission_seq:
+            self._mission_seq, self._need_gap, self._near_since = seq, True, None
+            if mission and self.current is not None:
+                self._close()
+        near = snap.distance_m is not None and snap.distance_m <= self.cfg.service.mission_range_m
+        if not near or self._need_gap:
+            self._need_gap = self._need_gap and near
+            self._near_since = None
+            return None if mission else self.current  # between trees, or still the previous trunk
+        if self.current is not None or seq is None or seq in self._done:
+            return self.current
+        if not mission:  # capture marker: START normally opens the tree; see _start_lost
+            return self._start_lost(seq, t)
+        self._open(seq, 0.0, 0)
+        if self.current is not None:
+            self.current.mission_seq = seq
+        return self.current
+
+    def _start_lost(self, seq: int, t: float) -> Inspection | None:
+        """A trunk in range at mission item ``seq`` and no IMAGE_START_CAPTURE for it after
+        ``START_GRACE_S`` (lost on the link): the tree is inspected by its mission item, as with
+        ``tree_marker: mission``, and closed by its STOP, the next START or the next such tree.
+        Frames before the grace are not counted; a START that arrives late joins the same tree."""
+        if self._near_since is None:
+            self._near_since = t
+        if t - self._near_since < START_GRACE_S:
+            return None
+        log.warning("tree %d: trunk in range for %.1f s without IMAGE_START_CAPTURE; inspecting it by its "
+                    "mission item", seq, t - self._near_since)
+        self._open(seq, 0.0, 0)
+        if self.current is not None:
+            self.current.mission_seq = seq
+            self.current.start_s = self._near_since
         return self.current
 
     def _apply_events(self, until_s: float) -> None:

@@ -23,7 +23,8 @@ def test_unit_passes_systemd_analyze_verify(tmp_path):
                 "ProtectSystem=strict", "NoNewPrivileges=yes", "SystemCallFilter=@system-service"):
         assert key in unit
     local = tmp_path / "barkscan.service"
-    local.write_text(unit.replace("ExecStart=/opt/barkscan/.venv/bin/barkscan", f"ExecStart={exe}"))
+    assert "ExecStopPost=/opt/barkscan/.venv/bin/barkscan valve-off" in unit  # the valve closes after any exit
+    local.write_text(unit.replace("=/opt/barkscan/.venv/bin/barkscan", f"={exe}"))
     r = subprocess.run(["systemd-analyze", "verify", str(local)], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
     assert "barkscan.service" not in r.stderr  # no warnings about our unit

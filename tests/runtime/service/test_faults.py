@@ -7,31 +7,11 @@ from __future__ import annotations
 
 import pytest
 
-from devtools.ground_station import GroundStation
 from devtools.rig import FlightRig
 
 pytestmark = pytest.mark.slow
-DENSE = 300.0  # holes/m2: every infested tree is a clear case (the tests are about the valve)
 
 
-@pytest.fixture
-def rig(tmp_path):
-    made: list[tuple[FlightRig, GroundStation]] = []
-
-    def make(**kw) -> tuple[FlightRig, GroundStation]:
-        kw.setdefault("trees", 3)
-        kw.setdefault("infested_density_per_m2", DENSE)
-        kw.setdefault("lighting", "overcast")
-        r = FlightRig(tmp_path / f"flight{len(made)}", **kw)
-        gcs = GroundStation(f"udpin:127.0.0.1:{r.gcs_port}", r.key, echo=lambda s: None)
-        gcs.start()
-        made.append((r, gcs))
-        return r, gcs
-
-    yield make
-    for r, gcs in made:
-        r.cleanup()
-        gcs.close()
 
 
 def valve_periods(summary: dict) -> list[tuple[int | None, float, float | None]]:
@@ -62,10 +42,10 @@ def check_valve_and_trees(r: FlightRig, summary: dict, max_open_s: float) -> Non
 
 
 @pytest.mark.parametrize("recovery", ["restart", "stop-post"])
-def test_sigkill_within_a_spray_pulse_leaves_no_valve_open(rig, recovery):
+def test_sigkill_within_a_spray_pulse_leaves_no_valve_open(rig_factory, recovery):
     """Killed while the valve is open: the next start closes it before READY ("restart"), or
     ``barkscan valve-off`` does at once, as systemd's ExecStopPost ("stop-post")."""
-    r, gcs = rig(seed=1, extra={"spray": {"pulse_s": 0.4, "max_on_s": 1.0}})
+    r, gcs = rig_factory(seed=1, extra={"spray": {"pulse_s": 0.4, "max_on_s": 1.0}})
     r.start_autopilot()
     r.start_service()
     assert r.wait_for_log("valve open", timeout_s=120), "no spray within the mission"
@@ -83,3 +63,19 @@ def test_sigkill_within_a_spray_pulse_leaves_no_valve_open(rig, recovery):
     sprays = r.results()["sprays"]
     assert "interrupted" in sprays.values()  # the killed pulse is never resent
     assert r.valve_off().returncode == 0  # nothing left open now: a no-op
+
+
+def test_a_lost_start_still_inspects_the_tree_by_its_mission_item(rig_factory):
+    """Every copy of tree 2's IMAGE_START_CAPTURE lost: once its trunk has been in range for
+    START_GRACE_S, the service inspects it by its mission item; its STOP closes it as usual."""
+    r, gcs = rig_factory(seed=1, lose_start=(2,))  # tree 2 is the infested one of seed 1
+    r.start_autopilot()
+    r.start_service()
+    summary = r.wait_autopilot(150)
+    assert r.stop_service() == 0
+    res = r.results()
+    assert res["diagnoses"][2][2] >= 1, res["diagnoses"]  # usable images of tree 2, without its START
+    assert {k: d[0] for k, d in res["diagnoses"].items()} == {
+        k: "infested" if k in summary["infested"] else "healthy" for k in range(1, r.trees + 1)}
+    check_valve_and_trees(r, summary, max_open_s=2.0)
+    assert "without IMAGE_START_CAPTURE" in (r.out / "service.log").read_text()

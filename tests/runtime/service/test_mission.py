@@ -17,32 +17,9 @@ import time
 
 import pytest
 
-from devtools.ground_station import GroundStation
-from devtools.rig import FlightRig
-
 pytestmark = pytest.mark.slow
-TREES = 3
-DENSE = 300.0  # holes/m2: a clear infestation (see the module docstring)
 
 
-@pytest.fixture
-def rig_factory(tmp_path):
-    made = []
-
-    def make(**kw):
-        kw.setdefault("trees", TREES)
-        kw.setdefault("infested_density_per_m2", DENSE)
-        kw.setdefault("lighting", "overcast")
-        rig = FlightRig(tmp_path / f"flight{len(made)}", **kw)
-        gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key, echo=lambda s: None)
-        gcs.start()
-        made.append((rig, gcs))
-        return rig, gcs
-
-    yield make
-    for rig, gcs in made:
-        rig.cleanup()
-        gcs.close()
 
 
 def diagnosis_texts(gcs) -> dict[int, list[str]]:
