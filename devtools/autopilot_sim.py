@@ -65,6 +65,8 @@ def _args(argv):
     p.add_argument("--key", type=Path, default=None, help="MAVLink signing key file")
     p.add_argument("--garbage", action="store_true", help="also send garbage and malformed messages")
     p.add_argument("--nack-first", type=int, default=0, help="ignore the first N spray commands (no ACK)")
+    p.add_argument("--outage", action="append", default=[], metavar="AT:LEN",
+                   help="the companion link is down (nothing in, nothing out) for LEN s from AT s after start")
     p.add_argument("--lose-start", type=int, action="append", default=[], metavar="TREE",
                    help="never deliver IMAGE_START_CAPTURE for this tree (every copy lost on the link)")
     p.add_argument("--wait-camera", type=float, default=60.0, help="s to wait for the camera heartbeat")
@@ -106,6 +108,21 @@ class Autopilot:
         self.next_hb = 0.0
         self.next_garbage = 0.0
         self.rng = random.Random(a.seed + 99)
+        self.outages = [tuple(float(v) for v in o.split(":", 1)) for o in a.outage]
+        self.dropped = 0  # messages lost to the outages, both ways
+        send = self.comp.write
+
+        def write(buf: bytes) -> None:  # every send to the companion passes here
+            if self.link_down():
+                self.dropped += 1
+                return
+            send(buf)
+
+        self.comp.write = write
+
+    def link_down(self) -> bool:
+        t = time.monotonic() - self.t0
+        return any(at <= t < at + length for at, length in self.outages)
 
     def ms(self) -> int:
         return int((time.monotonic() - self.t0) * 1000)
@@ -173,7 +190,9 @@ class Autopilot:
                     if g.get_type() != "BAD_DATA" and g.get_srcSystem() != 1:
                         self.comp.write(g.get_msgbuf())  # route the ground station's commands
             msg = self.comp.recv_match(blocking=True, timeout=min(0.02, max(0.0, end - now)))
-            if msg is not None:
+            if msg is not None and self.link_down():
+                self.dropped += 1
+            elif msg is not None:
                 self.handle(msg)
             if time.monotonic() >= end:
                 return
@@ -291,7 +310,8 @@ class Autopilot:
         self.fly_to(self.world.north(self.world.trees + 1))
         self.pump(0.5)
         return {"trees": self.world.trees, "infested": self.world.infested(), "reported": sorted(self.reported),
-                "spray_commands": self.spray_cmds, "texts": self.texts, "images": self.images}
+                "spray_commands": self.spray_cmds, "texts": self.texts, "images": self.images,
+                "outages": self.outages, "dropped": self.dropped}
 
 
 def main(argv=None) -> int:

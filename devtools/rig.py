@@ -49,13 +49,18 @@ class FlightRig:
     frames (60 training trees) measured worse on 40 held-out half-size trees (YOLOv7 Brier 0.139
     vs 0.121), so the flight keeps the shipped one. The sim scene is the
     simulator's own unless pinned: ``lighting`` ("drawn" = per frame, or one light for every
-    frame) and ``infested_density_per_m2`` (None = the simulator's 15-400 holes/m2 draw)."""
+    frame) and ``infested_density_per_m2`` (None = the simulator's 15-400 holes/m2 draw).
+    ``signing`` signs the link with a random key (``key``, hex); ``signing_passphrase`` with the
+    key of a passphrase, which the service reads from ``link.signing_passphrase_file`` as a
+    ground station's `signing setup PASSPHRASE` derives it (``key`` then holds that key, hex)."""
 
     def __init__(self, out: Path, trees: int = 6, seed: int = 0, images: int = 3,
                  signing: bool = False, garbage: bool = False, armed: bool = True, nack_first: int = 0,
                  classifier: Path | None = None, extra: dict | None = None, hold_s: float = 20.0,
                  tree_marker: str = "capture", lighting: str = "drawn",
-                 infested_density_per_m2: float | None = None, lose_start: tuple[int, ...] = ()) -> None:
+                 infested_density_per_m2: float | None = None, lose_start: tuple[int, ...] = (),
+                 outages: tuple[tuple[float, float], ...] = (),
+                 signing_passphrase: str | None = None) -> None:
         from runtime.config import DEFAULT_CONFIG, load_config
 
         base = load_config(None)  # paths resolved against the project root
@@ -63,12 +68,21 @@ class FlightRig:
         self.out.mkdir(parents=True, exist_ok=True)
         self.trees, self.seed, self.images = trees, seed, images
         self.companion_port, self.gcs_port = free_udp_port(), free_udp_port()
-        self.key = None
-        if signing:
+        self.key: Path | None = None
+        self.passphrase_file: Path | None = None
+        if signing_passphrase is not None:  # as a ground station sets it up: the service reads the passphrase
+            from runtime.edges.link.connection import passphrase_key
+
+            self.passphrase_file = self.out / "signing.passphrase"
+            self.passphrase_file.write_text(signing_passphrase + "\n")
+            self.key = self.out / "signing.key"  # its key, for the autopilot and a pymavlink ground station
+            self.key.write_text(passphrase_key(signing_passphrase).hex())
+        elif signing:
             self.key = self.out / "signing.key"
             self.key.write_text(os.urandom(32).hex())
         self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
         self.lose_start = tuple(lose_start)  # trees whose IMAGE_START_CAPTURE the autopilot never delivers
+        self.outages = tuple(outages)  # (at_s, length_s) after the autopilot's start: the link is down
         self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
         cfg: dict[str, Any] = {
@@ -79,7 +93,8 @@ class FlightRig:
                                               else base.classifier.calibration)},
             "store": {"path": str(self.out / "barkscan.sqlite")},
             "link": {"url": f"udpout:127.0.0.1:{self.companion_port}", "tree_marker": tree_marker,
-                     **({"signing_key_file": str(self.key)} if self.key else {})},
+                     **({"signing_passphrase_file": str(self.passphrase_file)} if self.passphrase_file
+                        else {"signing_key_file": str(self.key)} if self.key else {})},
             "spray": {"armed": armed, "pulse_s": 0.3, "ack_timeout_s": 0.5},
             "service": {"run_key": f"flysim-{seed}", "status_interval_s": 1.0,
                         **({"max_images_per_tree": images} if tree_marker == "mission" else {})},
@@ -115,6 +130,7 @@ class FlightRig:
         args += ["--garbage"] if self.garbage else []
         args += ["--nack-first", str(self.nack_first)] if self.nack_first else []
         args += [a for k in self.lose_start for a in ("--lose-start", str(k))]
+        args += [a for at, length in self.outages for a in ("--outage", f"{at}:{length}")]
         args += ["--mode", "mission"] if self.tree_marker == "mission" else []
         self.autopilot = self._popen(args, "autopilot.log")
 

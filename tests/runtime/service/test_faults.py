@@ -79,3 +79,16 @@ def test_a_lost_start_still_inspects_the_tree_by_its_mission_item(rig_factory):
         k: "infested" if k in summary["infested"] else "healthy" for k in range(1, r.trees + 1)}
     check_valve_and_trees(r, summary, max_open_s=2.0)
     assert "without IMAGE_START_CAPTURE" in (r.out / "service.log").read_text()
+
+
+@pytest.mark.parametrize("at_s,length_s", [(12.0, 3.0), (18.0, 8.0)])
+def test_link_outages_never_spray_the_wrong_tree_nor_leave_the_valve_on(rig_factory, at_s, length_s):
+    """The companion link down (nothing in, nothing out) in the middle of the mission: every tree
+    still gets one diagnosis, sprays go only to trees diagnosed infested, the valve ends closed."""
+    r, gcs = rig_factory(seed=1, outages=((at_s, length_s),), extra={"spray": {"pulse_s": 0.4, "max_on_s": 1.0}})
+    r.start_autopilot()
+    r.start_service()
+    summary = r.wait_autopilot(200)
+    assert r.stop_service() == 0
+    assert summary["dropped"] > 0  # the outage happened
+    check_valve_and_trees(r, summary, max_open_s=5.0)
