@@ -62,6 +62,10 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     chosen = next((a for a in argv if a in COMMANDS), None)
+    if chosen == "serve":
+        from runtime.service_cli import stop_quietly_until_serving
+
+        stop_quietly_until_serving()
     try:
         parser = build_parser(only=chosen or "__none__")
         args = parser.parse_args(argv)

@@ -19,6 +19,10 @@ from runtime.service_cli import log_to_stdout, serve
 def main(argv: list[str] | None = None) -> int:
     import logging
 
+    from runtime.service_cli import stop_quietly_until_serving
+
+    stop_quietly_until_serving()
+
     from runtime.config import load_config
 
     p = argparse.ArgumentParser(prog="sim_service", description=__doc__.split("\n")[0])

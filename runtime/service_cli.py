@@ -20,6 +20,13 @@ if TYPE_CHECKING:
     from runtime.service import SourceFactory
 
 
+def stop_quietly_until_serving() -> None:
+    """A SIGTERM while the service is still importing and loading (before ``serve`` installs its
+    own handler, which finishes the frame in hand) ends the process with status 0, not by the
+    signal: nothing has started that would need a shutdown."""
+    signal.signal(signal.SIGTERM, lambda _signum, _frame: sys.exit(0))
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--config", required=True, type=Path, help="the barkscan YAML config")
 
