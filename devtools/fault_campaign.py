@@ -8,7 +8,9 @@ faults from the seed: SIGKILLs of the service at random moments and inside a spr
 followed by a restart, half of them after ``barkscan valve-off`` as systemd's ExecStopPost would
 run it), and link outages of several lengths at random phases. After each mission it checks:
 
-* no valve left on at the mission's end, and none open longer than ``--max-open-s``;
+* no valve left on at the mission's end, and none open longer than ``--max-open-s`` unless a link
+  outage kept every OFF from the autopilot (those are reported apart: only the autopilot or the
+  sprayer's own wiring can bound them);
 * no spray on a tree other than one diagnosed infested, none on a tree that is not infested,
   at most one spray per tree;
 * every tree diagnosed exactly once (unknown counts as diagnosed), no diagnosis lost;
@@ -41,6 +43,7 @@ class MissionOutcome:
     violations: list[str] = field(default_factory=list)
     valve_periods: list[tuple[int | None, float, float | None]] = field(default_factory=list)
     diagnoses: dict[int, str] = field(default_factory=dict)
+    open_across_outage: list[float] = field(default_factory=list)  # s the valve stayed open over an outage
     seconds: float = 0.0
 
 
@@ -69,9 +72,13 @@ def check(rig: FlightRig, summary: dict, max_open_s: float) -> tuple[list[str], 
     if lost:
         bad.append(f"trees without a diagnosis: {lost}")
     out.valve_periods = valve_periods(summary["spray_commands"])
+    outages = [(at, at + length) for at, length in summary.get("outages", [])]
     for tree, on, off in out.valve_periods:
         if off is None:
             bad.append(f"valve left on (opened at tree {tree}, t={on:.1f}s)")
+        elif off - on > max_open_s and any(a < off and on < b for a, b in outages):
+            # no OFF can reach the autopilot while the link is down: reported, not a violation
+            out.open_across_outage.append(round(off - on, 2))
         elif off - on > max_open_s:
             bad.append(f"valve open {off - on:.1f}s at tree {tree}")
         if tree is None or tree not in infested:
@@ -162,6 +169,11 @@ def main(argv: list[str] | None = None) -> int:
           f"{sum(f.startswith('SIGKILL at random') for r in results for f in r.faults)} at random, "
           f"{sum(f.startswith('outage') for r in results for f in r.faults)} outages): "
           f"{sum(len(r.violations) for r in results)} violations in {len(broken)} missions")
+    across = [s for r in results for s in r.open_across_outage]
+    opened = [off - on for r in results for _, on, off in r.valve_periods if off is not None]
+    if opened:
+        print(f"valve open: {len(opened)} times, longest {max(opened):.1f}s; longer than --max-open-s only across "
+              f"a link outage: {len(across)} times ({', '.join(f'{s:.1f}s' for s in across) or 'none'})")
     return 1 if broken else 0
 
 

@@ -1,44 +1,26 @@
 """The fault campaign, short version (loopback, seeded): the real service process and the
-simulated autopilot, with SIGKILLs inside a spray pulse. What must hold after every fault: no
-valve left on at mission end, the valve never open longer than spray.max_on_s plus one command
-round, no spray on a tree other than the one diagnosed infested, every tree diagnosed once."""
+simulated autopilot, with SIGKILLs inside a spray pulse, link outages and a lost START. The checks
+are the long campaign's (``python -m devtools.fault_campaign``): no valve left on at mission end,
+none open too long unless a link outage kept OFF from the autopilot, no spray on a tree other than
+one diagnosed infested, every tree diagnosed once."""
 
 from __future__ import annotations
 
 import pytest
 
+from devtools.fault_campaign import check
 from devtools.rig import FlightRig
 
 pytestmark = pytest.mark.slow
 
 
-
-
-def valve_periods(summary: dict) -> list[tuple[int | None, float, float | None]]:
-    """(tree in view at ON, t_on, t_off) for each time the valve went from off to on."""
-    periods: list[tuple[int | None, float, float | None]] = []
-    open_at: tuple[int | None, float] | None = None
-    for c in summary["spray_commands"]:
-        if c["on"] and open_at is None:
-            open_at = (c["tree"], c["t"])
-        elif not c["on"] and open_at is not None:
-            periods.append((open_at[0], open_at[1], c["t"]))
-            open_at = None
-    if open_at is not None:
-        periods.append((open_at[0], open_at[1], None))
-    return periods
-
-
 def check_valve_and_trees(r: FlightRig, summary: dict, max_open_s: float) -> None:
-    infested = set(summary["infested"])
-    res = r.results()
-    assert sorted(res["diagnoses"]) == list(range(1, r.trees + 1))  # every tree diagnosed, once (primary key)
-    periods = valve_periods(summary)
-    print(f"valve open periods (tree, t_on, t_off): {periods}")
-    assert all(off is not None for _, _, off in periods), f"valve left on: {periods}"
-    assert all(off - on <= max_open_s for _, on, off in periods if off is not None), periods
-    assert {tree for tree, _, _ in periods} <= {k for k, d in res["diagnoses"].items() if d[0] == "infested"}
-    assert {tree for tree, _, _ in periods} <= infested
+    """The campaign's checks (devtools.fault_campaign.check): valve closed at the end and never
+    open longer than ``max_open_s`` (but across a link outage), sprays only on trees diagnosed
+    infested and infested in truth, once each, every tree diagnosed."""
+    violations, outcome = check(r, summary, max_open_s)
+    print(f"valve open periods (tree, t_on, t_off): {outcome.valve_periods}")
+    assert violations == []
 
 
 @pytest.mark.parametrize("recovery", ["restart", "stop-post"])
