@@ -172,7 +172,8 @@ class FlightRig:
             return None
 
     def wait_autopilot(self, timeout_s: float, watch_service: bool = True) -> dict:
-        """The autopilot's summary once its mission is flown; RuntimeError if the service dies."""
+        """The autopilot's summary once its mission is flown; RuntimeError if the service dies or
+        the autopilot ends without a summary (with the tail of its log)."""
         if self.autopilot is None:
             raise RuntimeError("the autopilot is not running (start_autopilot first)")
         end = time.monotonic() + timeout_s
@@ -183,6 +184,10 @@ class FlightRig:
             if time.monotonic() > end:
                 raise TimeoutError(f"the mission did not end within {timeout_s:.0f} s")
             time.sleep(0.2)
+        if self.autopilot.returncode != 0 or not self.summary.is_file():
+            tail = (self.out / "autopilot.log").read_text(errors="replace").splitlines()[-5:]
+            raise RuntimeError(f"the autopilot exited with {self.autopilot.returncode} and no summary: "
+                               + " | ".join(tail))
         return json.loads(self.summary.read_text())
 
     def cleanup(self) -> None:
