@@ -67,6 +67,10 @@ def _args(argv):
     p.add_argument("--nack-first", type=int, default=0, help="ignore the first N spray commands (no ACK)")
     p.add_argument("--outage", action="append", default=[], metavar="AT:LEN",
                    help="the companion link is down (nothing in, nothing out) for LEN s from AT s after start")
+    p.add_argument("--outage-at-start", action="append", default=[], metavar="TREE:LEN",
+                   help="the companion link goes down for LEN s just as this tree's START is first sent")
+    p.add_argument("--outage-at-report", action="append", default=[], metavar="TREE:LEN",
+                   help="the companion link goes down for LEN s as soon as this tree's report arrives")
     p.add_argument("--lose-start", type=int, action="append", default=[], metavar="TREE",
                    help="never deliver IMAGE_START_CAPTURE for this tree (every copy lost on the link)")
     p.add_argument("--wait-camera", type=float, default=60.0, help="s to wait for the camera heartbeat")
@@ -268,6 +272,10 @@ class Autopilot:
             return
         start_images = self.images
         self.camera_gap = False
+        for spec in self.a.outage_at_start:
+            tree, length = spec.split(":", 1)
+            if int(tree) == k:
+                self.outages.append((time.monotonic() - self.t0, float(length)))
         if k not in self.a.lose_start:
             self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
         end = time.monotonic() + self.a.hold
@@ -289,6 +297,10 @@ class Autopilot:
 
     def settle(self, k: int) -> None:
         """Hover on after the report while the companion marks an infested tree (on ... off)."""
+        for spec in self.a.outage_at_report:
+            tree, length = spec.split(":", 1)
+            if int(tree) == k:
+                self.outages.append((time.monotonic() - self.t0, float(length)))
         self.pump(0.5)
         if not any(t.startswith(f"tree {k} INFESTED") for t in self.texts):
             return

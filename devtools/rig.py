@@ -60,6 +60,8 @@ class FlightRig:
                  tree_marker: str = "capture", lighting: str = "drawn",
                  infested_density_per_m2: float | None = None, lose_start: tuple[int, ...] = (),
                  outages: tuple[tuple[float, float], ...] = (),
+                 outage_at_start: tuple[tuple[int, float], ...] = (),
+                 outage_at_report: tuple[tuple[int, float], ...] = (),
                  signing_passphrase: str | None = None) -> None:
         from runtime.config import DEFAULT_CONFIG, load_config
 
@@ -83,6 +85,8 @@ class FlightRig:
         self.garbage, self.nack_first, self.hold_s = garbage, nack_first, hold_s
         self.lose_start = tuple(lose_start)  # trees whose IMAGE_START_CAPTURE the autopilot never delivers
         self.outages = tuple(outages)  # (at_s, length_s) after the autopilot's start: the link is down
+        self.outage_at_start = tuple(outage_at_start)  # (tree, length_s): down as that tree's START goes out
+        self.outage_at_report = tuple(outage_at_report)  # (tree, length_s): down as that tree's report arrives
         self.tree_marker = tree_marker
         self.config = self.out / "flight.yml"
         cfg: dict[str, Any] = {
@@ -131,6 +135,8 @@ class FlightRig:
         args += ["--nack-first", str(self.nack_first)] if self.nack_first else []
         args += [a for k in self.lose_start for a in ("--lose-start", str(k))]
         args += [a for at, length in self.outages for a in ("--outage", f"{at}:{length}")]
+        args += [a for k, length in self.outage_at_start for a in ("--outage-at-start", f"{k}:{length}")]
+        args += [a for k, length in self.outage_at_report for a in ("--outage-at-report", f"{k}:{length}")]
         args += ["--mode", "mission"] if self.tree_marker == "mission" else []
         self.autopilot = self._popen(args, "autopilot.log")
 

@@ -14,6 +14,7 @@ are up, WATCHDOG=1 from this loop, STATUS= with fps and the last diagnosis, STOP
 
 from __future__ import annotations
 
+import collections
 import logging
 import math
 import threading
@@ -28,7 +29,7 @@ from runtime.edges.acquisition import AcquisitionThread, DropOldestQueue
 from runtime.edges.camera import FrameSource
 from runtime.edges.link.report import clip_statustext
 from runtime.errors import LinkError, StoreError
-from runtime.records import Frame, FrameResult, TreeDiagnosis
+from runtime.records import Frame, FrameResult, Holes, TreeDiagnosis
 
 if TYPE_CHECKING:
     from runtime.config import Config
@@ -40,6 +41,9 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 START_GRACE_S = 1.0  # a trunk in range this long with no IMAGE_START_CAPTURE: the START was lost
+LINK_SILENT_S = 2.5  # no autopilot heartbeat (1 Hz) for this long: the link is down
+UNHEARD_MAX = 1200  # frames remembered (id and time only) while the link is silent and no tree is open
+UNHEARD_REASON = "no telemetry at capture (link down): no distance, no bark area"
 
 
 def camera_source(cfg: Config, telemetry: Telemetry, stop: threading.Event) -> FrameSource:
@@ -139,6 +143,9 @@ class Service:
         self._done: set[int] = set()  # tree numbers diagnosed in this run
         self._mission_seq: int | None = None
         self._need_gap = True
+        # frames taken while the link was silent and no tree was open: they join the next tree opened
+        self._unheard: collections.deque[tuple[str, float]] = collections.deque(maxlen=UNHEARD_MAX)
+        self._closed_at = -math.inf  # capture-clock time the last tree was closed
         self._near_since: float | None = None  # since when a trunk is in range with no inspection open
         self._next_watchdog = 0.0
         self._next_status = 0.0
@@ -234,6 +241,8 @@ class Service:
         insp = self._inspection_for(snap, t)
         if insp is None:
             self.idle += 1
+            if self._link_silent(t):
+                self._unheard.append((f"{self.boot}-{frame.frame_id}", t))
             return
         if t < insp.start_s:
             self.idle += 1  # captured before this tree's START (e.g. still in flight from the camera)
@@ -334,6 +343,30 @@ class Service:
         results = self.store.frames(tree_id, self.run_key) if state == "open" else []
         self.trees.set(tree_id, number, "open")
         self.current = Inspection(number, tree_id, interval_s, total, results)
+        self._attach_unheard(self.current)
+
+    def _link_silent(self, t: float) -> bool:
+        """No autopilot heartbeat for ``LINK_SILENT_S`` at ``t``: the link is down."""
+        last = self.link.last_autopilot_heartbeat_s
+        return last is not None and t - last > LINK_SILENT_S
+
+    def _attach_unheard(self, insp: Inspection) -> None:
+        """Frames taken while the link was down, since the last tree closed, are this tree's once its
+        identity is known (a late START, or its mission item): stored and counted as frames, unusable
+        (the LiDAR distance comes over the same link, so there is no bark area for them)."""
+        detector = str(getattr(self.processor, "detector_name", ""))
+        late = [(fid, t) for fid, t in self._unheard if t >= self._closed_at]
+        self._unheard.clear()
+        for fid, t in late:
+            result = FrameResult(frame_id=fid, tree_id=insp.tree_id, capture_time_s=t, usable=False,
+                                 reason=UNHEARD_REASON, distance_m=None, trunk_width_px=0.0, trunk_height_px=0.0,
+                                 area_m2=0.0, n_holes=0, hpa_per_m2=None, holes=Holes.empty(detector),
+                                 detector=detector)
+            self.store.record_frame(self.run_key, result)
+            insp.results.append(result)
+        if late:
+            log.warning("tree %s: %d frames taken while the link was down joined it (unusable: no distance)",
+                        insp.tree_id, len(late))
 
     def _close(self) -> None:
         from runtime.edges.link import diagnosis_text
@@ -342,6 +375,8 @@ class Service:
         insp, self.current = self.current, None
         if insp is None:
             return
+        self._closed_at = time.monotonic()  # the capture clock: frames are stamped with time.monotonic()
+        self._unheard.clear()
         diag = self.processor.diagnose(insp.tree_id, insp.results)
         self.store.record_diagnosis(diag, self.run_key)
         text = diagnosis_text(str(insp.number), diag)

@@ -63,14 +63,40 @@ def test_a_lost_start_still_inspects_the_tree_by_its_mission_item(rig_factory):
     assert "without IMAGE_START_CAPTURE" in (r.out / "service.log").read_text()
 
 
-@pytest.mark.parametrize("at_s,length_s", [(12.0, 3.0), (18.0, 8.0)])
-def test_link_outages_never_spray_the_wrong_tree_nor_leave_the_valve_on(rig_factory, at_s, length_s):
-    """The companion link down (nothing in, nothing out) in the middle of the mission: every tree
-    still gets one diagnosis, sprays go only to trees diagnosed infested, the valve ends closed."""
-    r, gcs = rig_factory(seed=1, outages=((at_s, length_s),), extra={"spray": {"pulse_s": 0.4, "max_on_s": 1.0}})
+@pytest.mark.parametrize("phase", ["early, 3 s", "at the infested tree's report, 3 s", "at its report, 8 s"])
+def test_link_outages_never_spray_the_wrong_tree_nor_leave_the_valve_on(rig_factory, phase):
+    """The companion link down (nothing in, nothing out) at several phases of the mission: every
+    tree still gets one diagnosis, sprays go only to trees diagnosed infested, the valve ends closed."""
+    timing = {"early, 3 s": {"outages": ((4.0, 3.0),)},
+              "at the infested tree's report, 3 s": {"outage_at_report": ((2, 3.0),)},
+              "at its report, 8 s": {"outage_at_report": ((2, 8.0),)}}[phase]
+    r, gcs = rig_factory(seed=1, extra={"spray": {"pulse_s": 0.4, "max_on_s": 1.0}}, **timing)
     r.start_autopilot()
     r.start_service()
     summary = r.wait_autopilot(200)
     assert r.stop_service() == 0
     assert summary["dropped"] > 0  # the outage happened
+    check_valve_and_trees(r, summary, max_open_s=5.0)
+
+
+@pytest.mark.parametrize("length_s", [4.0, 14.0])
+def test_an_outage_at_start_still_diagnoses_the_tree_with_its_frames(rig_factory, length_s):
+    """The link goes down just as tree 2's START goes out. 4 s: a resent START gets through late;
+    14 s: every copy is lost and the tree is inspected by its mission item. Either way tree 2 is
+    diagnosed with usable images, and the frames taken while the link was down are its frames
+    (unusable: no distance)."""
+    import sqlite3
+
+    r, gcs = rig_factory(seed=1, outage_at_start=((2, length_s),))  # tree 2 is the infested one of seed 1
+    r.start_autopilot()
+    r.start_service()
+    summary = r.wait_autopilot(200)
+    assert r.stop_service() == 0
+    res = r.results()
+    state, _, images, frames = res["diagnoses"][2]
+    assert state == "infested" and images >= 1, res["diagnoses"]
+    db = sqlite3.connect(r.out / "barkscan.sqlite")
+    reasons = [row[0] for row in db.execute("SELECT reason FROM frames WHERE tree_id='2' AND usable=0")]
+    db.close()
+    assert any(reason and ("link down" in reason or "distance" in reason) for reason in reasons), reasons
     check_valve_and_trees(r, summary, max_open_s=5.0)
