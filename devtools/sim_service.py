@@ -11,19 +11,17 @@ import argparse
 import sys
 from pathlib import Path
 
-from devtools.sim_source import SimSource, load_world
-from runtime.errors import BarkscanError
-from runtime.service_cli import log_to_stdout, serve
+from runtime.service_cli import stop_quietly_until_serving
 
 
 def main(argv: list[str] | None = None) -> int:
+    stop_quietly_until_serving()  # before the heavy imports below: a stop while loading exits 0
     import logging
 
-    from runtime.service_cli import stop_quietly_until_serving
-
-    stop_quietly_until_serving()
-
+    from devtools.sim_source import SimSource, load_world
     from runtime.config import load_config
+    from runtime.errors import BarkscanError
+    from runtime.service_cli import log_to_stdout, serve
 
     p = argparse.ArgumentParser(prog="sim_service", description=__doc__.split("\n")[0])
     p.add_argument("--config", required=True, type=Path, help="the onboard barkscan YAML config")
