@@ -22,7 +22,6 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
-from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
 from runtime.edges.acquisition import AcquisitionThread, DropOldestQueue
@@ -156,10 +155,10 @@ class Service:
         from runtime.edges.link import CameraComponent, Link, Reporter, Telemetry
         from runtime.edges.notify import watchdog_interval_s
         from runtime.edges.spray import Sprayer, SprayLedger
-        from runtime.edges.store import Store
+        from runtime.edges.store import SERVICE_STORE, Store
 
         cfg = self.cfg
-        path = cfg.store.path or Path("out/barkscan.sqlite")
+        path = cfg.store.path or SERVICE_STORE
         self.store = Store.open(path)
         self.trees = TreeLedger(self.store, self.run_key)
         self.ledger = SprayLedger(self.store, self.run_key)

@@ -17,8 +17,6 @@ from pathlib import Path
 
 log = logging.getLogger(__name__)
 
-SERVICE_STORE = Path("out/barkscan.sqlite")  # the service's store when store.path is not set
-
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--config", required=True, type=Path, help="the barkscan YAML config of the service")
@@ -32,7 +30,7 @@ def run(args: argparse.Namespace) -> int:
     from runtime.edges.link import Link, Reporter
     from runtime.edges.link.report import clip_statustext
     from runtime.edges.spray import CommandSender, actuator_params
-    from runtime.edges.store import Store
+    from runtime.edges.store import SERVICE_STORE, Store
     from runtime.edges.valve import ValveLedger, close_left_open
 
     cfg = load_config(args.config)

@@ -21,13 +21,12 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from datetime import UTC, datetime
 from typing import Any, Literal
 
 from runtime.edges.link.connection import Link, MavMessage, mavutil
 from runtime.edges.link.report import clip_statustext
 from runtime.edges.store import Store
-from runtime.edges.valve import ValveGuard, ValveLedger, close_left_open
+from runtime.edges.valve import ValveGuard, ValveLedger, close_left_open, utc_now
 from runtime.records import Pose, TreeDiagnosis
 
 log = logging.getLogger(__name__)
@@ -94,10 +93,6 @@ def actuator_params(cfg: SprayConfig, on: bool) -> tuple[int, list[float]]:
     return mav.MAV_CMD_DO_SET_ACTUATOR, values + [cfg.instance]
 
 
-def _utc() -> str:
-    return datetime.now(UTC).isoformat(timespec="milliseconds")
-
-
 class SprayLedger:
     """Intent and outcome per (run, tree), in table ``spray`` of the result store (same SQLite file,
     same connection and lock, each write committed before it returns)."""
@@ -121,13 +116,13 @@ class SprayLedger:
             c.execute(f"DELETE FROM spray WHERE run_key=? AND tree_id=? AND outcome IN ({retryable}) AND valve IS NULL",
                       (self.run_key, tree_id, *RETRYABLE))
             cur = c.execute("INSERT OR IGNORE INTO spray (run_key, tree_id, intent_utc, cm, distance_m, command) "
-                            "VALUES (?,?,?,?,?,?)", (self.run_key, tree_id, _utc(), cm, distance_m, command))
+                            "VALUES (?,?,?,?,?,?)", (self.run_key, tree_id, utc_now(), cm, distance_m, command))
             return cur.rowcount == 1
 
     def record_outcome(self, tree_id: str, outcome: str, detail: str, attempts: int) -> None:
         with self.store.transaction() as c:
             c.execute("UPDATE spray SET outcome=?, detail=?, attempts=?, done_utc=? WHERE run_key=? AND tree_id=?",
-                      (outcome, detail, attempts, _utc(), self.run_key, tree_id))
+                      (outcome, detail, attempts, utc_now(), self.run_key, tree_id))
 
     def close_interrupted(self) -> list[str]:
         """Intents left without outcome by a crash: closed as 'interrupted' (never resent)."""
@@ -135,7 +130,7 @@ class SprayLedger:
             rows = [r[0] for r in c.execute("SELECT tree_id FROM spray WHERE run_key=? AND outcome IS NULL",
                                             (self.run_key,))]
             c.execute("UPDATE spray SET outcome='interrupted', detail='service restarted', done_utc=? "
-                      "WHERE run_key=? AND outcome IS NULL", (_utc(), self.run_key))
+                      "WHERE run_key=? AND outcome IS NULL", (utc_now(), self.run_key))
         return rows
 
     def rows(self) -> list[dict[str, Any]]:

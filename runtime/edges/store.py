@@ -36,6 +36,8 @@ from runtime.records import ExposureStats, FrameResult, Holes, Pose, StageTiming
 
 log = logging.getLogger(__name__)
 
+SERVICE_STORE = Path("out/barkscan.sqlite")  # the onboard service's store when store.path is not set
+
 SCHEMA_VERSION = 1
 
 

@@ -30,7 +30,7 @@ ValveState = Literal["opening", "open", "closed", "close failed"]
 MAY_BE_OPEN: tuple[ValveState, ...] = ("opening", "open", "close failed")
 
 
-def _utc() -> str:
+def utc_now() -> str:
     return datetime.now(UTC).isoformat(timespec="milliseconds")
 
 
@@ -49,7 +49,7 @@ class ValveLedger:
         """Commit ``state`` for the tree's spray row before returning (the caller acts after)."""
         with self.store.transaction() as c:
             c.execute("UPDATE spray SET valve=?, valve_utc=? WHERE run_key=? AND tree_id=?",
-                      (state, _utc(), run_key, tree_id))
+                      (state, utc_now(), run_key, tree_id))
 
     def may_be_open(self) -> list[tuple[str, str]]:
         """(run_key, tree_id) of every row whose valve may be open, in any run, oldest first."""
