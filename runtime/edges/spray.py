@@ -331,9 +331,13 @@ class Sprayer(threading.Thread):
         log.info("tree %s spray %s: on %s after %d, off %s after %d", tree_id, outcome, on, tries_on, off, tries_off)
 
     def close_left_open(self) -> list[tuple[str, str, str]]:
-        """At start-up, before READY: OFF for any valve an earlier exit may have left open."""
-        return close_left_open(self.ledger.valve, lambda: self._command(False)[0],
+        """At start-up, before READY: OFF for any valve an earlier exit may have left open. If that
+        OFF is not acknowledged, the guard keeps sending OFF every ``max_on_s`` until one is."""
+        done = close_left_open(self.ledger.valve, lambda: self._command(False)[0],
                                lambda text, sev: self.report(clip_statustext(text), sev))
+        if any(outcome != "accepted" for _, _, outcome in done):
+            self.guard.opened()
+        return done
 
     def ensure_closed(self) -> None:
         """At shutdown, after ``finish``: OFF if the valve may still be open (e.g. a job cut off)."""

@@ -208,3 +208,16 @@ def test_old_stores_get_the_valve_column(tmp_path):
     ledger = ValveLedger(store)
     assert ledger.may_be_open() == []
     store.close()
+
+
+def test_an_unacknowledged_off_at_start_leaves_the_guard_resending_it(rig, tmp_path):
+    store = Store.open(tmp_path / "crashed.sqlite")
+    ledger = SprayLedger(store, "yesterday")
+    ledger.record_intent("3", 0.9, 1.5, 183)
+    ledger.valve.set("yesterday", "3", "open")
+    sprayer, ap, texts, store = rig(answer=lambda on: False, store=store)  # the autopilot never acknowledges
+    sprayer.start()
+    assert sprayer.close_left_open() == [("yesterday", "3", "no ack")]
+    assert sprayer.guard.may_be_open and _valve(store, "3") == "close failed"
+    time.sleep(CFG.max_on_s * 2.5)
+    assert sprayer.guard.forced >= 1 and all(not on for _, on, _ in ap.commands)
