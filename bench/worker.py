@@ -121,7 +121,7 @@ def build(spec: dict, campaign):
     try:
         classifier = load_classifier(cfg.classifier, detector_name)
     except ConfigError:
-        classifier = PoissonGammaClassifier(GammaRate(0.5, 20.0), GammaRate(2.0, 0.02))
+        classifier = PoissonGammaClassifier(GammaRate(1.0, 40.0), GammaRate(2.0, 0.02))
         notes.append("no classifier calibration shipped: a fixed poisson-gamma stand-in classifies (same cost)")
     if spec["engine"] == "ort" and spec["detector"] in ("mser", "yolov7", "yolov7-int8", "fusion"):
         pipe = Pipeline.from_config(cfg, detector=detector_name, classifier=classifier)

@@ -1,9 +1,11 @@
 # barkscan tree-classifier calibration, written by `barkscan calib classifier` (calib/fit_classifier.py).
-# Per hole detector: folded-normal fits of hpa (thesis ch. 5) and Gamma hole-rate distributions
-# (poisson-gamma) for healthy and infested trees, as the service loads them at boot. The training
-# trees and held-out scores they came from are in the evidence file named below.
+# Per hole detector: folded-normal fits of hpa (thesis ch. 5; or why they are refused) and Gamma
+# hole-rate distributions (poisson-gamma: healthy = the false holes of every tree in soft light, with
+# their hard-light term and floor; infested = the true holes of an infested tree), as the service
+# loads them at boot. The training and held-out trees and scores they came from are in the evidence
+# file named below.
 format: barkscan-classifier
-version: 2
+version: 3
 evidence: classifier_evidence.json
 detectors:
   mser:
@@ -20,16 +22,17 @@ detectors:
     poisson-gamma:
       healthy:
         shape: 4.999999999999999
-        rate_m2: 136.30892127101416
-        mean_per_m2: 0.03668138485271132
+        rate_m2: 136.30891991390632
+        mean_per_m2: 0.03668138521791556
       infested:
-        shape: 0.839345229198263
-        rate_m2: 0.023190535211210627
-        mean_per_m2: 36.19343933004668
+        shape: 0.9003321275799328
+        rate_m2: 0.025018894848702383
+        mean_per_m2: 35.98608703639957
       sun_gain: 3.0
       sun_cap_pct: 2.0
+      healthy_floor_per_m2: 0.00883065344825591
     fitted:
-      date: '2026-12-13'
+      date: '2026-12-18'
       detector: mser
       segmentation_model: trunk-lraspp-mnv3.onnx
       train_campaigns:
@@ -70,6 +73,8 @@ detectors:
       train_trees:
         healthy: 50
         infested: 50
+      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.5, the cut of the
+        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
   yolov7:
     min_hole_score: 0.7
     folded-normal:
@@ -84,16 +89,17 @@ detectors:
     poisson-gamma:
       healthy:
         shape: 4.999999999999999
-        rate_m2: 677.7348680600621
-        mean_per_m2: 0.007377516246599386
+        rate_m2: 677.7346649432702
+        mean_per_m2: 0.0073775184576378786
       infested:
-        shape: 0.7981564021467079
-        rate_m2: 0.019002091311529582
-        mean_per_m2: 42.00360839558874
+        shape: 0.9627680692338731
+        rate_m2: 0.02247452776932306
+        mean_per_m2: 42.83818904297592
       sun_gain: 0.0
       sun_cap_pct: 0.5
+      healthy_floor_per_m2: 0.006419316833782126
     fitted:
-      date: '2026-12-13'
+      date: '2026-12-18'
       detector: yolov7
       segmentation_model: trunk-lraspp-mnv3.onnx
       train_campaigns:
@@ -134,6 +140,8 @@ detectors:
       train_trees:
         healthy: 50
         infested: 50
+      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.7, the cut of the
+        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
   fusion:
     min_hole_score: 0.85
     folded-normal:
@@ -148,16 +156,17 @@ detectors:
     poisson-gamma:
       healthy:
         shape: 4.999999999999999
-        rate_m2: 2128.5365958088732
-        mean_per_m2: 0.002349031729050414
+        rate_m2: 699.8165862717993
+        mean_per_m2: 0.007144729202028468
       infested:
-        shape: 0.7950039719029751
-        rate_m2: 0.02084111641337636
-        mean_per_m2: 38.145939792012356
+        shape: 0.9571149988600423
+        rate_m2: 0.024602252947604975
+        mean_per_m2: 38.903550861719644
       sun_gain: 0.0
       sun_cap_pct: 0.5
+      healthy_floor_per_m2: 0.00714472205730641
     fitted:
-      date: '2026-12-13'
+      date: '2026-12-18'
       detector: fusion
       segmentation_model: trunk-lraspp-mnv3.onnx
       train_campaigns:
@@ -198,3 +207,5 @@ detectors:
       train_trees:
         healthy: 50
         infested: 50
+      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.85, the cut of the
+        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)

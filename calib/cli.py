@@ -73,7 +73,7 @@ def run(args) -> int:
           f"loc={fn['infested']['loc']:.3g} scale={fn['infested']['scale']:.3g}")
     print(f"poisson-gamma  healthy rate {pg['healthy']['mean_per_m2']:.3g}/m2 (shape {pg['healthy']['shape']:.3g}); "
           f"infested rate {pg['infested']['mean_per_m2']:.3g}/m2 (shape {pg['infested']['shape']:.3g}); "
-          f"hard light: healthy rate x exp({pg.get('sun_gain', 0.0):.3g} x "
+          f"hard light: false-hole rate of both classes x exp({pg.get('sun_gain', 0.0):.3g} x "
           f"min(shadow%, {pg.get('sun_cap_pct', 3.0):.3g}))")
     if res["evaluation"]:
         print(summary(res["evaluation"]))

@@ -10,8 +10,11 @@
 3. The detector's operating point for counting (``min_hole_score``: detections below it are not
    evidence) is chosen by leave-one-out log loss of the poisson-gamma fit over the training trees.
    Both models are then fitted per detector at that cut: folded normals to the healthy /
-   infested trees' hpa (thesis ch. 5) and Gamma rate distributions to (holes, bark area) per
-   class (poisson-gamma).
+   infested trees' hpa (thesis ch. 5; stored as refused, with the reason, where they cannot be
+   shown to give a CM that grows with hpa) and the poisson-gamma model
+   (``runtime.stages.diagnosis.fit_poisson_gamma``): the false-hole rate with its hard-light term
+   from the healthy trees (Gamma shape >= 1, soft-light mean at least the floor), the true-hole
+   rate from the infested trees given their false holes.
 4. On the held-out campaigns both are scored per tree: Brier score, AUC, log loss, reliability
    bins, states (infested / healthy / unknown vs truth), split by the tree's main lighting.
 5. The calibration YAML (the fits the service loads at boot) keeps other detectors' fits already
@@ -19,6 +22,11 @@
    (``classifier_evidence.json``, ``offline.classifier_evidence``), where other detectors'
    evidence is kept too; a plot like thesis Fig. 5.1 and a reliability diagram are written next
    to them (``classifier_<detector>.png``, ``_reliability.png``).
+
+``python -m calib.fit_classifier --refit [calib/classifier.yaml]`` (``refit``) fits the models
+again from the evidence alone, no detector run, in seconds: the stored training trees at their
+stored cut, scored on the stored held-out trees (their frames' areas and shadow shares are kept
+for that). Choosing the cut again needs the detections' scores: a full run as above.
 """
 
 from __future__ import annotations
@@ -28,7 +36,7 @@ import json
 import logging
 import math
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -47,16 +55,21 @@ from offline.classifier_evidence import (
 from runtime.errors import InputError
 from runtime.stages.diagnosis import (
     CALIBRATION_FORMAT,
+    CALIBRATION_VERSION,
+    MIN_HEALTHY_SHAPE,
     FoldedNormal,
     FoldedNormalClassifier,
     GammaRate,
     PoissonGammaClassifier,
+    PoissonGammaFit,
     Verdict,
     diagnose,
-    fit_sun_gain,
+    fit_folded_normal,
+    fit_poisson_gamma,
+    fit_true_rate,
     fits_to_plain,
 )
-from runtime.stages.tree import SHADOW_CAP_PCT, TreeEvidence
+from runtime.stages.tree import SHADOW_CAP_PCT, TreeEvidence, sun_exposure_m2
 
 log = logging.getLogger(__name__)
 
@@ -139,7 +152,9 @@ SCORE_CANDIDATES = (0.0, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75, 
 
 def choose_min_score(trees: Sequence[LabelledTree], prior: float = 0.5) -> tuple[float, dict[float, float]]:
     """The detector operating point: the score cut whose poisson-gamma fit predicts held-out
-    training trees best (leave-one-out log loss). Returns (cut, {cut: loss})."""
+    training trees best (leave-one-out log loss). Returns (cut, {cut: loss}). Leaving a tree out
+    refits only its own class, with the full fit's hard-light term, floor and other class kept
+    (a full refit per tree costs the light-term grid each time)."""
     losses = {}
     for cut in SCORE_CANDIDATES:
         ts = [t for t in at_score(trees, cut) if t.area_m2 > 0]
@@ -147,17 +162,22 @@ def choose_min_score(trees: Sequence[LabelledTree], prior: float = 0.5) -> tuple
         if not h or not i:
             losses[cut] = math.inf
             continue
-        # leaving one tree out changes only its own class' fit: fit the other class once
-        full_h, full_i = fit_healthy(h), fit_infested(i)
+        try:
+            full = fit_gamma(ts)
+        except InputError:  # e.g. no hole counted on any infested tree at this cut
+            losses[cut] = math.inf
+            continue
         ll = []
         for t in ts:
             own = h if t.state == "healthy" else i
             rest = [u for u in own if u is not t]
             if not rest:
                 continue
-            gh, gain, cap = fit_healthy(rest) if own is h else full_h
-            gi = fit_infested(rest) if own is i else full_i
-            clf = PoissonGammaClassifier(gh, gi, prior, 0.0, gain, cap)
+            if own is h:
+                gh, gi = _loo_healthy(rest, full), full.infested
+            else:
+                gh, gi = full.healthy, _loo_infested(rest, full)
+            clf = PoissonGammaClassifier(gh, gi, prior, 0.0, full.sun_gain, full.sun_cap_pct)
             cm = min(max(clf(_evidence(t)).confidence, 1e-6), 1 - 1e-6)
             ll.append(-math.log(cm if t.state == "infested" else 1 - cm))
         losses[cut] = round(float(np.mean(ll)), 5) if ll else math.inf
@@ -174,32 +194,45 @@ def _classes(trees: Sequence[LabelledTree]) -> tuple[list[LabelledTree], list[La
     return h, i
 
 
-def fit_healthy(h: Sequence[LabelledTree]) -> tuple[GammaRate, float, float]:
-    """The healthy class with its hard-light term: (fit, sun_gain, sun_cap_pct). A tree without
-    per-frame values counts as one frame of its whole area in soft light."""
-    return fit_sun_gain([t.holes for t in h],
-                        [list(zip(t.frame_area_m2 or (t.area_m2,), t.frame_shadow or (0.0,))) for t in h])
+def _frames(t: LabelledTree) -> list[tuple[float, float]]:
+    """The tree's usable frames as (area, shadow); a tree without per-frame values counts as one
+    frame of its whole area in soft light."""
+    return list(zip(t.frame_area_m2 or (t.area_m2,), t.frame_shadow or (0.0,)))
 
 
-def fit_infested(i: Sequence[LabelledTree]) -> GammaRate:
-    """The infested class on plain bark area."""
-    return GammaRate.fit(np.array([t.holes for t in i]), np.array([t.area_m2 for t in i]))
-
-
-def fit_gamma(trees: Sequence[LabelledTree]) -> tuple[GammaRate, GammaRate, float, float]:
-    """(healthy, infested, sun_gain, sun_cap_pct): healthy with the hard-light term, infested on
-    plain area."""
+def fit_gamma(trees: Sequence[LabelledTree]) -> PoissonGammaFit:
+    """The poisson-gamma model (``fit_poisson_gamma``): false holes with their hard-light term
+    from the healthy trees, the true-hole rate from the infested ones, the healthy floor."""
     h, i = _classes(trees)
-    gh, gain, cap = fit_healthy(h)
-    return gh, fit_infested(i), gain, cap
+    try:
+        return fit_poisson_gamma([t.holes for t in h], [_frames(t) for t in h], [t.holes for t in i],
+                                 [_frames(t) for t in i])
+    except ValueError as err:
+        raise InputError(f"poisson-gamma fit: {err}") from err
+
+
+def _loo_healthy(rest: Sequence[LabelledTree], full: PoissonGammaFit) -> GammaRate:
+    exposure = np.array([sun_exposure_m2(_frames(t), full.sun_gain, full.sun_cap_pct) for t in rest])
+    return GammaRate.fit(np.array([t.holes for t in rest]), exposure,
+                         floor_area_m2=sum(sun_exposure_m2(_frames(t), 0.0) for t in rest),
+                         min_shape=MIN_HEALTHY_SHAPE, min_mean_per_m2=full.healthy_floor_per_m2)
+
+
+def _loo_infested(rest: Sequence[LabelledTree], full: PoissonGammaFit) -> GammaRate:
+    return fit_true_rate([t.holes for t in rest], [sun_exposure_m2(_frames(t), 0.0) for t in rest],
+                         [sun_exposure_m2(_frames(t), full.sun_gain, full.sun_cap_pct) for t in rest], full.healthy,
+                         start=full.infested)
 
 
 def fit(trees: Sequence[LabelledTree]) -> dict:
-    """Both models' fits (``fits_to_plain``) on trees counted at one score cut (``at_score``)."""
+    """Both models' fits (``fits_to_plain``) on trees counted at one score cut (``at_score``);
+    the folded normals as the reason they are refused where they cannot be shown monotone."""
     h, i = _classes(trees)
-    fn = (FoldedNormal.fit(np.array([t.hpa_per_m2 for t in h])), FoldedNormal.fit(np.array([t.hpa_per_m2 for t in i])))
-    gh, gi, gain, cap = fit_gamma(trees)
-    return fits_to_plain(fn, (gh, gi), gain, cap)
+    fn = fit_folded_normal(np.array([t.hpa_per_m2 for t in h]), np.array([t.hpa_per_m2 for t in i]))
+    if isinstance(fn, str):
+        log.warning("folded-normal fits refused: %s", fn)
+    pg = fit_gamma(trees)
+    return fits_to_plain(fn, (pg.healthy, pg.infested), pg.sun_gain, pg.sun_cap_pct)
 
 
 def _evidence(t: LabelledTree) -> TreeEvidence:
@@ -207,15 +240,18 @@ def _evidence(t: LabelledTree) -> TreeEvidence:
                         t.frame_area_m2, t.frame_shadow)
 
 
-def classifiers(fits: dict, prior: float = 0.5):
+def classifiers(fits: dict, prior: float = 0.5) -> dict:
+    """The fits' classifiers by kind; a refused folded-normal fit has none."""
     fn, pg = fits["folded-normal"], fits["poisson-gamma"]
-    return {
-        "folded-normal": FoldedNormalClassifier(FoldedNormal(**fn["healthy"]), FoldedNormal(**fn["infested"]), prior),
-        "poisson-gamma": PoissonGammaClassifier(GammaRate(pg["healthy"]["shape"], pg["healthy"]["rate_m2"]),
-                                                GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]), prior,
-                                                fits.get("min_hole_score", 0.0), pg.get("sun_gain", 0.0),
-                                                pg.get("sun_cap_pct", SHADOW_CAP_PCT)),
-    }
+    out: dict = {}
+    if "refused" not in fn:
+        out["folded-normal"] = FoldedNormalClassifier(FoldedNormal(**fn["healthy"]), FoldedNormal(**fn["infested"]),
+                                                      prior)
+    out["poisson-gamma"] = PoissonGammaClassifier(GammaRate(pg["healthy"]["shape"], pg["healthy"]["rate_m2"]),
+                                                  GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]), prior,
+                                                  fits.get("min_hole_score", 0.0), pg.get("sun_gain", 0.0),
+                                                  pg.get("sun_cap_pct", SHADOW_CAP_PCT))
+    return out
 
 
 def auc(p: np.ndarray, y: np.ndarray) -> float | None:
@@ -277,11 +313,12 @@ def _score_rows(rows) -> dict:
     return score(cms, y, [d.state for _, d in rows], [t.state for t, _ in rows])
 
 
-CALIBRATION_VERSION = 2  # the fits alone; the evidence in a file of its own
 HEADER = ("# barkscan tree-classifier calibration, written by `barkscan calib classifier` (calib/fit_classifier.py).\n"
-          "# Per hole detector: folded-normal fits of hpa (thesis ch. 5) and Gamma hole-rate distributions\n"
-          "# (poisson-gamma) for healthy and infested trees, as the service loads them at boot. The training\n"
-          "# trees and held-out scores they came from are in the evidence file named below.\n")
+          "# Per hole detector: folded-normal fits of hpa (thesis ch. 5; or why they are refused) and Gamma\n"
+          "# hole-rate distributions (poisson-gamma: healthy = the false holes of every tree in soft light, with\n"
+          "# their hard-light term and floor; infested = the true holes of an infested tree), as the service\n"
+          "# loads them at boot. The training and held-out trees and scores they came from are in the evidence\n"
+          "# file named below.\n")
 
 
 def read_calibration(path: Path) -> tuple[dict[str, dict], dict[str, DetectorEvidence]]:
@@ -294,6 +331,12 @@ def read_calibration(path: Path) -> tuple[dict[str, dict], dict[str, DetectorEvi
         return {}, {}
     fits = {name: {k: v for k, v in entry.items() if k not in INLINE_KEYS}
             for name, entry in (data.get("detectors") or {}).items() if isinstance(entry, dict)}
+    version = data.get("version", 1)
+    if fits and version != CALIBRATION_VERSION:  # another model's fits: a file of one version holds one model
+        log.warning("%s: version %s fits of %s are of an older model and are not carried into version %d; their "
+                    "evidence is kept: refit them (python -m calib.fit_classifier --refit %s)", path, version,
+                    ", ".join(fits), CALIBRATION_VERSION, path)
+        fits = {}
     return fits, load_evidence(path, data)
 
 
@@ -307,16 +350,17 @@ def write_calibration(path: Path, detectors: dict[str, dict], evidence: str) -> 
 
 
 def write(out: Path, detector: str, fits: dict, train: Sequence[LabelledTree], evaluation: dict | None,
-          meta: dict) -> list[Path]:
-    """Merge this detector's fits into the calibration ``out`` and its training trees and held-out
-    scores into the evidence file beside it (other detectors kept in both); draw the plots.
-    Returns the calibration, the evidence file and the plots."""
+          meta: dict, heldout: Sequence[LabelledTree] = ()) -> list[Path]:
+    """Merge this detector's fits into the calibration ``out`` and its training trees, held-out
+    trees and scores into the evidence file beside it (other detectors kept in both, but fits
+    of an older calibration version only in the evidence); draw the plots. Returns the
+    calibration, the evidence file and the plots."""
     from offline.charts import BLUE, RED, classifier_plot, reliability_plot
 
     out = Path(out)
     detectors, evidence = read_calibration(out)
     detectors[detector] = {**fits, "fitted": meta}
-    evidence[detector] = DetectorEvidence(tuple(train), evaluation)
+    evidence[detector] = DetectorEvidence(tuple(train), evaluation, tuple(heldout))
     evidence_path = out.with_name(evidence_name(out))
     write_calibration(out, detectors, evidence_path.name)
     write_evidence(evidence_path, evidence, out.name)
@@ -330,6 +374,8 @@ def write(out: Path, detector: str, fits: dict, train: Sequence[LabelledTree], e
     if evaluation is not None:
         rows = []
         for name, color in (("folded-normal", BLUE), ("poisson-gamma", RED)):
+            if name not in evaluation:  # a refused folded-normal fit
+                continue
             per = evaluation[name]["per_tree"]
             rows.append((name, np.array([r["cm"] for r in per]),
                          np.array([r["truth"] == "infested" for r in per], float), color))
@@ -403,8 +449,55 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
             "min_hole_score_loo_log_loss": {str(k): v for k, v in losses.items()},
             "train_trees": {"healthy": sum(t.state == "healthy" for t in train),
                             "infested": sum(t.state == "infested" for t in train)}}
-    files = write(Path(out), pipe.detector_name, fits, train, evaluation, meta)
+    files = write(Path(out), pipe.detector_name, fits, train, evaluation, meta, test)
     return {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
+
+
+def refit(calibration: Path, detectors: Sequence[str] | None = None,
+          heldout: Mapping[str, Sequence[LabelledTree]] | None = None, config=None) -> dict[str, dict]:
+    """Refit detectors' fits (default: every detector with evidence) from the evidence beside
+    ``calibration``, with no detector run: the training trees as stored, counted at the cut each
+    was fitted at (the cut is kept: choosing it again needs the detections' scores, which only
+    ``run_fit`` has); scored on the held-out trees of the evidence, or ``heldout[detector]``
+    (trees with their frames' areas and shadow shares). Writes the calibration, the evidence and
+    the plots (``write``). Returns per detector what ``run_fit`` returns."""
+    from runtime.config import load_config
+
+    ccfg = load_config(config).classifier
+    path = Path(calibration)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as err:
+        raise InputError(f"{path}: classifier calibration unreadable ({err})") from err
+    if not isinstance(data, dict) or data.get("format") != CALIBRATION_FORMAT:
+        raise InputError(f"{path}: not a classifier calibration (format must be {CALIBRATION_FORMAT!r})")
+    entries = data.get("detectors") or {}
+    evidence = load_evidence(path, data)
+    out = {}
+    for det in detectors or list(evidence):
+        if det not in evidence or not evidence[det].trees:
+            raise InputError(f"{path}: no training trees for detector {det!r} in its evidence (have: "
+                             f"{', '.join(sorted(evidence)) or 'none'}); fit it with barkscan calib classifier")
+        found = entries.get(det) if isinstance(entries, dict) else None
+        entry: dict[str, Any] = found if isinstance(found, dict) else {}
+        if "min_hole_score" not in entry:
+            raise InputError(f"{path}: detectors.{det}.min_hole_score: missing; the stored trees are counted at it")
+        cut = float(entry["min_hole_score"])
+        train = list(evidence[det].trees)
+        test = list(heldout[det]) if heldout and det in heldout else list(evidence[det].heldout)
+        if not test:
+            log.warning("%s: no held-out trees for %s in the evidence: the refit is not scored", path, det)
+        fits = {"min_hole_score": cut, **fit(train)}
+        evaluation = evaluate(fits, test, ccfg) if test else None
+        meta = {**(entry.get("fitted") or {}), "date": dt.date.today().isoformat(),
+                "refit": f"from {evidence_name(path)} (no detector run); training trees counted at min_hole_score "
+                         f"{cut:g}, the cut of the fit before (its min_hole_score_loo_log_loss, if any, is of that "
+                         f"fit's model)",
+                "train_trees": {"healthy": sum(t.state == "healthy" for t in train),
+                                "infested": sum(t.state == "infested" for t in train)}}
+        files = write(path, det, fits, train, evaluation, meta, test)
+        out[det] = {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
+    return out
 
 
 def run_score(heldout, config=None, detector=None, store_path=None, progress=None) -> dict:
@@ -435,5 +528,36 @@ def run_score(heldout, config=None, detector=None, store_path=None, progress=Non
             "test": test, "evaluation": evaluate({**fits, "min_hole_score": cut}, test, cfg.classifier)}
 
 
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m calib.fit_classifier --refit [CALIBRATION] [--detector D ...]``: refit from the
+    evidence (``refit``) and print the scores."""
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python -m calib.fit_classifier", description=main.__doc__)
+    p.add_argument("--refit", nargs="?", const="calib/classifier.yaml", metavar="CALIBRATION", required=True,
+                   help="calibration to refit from its evidence file (default calib/classifier.yaml)")
+    p.add_argument("--detector", nargs="*", help="detectors to refit (default: every one with evidence)")
+    p.add_argument("--config", help="config YAML (prior, CM thresholds; default: the embedded default)")
+    args = p.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(name)s: %(message)s")
+    for det, res in refit(Path(args.refit), args.detector, config=args.config).items():
+        pg = res["fits"]["poisson-gamma"]
+        h, i = pg["healthy"], pg["infested"]
+        print(f"{det}: min_hole_score {res['fits']['min_hole_score']}; false holes {h['mean_per_m2']:.4g}/m2 "
+              f"(shape {h['shape']:.3g}, floor {pg['healthy_floor_per_m2']:.4g}), x exp({pg['sun_gain']:g} x "
+              f"min(shadow%, {pg['sun_cap_pct']:g})) in hard light; true holes {i['mean_per_m2']:.4g}/m2 "
+              f"(shape {i['shape']:.3g})")
+        if res["evaluation"]:
+            print(summary(res["evaluation"]))
+            for model in res["evaluation"]:
+                print(per_tree_table(res["evaluation"], model))
+        print("wrote " + ", ".join(str(f) for f in res["files"]))
+    return 0
+
+
 __all__ = ["LabelledTree", "TruthLabel", "run_fit", "run_score", "fit", "evaluate", "score", "auc", "collect",
-           "read_truth", "read_calibration", "write", "write_calibration", "summary", "per_tree_table"]
+           "read_truth", "read_calibration", "write", "write_calibration", "summary", "per_tree_table", "refit"]
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -4,10 +4,12 @@ scores, kept in a file of their own beside the calibration the service loads.
 The calibration (``calib/classifier.yaml``) holds only the fits, small enough to read at boot.
 Its ``evidence`` key names the evidence file (``calib/classifier_evidence.json``, relative to the
 calibration): per hole detector the training trees, one JSON object per line so that a refit
-diffs tree by tree, and the held-out evaluation. ``barkscan calib classifier`` writes both files;
-the report's calibration plot, ``calib score`` and refits read the evidence. A calibration written
-before the split carries its trees and evaluation inside each detector's entry; they are read
-from there.
+diffs tree by tree, the held-out trees (version 2: with their frames' areas and shadow shares, so
+that a refit of the model can score itself again without running the detectors) and the held-out
+evaluation. ``barkscan calib classifier`` writes both files; the report's calibration plot,
+``calib score`` and refits (``python -m calib.fit_classifier --refit``) read the evidence. A
+calibration written before the split carries its trees and evaluation inside each detector's
+entry; they are read from there. Version 1 evidence has no held-out trees.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ from runtime.stages.diagnosis import EVIDENCE_FORMAT
 
 log = logging.getLogger(__name__)
 
-EVIDENCE_VERSION = 1
+EVIDENCE_VERSION = 2  # 1: training trees and evaluation; 2: also the held-out trees
 INLINE_KEYS = ("trees", "evaluation")  # where a calibration written before the split kept its evidence
 
 
@@ -79,11 +81,13 @@ class LabelledTree:
 
 @dataclass(frozen=True)
 class DetectorEvidence:
-    """What one detector's fits came from: the training trees, and how the fits scored on
-    held-out trees (per model: overall and per lighting, and each tree's ``per_tree`` row)."""
+    """What one detector's fits came from: the training trees, the held-out trees (counted at the
+    same cut) and how the fits scored on them (per model: overall and per lighting, and each
+    tree's ``per_tree`` row)."""
 
     trees: tuple[LabelledTree, ...]
     evaluation: dict[str, Any] | None = None
+    heldout: tuple[LabelledTree, ...] = ()
 
 
 def evidence_name(calibration: Path) -> str:
@@ -105,9 +109,9 @@ def _parse(entries: Mapping[str, Any], path: Path) -> dict[str, DetectorEvidence
     for name, entry in entries.items():
         if not isinstance(entry, dict):
             raise InputError(f"{path}: detectors.{name}: expected a mapping, got {entry!r}")
-        trees = tuple(LabelledTree.from_plain(t, f"{path}: detectors.{name}.trees[{i}]")
-                      for i, t in enumerate(entry.get("trees") or ()))
-        out[name] = DetectorEvidence(trees, entry.get("evaluation"))
+        trees, heldout = (tuple(LabelledTree.from_plain(t, f"{path}: detectors.{name}.{key}[{i}]")
+                                for i, t in enumerate(entry.get(key) or ())) for key in ("trees", "heldout"))
+        out[name] = DetectorEvidence(trees, entry.get("evaluation"), heldout)
     return out
 
 
@@ -169,6 +173,7 @@ def write_evidence(path: Path, detectors: Mapping[str, DetectorEvidence], calibr
     the fits file it belongs to."""
     data = {"format": EVIDENCE_FORMAT, "version": EVIDENCE_VERSION, "calibration": calibration,
             "detectors": {name: {"trees": [t.to_plain() for t in ev.trees],
+                                 **({"heldout": [t.to_plain() for t in ev.heldout]} if ev.heldout else {}),
                                  **({"evaluation": ev.evaluation} if ev.evaluation is not None else {})}
                           for name, ev in detectors.items()}}
     path = Path(path)

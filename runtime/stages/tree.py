@@ -5,7 +5,9 @@ the per-tree hpa); per-frame values are kept for the report. Holes count as evid
 detector scored them at least ``min_hole_score`` (an operating point fitted with the classifier:
 a stricter cut drops the detector's false positives on sunlit bark faster than true holes). The
 tree's position is the camera position pushed ``distance_m`` along the heading (the gimbal looks
-forward), averaged over the usable frames that carry a pose.
+forward), averaged over the usable frames that carry a pose. Each usable frame's bark area and
+shadow share (the quality stage's hard-light measure) are kept too: the classifier weighs the
+detector's false holes by the hard light they were found in (``TreeEvidence.exposure_m2``).
 """
 
 from __future__ import annotations
@@ -35,18 +37,29 @@ class TreeEvidence:
     frame_shadow: tuple[float, ...] = ()  # their hard-light measure (ExposureStats.shadow_fraction)
 
     def exposure_m2(self, sun_gain: float, cap_pct: float = SHADOW_CAP_PCT) -> float:
-        """Bark area weighted by how much hard light each frame had (``sun_exposure_m2``). The
-        detector's false positives on healthy bark scale with it (direct sun: hard shadows)."""
+        """Bark area weighted by how much hard light each frame had: ``area_m2`` plus the frames'
+        hard-light excess (``sun_excess_m2``), so never below ``area_m2`` for a gain >= 0. The
+        detector's false holes on any bark, healthy or infested, scale with it (direct sun: hard
+        shadows); the true holes of an infested tree scale with the plain area."""
         if not self.frame_area_m2 or sun_gain == 0.0:
             return self.area_m2
-        return sun_exposure_m2(zip(self.frame_area_m2, self.frame_shadow), sun_gain, cap_pct)
+        return self.area_m2 + sun_excess_m2(zip(self.frame_area_m2, self.frame_shadow), sun_gain, cap_pct)
+
+
+def sun_excess_m2(area_shadow: Iterable[tuple[float, float]], sun_gain: float,
+                  cap_pct: float = SHADOW_CAP_PCT) -> float:
+    """sum A_f * (exp(gain * min(100 * shadow_f, cap_pct)) - 1) over a tree's frames, given as
+    pairs (bark area in m2, shadow fraction): what hard light adds to the bark area as the
+    detector's false holes see it. The one place the hard-light weight is defined."""
+    return float(sum(a * math.expm1(sun_gain * min(100.0 * z, cap_pct)) for a, z in area_shadow))
 
 
 def sun_exposure_m2(area_shadow: Iterable[tuple[float, float]], sun_gain: float,
                     cap_pct: float = SHADOW_CAP_PCT) -> float:
-    """sum A_f * exp(gain * min(100 * shadow_f, cap_pct)) over a tree's frames, given as pairs
-    (bark area in m2, shadow fraction): the one place the hard-light exposure is defined."""
-    return float(sum(a * math.exp(sun_gain * min(100.0 * z, cap_pct)) for a, z in area_shadow))
+    """sum A_f * exp(gain * min(100 * shadow_f, cap_pct)): the frames' bark area plus its
+    hard-light excess (``sun_excess_m2``)."""
+    pairs = list(area_shadow)
+    return float(sum(a for a, _ in pairs)) + sun_excess_m2(pairs, sun_gain, cap_pct)
 
 
 def _target(r: FrameResult) -> Pose | None:

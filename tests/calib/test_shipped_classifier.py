@@ -94,3 +94,33 @@ def test_calib_score_scores_the_shipped_fits_unchanged(project_root, tmp_path):
                           env=env)
     assert proc.returncode != 0 and "detectors.mser: no fit for this detector" in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_shipped_fits_are_the_model_that_cannot_invert(project_root):
+    """Version 3 (false holes and their hard light in both classes), every healthy rate at or
+    above the floor of its infested fit; the properties themselves are checked on these fits in
+    tests/runtime/stages/test_diagnosis_properties.py."""
+    from runtime.stages.diagnosis import CALIBRATION_VERSION, GammaRate, healthy_floor_per_m2
+
+    data = yaml.safe_load((project_root / "calib" / "classifier.yaml").read_text())
+    assert data["version"] == CALIBRATION_VERSION == 3
+    for name, entry in data["detectors"].items():
+        pg = entry["poisson-gamma"]
+        floor = healthy_floor_per_m2(GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]))
+        assert pg["healthy_floor_per_m2"] == pytest.approx(floor, rel=1e-9), name
+        assert pg["healthy"]["mean_per_m2"] >= floor * (1 - 1e-9) and pg["healthy"]["shape"] >= 1.0, name
+
+
+def test_shipped_held_out_scores_are_reproduced_from_the_evidence(project_root):
+    """The held-out trees are stored with their frames' areas and shadow shares: the shipped fits
+    scored on them again give the evaluation stored beside them, tree by tree."""
+    from calib.fit_classifier import evaluate
+
+    cal = project_root / "calib" / "classifier.yaml"
+    data = yaml.safe_load(cal.read_text())
+    evidence = load_evidence(cal, data)
+    for name, entry in data["detectors"].items():
+        held = evidence[name].heldout
+        assert len(held) == 80 and all(len(t.frame_shadow) == t.images for t in held), name
+        fits = {k: v for k, v in entry.items() if k != "fitted"}
+        assert evaluate(fits, held, ClassifierConfig()) == evidence[name].evaluation, name

@@ -167,8 +167,8 @@ def test_load_classifier_from_yaml_and_errors(tmp_path):
     f.write_text("format: other\n")
     with pytest.raises(ConfigError, match="not a classifier calibration"):
         load_classifier(ClassifierConfig(calibration=f), "mser")
-    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 3, "detectors": {"mser": fits}}))
-    with pytest.raises(ConfigError, match=f"{f}: classifier calibration version 3 is not one this barkscan reads"):
+    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 4, "detectors": {"mser": fits}}))
+    with pytest.raises(ConfigError, match=f"{f}: classifier calibration version 4 is not one this barkscan reads"):
         load_classifier(ClassifierConfig(calibration=f), "mser")
 
 
@@ -273,6 +273,21 @@ BAD_CALIBRATIONS = [
      f"{PG_AT}.infested.rate_m2: expected a finite number, got an integer of more than 60 digits"),
     ("sun gain negative", _set(f"{PG_AT}.sun_gain", -1.0), "poisson-gamma", f"{PG_AT}.sun_gain: -1.0 is below"),
     ("sun cap 0", _set(f"{PG_AT}.sun_cap_pct", 0.0), "poisson-gamma", f"{PG_AT}.sun_cap_pct: must be above 0"),
+    ("healthy shape below 1", _set(f"{PG_AT}.healthy.shape", 0.5), "poisson-gamma",
+     f"{PG_AT}.healthy.shape: 0.5 is below 1.0 (a false-hole count that spread lets P(infested) fall as holes grow)"),
+    ("healthy below its floor", _set(f"{PG_AT}.healthy.rate_m2", 2.0 / 1e-5), "poisson-gamma",
+     f"{PG_AT}.healthy: false-hole rate 1e-05/m2 is below its floor"),
+    ("floor raised by hand", _set(f"{PG_AT}.healthy_floor_per_m2", 5.0), "poisson-gamma",
+     f"{PG_AT}.healthy: false-hole rate 1/m2 is below its floor 5/m2 (one counted hole on 2 m2"),
+    ("floor negative", _set(f"{PG_AT}.healthy_floor_per_m2", -1.0), "poisson-gamma",
+     f"{PG_AT}.healthy_floor_per_m2: -1.0 is below the minimum 0"),
+    ("folded normal refused when fitted", _set(FN_AT, {"refused": "the infested scale 1 is below ..."}),
+     "folded-normal", f"{FN_AT}: refused when fitted (the infested scale 1 is below ...); use classifier.kind "
+                      f"poisson-gamma"),
+    ("folded normal that would invert", _set(f"{FN_AT}.healthy.scale", 30.0), "folded-normal",
+     f"{FN_AT}: refused: the infested scale 20 is below the healthy scale 30"),
+    ("folded normal healthy starts above 0", _set(f"{FN_AT}.healthy.loc", 0.5), "folded-normal",
+     f"{FN_AT}: refused: the healthy fit starts at hpa 0.5 > 0"),
     ("min score above 1", _set("detectors.mser.min_hole_score", 2.0), "poisson-gamma",
      "detectors.mser.min_hole_score: 2.0 is above the maximum 1"),
     ("scale 0", _set(f"{FN_AT}.healthy.scale", 0.0), "folded-normal", f"{FN_AT}.healthy.scale: must be above 0"),
@@ -315,3 +330,89 @@ def test_the_shipped_calibration_loads_for_every_detector_and_kind(project_root)
     for kind in ("poisson-gamma", "folded-normal"):
         for det in ("mser", "yolov7", "fusion"):
             load_classifier(ClassifierConfig(kind=kind, calibration=project_root / "calib" / "classifier.yaml"), det)
+
+
+# --- the model: false holes (with their hard light) in both classes, the floor, the fits ---
+
+
+def test_recurrence_matches_the_closed_form():
+    for g in (HEALTHY, INFESTED, GammaRate(0.3, 0.01), GammaRate(5.0, 700.0)):
+        for area in (0.0, 0.01, 1.0, 7.5):
+            upto = g.logpmf_upto(120, area)
+            want = [g.logpmf(k, area) for k in range(121)]
+            assert np.allclose(upto, want, rtol=1e-10, atol=1e-9, equal_nan=False), (g, area)
+
+
+def test_infested_likelihood_is_the_false_and_true_holes_convolved():
+    """P(N | infested) = sum_k P(k false | exposure) P(N - k true | area), checked by simulation."""
+    rng = np.random.default_rng(5)
+    healthy, true = GammaRate(2.0, 2.0 / 3.0), GammaRate(1.5, 1.5 / 4.0)  # 3 false, 4 true holes/m2
+    clf = PoissonGammaClassifier(healthy, true, sun_gain=1.0, sun_cap_pct=2.0)
+    exposure = 0.5 + 0.5 * math.exp(2.0)  # two frames of 0.5 m2, the second in hard light (2 % shadow)
+    m = 400_000
+    n = rng.poisson(rng.gamma(2.0, 3.0 / 2.0, m) * exposure) + rng.poisson(rng.gamma(1.5, 4.0 / 1.5, m) * 1.0)
+    for k in (0, 3, 10, 25):
+        v = clf(TreeEvidence("t", 2, 2, k, 1.0, float(k), (), "mser", None, (0.5, 0.5), (0.0, 0.02)))
+        assert v.p_infested == pytest.approx(np.mean(n == k), rel=0.05, abs=2e-4), k
+        assert v.p_healthy == pytest.approx(math.exp(healthy.logpmf(k, exposure)), rel=1e-9)
+    assert exposure == pytest.approx(TreeEvidence("t", 2, 2, 0, 1.0, 0.0, (), "", None, (0.5, 0.5),
+                                                  (0.0, 0.02)).exposure_m2(1.0, 2.0))
+
+
+def test_true_rate_fit_does_not_count_the_false_holes_of_sunlit_infested_trees():
+    """Infested trees in hard light hold many false holes too: a plain fit of their counts takes
+    them for true holes, the fit given the false-hole class does not."""
+    from runtime.stages.diagnosis import fit_true_rate
+
+    rng = np.random.default_rng(6)
+    false = GammaRate(5.0, 5.0 / 0.05)  # 0.05/m2 in soft light, x 400 in hard light: 20/m2
+    counts, areas, exposures = [], [], []
+    for _ in range(300):
+        area = float(rng.uniform(0.5, 3.0))
+        sunny = rng.random() < 0.5
+        exposure = area * (400.0 if sunny else 1.0)
+        lam_false, lam_true = rng.gamma(5.0, 0.05 / 5.0) * exposure, rng.gamma(2.0, 10.0 / 2.0) * area
+        counts.append(rng.poisson(lam_false) + rng.poisson(lam_true))
+        areas.append(area)
+        exposures.append(exposure)
+    fit = fit_true_rate(counts, areas, exposures, false)
+    assert fit.mean_per_m2 == pytest.approx(10.0, rel=0.15)
+    assert fit.shape == pytest.approx(2.0, rel=0.35)
+    assert GammaRate.fit(np.array(counts), np.array(areas)).mean_per_m2 > 18.0  # the plain fit: ~10 + 10
+
+
+def test_the_fit_applies_the_floor_and_its_result_loads(tmp_path):
+    """A detector that never finds a false hole on the healthy training trees: the healthy rate is
+    lifted to the floor of the infested fit, so that the fits load and one hole on 2 m2 stays at
+    or below the prior."""
+    from runtime.stages.diagnosis import FLOOR_AREA_M2, fit_poisson_gamma, healthy_floor_per_m2
+
+    rng = np.random.default_rng(7)
+    hf = [[(float(rng.uniform(0.3, 0.8)), 0.0) for _ in range(4)] for _ in range(200)]  # 400 m2: pseudo 0.00125/m2
+    inf = [[(float(rng.uniform(0.3, 0.8)), 0.0) for _ in range(4)] for _ in range(50)]
+    ic = [int(rng.poisson(rng.gamma(0.8, 40.0 / 0.8) * sum(a for a, _ in tz))) for tz in inf]
+    pg = fit_poisson_gamma([0] * 200, hf, ic, inf)
+    assert pg.healthy_floor_per_m2 == pytest.approx(healthy_floor_per_m2(pg.infested))
+    assert pg.healthy.mean_per_m2 == pytest.approx(pg.healthy_floor_per_m2, rel=1e-4)  # the floor binds
+    assert pg.healthy.shape >= 1.0 and pg.sun_gain == 0.0
+    f = tmp_path / "c.yaml"
+    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 3, "detectors": {"mser": fits_to_plain(
+        (FN.healthy, FN.infested), (pg.healthy, pg.infested), pg.sun_gain, pg.sun_cap_pct)}}))
+    clf = load_classifier(ClassifierConfig(calibration=f), "mser")
+    one = TreeEvidence("t", 4, 4, 1, FLOOR_AREA_M2, 0.5, (), "mser", None, (0.5,) * 4, (0.0,) * 4)
+    assert clf(one).confidence <= 0.5 + 1e-9
+    unfloored = PoissonGammaClassifier(GammaRate(pg.healthy.shape, pg.healthy.shape / 0.00125), pg.infested)
+    assert unfloored(one).confidence > 0.5  # what the floor prevents
+
+
+def test_folded_normal_fit_is_refused_where_it_would_invert():
+    from runtime.stages.diagnosis import fit_folded_normal
+
+    rng = np.random.default_rng(8)
+    ok = fit_folded_normal(np.abs(rng.normal(0.0, 0.3, 50)), np.abs(rng.normal(30.0, 20.0, 50)))
+    assert isinstance(ok, tuple)
+    # healthy trees spread wider than infested ones: far out in hpa CM would fall
+    bad = fit_folded_normal(np.abs(rng.normal(0.0, 40.0, 50)), rng.normal(8.0, 1.0, 50))
+    assert isinstance(bad, str) and "below the healthy scale" in bad
+    plain = fits_to_plain(bad, (HEALTHY, INFESTED))
+    assert plain["folded-normal"] == {"refused": bad}
