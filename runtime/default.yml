@@ -39,6 +39,15 @@ segmentation:
   close_area_ratio: 0.7
   fill_holes: true
   input_hw: null
+  # the inspected trunk is the one at the LiDAR distance (runtime/stages/segmentation.py)
+  select_by_distance: true
+  trunk_diameter_min_m: 0.1
+  trunk_diameter_max_m: 0.9
+  width_tolerance: 0.1
+  valley_probability: 0.92
+  valley_rise_logit: 1.0
+  sharpness_edge_ratio: 0.6
+  sharpness_width_px: 512
 
 # hole detectors (runtime/stages/holes/): mser (thesis ch. 4), yolov7, or their fusion
 holes:

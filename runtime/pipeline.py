@@ -40,7 +40,9 @@ from runtime.stages.tree import pool
 log = logging.getLogger(__name__)
 
 HoleDetector = Callable[[np.ndarray, TrunkMask, float | None], Holes]
-Segmenter = Callable[[np.ndarray], TrunkMask]
+# segmenter(rgb) -> TrunkMask; one with ``uses_distance = True`` (TrunkSegmenter) is called as
+# segmenter(rgb, distance_m, intrinsics) and chooses the trunk at the LiDAR distance
+Segmenter = Callable[..., TrunkMask]
 
 
 def make_detector(cfg: Config, name: str) -> HoleDetector:
@@ -159,7 +161,8 @@ class Pipeline:
             if reason or distance_m is None:  # check_distance names a missing distance
                 return self._result(frame, got, t_start, reason or "no distance for this frame")
             stage = "segment"
-            trunk, ms = _timed(self.segmenter, rgb)
+            seg_args = (rgb, distance_m, intr) if getattr(self.segmenter, "uses_distance", False) else (rgb,)
+            trunk, ms = _timed(self.segmenter, *seg_args)
             got = dataclasses.replace(got.timed(segment_ms=ms), trunk=trunk)
             stage = "quality"
             gates, ms = _timed(self._gates, rgb, trunk, distance_m, intr)
@@ -179,7 +182,7 @@ class Pipeline:
     def _gates(self, rgb: np.ndarray, trunk: TrunkMask, distance_m: float, intr: Intrinsics) -> _Gates:
         """The quality stage after segmentation: trunk present and large enough, then its bark area
         and its exposure (clipped, level, blur) measured and gated."""
-        reason = check_trunk(trunk, self.cfg.quality)
+        reason = trunk.unusable_reason or check_trunk(trunk, self.cfg.quality)
         if reason:
             return _Gates(reason)
         area = bark_area_m2(distance_m, trunk.width_px, trunk.height_px, intr)

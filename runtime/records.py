@@ -112,6 +112,14 @@ class Frame:
         return dataclasses.replace(self, **changes)
 
 
+# how the trunk stage chose the trunk: "largest" = the largest model component (no usable distance,
+# or selection by distance switched off); "lidar" = the component that fits the LiDAR distance,
+# as the model drew it; "clipped" = that component cut where it is not one trunk (a merged trunk
+# behind, an implausibly wide mask); "unusable" = no believable trunk: empty mask, ``note`` says why
+TrunkSelection = Literal["largest", "lidar", "clipped", "unusable"]
+TRUNK_SELECTIONS: tuple[str, ...] = ("largest", "lidar", "clipped", "unusable")
+
+
 @dataclass(frozen=True)
 class TrunkMask:
     """The inspected trunk in one frame, at the frame's full resolution.
@@ -119,6 +127,12 @@ class TrunkMask:
     ``width_px`` / ``height_px`` are the trunk's extent used by the bark-area formula
     (``height_px`` = rows the trunk covers, ``width_px`` = mask pixels / rows, i.e. the mean row
     width, so that width_px * height_px is the trunk's area in pixels).
+
+    How it was chosen: ``selection`` (``TrunkSelection``) and ``note`` (why: e.g. no distance,
+    where it was clipped, why it is unusable); ``expected_width_px`` the apparent width range
+    (min, max) a trunk of the configured diameters has at the LiDAR distance (None without one);
+    ``axis_width_px`` the kept trunk's median width across its own axis; ``model_coverage`` the
+    share of the frame the model marked as trunk before any choice (near 1: "everything is trunk").
     """
 
     mask: np.ndarray  # HxW bool
@@ -126,14 +140,28 @@ class TrunkMask:
     width_px: float
     height_px: float
     coverage: float  # fraction of the image covered by the chosen trunk
+    selection: TrunkSelection = "largest"
+    note: str | None = None
+    expected_width_px: tuple[float, float] | None = None
+    axis_width_px: float = 0.0
+    model_coverage: float = 0.0
 
     def __post_init__(self) -> None:
         if self.mask.ndim != 2 or self.mask.dtype != np.bool_:
             raise ValueError(f"TrunkMask.mask must be a 2-D bool array, got {self.mask.dtype} {self.mask.shape}")
+        if self.selection not in TRUNK_SELECTIONS:
+            raise ValueError(f"TrunkMask.selection must be one of {TRUNK_SELECTIONS}, got {self.selection!r}")
+        if self.selection == "unusable" and (not self.note or self.mask.any()):
+            raise ValueError("an unusable TrunkMask has an empty mask and a note saying why")
 
     @property
     def empty(self) -> bool:
         return self.width_px <= 0 or self.height_px <= 0
+
+    @property
+    def unusable_reason(self) -> str | None:
+        """Why the frame has no believable trunk (``selection == "unusable"``), else None."""
+        return f"trunk: {self.note}" if self.selection == "unusable" else None
 
 
 @dataclass(frozen=True)
