@@ -16,26 +16,42 @@ with shadow bands and relief shadows, dappled canopy light, under- and over-expo
 out-of-focus forest with sky gaps; vignetting, per-channel defocus, shot/read noise,
 gamma and 8-bit quantisation.
 
+Appearance families (``sim.families``, chosen by a ``FamilyMix``; the default is the classic
+look above, byte for byte): bark ``plates`` (the classic), ``flakes``, ``furrowed``, ``smooth``
+and ``scan`` (CC0 photo-scanned bark at its physical scale, ``sim/assets/bark/SOURCES.md``);
+backgrounds ``forest`` (the classic), ``open_sky`` (backlit), ``bark_trunks`` (bark-textured
+trunks behind, each at its own defocus), ``foliage_front`` (twigs and needles in front, out of
+the mask) and ``photo`` (a CC0 forest panorama); the five lightings; hole looks from a mix
+(plain discs, rimmed pits, boring dust, pits in cracks, half-hidden; on dark and bright bark;
+2-3.5 mm) with dark and bright hole-free bark spots as decoys; and a jittered camera (white
+balance, gamma, exposure, noise, motion blur, vignetting, radial lens distortion with the
+mask and labels warped alike, JPEG).
+
 Holes and distractors belong to the tree (the same bark shows the same holes in every frame)
 and so does the scale pattern; lichen, moss and colour patches are drawn per frame.
 
 Not modelled (yet): lichen/moss/colour patches that stay put between frames; LiDAR noise (the
-sidecar distance is exact); branches, twigs or needles in front of the trunk;
-motion blur; lens distortion and chromatic aberration; specular gloss beyond resin glints;
+sidecar distance is exact); chromatic aberration; specular gloss beyond resin glints;
 rain, wet bark, snow; trunk taper, bends and buttresses; the trunk's own cast shadow on the
 ground scene; resin flow from attacked holes; Bayer crosstalk and hot pixels. At scales < 1
 holes are drawn at their true (possibly sub-pixel) size, so the smallest may not stand out.
 """
 
-from .camera import LIGHTINGS, SimCamera
+from .camera import LIGHTINGS, CameraLook, SimCamera
 from .campaign import write_campaign
 from .datasets import write_hole_dataset, write_segmentation_dataset
+from .families import BACKGROUND_FAMILIES, BARK_FAMILIES, FamilyMix, hard_negative_frames
 from .marks import DISTRACTOR_KINDS
 from .render import SimFrame, random_frame, render_frame
 from .specs import FrameSpec, TreeSpec, sample_frame, sample_tree
 
 __all__ = [
     "LIGHTINGS",
+    "BARK_FAMILIES",
+    "BACKGROUND_FAMILIES",
+    "FamilyMix",
+    "CameraLook",
+    "hard_negative_frames",
     "DISTRACTOR_KINDS",
     "SimCamera",
     "TreeSpec",

@@ -4,9 +4,14 @@
     OUT/tree_00/frame_000.png ...     BayerRG8 (1-channel mosaic) or RGB8 frames
     OUT/tree_00/frames.csv            file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,
                                       yaw_rad,lat_deg,lon_deg
-    OUT/truth/trees.json              per tree: state, density, diameter, lighting per frame
-    OUT/truth/tree_00/frame_000.json  holes [[x, y, r]], distance_m, lighting, trunk_width_px, trunk_height_px
+    OUT/truth/trees.json              per tree: state, density, diameter, lighting per frame, bark family,
+                                      scan texture, hole looks, background per frame; the family mix
+    OUT/truth/tree_00/frame_000.json  holes [[x, y, r]], distance_m, lighting, trunk_width_px, trunk_height_px,
+                                      families (bark, background, lighting), camera_look
     OUT/truth/tree_00/frame_000_mask.png
+
+``families`` (a ``sim.families.FamilyMix``; None or classic: today's campaign, the same images)
+draws the trees' and frames' looks from a family mix.
 """
 
 from __future__ import annotations
@@ -22,7 +27,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from .camera import SimCamera
+from .camera import LIGHTINGS, SimCamera
+from .families import FamilyMix, frame_families
 from .render import SimFrame, render_frame
 from .specs import FrameSpec, TreeSpec, sample_frame, sample_tree
 
@@ -59,6 +65,9 @@ def frame_truth(f: SimFrame) -> dict:
         "camera": f.camera.as_dict(),
         "distractors": [[round(float(x), 2), round(float(y), 2), round(float(r), 3), int(k)]
                         for x, y, r, k in f.distractors],
+        "families": frame_families(f.tree, f.frame),
+        "scan_texture": f.tree.scan_texture,
+        "camera_look": f.frame.camera_look.as_dict(),
     }
 
 
@@ -70,7 +79,8 @@ def _tree_states(rng: np.random.Generator, trees: int, infested_fraction: float)
     return [states[i] for i in rng.permutation(trees)]
 
 
-def _tree_lightings(rng: np.random.Generator, states: list[str]) -> list[str]:
+def _tree_lightings(rng: np.random.Generator, states: list[str], seed: int = 0,
+                    families: FamilyMix | None = None) -> list[str]:
     names = list(TREE_LIGHTING_WEIGHTS)
     p = np.array([TREE_LIGHTING_WEIGHTS[n] for n in names])
     lights = [names[int(rng.choice(len(names), p=p / p.sum()))] for _ in states]
@@ -79,6 +89,12 @@ def _tree_lightings(rng: np.random.Generator, states: list[str]) -> list[str]:
             idx = [i for i, s in enumerate(states) if s == state]
             if idx and not any(lights[i] == "direct_sun" for i in idx):
                 lights[idx[int(rng.integers(len(idx)))]] = "direct_sun"
+    if families is not None and set(families.lighting) != set(LIGHTINGS):  # only the mix's lightings
+        own = np.random.default_rng([seed, 0xCA, 0x11])
+        allowed = [n for n in names if n in families.lighting]
+        q = np.array([TREE_LIGHTING_WEIGHTS[n] for n in allowed])
+        lights = [light if light in allowed else allowed[int(own.choice(len(allowed), p=q / q.sum()))]
+                  for light in lights]
     return lights
 
 
@@ -90,6 +106,7 @@ class _Layout:
     frames: int
     pixel_format: str
     scale: float
+    families: FamilyMix | None = None
 
 
 @dataclass(frozen=True)
@@ -114,28 +131,28 @@ def _check_campaign(trees: int, frames: int, pixel_format: str, infested_fractio
 
 
 def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: str = "BayerRG8",
-                   scale: float = 1.0, infested_fraction: float = 0.4) -> Path:
+                   scale: float = 1.0, infested_fraction: float = 0.4, families: FamilyMix | None = None) -> Path:
     """Render ``trees`` x ``frames`` frames along a forest path into ``out`` (see module doc)."""
     out = Path(out)
     _check_campaign(trees, frames, pixel_format, infested_fraction)
     rng = np.random.default_rng([seed, 0xCA])
     camera = SimCamera().scaled(scale) if scale != 1.0 else SimCamera()
     states = _tree_states(rng, trees, infested_fraction)
-    lights = _tree_lightings(rng, states)
+    lights = _tree_lightings(rng, states, seed, families)
     (out / "truth").mkdir(parents=True, exist_ok=True)
     tree_ids = [f"tree_{i:02d}" for i in range(trees)]
     _json(out / "campaign.json", {
         "format": "barkscan-campaign", "version": 1, "seed": seed, "pixel_format": pixel_format,
         "camera": camera.as_dict(), "trees": tree_ids,
     })
-    layout = _Layout(out, frames, pixel_format, scale)
+    layout = _Layout(out, frames, pixel_format, scale, families)
     # a path heading roughly north-east; trees every 4-9 m, alternating sides
     heading = float(rng.uniform(0.3, 1.2))
     along = 0.0
     clock = 0.0
     truth_trees = []
     for t_idx, tree_id in enumerate(tree_ids):
-        tree = sample_tree(rng, tree_id, states[t_idx])
+        tree = sample_tree(rng, tree_id, states[t_idx], families=families)
         along += float(rng.uniform(4.0, 9.0))
         side = 1.0 if t_idx % 2 == 0 else -1.0
         lateral = side * float(rng.uniform(1.5, 4.0))
@@ -145,25 +162,27 @@ def write_campaign(out: Path, trees: int, frames: int, seed: int, pixel_format: 
         bearing = float(rng.uniform(-math.pi, math.pi))
         scan_height = float(rng.uniform(1.0, 2.8))
         visit = _TreeVisit(tree, lights[t_idx], tree_n, tree_e, bearing, scan_height)
-        clock, frame_lights = _write_tree(layout, visit, rng, clock)
-        truth_trees.append(_tree_truth(tree, frame_lights, lights[t_idx]))
+        clock, frame_lights, backgrounds = _write_tree(layout, visit, rng, clock)
+        truth_trees.append(_tree_truth(tree, frame_lights, lights[t_idx], backgrounds))
         log.info("tree %s (%s, %s): %d frames", tree_id, tree.state, lights[t_idx], frames)
-    _json(out / "truth" / "trees.json", {"seed": seed, "trees": truth_trees})
+    mix = families if families is not None else FamilyMix.classic()
+    _json(out / "truth" / "trees.json", {"seed": seed, "families": str(mix), "trees": truth_trees})
     return out
 
 
-def _write_tree(layout: _Layout, visit: _TreeVisit, rng: np.random.Generator, clock: float) -> tuple[float, list[str]]:
+def _write_tree(layout: _Layout, visit: _TreeVisit, rng: np.random.Generator,
+                clock: float) -> tuple[float, list[str], list[str]]:
     """Render and write one tree's frames, their truth and its sidecar, starting at ``clock``;
-    returns the clock after its last frame and each frame's lighting."""
+    returns the clock after its last frame, each frame's lighting and each frame's background."""
     tree_id = visit.tree.tree_id
     tdir, tdir_truth = layout.out / tree_id, layout.out / "truth" / tree_id
     tdir.mkdir(exist_ok=True)
     tdir_truth.mkdir(exist_ok=True)
-    rows, frame_lights = [], []
+    rows, frame_lights, backgrounds = [], [], []
     for f_idx in range(layout.frames):
         # facing the bark at bearing b: consecutive frames overlap and see the same holes
         b = visit.bearing_rad + 0.15 * f_idx
-        frame = _scan_frame(rng, visit, f_idx, b)
+        frame = _scan_frame(rng, visit, f_idx, b, layout.families)
         sim = render_frame(visit.tree, frame, SimCamera(), scale=layout.scale)
         name = f"frame_{f_idx:03d}.png"
         if layout.pixel_format == "BayerRG8":
@@ -173,23 +192,26 @@ def _write_tree(layout: _Layout, visit: _TreeVisit, rng: np.random.Generator, cl
         _json(tdir_truth / f"frame_{f_idx:03d}.json", frame_truth(sim))
         write_png(tdir_truth / f"frame_{f_idx:03d}_mask.png", sim.trunk_mask.astype(np.uint8) * 255, rgb=False)
         frame_lights.append(frame.lighting)
+        backgrounds.append(frame.background)
         rows.append(_sidecar_row(name, clock, frame, visit, b))
         clock += float(rng.uniform(0.4, 1.2))
     with open(tdir / "frames.csv", "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=SIDECAR_FIELDS)
         writer.writeheader()
         writer.writerows(rows)
-    return clock, frame_lights
+    return clock, frame_lights, backgrounds
 
 
-def _scan_frame(rng: np.random.Generator, visit: _TreeVisit, f_idx: int, bearing_rad: float) -> FrameSpec:
+def _scan_frame(rng: np.random.Generator, visit: _TreeVisit, f_idx: int, bearing_rad: float,
+                families: FamilyMix | None = None) -> FrameSpec:
     """Frame ``f_idx`` of the scan: in the tree's light (auto exposure sometimes misses), facing the
     bark at ``bearing_rad``, about the scan height."""
     light = visit.lighting
     # auto exposure sometimes misses (never on a tree's first frame: its light is its own)
     if f_idx > 0 and light in ("overcast", "direct_sun", "dappled") and rng.random() < 0.1:
-        light = str(rng.choice(["underexposed", "overexposed"]))
-    frame = sample_frame(rng, visit.tree, light)
+        missed = str(rng.choice(["underexposed", "overexposed"]))
+        light = missed if families is None or missed in families.lighting else light
+    frame = sample_frame(rng, visit.tree, light, families=families)
     return dataclasses.replace(frame, azimuth_rad=math.remainder(bearing_rad, 2 * math.pi),
                                height_m=visit.scan_height_m + float(rng.normal(0.0, 0.08)))
 
@@ -210,7 +232,7 @@ def _sidecar_row(name: str, clock: float, frame: FrameSpec, visit: _TreeVisit, b
     }
 
 
-def _tree_truth(tree: TreeSpec, lightings: list[str], tree_lighting: str) -> dict:
+def _tree_truth(tree: TreeSpec, lightings: list[str], tree_lighting: str, backgrounds: list[str]) -> dict:
     return {
         "tree_id": tree.tree_id,
         "state": tree.state,
@@ -219,4 +241,8 @@ def _tree_truth(tree: TreeSpec, lightings: list[str], tree_lighting: str) -> dic
         "lighting": lightings,
         "tree_lighting": tree_lighting,
         "seed": tree.seed,
+        "bark_family": tree.bark_family,
+        "scan_texture": tree.scan_texture,
+        "hole_looks": tree.hole_looks,
+        "background": backgrounds,
     }

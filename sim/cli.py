@@ -1,8 +1,13 @@
 """``barkscan sim``: generate campaigns and training datasets.
 
     barkscan sim campaign --trees 12 --frames 6 --seed 1 --out DIR [--format bayer|rgb] [--scale S]
+                          [--families MIX]
     barkscan sim dataset --kind segmentation|holes --count N --out DIR [--seed S]
                          [--lightings direct_sun,dappled] [--healthy-fraction F] [--tiles-per-render N]
+                         [--families MIX] [--hole-px X]
+
+MIX is a ``sim.families.FamilyMix`` in text form, e.g. ``all``, ``classic`` (the default: today's
+look) or ``bark=plates,flakes;background=all;lighting=-dappled`` (``-x``: all but x).
 
 Bad arguments give one line on stderr and exit status 2 (sim imports nothing of the runtime).
 """
@@ -61,6 +66,17 @@ def _lightings(text: str) -> tuple[str, ...]:
     return names
 
 
+def _families(text: str):
+    from sim.families import FamilyMix
+
+    try:
+        return FamilyMix.parse(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+_FAMILIES_HELP = ("appearance families to draw from: classic (default, today's look), all, or e.g. "
+                  "'bark=plates,flakes;background=all;lighting=-dappled;jitter=on;textures=train'")
 _scale = _float_within(0.05, 1.0)
 _fraction = _float_within(0.0, 1.0)
 
@@ -77,6 +93,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     c.add_argument("--format", choices=("bayer", "rgb"), default="bayer", help="BayerRG8 raw (default) or RGB8")
     c.add_argument("--scale", type=_scale, default=1.0, help="image scale, 1 = full 2048x2448 (default 1)")
     c.add_argument("--infested-fraction", type=_fraction, default=0.4, help="share of infested trees (default 0.4)")
+    c.add_argument("--families", type=_families, default="classic", metavar="MIX", help=_FAMILIES_HELP)
     d = sub.add_parser("dataset", help="a training dataset: COCO trunk segmentation or YOLO holes",
                        description="Render a training dataset with exact labels.")
     d.add_argument("--kind", choices=("segmentation", "holes"), required=True)
@@ -91,6 +108,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="holes: share of healthy trees, the hard negatives (default 0.3)")
     d.add_argument("--tiles-per-render", type=_at_least_one, default=16,
                    help="holes: at most this many tiles from one render (default 16)")
+    d.add_argument("--families", type=_families, default="classic", metavar="MIX", help=_FAMILIES_HELP)
+    d.add_argument("--hole-px", type=_float_within(1.0, 64.0), default=None, metavar="X",
+                   help="holes: resize each render (INTER_AREA) so a 2.5 mm hole is X px across before tiling")
 
 
 def _error(message: str) -> int:
@@ -122,16 +142,19 @@ def run(args: argparse.Namespace) -> int:
         if args.sim_command == "campaign":
             pixel_format = "BayerRG8" if args.format == "bayer" else "RGB8"
             sim.write_campaign(args.out, args.trees, args.frames, args.seed, pixel_format=pixel_format,
-                               scale=args.scale, infested_fraction=args.infested_fraction)
+                               scale=args.scale, infested_fraction=args.infested_fraction, families=args.families)
             log.info("campaign of %d trees x %d frames in %s (%.1f s)", args.trees, args.frames, args.out,
                      time.perf_counter() - t0)
         elif args.kind == "segmentation":
-            sim.write_segmentation_dataset(args.out, args.count, args.seed, scale=args.scale)
+            if args.hole_px is not None:
+                return _error("--hole-px is for --kind holes only")
+            sim.write_segmentation_dataset(args.out, args.count, args.seed, scale=args.scale, families=args.families)
             log.info("segmentation dataset of %d images in %s (%.1f s)", args.count, args.out, time.perf_counter() - t0)
         else:
             sim.write_hole_dataset(args.out, args.count, args.seed, tile_px=args.tile_px,
                                    lightings=args.lightings or sim.LIGHTINGS,
-                                   healthy_fraction=args.healthy_fraction, tiles_per_render=args.tiles_per_render)
+                                   healthy_fraction=args.healthy_fraction, tiles_per_render=args.tiles_per_render,
+                                   families=args.families, hole_px=args.hole_px)
             log.info("hole dataset of %d tiles in %s (%.1f s)", args.count, args.out, time.perf_counter() - t0)
     except ValueError as err:
         return _error(str(err))

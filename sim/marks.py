@@ -21,7 +21,7 @@ from .specs import TreeSpec
 
 MIN_COS_VIEW = 0.25  # holes seen more obliquely than ~75 deg are slivers: not drawn, not reported
 HOLE_DIAMETER_M = (0.002, 0.003)
-DISTRACTOR_KINDS = ("knot", "resin", "lichen_dot", "crack")
+DISTRACTOR_KINDS = ("knot", "resin", "lichen_dot", "crack", "bark_patch")  # bark_patch: varied looks only
 
 
 @dataclass(frozen=True)
@@ -78,7 +78,7 @@ def _band_marks(tree: TreeSpec, band: int) -> tuple[np.ndarray, ...]:
         n_scatter = rng.poisson(0.2 * tree.density_per_m2 * area)
         s = np.concatenate([s, rng.uniform(0, circ, n_scatter)])
         u = np.concatenate([u, rng.uniform(u0, u1, n_scatter)])
-        add("hole", s, u, 0.5 * rng.uniform(*HOLE_DIAMETER_M, len(s)), rng.uniform(0.85, 1.15, len(s)))
+        add("hole", s, u, 0.5 * rng.uniform(*tree.hole_diameter_m, len(s)), rng.uniform(0.85, 1.15, len(s)))
     for kind, per_m2, size, aspect in (
         ("knot", tree.knots_per_m2, (0.003, 0.014), (1.0, 1.8)),
         ("resin", tree.resin_per_m2, (0.0008, 0.0028), (0.7, 1.3)),
@@ -87,6 +87,11 @@ def _band_marks(tree: TreeSpec, band: int) -> tuple[np.ndarray, ...]:
     ):
         n = rng.poisson(per_m2 * area)
         add(kind, rng.uniform(0, circ, n), rng.uniform(u0, u1, n), rng.uniform(*size, n), rng.uniform(*aspect, n))
+    if tree.hole_looks == "varied":  # dark and bright bark spots of hole size and larger, with no hole
+        prng = np.random.default_rng([tree.seed, 22, band + 10_000])
+        n = prng.poisson(prng.uniform(10.0, 80.0) * area)
+        add("bark_patch", prng.uniform(0, circ, n), prng.uniform(u0, u1, n), prng.uniform(0.003, 0.012, n),
+            prng.uniform(0.6, 1.6, n))
     out = (np.concatenate(kinds), np.concatenate(ss) / radius, np.concatenate(us), np.concatenate(sizes),
            np.concatenate(aspects), rng.integers(0, 2**31 - 1, sum(len(k) for k in kinds)))
     for a in out:
@@ -156,7 +161,8 @@ _DUST_RGB = np.array([0.50, 0.28, 0.15], np.float32)  # reddish-brown boring dus
 _RESIN_RGB = np.array([0.62, 0.52, 0.30], np.float32)  # fresh / crystallised resin
 _AMBER_RGB = np.array([0.30, 0.16, 0.05], np.float32)  # old dark resin
 _KNOT_RGB = np.array([0.16, 0.10, 0.07], np.float32)
-_REACH = {"hole": 5.5, "knot": 1.7, "resin": 2.4, "lichen_dot": 3.5, "crack": 1.1}  # patch half-size / semi-axis
+# patch half-size / semi-axis
+_REACH = {"hole": 5.5, "knot": 1.7, "resin": 2.4, "lichen_dot": 3.5, "crack": 1.1, "bark_patch": 1.3}
 _LICHEN_DOT_RGB = np.array([0.07, 0.07, 0.065], np.float32)  # black crustose lichen fruit bodies
 
 
@@ -216,6 +222,79 @@ def _stamp_hole(p: _Patch, tree: TreeSpec) -> bool:
     return hidden
 
 
+HOLE_STYLES = ("disc", "rim", "dust", "crack", "hidden")
+_HOLE_STYLE_P = np.array([0.25, 0.2, 0.2, 0.15, 0.2])
+
+
+def _stamp_hole_varied(p: _Patch, tree: TreeSpec) -> bool:
+    """An entrance hole from the full mix of looks (trees of a non-classic family mix): a plain
+    dark disc, a pit with a lighter chewed rim, one under boring dust, one in a crack, or one half
+    hidden under a bark scale; how dark it is varies (shallow or dust-filled ones less). The tree's
+    ``hidden_fraction`` and ``dust_fraction`` tilt the mix. Returns whether it is half hidden."""
+    rng, dx, dy, phi, r, col, hgt = p.rng, p.dx, p.dy, p.phi, p.r, p.col, p.hgt
+    semi_t, semi_a = p.semi_t, p.semi_a
+    w = _HOLE_STYLE_P * np.array([1.0, 1.0, 0.5 + tree.dust_fraction / 0.4, 1.0, 0.5 + tree.hidden_fraction / 0.2])
+    style = HOLE_STYLES[int(rng.choice(len(HOLE_STYLES), p=w / w.sum()))]
+    lobed = style != "disc" and rng.random() < 0.7
+    rho = p.rho
+    if lobed:
+        ang_px = np.arctan2(dy, dx)
+        lobes = int(rng.integers(2, 6))
+        rho = rho * (1.0 + rng.uniform(0.03, 0.1) * np.sin(lobes * ang_px + rng.uniform(0, 2 * math.pi)))
+    a = _alpha(rho, min(semi_t, semi_a))
+    dark = float(np.exp(rng.uniform(math.log(0.02), math.log(0.22))))
+    inner = (dark * (0.6 + 0.4 * np.clip(rho, 0.0, 1.0) ** 2))[..., None]  # a pit: darkest in the middle
+    if style == "rim":  # chewed lighter bark around the pit
+        ring = np.clip(1.0 - np.abs(rho - rng.uniform(1.1, 1.35)) / rng.uniform(0.15, 0.35), 0.0, 1.0)
+        col *= 1.0 + rng.uniform(0.3, 0.8) * ring[..., None]
+        hgt += (1.0 - hgt) * 0.5 * ring
+    elif style == "dust":  # boring dust around and below; some of it in the hole, which shows less dark
+        rho_d, _, _ = _ellipse_rho(dx, dy - rng.uniform(0.3, 1.6) * r, phi, semi_t * rng.uniform(1.5, 3.2),
+                                   semi_a * rng.uniform(1.6, 4.0))
+        grain = rng.uniform(0.4, 1.0, rho_d.shape).astype(np.float32)
+        ad = (np.clip(1.0 - rho_d, 0.0, 1.0) ** 0.6 * grain * rng.uniform(0.5, 1.0))[..., None]
+        dust = np.array([0.50, 0.28, 0.15], np.float32) * rng.uniform(0.5, 1.4) * np.array(
+            [1.0, rng.uniform(0.85, 1.2), rng.uniform(0.8, 1.3)], np.float32)
+        col += ad * (dust * p.to_tex - col)
+        inner = inner * rng.uniform(1.0, 2.5)
+    elif style == "crack":  # the hole sits in a crack between plates: dark all along the axis
+        c_ang = phi + math.pi / 2 + rng.normal(0.0, 0.25)
+        across = np.abs(-dx * math.sin(c_ang) + dy * math.cos(c_ang))
+        cw = rng.uniform(0.35, 1.0) * r
+        crack = np.clip(1.0 - across / max(cw, 0.5), 0.0, 1.0)
+        col *= 1.0 - rng.uniform(0.4, 0.8) * crack[..., None]
+        hgt *= 1.0 - 0.8 * crack
+    u = rng.random()
+    if u < 0.4:  # on a dark (0.25-0.6) or a bright (1.3-1.7) bit of bark, a few hole radii across
+        _tint(col, p.rho, rng.uniform(2.0, 4.5), rng.uniform(0.25, 0.6) if u < 0.25 else rng.uniform(1.3, 1.7))
+    hidden = style == "hidden"
+    if hidden:  # a bark scale lies over part of the hole; its centre still shows
+        ang = phi + math.pi / 2 + rng.normal(0.0, 0.5)
+        off = rng.uniform(0.3, 0.7) * r
+        wgt = -(dx * math.cos(ang) + dy * math.sin(ang))
+        plate = np.clip(wgt - off + 0.5, 0.0, 1.0)
+        a = a * (1.0 - plate)
+        rim = np.clip(1.0 - (wgt - off) / 1.2, 0.0, 1.0) * (wgt >= off) * (rho < 1.6)
+        col *= 1.0 + 0.3 * rim[..., None]
+        hgt += (1.0 - hgt) * rim * 0.8
+    col *= 1.0 - a[..., None] * (1.0 - np.minimum(inner, 1.0))
+    hgt *= 1.0 - a
+    return hidden
+
+
+def _tint(col: np.ndarray, rho: np.ndarray, radius: float, factor: float) -> None:
+    """Scale the colour by ``factor`` inside ``radius`` (in units of the mark's ellipse), soft edged."""
+    w = np.clip((radius - rho) / (0.35 * radius), 0.0, 1.0)[..., None]
+    col *= 1.0 + (factor - 1.0) * w
+
+
+def _stamp_bark_patch(p: _Patch) -> None:
+    """A dark or bright bit of bark (a shaded dip, a fresh or weathered spot) with no hole: it
+    keeps a detector from taking a hole's surroundings for the hole."""
+    dark = p.rng.random() < 0.6
+    _tint(p.col, p.rho, 1.0, p.rng.uniform(0.25, 0.6) if dark else p.rng.uniform(1.3, 1.7))
+
+
 def _stamp_knot(p: _Patch) -> None:
     """A branch stub: dark, oval, with a raised lighter collar."""
     rho, a, col, hgt = p.rho, p.a, p.col, p.hgt
@@ -264,7 +343,7 @@ def _stamp_crack(p: _Patch) -> None:
 
 
 _STAMP_DISTRACTOR = {"knot": _stamp_knot, "resin": _stamp_resin, "lichen_dot": _stamp_lichen_dot,
-                     "crack": _stamp_crack}
+                     "crack": _stamp_crack, "bark_patch": _stamp_bark_patch}
 
 
 def stamp_marks(marks: Marks, tex: np.ndarray, bark_albedo: np.ndarray, tree: TreeSpec) -> dict[int, bool]:
@@ -292,7 +371,7 @@ def stamp_marks(marks: Marks, tex: np.ndarray, bark_albedo: np.ndarray, tree: Tr
         patch = _Patch(dx=dx, dy=dy, phi=phi, r=r, semi_t=semi_t, semi_a=semi_a, rho=rho,
                        a=_alpha(rho, min(semi_t, semi_a)), col=px[..., :3], hgt=px[..., 3], to_tex=to_tex, rng=rng)
         if kind == "hole":
-            hidden[int(i)] = _stamp_hole(patch, tree)
+            hidden[int(i)] = (_stamp_hole if tree.hole_looks == "classic" else _stamp_hole_varied)(patch, tree)
         else:
             _STAMP_DISTRACTOR[kind](patch)
         tex[sl] = np.clip(px * 255.0 + 0.5, 0.0, 255.0).astype(np.uint8)

@@ -17,20 +17,21 @@ import cv2
 import numpy as np
 from scipy.special import ndtri
 
-from .background import render_background
+from . import optics
+from .background import render_background, render_background_family
+from .barks import BarkLook, bark_look
 from .camera import SimCamera
+from .families import FamilyMix
+from .foliage import foliage_front
 from .geometry import CoarseMaps, Trunk, coarse_maps, trunk_pose
 from .lighting import Light, light_for, sun_direction, sun_visibility
 from .marks import DISTRACTOR_KINDS, Marks, place_marks, stamp_marks
 from .sensor import expose, to_mosaic
 from .specs import FrameSpec, TreeSpec, sample_frame, sample_tree
 from .textures import (
-    BARK_VARIANTS,
     GRAIN_PER_TEXEL,
     TILE_ALBEDO_SCALE,
-    TILE_PLATES,
     TILE_PX,
-    bark_tile_levels,
     grain_tile_levels,
     smooth_noise,
 )
@@ -40,8 +41,6 @@ log = logging.getLogger(__name__)
 _COARSE = 4  # geometry / light grid: 1/4 of the image
 _BG_COARSE = 16  # background grid: 1/16 of the image (it is far out of focus)
 _PROFILE_STEP_M = 0.004
-_GREY_BARK = np.array([0.30, 0.25, 0.20], np.float32)
-_RED_BARK = np.array([0.40, 0.22, 0.13], np.float32)
 _LICHEN = np.array([0.42, 0.46, 0.36], np.float32)  # grey-green foliose / crustose lichen
 _MOSS = np.array([0.12, 0.20, 0.05], np.float32)
 _AO_LUT = (0.35 + 0.65 * np.sqrt(np.arange(256) / 255.0)).astype(np.float32).reshape(1, 256)
@@ -114,14 +113,15 @@ def _wrapped_remap(tile: np.ndarray, mx: np.ndarray, my: np.ndarray) -> np.ndarr
     return cv2.remap(tile, m1, m2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
 
 
-def _bark_texture(tree: TreeSpec, frame: FrameSpec, cam: SimCamera, maps, size) -> tuple[np.ndarray, np.ndarray | None]:
+def _bark_texture(tree: TreeSpec, frame: FrameSpec, cam: SimCamera, maps, size,
+                  look: BarkLook) -> tuple[np.ndarray, np.ndarray | None]:
     """Full-resolution bark detail: HxWx4 uint8 from the tile at the mip level of the pixel
     footprint, and (close up, where it is resolved) HxW uint8 micro-texture, else None."""
-    tile_m = tree.plate_size_m * TILE_PLATES
+    tile_m = look.tile_m
     footprint_m = frame.distance_m / cam.fx_px
     texel0_m = tile_m / TILE_PX
     level = int(np.clip(math.floor(math.log2(max(footprint_m / texel0_m, 1e-9)) + 0.3), 0, 4))
-    tile = bark_tile_levels(tree.seed % BARK_VARIANTS)[level]
+    tile = look.levels[level]
     tpx = tile.shape[0]
     off_s, off_h = np.random.default_rng([tree.seed, 12]).uniform(0, tile_m, 2)
     arc = (maps.theta + frame.azimuth_rad) * (tree.diameter_m / 2)
@@ -149,7 +149,8 @@ def _bark_texture(tree: TreeSpec, frame: FrameSpec, cam: SimCamera, maps, size) 
     return _wrapped_remap(tile, maps_full[0], maps_full[1]), grain
 
 
-def _bark_colour(tree: TreeSpec, frame: FrameSpec, maps, coarse_shape, px_per_m: float) -> np.ndarray:
+def _bark_colour(tree: TreeSpec, frame: FrameSpec, maps, coarse_shape, px_per_m: float,
+                 bark: np.ndarray) -> np.ndarray:
     """Coarse (h, w, 3) linear bark colour: tree tone, patchy variation, lichen, moss near the ground.
     Computed on a grid half as fine again and upsampled (all of it is smooth)."""
     rng = _rng(tree, frame, 1)
@@ -157,7 +158,6 @@ def _bark_colour(tree: TreeSpec, frame: FrameSpec, maps, coarse_shape, px_per_m:
     coarse_shape = (max(4, coarse_shape[0] // 2), max(4, coarse_shape[1] // 2))
     px_per_m = px_per_m * coarse_shape[1] / full_shape[1]
     h_m = cv2.resize(maps.h_m, coarse_shape[::-1], interpolation=cv2.INTER_AREA)
-    bark = (1.0 - tree.bark_tone) * _GREY_BARK + tree.bark_tone * _RED_BARK
     var = 1.0 + 0.16 * smooth_noise(rng, coarse_shape, cell_px=max(2.0, 0.15 * px_per_m), octaves=3)
     cvar = smooth_noise(rng, coarse_shape, cell_px=max(2.0, 0.25 * px_per_m), octaves=2)
     colour = bark[None, None, :] * var[..., None] * (1.0 + 0.07 * cvar[..., None] * np.array([1, 0, -1], np.float32))
@@ -187,6 +187,7 @@ class _Scene:
     maps: CoarseMaps
     coarse_shape: tuple[int, int]
     px_per_m: float  # coarse pixels per metre of bark
+    bark: BarkLook  # the tree's bark family: tile, scale, colour
 
     @property
     def size(self) -> tuple[int, int]:
@@ -213,15 +214,16 @@ def _scene(tree: TreeSpec, frame: FrameSpec, cam: SimCamera) -> _Scene:
     coarse_shape = (max(8, -(-H // _COARSE)), max(8, -(-W // _COARSE)))
     maps = coarse_maps(tree, frame, cam, coarse_shape, _edge_profile(tree), _PROFILE_STEP_M)
     px_per_m = cam.fx_px / frame.distance_m / (W / coarse_shape[1])
-    return _Scene(tree, frame, cam, light_for(frame), trunk_pose(tree, frame), maps, coarse_shape, px_per_m)
+    return _Scene(tree, frame, cam, light_for(frame), trunk_pose(tree, frame), maps, coarse_shape, px_per_m,
+                  bark_look(tree))
 
 
 def _marked_bark(sc: _Scene) -> _MarkedBark:
     """Bark detail from the tile, the tree's marks placed and stamped in, the albedo as the mosaic sees it."""
     tree, frame, cam = sc.tree, sc.frame, sc.cam
     W, H = sc.size
-    tex, grain = _bark_texture(tree, frame, cam, sc.maps, sc.size)
-    bark_rgb = (1.0 - tree.bark_tone) * _GREY_BARK + tree.bark_tone * _RED_BARK
+    tex, grain = _bark_texture(tree, frame, cam, sc.maps, sc.size, sc.bark)
+    bark_rgb = sc.bark.rgb
     marks = place_marks(tree, sc.trunk, cam, frame.height_m, frame.azimuth_rad, _visible_h_range(tree, frame, cam))
     hidden = stamp_marks(marks, tex, bark_rgb * TILE_ALBEDO_SCALE, tree)
     albedo_u8 = np.empty((H // 2, 2, W // 2, 2), np.uint8)  # the tile channel each photosite sees
@@ -251,7 +253,7 @@ def _sun_relief(sc: _Scene, height_u8: np.ndarray, L: np.ndarray) -> np.ndarray:
     slope = _toward_sun(height_u8, L, 2.0 * step, _relief_lut(sc.light.bump))
     shadow = _toward_sun(height_u8, L, (7.0 + 6.0 * math.cos(sc.frame.sun_elevation_rad)) * step, _SHADOW_LUT)
     relief: np.ndarray = cv2.multiply(slope, shadow, dst=slope)
-    relief *= cv2.LUT(height_u8, _CRACK_LUT)
+    relief *= cv2.LUT(height_u8, _CRACK_LUT if sc.bark.crack == 1.0 else _crack_lut(sc.bark.crack))
     return relief
 
 
@@ -259,11 +261,12 @@ def _lit_bark(sc: _Scene, bark: _MarkedBark) -> np.ndarray:
     """Light on the bark at each photosite: ambient sky light and sun with cast shadows / dapples,
     shaded on the coarse grid, exposure folded in; times the albedo and micro-texture."""
     tree, frame, light, maps = sc.tree, sc.frame, sc.light, sc.maps
-    vignette = _vignette(sc.coarse_shape)
-    colour = _bark_colour(tree, frame, maps, sc.coarse_shape, sc.px_per_m) * vignette[..., None] * (
+    vignette = _vignette(sc.coarse_shape, frame.camera_look.vignetting)
+    colour = _bark_colour(tree, frame, maps, sc.coarse_shape, sc.px_per_m, sc.bark.rgb) * vignette[..., None] * (
         frame.exposure_gain * TILE_ALBEDO_SCALE * brightness_scale(tree) / 255.0)
     amb_c = light.ambient * (0.72 + 0.28 * maps.cos_view)
-    fg: np.ndarray = cv2.LUT(bark.height_u8, _AO_LUT)  # crevices get less sky
+    ao_lut = _AO_LUT if sc.bark.ao == 1.0 else _ao_lut(sc.bark.ao)
+    fg: np.ndarray = cv2.LUT(bark.height_u8, ao_lut)  # crevices get less sky
     fg *= to_mosaic(_up((colour * amb_c[..., None] * light.ambient_rgb).astype(np.float32), sc.half))
     if light.sun > 0:
         L = sun_direction(sc.trunk, frame)
@@ -284,10 +287,15 @@ def _over_background(sc: _Scene, fg: np.ndarray) -> np.ndarray:
     outline); returns the trunk mask."""
     tree, frame = sc.tree, sc.frame
     W, H = sc.size
-    bg_shape = (max(4, -(-H // _BG_COARSE)), max(4, -(-W // _BG_COARSE)))
+    coarse = _BG_COARSE if frame.background in ("forest", "foliage_front") else _BG_FAMILY_COARSE[frame.background]
+    bg_shape = (max(4, -(-H // coarse)), max(4, -(-W // coarse)))
     blur = float(_rng(tree, frame, 6).uniform(1.5, 4.0)) * bg_shape[1] / 256.0
-    bg_c = render_background(_rng(tree, frame, 5), bg_shape, sc.light, blur_px=blur)
-    bg_c *= (frame.exposure_gain * _vignette(bg_shape))[..., None]
+    if frame.background in ("forest", "foliage_front"):
+        bg_c = render_background(_rng(tree, frame, 5), bg_shape, sc.light, blur_px=blur)
+    else:
+        bg_c = render_background_family(frame.background, _rng(tree, frame, 5), bg_shape, sc.light, blur,
+                                        _bg_context(sc))
+    bg_c *= (frame.exposure_gain * _vignette(bg_shape, frame.camera_look.vignetting))[..., None]
     bg = to_mosaic(_up(bg_c.astype(np.float32), sc.half))
     edge = _up(sc.maps.edge_px, sc.size)
     mask = edge > 0.0
@@ -296,6 +304,10 @@ def _over_background(sc: _Scene, fg: np.ndarray) -> np.ndarray:
     fg -= bg
     fg *= edge
     fg += bg
+    if frame.background == "open_sky":  # veiling glare of the bright sky over everything
+        strength = float(_rng(tree, frame, 8).uniform(0.005, 0.025))
+        glare = cv2.GaussianBlur(bg_c, (0, 0), max(1.0, bg_shape[1] / 8.0)) * strength
+        fg += to_mosaic(_up(glare.astype(np.float32), sc.half))
     return mask
 
 
@@ -306,10 +318,22 @@ def render_frame(tree: TreeSpec, frame: FrameSpec, camera: SimCamera = _BLACKFLY
     bark = _marked_bark(sc)
     fg = _lit_bark(sc, bark)
     mask = _over_background(sc, fg)
+    if frame.background == "foliage_front":  # twigs and needles between the camera and the trunk
+        fg, mask = foliage_front(_rng(tree, frame, 9), fg, mask, sc.light, frame.exposure_gain, cam,
+                                 frame.distance_m)
+    look = frame.camera_look
+    if look.lens_k1 != 0.0:  # the lens bends the whole scene: image, mask and marks alike
+        fg, mask = optics.distort(fg, mask, cam, look.lens_k1)
+        bark = _MarkedBark(bark.albedo_u8, bark.height_u8, bark.grain,
+                           optics.distort_marks(bark.marks, cam, look.lens_k1), bark.hidden)
     # short exposures (under-exposed frames) are read-noise limited: relatively noisier
     noise_gain = float(np.clip(math.sqrt(0.5 / frame.exposure_gain), 1.0, 2.5))
-    bayer = expose(fg, frame.focus_blur_px * cam.width_px / 2048.0, _rng(tree, frame, 7), noise_gain)
+    bayer = expose(fg, frame.focus_blur_px * cam.width_px / 2048.0, _rng(tree, frame, 7), noise_gain, look,
+                   cam.width_px / 2048.0)
     rgb = cv2.cvtColor(bayer, cv2.COLOR_BayerRGGB2RGB)
+    if look.jpeg_quality is not None:  # the frame went through JPEG: the raw is what the JPEG holds
+        bayer = optics.jpeg_mosaic(rgb, look.jpeg_quality)
+        rgb = cv2.cvtColor(bayer, cv2.COLOR_BayerRGGB2RGB)
     return _with_truth(sc, bark, rgb, bayer, mask)
 
 
@@ -317,13 +341,38 @@ def _grain_lut(contrast: float) -> np.ndarray:
     return np.clip(1.0 + contrast * (np.arange(256) - 128.0) / 128.0, 0.3, 2.0).astype(np.float32).reshape(1, 256)
 
 
-def _vignette(shape: tuple[int, int]) -> np.ndarray:
-    """Lens falloff: 1 on the axis, ~0.82 in the corners (25 mm lens, 2/3\" sensor, f/4-ish)."""
+def _vignette(shape: tuple[int, int], strength: float = 0.18) -> np.ndarray:
+    """Lens falloff: 1 on the axis, 1 - ``strength`` in the corners (0.18: 25 mm lens, 2/3\" sensor, f/4-ish)."""
     h, w = shape
     ys = (np.arange(h, dtype=np.float32) + 0.5) / h * 2 - 1
     xs = (np.arange(w, dtype=np.float32) + 0.5) / w * 2 - 1
     r2 = (xs[None, :] ** 2 * (w / h) ** 2 + ys[:, None] ** 2) / (1 + (w / h) ** 2)
-    return 1.0 - 0.18 * r2
+    return 1.0 - strength * r2
+
+
+def _ao_lut(strength: float) -> np.ndarray:
+    """Sky light in crevices: ``strength`` 1 is the classic darkening (a lighter one for photos)."""
+    return (1.0 - strength * 0.65 * (1.0 - np.sqrt(np.arange(256) / 255.0))).astype(np.float32).reshape(1, 256)
+
+
+def _crack_lut(strength: float) -> np.ndarray:
+    return (1.0 - strength * (1.0 - _CRACK_LUT)).astype(np.float32)
+
+
+# backgrounds other than the classic forest: grid (1/N of the image) they are drawn on
+_BG_FAMILY_COARSE = {"open_sky": 16, "photo": 8, "bark_trunks": 4}
+
+
+def _bg_context(sc: _Scene) -> dict:
+    """What a background family needs of the scene: the camera, the distance, the trunk's image
+    column and width, and the tree's bark (texture and colour) for trunks that look like it."""
+    rows = sc.maps.edge_px > 0
+    cols = np.nonzero(rows.any(axis=0))[0]
+    scale = sc.cam.width_px / sc.coarse_shape[1]
+    centre = float(cols.mean() * scale) if len(cols) else sc.cam.width_px / 2
+    width = float((cols[-1] - cols[0] + 1) * scale) if len(cols) else 0.0
+    return {"camera": sc.cam, "distance_m": sc.frame.distance_m, "trunk_x_px": centre, "trunk_w_px": width,
+            "bark": sc.bark, "seed": sc.tree.seed}
 
 
 def _relief_lut(bump: float) -> np.ndarray:
@@ -371,9 +420,10 @@ def _with_truth(sc: _Scene, bark: _MarkedBark, rgb: np.ndarray, bayer: np.ndarra
     )
 
 
-def random_frame(seed: int, *, state: str | None = None, lighting: str | None = None, scale: float = 1.0) -> SimFrame:
-    """One random tree and one random frame of it, all from ``seed``."""
+def random_frame(seed: int, *, state: str | None = None, lighting: str | None = None, scale: float = 1.0,
+                 families: FamilyMix | None = None) -> SimFrame:
+    """One random tree and one random frame of it, all from ``seed`` (looks from ``families``)."""
     rng = np.random.default_rng(seed)
-    tree = sample_tree(rng, f"tree_{seed}", state)
-    frame = sample_frame(rng, tree, lighting)
+    tree = sample_tree(rng, f"tree_{seed}", state, families=families)
+    frame = sample_frame(rng, tree, lighting, families=families)
     return render_frame(tree, frame, scale=scale)

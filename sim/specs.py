@@ -6,12 +6,15 @@ function of them, so a record and its seed reproduce the same image bytes.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from .camera import LIGHTINGS
+from .camera import IDEAL_LOOK, LIGHTINGS, CameraLook
+from .families import BACKGROUND_FAMILIES, BARK_FAMILIES, HOLE_LOOKS, FamilyMix, frame_look, tree_look
+from .scans import BARK_SCANS
 
 STATES: tuple[str, ...] = ("healthy", "infested")
 
@@ -50,8 +53,30 @@ class TreeSpec:
     holes_per_cluster: float = 8.0
     dust_fraction: float = 0.4  # share of holes with reddish-brown boring dust
     hidden_fraction: float = 0.2  # share of holes half hidden under a bark plate
+    # appearance family (sim.families): the bark's look, the photo texture of a "scan" tree and
+    # its scale (x its physical width), the hole looks ("classic" or the "varied" mix) and sizes
+    bark_family: str = "plates"
+    scan_texture: str | None = None
+    texture_scale: float = 1.0
+    hole_looks: str = "classic"
+    hole_diameter_m: tuple[float, float] = (0.002, 0.003)
 
     def __post_init__(self) -> None:
+        if self.bark_family not in BARK_FAMILIES:
+            raise ValueError(f"bark_family must be one of {BARK_FAMILIES}, got {self.bark_family!r}")
+        if (self.bark_family == "scan") != (self.scan_texture is not None):
+            raise ValueError(f"scan_texture is needed by (and only by) bark_family 'scan', got "
+                             f"bark_family={self.bark_family!r}, scan_texture={self.scan_texture!r}")
+        if self.scan_texture is not None and self.scan_texture not in BARK_SCANS:
+            raise ValueError(f"scan_texture must be one of {tuple(BARK_SCANS)}, got {self.scan_texture!r}")
+        if not 0.2 <= self.texture_scale <= 5.0:
+            raise ValueError(f"texture_scale out of range 0.2..5: {self.texture_scale}")
+        if self.hole_looks not in HOLE_LOOKS:
+            raise ValueError(f"hole_looks must be one of {HOLE_LOOKS}, got {self.hole_looks!r}")
+        lo, hi = self.hole_diameter_m
+        if not 0.0005 <= lo <= hi <= 0.01:
+            raise ValueError(f"hole_diameter_m must be (lo, hi) with 0.5 mm <= lo <= hi <= 10 mm, "
+                             f"got {self.hole_diameter_m}")
         if self.state not in STATES:
             raise ValueError(f"tree state must be one of {STATES}, got {self.state!r}")
         if not 0.05 <= self.diameter_m <= 2.0:
@@ -85,8 +110,14 @@ class FrameSpec:
     roll_rad: float = 0.0  # camera pose, for the sidecar
     pitch_rad: float = 0.0
     yaw_rad: float = 0.0
+    background: str = "forest"  # background family (sim.families.BACKGROUND_FAMILIES)
+    camera_look: CameraLook = IDEAL_LOOK  # white balance, gamma, noise, blur, distortion, JPEG
 
     def __post_init__(self) -> None:
+        if self.background not in BACKGROUND_FAMILIES:
+            raise ValueError(f"background must be one of {BACKGROUND_FAMILIES}, got {self.background!r}")
+        if not isinstance(self.camera_look, CameraLook):
+            raise ValueError(f"camera_look must be a CameraLook, got {type(self.camera_look).__name__}")
         if self.lighting not in LIGHTINGS:
             raise ValueError(f"lighting must be one of {LIGHTINGS}, got {self.lighting!r}")
         if not 0.3 <= self.distance_m <= 20.0:
@@ -99,15 +130,20 @@ def _seed(rng: np.random.Generator) -> int:
     return int(rng.integers(0, 2**31 - 1))
 
 
-def sample_tree(rng: np.random.Generator, tree_id: str, state: str | None = None) -> TreeSpec:
-    """A random spruce: diameter 0.2-0.6 m; infested trees get a log-uniform density of 15-400 holes/m2."""
+def sample_tree(rng: np.random.Generator, tree_id: str, state: str | None = None,
+                families: FamilyMix | None = None) -> TreeSpec:
+    """A random spruce: diameter 0.2-0.6 m; infested trees get a log-uniform density of 15-400 holes/m2.
+
+    ``families`` (a ``sim.families.FamilyMix``) other than None or classic changes the tree's
+    look (bark family, scan texture, hole looks, tone range) with draws from a generator derived
+    from the tree's seed: ``rng`` is drawn from exactly as without a mix."""
     if state is None:
         state = "infested" if rng.random() < 0.4 else "healthy"
     if state not in STATES:
         raise ValueError(f"tree state must be one of {STATES}, got {state!r}")
     diameter = float(rng.uniform(0.2, 0.6))
     density = float(math.exp(rng.uniform(math.log(15.0), math.log(400.0)))) if state == "infested" else 0.0
-    return TreeSpec(
+    tree = TreeSpec(
         tree_id=tree_id,
         state=state,
         diameter_m=round(diameter, 4),
@@ -127,6 +163,9 @@ def sample_tree(rng: np.random.Generator, tree_id: str, state: str | None = None
         dust_fraction=float(rng.uniform(0.1, 0.7)),
         hidden_fraction=float(rng.uniform(0.05, 0.35)),
     )
+    if families is None or families.is_classic:
+        return tree
+    return dataclasses.replace(tree, **tree_look(tree.seed, families, tree.diameter_m))  # type: ignore[arg-type]
 
 
 def draw_lighting(rng: np.random.Generator) -> str:
@@ -135,8 +174,14 @@ def draw_lighting(rng: np.random.Generator) -> str:
     return names[int(rng.choice(len(names), p=p / p.sum()))]
 
 
-def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None = None) -> FrameSpec:
-    """A random frame of ``tree``: 1-4 m away, slightly tilted, off centre, light drawn per frame."""
+def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None = None,
+                 families: FamilyMix | None = None) -> FrameSpec:
+    """A random frame of ``tree``: 1-4 m away, slightly tilted, off centre, light drawn per frame.
+
+    ``families`` other than None or classic draws the background family, the camera look (when
+    the mix jitters it) and, when ``lighting`` is None and the classic draw is not in the mix, the
+    lighting from a generator derived from the frame's seed (``rng`` is drawn from as without)."""
+    lighting_given = lighting is not None
     if lighting is None:
         lighting = draw_lighting(rng)
     if lighting not in LIGHTINGS:
@@ -152,7 +197,7 @@ def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None 
         "underexposed": rng.uniform(0.1, 0.25),
         "overexposed": rng.uniform(2.4, 4.5),
     }[lighting]
-    return FrameSpec(
+    frame = FrameSpec(
         distance_m=round(distance, 4),
         lighting=lighting,
         seed=_seed(rng),
@@ -169,3 +214,17 @@ def sample_frame(rng: np.random.Generator, tree: TreeSpec, lighting: str | None 
         pitch_rad=float(rng.normal(0.0, 0.03)),
         yaw_rad=float(rng.uniform(-math.pi, math.pi)),
     )
+    if families is None or families.is_classic:
+        return frame
+    look = frame_look(frame.seed, families, lighting_given, lighting)
+    gain = frame.exposure_gain
+    if "lighting" in look:  # the exposure follows the light (the same generator, derived)
+        gain = _exposure_gain(np.random.default_rng([frame.seed, 0xE6]), str(look["lighting"]))
+    look["exposure_gain"] = gain * float(look.pop("exposure_scale", 1.0))  # type: ignore[arg-type]
+    return dataclasses.replace(frame, **look)  # type: ignore[arg-type]
+
+
+def _exposure_gain(rng: np.random.Generator, lighting: str) -> float:
+    lo, hi = {"overcast": (0.85, 1.15), "direct_sun": (0.9, 1.2), "dappled": (0.9, 1.15),
+              "underexposed": (0.1, 0.25), "overexposed": (2.4, 4.5)}[lighting]
+    return float(rng.uniform(lo, hi))

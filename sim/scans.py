@@ -1,0 +1,115 @@
+"""Photo-scanned bark (CC0) and the forest photo behind the trunk: the catalogue and the loaders.
+
+The files live in ``sim/assets/bark/`` and ``sim/assets/background/``; ``SOURCES.md`` beside them
+says where each came from (repository, commit, path, licence, sha256) and how the committed file
+was derived. ``BARK_SCANS`` is the catalogue: each texture's physical width (metres per texture
+width, from the asset page) and its role: ``train`` textures may be drawn into training scenes,
+``heldout`` ones never are unless a mix asks for them (evaluation uses them as real hole-free bark
+at their true scale: ``sim.families.hard_negative_frames``).
+
+A scan becomes a bark tile like the procedural ones (``sim.textures``): HxWx4 uint8, linear albedo
+R, G, B relative to the texture's mean colour (255 = ``TILE_ALBEDO_SCALE`` x the mean) and height,
+with mip levels; the mean colour itself is the bark colour of a scan tree.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+ASSETS = Path(__file__).resolve().parent / "assets"
+ROLES = ("train", "heldout")
+
+
+@dataclass(frozen=True)
+class BarkScan:
+    """One photo-scanned bark texture: colour and height maps (seamless, square, power-of-two
+    side), ``width_m`` metres of bark across the texture's width, its role and what it is."""
+
+    name: str
+    colour_file: str
+    height_file: str
+    width_m: float
+    role: str
+    what: str
+
+    def __post_init__(self) -> None:
+        if self.role not in ROLES:
+            raise ValueError(f"bark scan {self.name}: role must be one of {ROLES}, got {self.role!r}")
+        if not 0.05 <= self.width_m <= 10.0:
+            raise ValueError(f"bark scan {self.name}: width_m out of range 0.05..10: {self.width_m}")
+
+
+BARK_SCANS: dict[str, BarkScan] = {s.name: s for s in (
+    BarkScan("bark_brown_02", "bark_brown_02_colour.jpg", "bark_brown_02_height.jpg", 1.0, "train",
+             "Poly Haven bark_brown_02: brown, deeply ridged broadleaf bark with moss"),
+    BarkScan("bark014", "bark014_colour.jpg", "bark014_height.jpg", 1.2, "heldout",
+             "ambientCG Bark014: fir, reddish-brown fine scaly plates"),
+    BarkScan("bark_willow_02", "bark_willow_02_colour.jpg", "bark_willow_02_height.jpg", 1.0, "heldout",
+             "Poly Haven bark_willow_02: grey-brown interlaced ridges and flakes"),
+)}
+
+PHOTO_BACKGROUNDS: dict[str, str] = {"forest_slope": "forest_slope_ldr.jpg"}
+
+
+def scan_names(role: str | None = None) -> tuple[str, ...]:
+    """The catalogue's texture names, all or those of one role, in catalogue order."""
+    if role is not None and role not in ROLES:
+        raise ValueError(f"role must be one of {ROLES}, got {role!r}")
+    return tuple(n for n, s in BARK_SCANS.items() if role is None or s.role == role)
+
+
+def bark_scan(name: str) -> BarkScan:
+    try:
+        return BARK_SCANS[name]
+    except KeyError:
+        raise ValueError(f"unknown bark scan {name!r}; known: {', '.join(BARK_SCANS)}") from None
+
+
+def _read(path: Path, flags: int) -> np.ndarray:
+    img = cv2.imread(str(path), flags)
+    if img is None:
+        raise FileNotFoundError(f"cannot read asset {path}")
+    return img
+
+
+def srgb_to_linear(u8: np.ndarray) -> np.ndarray:
+    c = u8.astype(np.float32) / 255.0
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
+
+
+@lru_cache(maxsize=8)
+def scan_tile_levels(name: str) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
+    """(mip levels of the scan's tile, its reference linear RGB colour: what tile value
+    255 / TILE_ALBEDO_SCALE stands for). Levels as ``sim.textures``' tiles: HxWx4 uint8, read-only."""
+    from .textures import TILE_ALBEDO_SCALE, _mip_levels
+
+    scan = bark_scan(name)
+    bgr = _read(ASSETS / "bark" / scan.colour_file, cv2.IMREAD_COLOR)
+    height = _read(ASSETS / "bark" / scan.height_file, cv2.IMREAD_GRAYSCALE)
+    if bgr.shape[:2] != height.shape or bgr.shape[0] != bgr.shape[1] or bgr.shape[0] & (bgr.shape[0] - 1):
+        raise ValueError(f"bark scan {name}: colour and height must be the same power-of-two square, "
+                         f"got {bgr.shape[:2]} and {height.shape}")
+    lin = srgb_to_linear(bgr[..., ::-1]).reshape(-1, 3)
+    # the reference colour: the mean, or higher where the scan's highlights would not fit the
+    # tile's range (255 = TILE_ALBEDO_SCALE x the reference) otherwise
+    ref = np.maximum(lin.mean(axis=0), np.percentile(lin, 99.9, axis=0) / TILE_ALBEDO_SCALE)
+    rel = lin.reshape(bgr.shape) / ref[None, None, :] * (255.0 / TILE_ALBEDO_SCALE)
+    level0 = np.dstack([np.clip(rel + 0.5, 0, 255).astype(np.uint8), height])
+    return _mip_levels(level0, 4), ref.astype(np.float32)
+
+
+@lru_cache(maxsize=2)
+def photo_background(name: str = "forest_slope") -> np.ndarray:
+    """A forest panorama as linear RGB float32 (equirectangular, 360 degrees across), read-only."""
+    try:
+        file = PHOTO_BACKGROUNDS[name]
+    except KeyError:
+        raise ValueError(f"unknown photo background {name!r}; known: {', '.join(PHOTO_BACKGROUNDS)}") from None
+    lin = srgb_to_linear(_read(ASSETS / "background" / file, cv2.IMREAD_COLOR)[..., ::-1])
+    lin.setflags(write=False)
+    return lin
