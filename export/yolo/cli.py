@@ -30,6 +30,10 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-minutes", type=float, default=0.0, help="stop after the epoch that reaches this time")
     p.add_argument("--val-limit", type=int, default=0, help="validate on the first N val images (0 = all)")
     p.add_argument("--resume", default=None, help="checkpoint (last.pt) to continue from")
+    p.add_argument("--init", default=None,
+                   help="fine-tune from this checkpoint's weights (best.pt / last.pt, or one rebuilt from a shipped "
+                        "ONNX by `barkscan export rebuild`): its architecture, classes and anchors, a fresh "
+                        "schedule, optimiser and EMA")
 
 
 def run_train(args) -> int:
@@ -43,7 +47,7 @@ def run_train(args) -> int:
                       optimizer=args.optimizer, warmup_iters=args.warmup_iters,
                       seed=args.seed, anchors=args.anchors, max_minutes=args.max_minutes, val_limit=args.val_limit,
                       augment=Augment(mosaic=args.mosaic))
-    result = train(s, resume=args.resume)
+    result = train(s, resume=args.resume, init=args.init)
     print(json.dumps({"out": result["out"], "best_map50": round(result["best_map50"], 4),
                       "epochs": len(result["history"]), "stopped_early": result["stopped_early"]}))
     return 0

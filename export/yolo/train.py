@@ -181,6 +181,20 @@ def _model_kwargs(s: TrainSettings, data: _Data, ckpt: dict | None) -> dict:
     return dict(arch=s.arch, nc=data.spec.nc, anchors=anchors, names=data.spec.names, image_px=s.image_px)
 
 
+def _init_kwargs(s: TrainSettings, data: _Data, init: dict, where: str) -> dict:
+    """Fine-tuning: the model of the checkpoint ``init`` (its architecture, classes and anchors,
+    which its weights were trained for), checked against the data and ``s.arch``."""
+    kw = init["model_kwargs"]
+    if kw["arch"] != s.arch:
+        raise InputError(f"{where}: --init weights are {kw['arch']}, not --arch {s.arch}")
+    if kw["nc"] != data.spec.nc:
+        raise InputError(f"{where}: --init weights have {kw['nc']} classes {list(kw['names'])}, the data "
+                         f"{data.spec.nc} {list(data.spec.names)}")
+    if s.anchors != "kmeans":
+        log.info("--anchors %s ignored: --init keeps the anchors its weights were trained for", s.anchors)
+    return dict(kw, names=tuple(data.spec.names), image_px=s.image_px)
+
+
 def _optimizer(s: TrainSettings, model: torch.nn.Module) -> torch.optim.Optimizer:
     if s.optimizer == "adam":
         return torch.optim.Adam(param_groups(model, s.weight_decay), lr=s.lr0, betas=(s.momentum, 0.999))
@@ -256,16 +270,27 @@ def _validation_row(ema_model: YoloModel, data: _Data, epoch: int, mean: np.ndar
     return row, res.ap50
 
 
-def train(s: TrainSettings, resume: str | None = None) -> dict:
-    """Train (or resume from the checkpoint ``resume``); returns the history and the best val mAP@0.5."""
+def train(s: TrainSettings, resume: str | None = None, init: str | None = None) -> dict:
+    """Train (or resume from the checkpoint ``resume``, or fine-tune from the weights of the
+    checkpoint ``init`` with a fresh schedule, optimiser and EMA); returns the history and the best
+    val mAP@0.5."""
+    if resume and init:
+        raise InputError("--resume and --init exclude each other (resume continues a run, init starts one)")
     torch.set_num_threads(max(1, min(s.threads, 2)))
     torch.manual_seed(s.seed)
     out = Path(s.out)
     out.mkdir(parents=True, exist_ok=True)
     data = _load_data(s)
     ckpt = load_checkpoint(resume) if resume else None
-    model_kwargs = _model_kwargs(s, data, ckpt)
-    model = build(**model_kwargs).train()
+    init_ckpt = load_checkpoint(init) if init else None
+    if init_ckpt is not None:
+        model_kwargs = _init_kwargs(s, data, init_ckpt, str(init))
+        model = build(**model_kwargs).train()
+        model.load_state_dict(init_ckpt["ema"])  # the weights that are exported
+        log.info("initialised from %s (fine-tuning)", init)
+    else:
+        model_kwargs = _model_kwargs(s, data, ckpt)
+        model = build(**model_kwargs).train()
     anchors_px = np.asarray(model_kwargs["anchors"], np.float64).reshape(-1, 2)
     log.info("data %s: %d train / %d val images, %d boxes, median hole %.1f px; anchors %s (fit %.3f)",
              data.spec.root, len(data.train_imgs), len(data.val_imgs), len(data.wh), data.hole_px,
