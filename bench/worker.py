@@ -6,7 +6,9 @@ threads; the parent already set OMP/MKL/OpenBLAS thread variables), import, load
 then run the campaign's frames through the pipeline (``Pipeline.process``), the tree diagnosis
 (``Pipeline.diagnose``) and the store (``Store.record_frame`` / ``record_diagnosis``), one frame
 at a time, timing each stage; the first frame is a warm-up and is not counted. The result JSON
-goes to ``spec["result"]``.
+goes to ``spec["result"]``. The wrappers around the stages (``CpuTimed``, ``TruthTrunk``) are
+called as the stage they wrap: the trunk stage gets the LiDAR distance and the intrinsics, as
+onboard.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ if TYPE_CHECKING:  # the runtime is imported in main(), timed as start-up
 
     from runtime.edges.store import Store
     from runtime.pipeline import HoleDetector, Pipeline
-    from runtime.records import DetectorSteps, Frame, FrameResult, TrunkMask
+    from runtime.records import DetectorSteps, Frame, FrameResult, Intrinsics, TrunkMask
 
     from .campaign_cache import CachedFrame
 
@@ -61,29 +63,47 @@ def proc_status() -> dict:
 
 
 class CpuTimed:
-    """Wraps a stage callable; records the process CPU ms (all threads) of each call."""
+    """Wraps a stage callable; records the process CPU ms (all threads) of each call.
+
+    Transparent to the pipeline: it passes every argument through and says what the wrapped stage
+    says of ``uses_distance``, so a segmenter that picks the trunk at the LiDAR distance
+    (``TrunkSegmenter``) is called with the distance and the frame's intrinsics here too, and the
+    bench times the rule that flies."""
 
     def __init__(self, inner) -> None:
         self.inner = inner
         self.cpu_ms: list[float] = []
 
-    def __call__(self, *args):
+    @property
+    def uses_distance(self) -> bool:
+        return bool(getattr(self.inner, "uses_distance", False))
+
+    def __call__(self, *args, **kwargs):
         c = time.process_time()
-        out = self.inner(*args)
+        out = self.inner(*args, **kwargs)
         self.cpu_ms.append((time.process_time() - c) * 1e3)
         return out
 
 
 class TruthTrunk:
     """Runs the (random-weight) segmenter for its time, then gives the later stages the
-    simulator's truth trunk for the current frame (set by the worker, untimed)."""
+    simulator's truth trunk for the current frame (set by the worker, untimed).
+
+    Called as the segmenter it wraps is (``uses_distance``: with the frame's distance and
+    intrinsics), so its timed run is the runtime's, selection included; ``last_run`` keeps that
+    run's own mask, which nothing downstream sees."""
 
     def __init__(self, inner) -> None:
         self.inner = inner
         self.current: TrunkMask | None = None
+        self.last_run: TrunkMask | None = None
 
-    def __call__(self, rgb):
-        self.inner(rgb)
+    @property
+    def uses_distance(self) -> bool:
+        return bool(getattr(self.inner, "uses_distance", False))
+
+    def __call__(self, rgb, *args, **kwargs):
+        self.last_run = self.inner(rgb, *args, **kwargs)
         return self.current
 
 
@@ -197,7 +217,8 @@ def main(spec_path: str) -> int:
     det = pipe.detector.inner
     if isinstance(det, StepRecorder):  # without the warm-up frames; mser_ms/pair_ms: null but for the fusion
         result["detector_steps"] = [dataclasses.asdict(s) for s in det.steps[timed.marks.get("det", 0):]]
-    result["segmenter_steps"] = segmenter_breakdown(seg, folder, frames, spec, timed.marks.get("seg", 0))
+    result["segmenter_steps"] = segmenter_breakdown(seg, folder, frames, spec, timed.marks.get("seg", 0),
+                                                    pipe.intrinsics)
     return _write(spec, result)
 
 
@@ -381,11 +402,17 @@ def run_record(f: CachedFrame, pass_no: int, r: FrameResult, times: FrameTimes) 
             "cpu_ms": times.cpu_ms, "pipeline_total_ms": tm.total_ms}
 
 
-def segmenter_breakdown(seg, folder, frames, spec, first: int = 0) -> list[dict]:
+def segmenter_breakdown(seg, folder, frames, spec, first: int = 0, intrinsics: Intrinsics | None = None) -> list[dict]:
     """preprocess / infer / postprocess ms of the segmenter, per frame (one extra pass, after the
-    timed ones; for torch segmenters the timed passes already recorded them)."""
+    timed ones; for torch segmenters the timed passes already recorded them). A segmenter that
+    ``uses_distance`` gets, as in the pipeline, the frame's distance and ``intrinsics`` (the
+    pipeline's camera) scaled to the frame, so postprocess is timed with the trunk selection that
+    flies; a frame the pipeline would refuse before segmentation (its size does not fit the camera)
+    is left out."""
     import numpy as np
 
+    from runtime.errors import FrameError
+    from runtime.intrinsics import for_frame
     from runtime.stages.debayer import to_rgb
     from runtime.stages.segmentation import postprocess, preprocess
 
@@ -393,15 +420,23 @@ def segmenter_breakdown(seg, folder, frames, spec, first: int = 0) -> list[dict]
 
     if hasattr(seg, "steps"):
         return seg.steps[first:]
+    by_distance = bool(getattr(seg, "uses_distance", False))
     out = []
     for f in frames[: spec.get("breakdown_frames", len(frames))]:
         rgb = to_rgb(np.array(load_raw(folder, f)), f.pixel_format)
+        distance_m, intr = None, None
+        if by_distance and intrinsics is not None:
+            try:
+                intr = for_frame(intrinsics, rgb.shape[1], rgb.shape[0])
+            except FrameError:
+                continue
+            distance_m = f.distance_m
         t0 = time.perf_counter()
         preprocess(rgb, seg.prep)
         t1 = time.perf_counter()
         logits = seg.logits(rgb)
         t2 = time.perf_counter()
-        postprocess(logits, rgb.shape[:2], seg.config)
+        postprocess(logits, rgb.shape[:2], seg.config, distance_m, intr, rgb)
         t3 = time.perf_counter()
         out.append({"preprocess": (t1 - t0) * 1e3, "infer": max(0.0, (t2 - t1) - (t1 - t0)) * 1e3,
                     "postprocess": (t3 - t2) * 1e3})
