@@ -47,6 +47,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--init", type=Path, default=None,
                    help="start from this checkpoint's weights (fine-tuning, e.g. sim -> real) with a fresh schedule")
     p.add_argument("--steps-per-epoch", type=int, default=None, help="cap steps per epoch (smoke runs)")
+    p.add_argument("--exclude-family", action="append", default=[], metavar="AXIS:FAMILY",
+                   help="never train or validate on images of this simulator family (repeat), e.g. bark:flakes: "
+                        "the model for a leave-one-family-out score")
 
 
 def run_train(args) -> int:
@@ -58,7 +61,8 @@ def run_train(args) -> int:
     cfg = TrainConfig(data=tuple(args.data), out=args.out, arch=args.arch, epochs=args.epochs, input_hw=args.size,
                       batch=args.batch, lr=args.lr, dice_weight=args.dice_weight, threads=args.threads,
                       seed=args.seed, resume=args.resume, category=args.category, width_mult=args.width_mult,
-                      max_steps_per_epoch=args.steps_per_epoch, init=args.init)
+                      max_steps_per_epoch=args.steps_per_epoch, init=args.init,
+                      exclude=tuple(args.exclude_family))
     result = train(cfg)
     print(f"best val mIoU {result['best_val_miou']:.4f}; checkpoints in {result['out']}")
     return 0

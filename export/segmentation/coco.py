@@ -137,6 +137,9 @@ def load_coco(data: str | Path, category: str | None = None) -> CocoDataset:
             continue
         tags = {k: v for k, v in img.items() if k in ("lighting",)}
         tags.update({k: v for k, v in truth_tags.get(Path(img["file_name"]).name, {}).items() if k == "lighting"})
+        families = img.get("families")  # the simulator's appearance families (sim.families)
+        if isinstance(families, dict):
+            tags.update({f"family:{k}": str(v) for k, v in families.items() if isinstance(v, (str, int))})
         samples.append(Sample(int(img["id"]), path, int(img["width"]), int(img["height"]),
                               tuple(by_image.get(img["id"], ())), tags))
     if absent:
@@ -221,6 +224,30 @@ def read_rgb(path: Path, expect_wh: tuple[int, int] | None = None) -> np.ndarray
         raise InputError(f"{path}: image is {bgr.shape[1]}x{bgr.shape[0]}, the COCO file says "
                          f"{expect_wh[0]}x{expect_wh[1]}")
     return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+
+
+def parse_family(text: str) -> tuple[str, str]:
+    """``AXIS:FAMILY`` (e.g. ``bark:flakes``) as a pair; InputError naming the text otherwise."""
+    axis, sep, family = str(text).partition(":")
+    if not sep or not axis.strip() or not family.strip() or ":" in family:
+        raise InputError(f"family {text!r}: expected AXIS:FAMILY, e.g. bark:flakes or background:photo")
+    return axis.strip(), family.strip()
+
+
+def without_families(samples, exclude) -> tuple:
+    """``samples`` less those whose ``family:AXIS`` tag is one of ``exclude`` (AXIS:FAMILY texts):
+    leave-one-family-out training. A family that no sample carries is an InputError (a typo would
+    otherwise train on everything and report it as held out)."""
+    pairs = [parse_family(t) for t in exclude]
+    kept = tuple(samples)
+    for axis, family in pairs:
+        hit = [s for s in kept if s.tags.get(f"family:{axis}") == family]
+        if not hit and not any(s.tags.get(f"family:{axis}") == family for s in samples):
+            seen = sorted({str(s.tags[f"family:{axis}"]) for s in samples if f"family:{axis}" in s.tags})
+            raise InputError(f"exclude {axis}:{family}: no image of the dataset has that family "
+                             f"(its {axis} families: {', '.join(seen) or 'none recorded'})")
+        kept = tuple(s for s in kept if s.tags.get(f"family:{axis}") != family)
+    return kept
 
 
 def split_samples(samples, seed: int = 0, fractions: tuple[float, float, float] = (0.8, 0.1, 0.1)):

@@ -26,7 +26,7 @@ from runtime.errors import InputError, ModelError
 from runtime.stages.segmentation import Preprocessing, preprocess
 
 from .augment import AugmentConfig, augment
-from .coco import CocoDataset, load_datasets, split_samples
+from .coco import CocoDataset, load_datasets, split_samples, without_families
 from .data import CachedImages, cache_hw_for, load_cached
 from .evaluate import mask_iou
 from .models import build_model, load_weights
@@ -56,6 +56,7 @@ class TrainConfig:
     max_steps_per_epoch: int | None = None  # smoke runs
     width_mult: float = 1.0  # lraspp only
     init: Path | None = None  # start from these weights (fine-tuning), with a fresh schedule
+    exclude: tuple[str, ...] = ()  # AXIS:FAMILY of images never trained or validated on (leave one family out)
     augment: AugmentConfig = field(default_factory=AugmentConfig)
 
 
@@ -168,6 +169,10 @@ def _resume_checkpoint(cfg: TrainConfig, last: Path) -> dict | None:
 def _load_data(cfg: TrainConfig, out: Path) -> _Data:
     dataset = load_datasets(cfg.data, cfg.category)
     train_s, val_s, _test_s = split_samples(dataset.samples, cfg.seed)
+    if cfg.exclude:  # after the split, so the test split stays the same images for every held-out run
+        n0 = len(train_s) + len(val_s)
+        train_s, val_s = without_families(train_s, cfg.exclude), without_families(val_s, cfg.exclude)
+        log.info("exclude %s: %d of %d train/val images left", ", ".join(cfg.exclude), len(train_s) + len(val_s), n0)
     if not train_s:
         raise InputError(f"{dataset.json_path}: too few images to split ({len(dataset)})")
     cache_hw = cache_hw_for(cfg.input_hw)

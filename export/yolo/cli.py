@@ -30,6 +30,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--max-minutes", type=float, default=0.0, help="stop after the epoch that reaches this time")
     p.add_argument("--val-limit", type=int, default=0, help="validate on the first N val images (0 = all)")
     p.add_argument("--resume", default=None, help="checkpoint (last.pt) to continue from")
+    p.add_argument("--exclude-family", action="append", default=[], metavar="AXIS:FAMILY",
+                   help="never train or validate on tiles of this simulator family (families.csv; repeat), "
+                        "e.g. bark:flakes: the model for a leave-one-family-out score")
     p.add_argument("--init", default=None,
                    help="fine-tune from this checkpoint's weights (best.pt / last.pt, or one rebuilt from a shipped "
                         "ONNX by `barkscan export rebuild`): its architecture, classes and anchors, a fresh "
@@ -46,7 +49,7 @@ def run_train(args) -> int:
                       epochs=args.epochs, iters_per_epoch=args.iters_per_epoch, lr0=args.lr0, threads=args.threads,
                       optimizer=args.optimizer, warmup_iters=args.warmup_iters,
                       seed=args.seed, anchors=args.anchors, max_minutes=args.max_minutes, val_limit=args.val_limit,
-                      augment=Augment(mosaic=args.mosaic))
+                      augment=Augment(mosaic=args.mosaic), exclude=tuple(args.exclude_family))
     result = train(s, resume=args.resume, init=args.init)
     print(json.dumps({"out": result["out"], "best_map50": round(result["best_map50"], 4),
                       "epochs": len(result["history"]), "stopped_early": result["stopped_early"]}))

@@ -115,13 +115,52 @@ def list_images(folder: Path) -> list[Path]:
     return files
 
 
+def image_families(folder: Path) -> dict[Path, dict[str, str]]:
+    """Per image of ``folder`` (``ROOT/images/SPLIT``) its simulator families (bark, background,
+    lighting) from ``ROOT/families.csv`` (``sim`` writes it); {} for a dataset without one."""
+    root = folder.parent.parent
+    path = root / "families.csv"
+    if not path.is_file():
+        return {}
+    import csv
+
+    with path.open(newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    if rows and not {"file"} <= set(rows[0]):
+        raise InputError(f"{path}: expected a 'file' column (split,file,bark,background,lighting)")
+    return {(root / r["file"]).resolve(): {k: v for k, v in r.items() if k not in ("split", "file")} for r in rows}
+
+
+def without_families(files: list[Path], exclude: tuple[str, ...]) -> list[Path]:
+    """``files`` less those of an excluded ``AXIS:FAMILY`` (leave one family out). A family that no
+    image carries, or a dataset without families.csv, is an InputError: a held-out run must not
+    quietly train on everything."""
+    if not exclude:
+        return files
+    fams: dict[Path, dict[str, str]] = {}
+    for folder in sorted({f.parent for f in files}):
+        fams.update(image_families(folder))
+    kept = files
+    for text in exclude:
+        axis, sep, family = str(text).partition(":")
+        if not sep or not axis or not family:
+            raise InputError(f"family {text!r}: expected AXIS:FAMILY, e.g. bark:flakes")
+        values = {fams.get(f.resolve(), {}).get(axis) for f in files}
+        if family not in values:
+            known = ", ".join(sorted(v for v in values if v)) or "none recorded (no families.csv)"
+            raise InputError(f"exclude {text}: no image of the split has that family (its {axis} families: {known})")
+        kept = [f for f in kept if fams.get(f.resolve(), {}).get(axis) != family]
+    return kept
+
+
 def load_split(
-    spec: DataSpec, split: str, limit: int | None = None
+    spec: DataSpec, split: str, limit: int | None = None, exclude: tuple[str, ...] = ()
 ) -> tuple[list[np.ndarray], list[np.ndarray], list[Path]]:
-    """RGB images and their labels as [n, 5] class, cx, cy, w, h in pixels."""
+    """RGB images and their labels as [n, 5] class, cx, cy, w, h in pixels; ``exclude``: AXIS:FAMILY
+    texts whose images are left out (``without_families``)."""
     if split not in spec.splits:
         raise InputError(f"{spec.root}: dataset has no {split!r} split")
-    files = [f for folder in spec.splits[split] for f in list_images(folder)][:limit]
+    files = without_families([f for folder in spec.splits[split] for f in list_images(folder)], exclude)[:limit]
     images, labels = [], []
     for f in files:
         bgr = cv2.imread(str(f), cv2.IMREAD_COLOR)

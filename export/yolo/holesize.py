@@ -3,7 +3,8 @@
 The runtime scales frames so that holes get the size the model saw in training. Callers give the
 expected hole radius from physics (``0.5 * diameter * fx / distance``); for sim datasets, whose
 ``truth.json`` records each tile's distance, the trained size is expressed in those units (the
-median physics diameter of the labelled holes), so a frame at any distance is brought to it. For
+median physics diameter of the labelled holes, times the tile's ``resize`` when the dataset was
+written at a working hole size, ``--hole-px``), so a frame at any distance is brought to it. For
 datasets without distances it is the median label box size (the caller then passes box radii).
 """
 
@@ -55,7 +56,9 @@ def physics_hole_px(spec: DataSpec, split: str = "train") -> float | None:
         for tile in json.loads(truth.read_text()).get("tiles", []):
             if tile.get("split") != split or not tile.get("holes") or not tile.get("distance_m"):
                 continue
-            diameters += [2 * expected_hole_radius_px(fx, tile["distance_m"])] * int(tile["holes"])
+            # tiles written with --hole-px were resized by tile["resize"] before they were cut
+            resize = float(tile.get("resize", 1.0))
+            diameters += [2 * expected_hole_radius_px(fx, tile["distance_m"]) * resize] * int(tile["holes"])
     return float(np.median(diameters)) if diameters else None
 
 

@@ -50,6 +50,7 @@ class TrainSettings:
     val_limit: int = 0  # 0 = all validation images
     log_every: int = 20
     augment: Augment = field(default_factory=Augment)
+    exclude: tuple[str, ...] = ()  # AXIS:FAMILY of tiles never trained or validated on (leave one family out)
 
 
 class Ema:
@@ -165,8 +166,8 @@ class _Run:
 
 def _load_data(s: TrainSettings) -> _Data:
     spec = load_data_yaml(s.data)
-    train_imgs, train_labs, _ = load_split(spec, "train")
-    val_imgs, val_labs, _ = load_split(spec, "val", s.val_limit or None)
+    train_imgs, train_labs, _ = load_split(spec, "train", exclude=tuple(s.exclude))
+    val_imgs, val_labs, _ = load_split(spec, "val", s.val_limit or None, exclude=tuple(s.exclude))
     wh = all_box_wh(train_labs)
     if not len(wh):
         raise InputError(f"{spec.splits['train'][0]}: no labelled boxes in the training split")

@@ -109,3 +109,27 @@ def test_several_datasets_train_as_one(tmp_path):
     assert load_datasets([tmp_path / "a"]).samples == a.samples
     tr, va, te = split_samples(both.samples, seed=0)
     assert len(tr) + len(va) + len(te) == 10
+
+
+def test_sim_families_become_tags_and_leave_one_family_out(tmp_path):
+    """A sim COCO set carries each image's families; without_families drops exactly one family's
+    images and refuses a family no image has (a typo must not pass for a held-out run)."""
+    import json
+
+    from export.segmentation.coco import without_families
+    from sim import write_segmentation_dataset
+    from sim.families import FamilyMix
+
+    root = write_segmentation_dataset(tmp_path / "d", count=10, seed=3, scale=0.0625, families=FamilyMix.all())
+    coco = json.loads((root / "annotations.json").read_text())
+    truth = {img["file_name"]: img["families"] for img in coco["images"]}
+    ds = load_coco(root)
+    assert all(s.tags["family:bark"] == truth[s.path.name]["bark"] for s in ds.samples)
+    bark = ds.samples[0].tags["family:bark"]
+    kept = without_families(ds.samples, [f"bark:{bark}"])
+    assert {s.path.name for s in kept} == {n for n, f in truth.items() if f["bark"] != bark}
+    assert len(kept) < len(ds.samples)
+    with pytest.raises(InputError, match="no image of the dataset has that family"):
+        without_families(ds.samples, ["bark:nosuchbark"])
+    with pytest.raises(InputError, match="expected AXIS:FAMILY"):
+        without_families(ds.samples, ["flakes"])

@@ -1,0 +1,59 @@
+"""bench.robustness: the balanced family design, the held-out arguments, and one small real run
+(real sim frames, the shipped ONNX models through the runtime stages) whose tables agree with
+the ground truth counts."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from collections import Counter
+
+import pytest
+
+from bench import robustness
+from sim.camera import LIGHTINGS
+from sim.families import BACKGROUND_FAMILIES, BARK_FAMILIES
+
+ROOT = robustness.ROOT
+
+
+def test_plan_is_balanced_over_bark_x_lighting_and_bark_x_background():
+    plan = robustness.frame_plan(700000, 25)
+    assert Counter((p.bark, p.lighting) for p in plan) == Counter(itertools.product(BARK_FAMILIES, LIGHTINGS))
+    assert Counter((p.bark, p.background) for p in plan) == Counter(
+        itertools.product(BARK_FAMILIES, BACKGROUND_FAMILIES))
+    assert [p.seed for p in plan] == list(range(700000, 700025))
+    assert {p.state for p in plan} == {"healthy", "infested"}
+
+
+@pytest.mark.parametrize("arg, message", [
+    ("bark:flakes", "expected NAME=PATH"),
+    ("flakes=models/trunk-lraspp-mnv3.onnx", "expected AXIS:FAMILY"),
+    ("bark:flakes=/no/such.onnx", "no such file"),
+])
+def test_heldout_arguments_are_checked(arg, message):
+    with pytest.raises(SystemExit, match=message):
+        robustness._heldout_arg([arg], "--seg-heldout")
+
+
+@pytest.mark.slow
+def test_small_run_scores_against_truth(tmp_path):
+    out = tmp_path / "r"
+    seg = ROOT / "models" / "trunk-lraspp-mnv3.onnx"
+    yolo = ROOT / "models" / "holes-yolov7-tiny.onnx"
+    rc = robustness.main(["--frames", "3", "--threads", "2", "--seg", f"shipped={seg}",
+                          "--seg-heldout", f"bark:plates={seg}", "--yolo", f"shipped={yolo}",
+                          "--cache", str(tmp_path / "cache"), "--out", str(out)])
+    assert rc == 0
+    js = json.loads(out.with_suffix(".json").read_text())
+    frames = robustness.load_frames(robustness.frame_plan(robustness.DEFAULT_SEED, 3), tmp_path / "cache")
+    assert js["frames"] == 3
+    assert 0.5 < js["seg"]["shipped"]["all"] <= 1.0
+    # every true hole is a TP or a FN of the YOLOv7 table; per-family rows add up to "all"
+    holes = js["holes"]["YOLOv7 shipped"]
+    assert holes["all"]["tp"] + holes["all"]["fn"] == sum(len(f.truth) for f in frames)
+    bark_rows = [v for k, v in holes.items() if k.startswith("bark:")]
+    assert sum(r["tp"] + r["fn"] for r in bark_rows) == holes["all"]["tp"] + holes["all"]["fn"]
+    # the same model as its own held-out stand-in: no gap
+    assert js["seg_heldout"]["bark:plates"] == pytest.approx(js["seg"]["shipped"]["bark:plates"])
+    assert "Held-out families" in out.with_suffix(".md").read_text()
