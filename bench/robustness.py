@@ -102,11 +102,23 @@ class TestFrame:
         return expected_hole_radius_px(self.fx_px, self.distance_m)
 
 
+def classic_plan(seed: int, count: int) -> list[PlannedFrame]:
+    """Frames of today's look (``FamilyMix.classic()``: plates, forest, no jitter), lightings in turn:
+    a model trained for robustness must not lose what the shipped one could do."""
+    from sim.camera import LIGHTINGS
+
+    return [PlannedFrame(seed + i, "classic", "classic", LIGHTINGS[i % len(LIGHTINGS)],
+                         "healthy" if i % 3 == 2 else "infested") for i in range(count)]
+
+
 def render(p: PlannedFrame) -> TestFrame:
     from sim import random_frame
     from sim.families import FamilyMix
 
-    mix = FamilyMix(bark=(p.bark,), background=(p.background,), lighting=(p.lighting,), camera_jitter=True)
+    if p.bark == "classic":
+        mix = None
+    else:
+        mix = FamilyMix(bark=(p.bark,), background=(p.background,), lighting=(p.lighting,), camera_jitter=True)
     f = random_frame(p.seed, state=p.state, lighting=p.lighting, families=mix)
     return TestFrame(p, f.rgb, f.trunk_mask.astype(bool), Holes.from_circles(f.holes, "truth"), f.distance_m,
                      f.camera.fx_px, f.camera.fy_px)
@@ -151,6 +163,8 @@ class SegScores:
 
 
 def _keys(p: PlannedFrame) -> list[str]:
+    if p.bark == "classic":
+        return ["classic", f"classic:{p.lighting}"]
     return ["all"] + [f"{axis}:{p.family(axis)}" for axis in AXES]
 
 
@@ -207,12 +221,15 @@ def make_detector(name: str, yolo: Path | None, threads: int):
 
 @dataclass
 class HoleScores:
-    counts: dict[str, MatchCounts] = field(default_factory=lambda: defaultdict(MatchCounts))
+    counts: dict[str, MatchCounts] = field(default_factory=lambda: defaultdict(MatchCounts))  # at the counting cut
+    uncut: dict[str, MatchCounts] = field(default_factory=lambda: defaultdict(MatchCounts))  # every detection
     ms: list[float] = field(default_factory=list)
 
-    def add(self, keys: list[str], c: MatchCounts) -> None:
+    def add(self, keys: list[str], c: MatchCounts, uncut: MatchCounts | None = None) -> None:
         for k in keys:
             self.counts[k] = self.counts[k] + c
+            if uncut is not None:
+                self.uncut[k] = self.uncut[k] + uncut
 
 
 def score_detector(detector, frames: list[TestFrame], cut: float, tolerance_px: float) -> HoleScores:
@@ -222,12 +239,14 @@ def score_detector(detector, frames: list[TestFrame], cut: float, tolerance_px: 
         found = detector(f.rgb, true_trunk(f), f.hole_radius_px)
         out.ms.append((time.perf_counter() - t0) * 1000)
         counted = found[found.score >= cut]
-        out.add(_keys(f.plan), match_holes(counted, f.truth, tolerance_px).counts)
+        out.add(_keys(f.plan), match_holes(counted, f.truth, tolerance_px).counts,
+                match_holes(found, f.truth, tolerance_px).counts)
     return out
 
 
 def hard_negative_rate(detector, cut: float, seed: int, frames_per_texture: int) -> dict[str, float]:
-    """False holes per m2 of real hole-free bark, per held-out texture (and 'all')."""
+    """False holes per m2 of real hole-free bark, per held-out texture (and 'all'), at the counting cut
+    and, as 'TEXTURE (uncut)', every detection."""
     from sim.families import hard_negative_frames, heldout_textures
 
     holes: dict[str, int] = defaultdict(int)
@@ -243,7 +262,9 @@ def hard_negative_rate(detector, cut: float, seed: int, frames_per_texture: int)
             a = 0.5 * math.pi * f.distance_m**2 * width * rows / (f.camera.fx_px * f.camera.fy_px)
             for key in (tex, "all"):
                 holes[key] += n
+                holes[key + " (uncut)"] += len(found)
                 area[key] += a
+                area[key + " (uncut)"] += a
             log.info("hard negative %s #%d: %d holes on %.2f m2", tex, k, n, a)
     return {k: holes[k] / area[k] for k in area if area[k] > 0}
 
@@ -272,8 +293,11 @@ def _named(values: list[str], what: str) -> list[tuple[str, Path]]:
 
 def _family_keys(frames: list[TestFrame]) -> list[str]:
     keys = []
+    fam = [f for f in frames if f.plan.bark != "classic"]
     for axis in AXES:
-        keys += sorted({f"{axis}:{f.plan.family(axis)}" for f in frames})
+        keys += sorted({f"{axis}:{f.plan.family(axis)}" for f in fam})
+    if len(fam) < len(frames):
+        keys += ["classic"] + sorted({f"classic:{f.plan.lighting}" for f in frames if f.plan.bark == "classic"})
     return keys
 
 
@@ -291,7 +315,7 @@ def seg_table(results: dict[str, SegScores], keys: list[str]) -> list[str]:
     return out
 
 
-def hole_table(results: dict[str, HoleScores], keys: list[str]) -> list[str]:
+def hole_table(results: dict[str, HoleScores], keys: list[str], uncut: bool = False) -> list[str]:
     names = list(results)
     out = ["| family | holes | " + " | ".join(f"{n} P / R / F1" for n in names) + " |",
            "| --- | --- |" + " --- |" * len(names)]
@@ -299,7 +323,7 @@ def hole_table(results: dict[str, HoleScores], keys: list[str]) -> list[str]:
         first = next(iter(results.values())).counts.get(k, MatchCounts())
         cells = []
         for r in results.values():
-            c = r.counts.get(k, MatchCounts())
+            c = (r.uncut if uncut else r.counts).get(k, MatchCounts())
             cells.append(f"{c.precision:.2f} / {c.recall:.2f} / {c.f1:.2f}")
         out.append(f"| {k} | {first.tp + first.fn} | " + " | ".join(cells) + " |")
     return out
@@ -344,6 +368,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--yolo", action="append", default=[], metavar="NAME=ONNX", help="YOLOv7 hole model (repeat)")
     p.add_argument("--yolo-heldout", action="append", default=[], metavar="AXIS:FAMILY=ONNX")
     p.add_argument("--mser", action="store_true", help="also score MSER and the fusion (with the first --yolo)")
+    p.add_argument("--classic-frames", type=int, default=0, metavar="N",
+                   help="also score N frames of today's look (no families, no jitter; seeds from --seed + 100000)")
     p.add_argument("--hard-negatives", type=int, default=0, metavar="N",
                    help="also render N hole-free frames per held-out real bark scan (default 0 = skip)")
     p.add_argument("--calibration", type=Path, default=CALIBRATION, help="where the counting cuts come from")
@@ -358,10 +384,12 @@ def main(argv: list[str] | None = None) -> int:
     segs, yolos = _named(args.seg, "--seg"), _named(args.yolo, "--yolo")
     seg_ho, yolo_ho = _heldout_arg(args.seg_heldout, "--seg-heldout"), _heldout_arg(args.yolo_heldout, "--yolo-heldout")
 
-    frames = load_frames(frame_plan(args.seed, args.frames), args.cache)
+    frames = load_frames(frame_plan(args.seed, args.frames) + classic_plan(args.seed + 100000, args.classic_frames),
+                         args.cache)
     keys = _family_keys(frames)
-    md = [f"# Robustness per family ({len(frames)} sim frames, seeds {args.seed}..{args.seed + args.frames - 1}, "
-          f"camera jitter on, {sum(len(f.truth) for f in frames)} true holes)", ""]
+    md = [f"# Robustness per family ({args.frames} sim frames, seeds {args.seed}..{args.seed + args.frames - 1}, "
+          f"camera jitter on; {args.classic_frames} frames of today's look; "
+          f"{sum(len(f.truth) for f in frames)} true holes)", ""]
     js: dict = {"frames": len(frames), "seed": args.seed}
 
     seg_res = {name: score_segmenter(path, frames, args.threads) for name, path in segs}
@@ -390,9 +418,14 @@ def main(argv: list[str] | None = None) -> int:
     if hole_res:
         md += [f"## Holes at the counting cut (YOLOv7 score >= {cut_y}), true trunk mask", ""]
         md += hole_table(hole_res, keys) + [""]
+        md += ["### Every detection (the detector's own score threshold, no counting cut)", ""]
+        md += ["A new model's counting cut comes from its calibration (`barkscan calib classifier`); until it has "
+               "one, compare models here.", ""]
+        md += hole_table(hole_res, keys, uncut=True) + [""]
         md += ["Median ms per frame (detector call): "
                + ", ".join(f"{n} {statistics.median(r.ms):.0f}" for n, r in hole_res.items()), ""]
         js["holes"] = {n: {k: vars(c) for k, c in r.counts.items()} for n, r in hole_res.items()}
+        js["holes_uncut"] = {n: {k: vars(c) for k, c in r.uncut.items()} for n, r in hole_res.items()}
     if yolo_ho_res and yolos:
         md += ["### Held-out families (leave one family out)", ""]
         md += heldout_hole_table(hole_res[f"YOLOv7 {yolos[0][0]}"], yolo_ho_res) + [""]
