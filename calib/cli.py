@@ -1,11 +1,20 @@
 """``barkscan calib classifier --campaign DIR... --out calib/classifier.yaml``: fit (and, with
 ``--heldout``, score) the tree classifiers; ``barkscan calib score --heldout DIR...``: score a
 calibration file as it is on more labelled campaigns, without refitting; see calib/fit_classifier.py.
-Progress goes to stderr on a terminal (``offline.diagnose.Progress``, as ``barkscan diagnose``)."""
+Progress goes to stderr on a terminal (``offline.diagnose.Progress``, as ``barkscan diagnose``).
+
+``--yolo-model FILE`` / ``--seg-model FILE`` run a candidate model in place of the config's
+``holes.yolov7.model`` / ``segmentation.model``. ``--by-family`` prints the held-out trees per
+appearance family (bark, background, lighting) of every classifier kind, ``--by-family-out PATH``
+writes that as markdown (calib/family_verdicts.py, which also gives the commands that reproduce a
+family campaign set); ``barkscan calib families --calibration FILE --heldout DIR...`` prints the
+same tables from the evaluation stored in a calibration's evidence file (after a fit or a refit,
+``python -m calib.fit_classifier --refit``), with no detector run."""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 
 def add_arguments(parser) -> None:
@@ -21,12 +30,113 @@ def add_arguments(parser) -> None:
     p.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded default)")
     p.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
     p.add_argument("--store", metavar="FILE", help="frame-result cache (default out/calib/frames.sqlite)")
+    _add_model_and_family_arguments(p)
     q = sub.add_parser("score", help="score a calibration file, unchanged, on labelled held-out campaigns")
     q.add_argument("--heldout", nargs="+", required=True, metavar="DIR", help="labelled campaigns (with truth/)")
     q.add_argument("--config", metavar="FILE",
                    help="config YAML (default: the embedded default; names the calibration)")
     q.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
     q.add_argument("--store", metavar="FILE", help="frame-result cache (default out/calib/frames.sqlite)")
+    _add_model_and_family_arguments(q)
+    f = sub.add_parser("families", help="held-out trees per appearance family, from a calibration's evidence file")
+    f.add_argument("--calibration", default="calib/classifier.yaml", metavar="FILE",
+                   help="calibration whose evidence file holds the held-out evaluation (default calib/classifier.yaml)")
+    f.add_argument("--heldout", nargs="+", required=True, metavar="DIR",
+                   help="the held-out campaigns of that evaluation (their truth/trees.json names the families)")
+    f.add_argument("--campaign", nargs="*", default=[], metavar="DIR",
+                   help="training campaigns: marks each family in training or held out")
+    f.add_argument("--detector", nargs="*", metavar="D", help="detectors (default: every one with an evaluation)")
+    f.add_argument("--out", metavar="PATH", help="also write the tables as markdown to PATH")
+
+
+def _add_model_and_family_arguments(p) -> None:
+    p.add_argument("--yolo-model", metavar="FILE", help="YOLOv7 ONNX to run instead of holes.yolov7.model")
+    p.add_argument("--seg-model", metavar="FILE", help="trunk ONNX to run instead of segmentation.model")
+    p.add_argument("--by-family", action="store_true",
+                   help="print the held-out trees per bark, background and lighting family (needs --heldout)")
+    p.add_argument("--by-family-out", metavar="PATH",
+                   help="write those tables as markdown to PATH (e.g. beside the evidence file; needs --heldout)")
+
+
+def _overrides(args) -> dict | None:
+    """Config overrides for the candidate models named on the command line (absolute paths; a
+    missing file is an error before anything runs)."""
+    from runtime.errors import InputError
+
+    out: dict = {}
+    for flag, value, section in (("--yolo-model", args.yolo_model, ("holes", "yolov7")),
+                                 ("--seg-model", args.seg_model, ("segmentation",))):
+        if value is None:
+            continue
+        path = Path(value)
+        if not path.is_file():
+            raise InputError(f"{flag} {value}: no such model file")
+        node = out
+        for key in section:
+            node = node.setdefault(key, {})
+        node["model"] = str(path.resolve())
+    return out or None
+
+
+def _family_truth(args, heldout: Sequence[str], train: Sequence[str]):
+    """The held-out (and training) campaigns' families when --by-family[-out] asks for them, read
+    before the pipeline runs so that a campaign without family truth fails at once; else None."""
+    if not (args.by_family or args.by_family_out):
+        return None
+    from calib.family_verdicts import campaign_families, families_in
+    from runtime.errors import InputError
+
+    if not heldout:
+        raise InputError("--by-family and --by-family-out need held-out campaigns (--heldout DIR...)")
+    return campaign_families(heldout), (families_in(campaign_families(train).values()) if train else None)
+
+
+def _print_families(args, evaluation: dict, truth, heading: str) -> None:
+    if truth is None or not evaluation:
+        return
+    from calib.family_verdicts import report
+
+    text = report(evaluation, truth[0], truth[1], heading)
+    if args.by_family:
+        print()
+        print(text, end="")
+    if args.by_family_out:
+        out = Path(args.by_family_out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text, encoding="utf-8")
+        print(f"wrote {out}")
+
+
+def _families(args) -> int:
+    """``barkscan calib families``: the tables from the evaluation in a calibration's evidence."""
+    from calib.family_verdicts import campaign_families, families_in, report
+    from offline.classifier_evidence import load_evidence
+    from runtime.errors import InputError
+
+    path = Path(args.calibration)
+    if not path.is_file():
+        raise InputError(f"{path}: no such calibration file")
+    evidence = load_evidence(path)
+    names = args.detector or [d for d, ev in evidence.items() if ev.evaluation]
+    truth = campaign_families(args.heldout)
+    in_train = families_in(campaign_families(args.campaign).values()) if args.campaign else None
+    parts = []
+    for det in names:
+        ev = evidence.get(det)
+        if ev is None or not ev.evaluation:
+            raise InputError(f"{path}: no held-out evaluation for detector {det!r} in its evidence (have: "
+                             f"{', '.join(d for d, e in evidence.items() if e.evaluation) or 'none'})")
+        parts.append(report(ev.evaluation, truth, in_train, det))
+    if not parts:
+        raise InputError(f"{path}: its evidence holds no held-out evaluation; fit with --heldout first")
+    text = "\n".join(parts)
+    print(text, end="")
+    if args.out:
+        out = Path(args.out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text, encoding="utf-8")
+        print(f"wrote {out}")
+    return 0
 
 
 def _progress(campaigns: Sequence[str]):
@@ -45,12 +155,16 @@ def _progress(campaigns: Sequence[str]):
 def run(args) -> int:
     from calib.fit_classifier import per_tree_table, run_fit, summary
 
+    if args.what == "families":
+        return _families(args)
+    overrides = _overrides(args)
     if args.what == "score":
         from calib.fit_classifier import run_score
 
+        truth = _family_truth(args, args.heldout, ())
         progress = _progress(args.heldout)
         try:
-            res = run_score(args.heldout, args.config, args.detector, args.store, progress.step)
+            res = run_score(args.heldout, args.config, args.detector, args.store, progress.step, overrides)
         finally:
             progress.close()
         print(f"{res['calibration']}: detector {res['detector']}, {len(res['test'])} held-out trees, "
@@ -59,10 +173,13 @@ def run(args) -> int:
         for model in res["evaluation"]:
             print()
             print(per_tree_table(res["evaluation"], model))
+        _print_families(args, res["evaluation"], truth, res["detector"])
         return 0
+    truth = _family_truth(args, args.heldout, args.campaign)
     progress = _progress([*args.campaign, *args.heldout])
     try:
-        res = run_fit(args.campaign, args.heldout, args.out, args.config, args.detector, args.store, progress.step)
+        res = run_fit(args.campaign, args.heldout, args.out, args.config, args.detector, args.store, progress.step,
+                      overrides)
     finally:
         progress.close()
     fits = res["fits"]
@@ -81,4 +198,8 @@ def run(args) -> int:
             print()
             print(per_tree_table(res["evaluation"], model))
     print("wrote " + ", ".join(str(f) for f in res["files"]))
+    if truth is not None:
+        from runtime.config import load_config
+
+        _print_families(args, res["evaluation"], truth, args.detector or load_config(args.config).holes.detector)
     return 0

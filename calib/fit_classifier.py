@@ -430,12 +430,13 @@ def fit_and_evaluate(train: Sequence[LabelledTree], test: Sequence[LabelledTree]
     return fits, evaluation, train, test, losses
 
 
-def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None, progress=None) -> dict:
+def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None, progress=None,
+            overrides=None) -> dict:
     from runtime.config import load_config
     from runtime.edges.store import Store
     from runtime.pipeline import Pipeline
 
-    cfg = load_config(config)
+    cfg = load_config(config, overrides)  # overrides: config keys over the file (e.g. a candidate model)
     pipe = Pipeline.from_config(cfg, detector, classifier=_Undecided())
     store_path = Path(store_path or "out/calib/frames.sqlite")
     with Store.open(store_path) as store:
@@ -500,9 +501,10 @@ def refit(calibration: Path, detectors: Sequence[str] | None = None,
     return out
 
 
-def run_score(heldout, config=None, detector=None, store_path=None, progress=None) -> dict:
+def run_score(heldout, config=None, detector=None, store_path=None, progress=None, overrides=None) -> dict:
     """Score the configured calibration file's fits for ``detector``, unchanged, on labelled
-    ``heldout`` campaigns (frames from the store where it has them)."""
+    ``heldout`` campaigns (frames from the store where it has them); ``overrides``: config keys
+    over the file."""
     import dataclasses
 
     from runtime.config import load_config
@@ -510,7 +512,7 @@ def run_score(heldout, config=None, detector=None, store_path=None, progress=Non
     from runtime.pipeline import Pipeline
     from runtime.stages.diagnosis import KINDS, load_classifier
 
-    cfg = load_config(config)
+    cfg = load_config(config, overrides)
     name = detector or cfg.holes.detector
     for kind in KINDS:  # the runtime's own checks of the file: format, detector, every number of both fits
         load_classifier(dataclasses.replace(cfg.classifier, kind=kind), name)
