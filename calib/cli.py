@@ -101,10 +101,7 @@ def _print_families(args, evaluation: dict, truth, heading: str) -> None:
         print()
         print(text, end="")
     if args.by_family_out:
-        out = Path(args.by_family_out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(text, encoding="utf-8")
-        print(f"wrote {out}")
+        _write_text(Path(args.by_family_out), text)
 
 
 def _families(args) -> int:
@@ -132,11 +129,14 @@ def _families(args) -> int:
     text = "\n".join(parts)
     print(text, end="")
     if args.out:
-        out = Path(args.out)
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(text, encoding="utf-8")
-        print(f"wrote {out}")
+        _write_text(Path(args.out), text)
     return 0
+
+
+def _write_text(out: Path, text: str) -> None:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text, encoding="utf-8")
+    print(f"wrote {out}")
 
 
 def _progress(campaigns: Sequence[str]):
@@ -153,7 +153,7 @@ def _progress(campaigns: Sequence[str]):
 
 
 def run(args) -> int:
-    from calib.fit_classifier import per_tree_table, run_fit, summary
+    from calib.fit_classifier import print_evaluation, run_fit
 
     if args.what == "families":
         return _families(args)
@@ -169,10 +169,7 @@ def run(args) -> int:
             progress.close()
         print(f"{res['calibration']}: detector {res['detector']}, {len(res['test'])} held-out trees, "
               f"fits unchanged (min_hole_score {res['fits']['min_hole_score']})")
-        print(summary(res["evaluation"]))
-        for model in res["evaluation"]:
-            print()
-            print(per_tree_table(res["evaluation"], model))
+        print_evaluation(res["evaluation"])
         _print_families(args, res["evaluation"], truth, res["detector"])
         return 0
     truth = _family_truth(args, args.heldout, args.campaign)
@@ -192,11 +189,7 @@ def run(args) -> int:
           f"infested rate {pg['infested']['mean_per_m2']:.3g}/m2 (shape {pg['infested']['shape']:.3g}); "
           f"hard light: false-hole rate of both classes x exp({pg.get('sun_gain', 0.0):.3g} x "
           f"min(shadow%, {pg.get('sun_cap_pct', 3.0):.3g}))")
-    if res["evaluation"]:
-        print(summary(res["evaluation"]))
-        for model in res["evaluation"]:
-            print()
-            print(per_tree_table(res["evaluation"], model))
+    print_evaluation(res["evaluation"])
     print("wrote " + ", ".join(str(f) for f in res["files"]))
     if truth is not None:
         from runtime.config import load_config

@@ -398,6 +398,17 @@ def summary(evaluation: dict) -> str:
     return "\n".join(lines)
 
 
+
+def print_evaluation(evaluation: dict | None) -> None:
+    """The held-out summary and one per-tree table per classifier kind, as the CLIs print them."""
+    if not evaluation:
+        return
+    print(summary(evaluation))
+    for model in evaluation:
+        print()
+        print(per_tree_table(evaluation, model))
+
+
 def per_tree_table(evaluation: dict, model: str) -> str:
     """Held-out trees of one model, thesis table 5.1 style, with whether each meets the aim:
     an infested tree CM >= 0.8, a healthy one CM <= 0.2."""
@@ -549,10 +560,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               f"(shape {h['shape']:.3g}, floor {pg['healthy_floor_per_m2']:.4g}), x exp({pg['sun_gain']:g} x "
               f"min(shadow%, {pg['sun_cap_pct']:g})) in hard light; true holes {i['mean_per_m2']:.4g}/m2 "
               f"(shape {i['shape']:.3g})")
-        if res["evaluation"]:
-            print(summary(res["evaluation"]))
-            for model in res["evaluation"]:
-                print(per_tree_table(res["evaluation"], model))
+        print_evaluation(res["evaluation"])
         print("wrote " + ", ".join(str(f) for f in res["files"]))
     return 0
 
