@@ -182,9 +182,12 @@ def run(args) -> int:
     fits = res["fits"]
     pg, fn = fits["poisson-gamma"], fits["folded-normal"]
     print(f"trained on {len(res['train'])} trees")
-    print(f"folded-normal  healthy c={fn['healthy']['c']:.3g} loc={fn['healthy']['loc']:.3g} "
-          f"scale={fn['healthy']['scale']:.3g}; infested c={fn['infested']['c']:.3g} "
-          f"loc={fn['infested']['loc']:.3g} scale={fn['infested']['scale']:.3g}")
+    if "refused" in fn:  # a pair that cannot be shown monotone is stored with its reason, not used
+        print(f"folded-normal  refused: {fn['refused']}")
+    else:
+        print(f"folded-normal  healthy c={fn['healthy']['c']:.3g} loc={fn['healthy']['loc']:.3g} "
+              f"scale={fn['healthy']['scale']:.3g}; infested c={fn['infested']['c']:.3g} "
+              f"loc={fn['infested']['loc']:.3g} scale={fn['infested']['scale']:.3g}")
     print(f"poisson-gamma  healthy rate {pg['healthy']['mean_per_m2']:.3g}/m2 (shape {pg['healthy']['shape']:.3g}); "
           f"infested rate {pg['infested']['mean_per_m2']:.3g}/m2 (shape {pg['infested']['shape']:.3g}); "
           f"hard light: false-hole rate of both classes x exp({pg.get('sun_gain', 0.0):.3g} x "
