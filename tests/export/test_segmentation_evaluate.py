@@ -174,18 +174,19 @@ def test_an_image_of_another_aspect_ratio_is_an_error_naming_it(tmp_path):
 
 @pytest.mark.slow
 def test_on_a_sim_frame_with_a_trunk_behind_the_card_score_is_the_runtimes(tmp_path):
-    """The shipped model merges the defocused second trunk into its mask here; the score is the
-    runtime's at the LiDAR distance (calibration scaled to the frame, as Pipeline.process does),
-    not the largest component's."""
-    from tests.runtime.stages.test_segmentation_selection import composite
+    """A model that calls every pixel trunk (as the 2026-12-12 model did on real photos) keeps the
+    whole frame by the largest-component rule; the score is the runtime's at the LiDAR distance
+    (calibration scaled to the frame, as Pipeline.process does), which cuts it at the sharpness
+    edges, not the largest component's."""
+    from tests.runtime.stages.test_segmentation_selection import composite, constant_model
 
     a, img, _ = composite(8)
     truth = a.trunk_mask.astype(bool)
     root = write_sim_layout(tmp_path / "sim", [(img, truth, a.distance_m), (a.rgb, truth, a.distance_m)])
     samples = load_coco(root).samples
-    model = load_config(None).segmentation.model
+    model = constant_model(tmp_path / "everything.onnx")
     got = evaluate_onnx(model, samples, threads=1)
-    seg = TrunkSegmenter(dataclasses.replace(load_config(None).segmentation, threads=1))
+    seg = TrunkSegmenter(dataclasses.replace(load_config(None).segmentation, threads=1, model=model))
     intr = for_frame(load_intrinsics(ROOT / "calib" / "blackfly_s_25mm.yaml"), img.shape[1], img.shape[0])
     want = [mask_iou(seg(x, a.distance_m, intr).mask, truth) for x in (img, a.rgb)]
     old = [mask_iou(seg(x).mask, truth) for x in (img, a.rgb)]
