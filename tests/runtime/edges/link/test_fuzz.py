@@ -122,12 +122,16 @@ def test_extreme_values_in_every_field_never_end_the_link_or_its_senders(autopil
     assert link.counters.malformed >= sum(tel.rejected.values())
     assert cam.position_withheld > 0 and link.counters.unsendable > 0  # counted at the send edge, not raised
     _assert_kept_values_plausible(tel)
-    # and the link still answers: the camera protocol works after the storm
-    peer.mav.command_long_send(1, 100, m.MAV_CMD_REQUEST_MESSAGE, 0, m.MAVLINK_MSG_ID_CAMERA_INFORMATION,
-                               0, 0, 0, 0, 0, 0)
-    end = time.monotonic() + 3
-    info = None
+    # and the link still answers: the camera protocol works after the storm. The request is
+    # repeated as a ground station repeats an unanswered COMMAND_LONG (UDP may drop one, and the
+    # peer's socket still holds the storm's replies to read through)
+    end = time.monotonic() + 10
+    info, next_request = None, 0.0
     while info is None and time.monotonic() < end:
+        if time.monotonic() >= next_request:
+            peer.mav.command_long_send(1, 100, m.MAV_CMD_REQUEST_MESSAGE, 0, m.MAVLINK_MSG_ID_CAMERA_INFORMATION,
+                                       0, 0, 0, 0, 0, 0)
+            next_request = time.monotonic() + 1.0
         info = peer.recv_match(type="CAMERA_INFORMATION", blocking=True, timeout=0.1)
     assert info is not None
 
