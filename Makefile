@@ -29,6 +29,9 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[train,test]'
+	# MAVProxy (the ground station the tests attach) without its GUI requirements: its opencv-python would
+	# overwrite opencv-contrib-python-headless's cv2.
+	$(BIN)/python -m pip install -q --no-deps MAVProxy==1.8.75 defusedxml pynmeagps
 	touch $(STAMP)
 
 demo: setup
@@ -36,6 +39,7 @@ demo: setup
 
 demo-flight: setup
 	$(BIN)/barkscan fly-sim --trees 6 --out out/flight
+	$(BIN)/barkscan report out/flight/barkscan.sqlite --out out/flight/report
 
 # Everything: lint and types first (seconds), then the whole suite.
 test: setup lint

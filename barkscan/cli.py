@@ -22,9 +22,12 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "export": ("export.cli_export", "export a trained checkpoint to ONNX with its contract"),
     "calib": ("calib.cli", "fit the tree classifier from labelled trees"),
     "diagnose": ("offline.diagnose", "diagnose every tree of a campaign folder, write a report"),
+    "harvest": ("offline.harvest", "export the frames and holes the models were least sure about for labelling"),
+    "report": ("offline.flight_report", "write the report of a flight store (barkscan serve): CSV, HTML, GeoJSON"),
     "demo": ("devtools.demo", "generate a small sim campaign and diagnose it with the shipped models"),
     "serve": ("runtime.service_cli", "run the onboard service (camera, MAVLink, spray)"),
     "valve-off": ("runtime.valve_cli", "close the paint valve (systemd ExecStopPost after every exit of serve)"),
+    "inspect": ("runtime.inspect_cli", "show a model file's layout, metadata and what the runtime will do with it"),
     "fly-sim": ("devtools.fly_sim", "fly a simulated mission on loopback with the whole onboard loop"),
     "bench": ("bench.cli", "benchmark speed and memory per stage on 2 cores"),
 }

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import shutil
 import threading
 import time
 from pathlib import Path
@@ -26,7 +27,11 @@ from runtime.errors import BarkscanError
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trees", type=int, default=6, help="trees along the flight line")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--images", type=int, default=3, help="images per tree")
+    parser.add_argument("--images", type=int, default=3,
+                        help="images per tree (a hover yields one frame per frame time: docs/frames-per-hover.md)")
+    parser.add_argument("--hold", type=float, default=20.0,
+                        help="max s the drone hovers at a tree for its images (default 20: 3 images of the default "
+                             "path at the sim's 1.5 m took 2.4-4.5 s on 2 cores, docs/frames-per-hover.md)")
     parser.add_argument("--out", type=Path, default=Path("out/flight"))
     parser.add_argument("--lighting", default="drawn",
                         choices=("drawn", "overcast", "direct_sun", "dappled", "underexposed", "overexposed"),
@@ -49,7 +54,8 @@ def run(args: argparse.Namespace) -> int:
     out = args.out
     for name in ("barkscan.sqlite", "barkscan.sqlite-wal", "barkscan.sqlite-shm", "service.log", "autopilot.log"):
         (out / name).unlink(missing_ok=True)
-    rig = FlightRig(out, args.trees, args.seed, args.images, args.signing, args.garbage,
+    shutil.rmtree(out / "evidence", ignore_errors=True)  # the evidence of the store just removed
+    rig = FlightRig(out, args.trees, args.seed, args.images, args.signing, args.garbage, hold_s=args.hold,
                     lighting=args.lighting, infested_density_per_m2=args.density, classifier=args.classifier)
     gcs = GroundStation(f"udpin:127.0.0.1:{rig.gcs_port}", rig.key)
     gcs.start()
@@ -96,4 +102,5 @@ def run(args: argparse.Namespace) -> int:
     print(f"{right} of {len(rows)} trees diagnosed as the truth, {unknown} unknown (never sprayed), {wrong} wrong; "
           + ("every infested verdict sprayed once, no other tree" if sprays_ok
              else "spray commands differ (see above)"))
+    print(f"the flight's report: barkscan report {out / 'barkscan.sqlite'} --out {out / 'report'}")
     return 0

@@ -17,6 +17,7 @@ from pathlib import Path
 import yaml
 
 from runtime.edges.camera import CameraConfig
+from runtime.edges.evidence import EvidenceConfig
 from runtime.edges.frames import FramesConfig
 from runtime.edges.link.connection import LinkConfig
 from runtime.edges.spray import SprayConfig
@@ -44,6 +45,7 @@ class Config:
     quality: QualityConfig = field(default_factory=QualityConfig)
     classifier: ClassifierConfig = field(default_factory=ClassifierConfig)
     store: StoreConfig = field(default_factory=StoreConfig)
+    evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
     link: LinkConfig = field(default_factory=LinkConfig)
     spray: SprayConfig = field(default_factory=SprayConfig)
     service: ServiceConfig = field(default_factory=ServiceConfig)

@@ -84,13 +84,15 @@ holes:
     conf_threshold: 0.4
     iou_threshold: 0.45
     expected_hole_px: 0.0
-    model_hole_px: 0.0
+    model_hole_px: 0.0  # trained hole diameter px of files without barkscan metadata (official exports)
     working_hole_px: 0.0  # > 0: scale holes to this size instead of the model's trained size (speed knob)
     min_scale: 0.25
     max_scale: 4.0
     tile_px: 320
     overlap_px: 32
-    batch: 4
+    batch: 1  # tiles per ONNX Runtime run (dynamic-batch files); 1 measured fastest on 2 cores
+    mask_tiles: true  # only the tiles that own a trunk-mask pixel (false: the trunk's whole bounding box)
+    anchors: []  # raw-layout files without metadata: [[w,h, w,h, w,h] P3, P4, P5] px, as in the model's cfg
   fusion:  # holes.detector: fusion; YOLOv7 and MSER run with their own sections above
     rule: agree
     yolov7_low: 0.25
@@ -127,6 +129,18 @@ store:
   path: null
   busy_timeout_s: 10.0
 
+# evidence kept onboard (runtime/edges/evidence.py): per tree a few trunk crops (JPEG) and every counted hole's
+# patch (PNG, full resolution) in dir (null = <folder of the store file>/evidence), within budget_mb (0 = none);
+# at the budget or a full disk evidence stops (STATUSTEXT and log, once) and diagnosing goes on
+evidence:
+  enabled: true
+  budget_mb: 200
+  trunk_crops_per_tree: 3
+  trunk_crop_max_side_px: 640
+  hole_patch_px: 64
+  full_frames: false
+  dir: null
+
 # MAVLink (runtime/edges/link/)
 link:
   url: udpout:127.0.0.1:14550
@@ -144,6 +158,7 @@ link:
   tree_marker: capture
   camera_vendor: FLIR
   camera_model: Blackfly S barkscan
+  param_encoding: c_cast
 
 # paint spray (runtime/edges/spray.py)
 spray:
@@ -162,7 +177,7 @@ spray:
 # onboard service (runtime/service.py)
 service:
   notify: true
-  run_key: ''
+  run_key: ''  # '' = one run key per mission (new upload or MAV_CMD_USER_1); a fixed key keeps every flight in one run
   buffer_frames: 2
   status_interval_s: 2.0
   max_images_per_tree: 0

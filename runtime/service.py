@@ -10,6 +10,13 @@ Nothing is lost across a crash: every frame result is stored as it is made; a tr
 with its stored frames, a diagnosed but unreported tree is reported, and spray intents without
 outcome are closed as interrupted (never resent). systemd: READY=1 once camera, models and link
 are up, WATCHDOG=1 from this loop, STATUS= with fps and the last diagnosis, STOPPING=1.
+
+A run is one mission (``runtime.edges.missions``, table ``missions``): a new mission on the
+autopilot (MISSION_CURRENT.mission_id, an accepted upload) or the operator's MAV_CMD_USER_1
+(``runtime.edges.link.missions``) closes the tree in hand, lets its spray job finish, and starts a
+new run key, so tree numbers start again; a restart continues the run in force.
+``service.run_key`` fixes the key instead. The MAVLink parameters (``runtime.params``,
+``runtime.edges.link.params``) set over the link are stored and take effect between trees.
 """
 
 from __future__ import annotations
@@ -27,12 +34,14 @@ from typing import TYPE_CHECKING, Protocol
 from runtime.edges.acquisition import AcquisitionThread, DropOldestQueue
 from runtime.edges.camera import FrameSource
 from runtime.edges.link.report import clip_statustext
-from runtime.errors import LinkError, StoreError
+from runtime.errors import BarkscanError, ConfigError, LinkError, StoreError
 from runtime.records import Frame, FrameResult, Holes, TreeDiagnosis
 
 if TYPE_CHECKING:
     from runtime.config import Config
+    from runtime.edges.evidence import EvidenceWriter
     from runtime.edges.link import CaptureEvent, Telemetry, TelemetrySnapshot
+    from runtime.edges.missions import Reason
     from runtime.edges.notify import Notifier
     from runtime.edges.spray import SprayView
     from runtime.edges.store import Store
@@ -66,7 +75,8 @@ class Processor(Protocol):
 @dataclass(frozen=True)
 class ServiceConfig:
     notify: bool = True  # sd_notify when $NOTIFY_SOCKET is set
-    run_key: str = ""  # names the flight in the store; "" = today's UTC date (a restart resumes it)
+    # names the run in the store; "" = one run per mission (runtime/edges/missions.py; a restart continues it)
+    run_key: str = ""
     buffer_frames: int = field(default=2, metadata={"min": 1, "max": 16})
     status_interval_s: float = field(default=2.0, metadata={"min": 0.1, "max": 3600.0})
     max_images_per_tree: int = field(default=0, metadata={"min": 0, "max": 10000})  # 0 = until STOP_CAPTURE
@@ -129,7 +139,7 @@ class Service:
         self.stop = stop or threading.Event()  # set by SIGTERM: finish the frame in hand
         self._io_stop = threading.Event()  # camera and link stop after the spray jobs are done
         self.notifier = notifier or (Notifier() if cfg.service.notify else Notifier(address=""))
-        self.run_key = cfg.service.run_key or datetime.now(UTC).strftime("%Y%m%d")
+        self.run_key = cfg.service.run_key  # resolved against the store's missions in start()
         self.boot = datetime.now(UTC).strftime("%H%M%S") + f"{time.time_ns() % 1000:03d}"
         self._processor: Processor | None = processor
         self._source_factory = source_factory or camera_source
@@ -149,10 +159,14 @@ class Service:
         self._next_watchdog = 0.0
         self._next_status = 0.0
         self._status_count = 0
+        self._switch: tuple[Reason, int | None, int | None] | None = None  # a new run to start: reason, id, items
+        self._spray_wait: tuple[str, float] | None = None  # (tree, until): its spray job still runs
 
     # ------------------------------------------------------------------ start-up
     def start(self) -> None:
         from runtime.edges.link import CameraComponent, Link, Reporter, Telemetry
+        from runtime.edges.link.missions import MissionWatcher
+        from runtime.edges.link.params import ParamServer
         from runtime.edges.notify import watchdog_interval_s
         from runtime.edges.spray import Sprayer, SprayLedger
         from runtime.edges.store import SERVICE_STORE, Store
@@ -160,6 +174,8 @@ class Service:
         cfg = self.cfg
         path = cfg.store.path or SERVICE_STORE
         self.store = Store.open(path)
+        cfg = self._stored_params(cfg)
+        self._resolve_run()
         self.trees = TreeLedger(self.store, self.run_key)
         self.ledger = SprayLedger(self.store, self.run_key)
         self.link = Link(cfg.link, self._io_stop)
@@ -171,12 +187,15 @@ class Service:
         self.telemetry.attach(self.link)
         self.camera = CameraComponent(self.link, self.telemetry.mission_seq)
         self.reporter = Reporter(self.link)
+        self.params = ParamServer(self.link, cfg, self.param_store, self.reporter.text, cfg.link.param_encoding)
+        self.mission_watch = MissionWatcher(self.link, bool(cfg.service.run_key), self.reporter.text)
         self.sprayer = Sprayer(cfg.spray, self.link, self.ledger, self.reporter.text, self._io_stop,
                                cfg.link.autopilot_component_id,
                                view_now=self._spray_view)
         self.link.start()
         self.sprayer.start()
         self.source, self.processor = self._source_and_processor()
+        self.evidence = self._evidence_writer()
         self.buffer = DropOldestQueue[Frame](cfg.service.buffer_frames)
         self.acquisition = AcquisitionThread(self.source, self.buffer, self._io_stop)
         self.acquisition.start()
@@ -190,6 +209,29 @@ class Service:
         self.notifier.ready(f"up: run {self.run_key}, link {cfg.link.url}, {self.source.name}")
         log.info("service ready: run %s, store %s", self.run_key, path)
 
+    def _stored_params(self, cfg: Config) -> Config:
+        """The config with the parameters set over MAVLink before (table ``params``) laid over it."""
+        from runtime.edges.link.params import ParamStore, apply_stored
+
+        self.param_store = ParamStore(self.store)
+        cfg, problems = apply_stored(cfg, self.param_store)
+        for problem in problems:
+            log.warning("%s", problem)
+        self.cfg = cfg
+        return cfg
+
+    def _resolve_run(self) -> None:
+        """The run key: fixed by ``service.run_key``; else the run in force in the store (a restart
+        continues its mission); else a new one (reason ``boot``)."""
+        from runtime.edges.missions import MissionLedger
+
+        self.missions = MissionLedger(self.store)
+        fixed = self.cfg.service.run_key
+        mission = self.missions.fixed(fixed) if fixed else (self.missions.current() or self.missions.start("boot"))
+        self.run_key = mission.run_key
+        log.info("run %s (%s%s)", mission.run_key, mission.reason,
+                 f", mission {mission.mission_id:08x}" if mission.mission_id is not None else "")
+
     def _source_and_processor(self) -> tuple[FrameSource, Processor]:
         """The frame source (the GigE camera unless a ``source_factory`` was given) and the real
         Pipeline from the config: the same trunk model, detector and calibration."""
@@ -199,6 +241,14 @@ class Service:
 
             self._processor = Pipeline.from_config(self.cfg)
         return source, self._processor
+
+    def _evidence_writer(self) -> EvidenceWriter:
+        """Trunk crops and counted holes' patches beside the store; its one stop notice goes out as STATUSTEXT."""
+        from runtime.edges.evidence import EvidenceWriter
+
+        score = getattr(getattr(self.processor, "classifier", None), "min_hole_score", 0.0)
+        return EvidenceWriter(self.cfg.evidence, self.store, score if isinstance(score, (int, float)) else 0.0,
+                              report=lambda text: self.reporter.text(clip_statustext(text), "warning"))
 
     def _spray_view(self) -> SprayView:
         """What is in front of the nozzle now, for the spray thread's last check before ON."""
@@ -232,6 +282,10 @@ class Service:
         now = time.monotonic()
         self._ping_watchdog(now)
         self._status(now)
+        self._missions_and_params(now)
+        if self._switch is not None:  # a new mission starts once the last one's spray is done
+            self.idle += frame is not None
+            return
         self._apply_events(frame.capture_time_s if frame is not None else now - 0.5)
         if frame is None:
             return
@@ -261,6 +315,8 @@ class Service:
         cap = insp.total or self.cfg.service.max_images_per_tree
         if cap and len(insp.results) >= cap:
             self._close()
+        # evidence last: the result is stored and reported, the tree diagnosed; it never raises
+        self.evidence.record(self.run_key, frame, result, len(insp.results) - 1, cap)
 
     def _inspection_for(self, snap: TelemetrySnapshot, t: float) -> Inspection | None:
         """The inspection a frame captured at ``t`` belongs to. Both tree markers watch the mission
@@ -344,6 +400,107 @@ class Service:
         self.current = Inspection(number, tree_id, interval_s, total, results)
         self._attach_unheard(self.current)
 
+    # ------------------------------------------------------------------ missions and parameters
+    def _missions_and_params(self, now: float) -> None:
+        """Mission changes seen on the link, a new run once the last tree is closed and sprayed,
+        and parameters set over MAVLink, applied between trees."""
+        for event in self.mission_watch.poll():
+            self._mission_event(event.kind, event.mission_id, event.items)
+        if self._switch is not None:
+            self._try_switch(now)
+        if self.current is None and self._switch is None:
+            self._apply_params()
+
+    def _mission_event(self, kind: str, mission_id: int | None, items: int | None) -> None:
+        row = self.missions.get(self.run_key)
+        known, known_items = (row.mission_id, row.items) if row is not None else (None, None)
+        if self.cfg.service.run_key:  # a fixed run key: the row only records what the autopilot flies
+            if mission_id is not None and known is not None and mission_id != known:
+                log.warning("mission %08x replaced %08x, but service.run_key fixes run %s: tree numbers carry over",
+                            mission_id, known, self.run_key)
+            self.missions.update(self.run_key, mission_id, items)
+            return
+        if kind == "operator":
+            self._switch = ("operator", mission_id, items)
+        elif mission_id is None:  # an autopilot without mission ids: only an accepted upload tells
+            if kind == "upload":
+                self._switch = ("upload", None, None)
+            elif items is not None and known_items is None:
+                self.missions.update(self.run_key, None, items)
+        elif known is None and kind == "seen":  # the run learns its mission (the first MISSION_CURRENT)
+            self.missions.update(self.run_key, mission_id, items)
+        elif mission_id != known:
+            self._switch = ("upload", mission_id, items)
+        elif items is not None and items != known_items:
+            self.missions.update(self.run_key, None, items)
+
+    def _try_switch(self, now: float) -> None:
+        """Close the tree in hand (it belongs to the mission that inspected it), wait for its
+        spray job to end (its outcome is recorded under that run), then start the new run."""
+        if self.current is not None:
+            self._close()
+        if self._spray_wait is not None:
+            tree_id, until = self._spray_wait
+            if tree_id not in self.sprayer.outcomes and now < until:
+                return
+            self._spray_wait = None
+        assert self._switch is not None
+        reason, mission_id, items = self._switch
+        self._switch = None
+        old = self.run_key
+        mission = self.missions.start(reason, mission_id, items)
+        self.run_key = mission.run_key
+        self.trees = TreeLedger(self.store, self.run_key)
+        self.ledger.run_key = self.run_key
+        self._done.clear()
+        self._last_number, self._mission_seq, self._need_gap, self._near_since = 0, None, True, None
+        self._unheard.clear()
+        text = f"new mission: run {self.run_key} ({reason})"
+        self.reporter.text(clip_statustext(text), "info")
+        log.info("run %s ended; %s", old, text)
+
+    def _apply_params(self) -> None:
+        """The config with the parameters set since the last tree, applied: thresholds, spray,
+        images per tree and the evidence budget at once, a new detector (with its classifier fit)
+        built first; if that fails the parameters go back (STATUSTEXT) and nothing changes."""
+        new = self.params.take_changes()
+        if new is None:
+            return
+        processor: Processor = self.processor
+        try:
+            processor = self._processor_for(new)
+        except BarkscanError as err:
+            log.error("parameters not applied: %s", err)
+            self.params.revert(self.cfg, str(err).split(": ", 1)[-1])  # without the file's path
+            return
+        old, self.cfg = self.cfg, new
+        self.processor = self._processor = processor
+        self.sprayer.cfg = new.spray
+        if new.evidence != old.evidence or new.holes.detector != old.holes.detector:  # its hole score cut too
+            self.evidence = self._evidence_writer()
+        log.info("parameters applied (detector %s, cm %g/%g, spray %s %gs, %d images per tree)",
+                 new.holes.detector, new.classifier.cm_healthy, new.classifier.cm_infested,
+                 "armed" if new.spray.armed else "disarmed", new.spray.pulse_s, new.service.max_images_per_tree)
+
+    def _processor_for(self, new: Config) -> Processor:
+        """The processor with ``new``'s classifier thresholds and detector (the Pipeline's own
+        parts otherwise); a processor that is not a Pipeline cannot change them."""
+        import dataclasses
+
+        from runtime.pipeline import Pipeline, make_detector
+        from runtime.stages.diagnosis import load_classifier
+
+        p = self.processor
+        if not isinstance(p, Pipeline):
+            if new.holes != self.cfg.holes or new.classifier != self.cfg.classifier:
+                raise ConfigError(f"the processor {type(p).__name__} takes no new detector or thresholds")
+            return p
+        name = new.holes.detector
+        if name == p.detector_name:
+            return dataclasses.replace(p, cfg=new)
+        return dataclasses.replace(p, cfg=new, detector=make_detector(new, name), detector_name=name,
+                                   classifier=load_classifier(new.classifier, name))
+
     def _link_silent(self, t: float) -> bool:
         """No autopilot heartbeat for ``LINK_SILENT_S`` at ``t``: the link is down."""
         last = self.link.last_autopilot_heartbeat_s
@@ -386,7 +543,12 @@ class Service:
         self.last_text = text
         seen = [r.pose for r in insp.results if r.usable and r.pose is not None]
         target = SprayTarget(insp.tree_id, str(insp.number), insp.mission_seq, seen[-1] if seen else None)
+        self.sprayer.outcomes.pop(insp.tree_id, None)  # tree ids repeat across missions
         outcome = self.sprayer.consider(target, diag, self.telemetry.latest_distance(time.monotonic()))
+        if outcome == "queued":
+            spray = self.cfg.spray
+            self._spray_wait = (insp.tree_id, time.monotonic() + spray.pulse_s + 2.0
+                                + 2 * (spray.retries + 1) * spray.ack_timeout_s)
         log.info("%s (%d frames; spray: %s)", text, len(insp.results), outcome)
 
     # ------------------------------------------------------------------ systemd
@@ -421,6 +583,9 @@ class Service:
         for name in ("bad_data", "rejected_signature", "malformed", "handler_failed", "unsendable"):
             out[f"link_{name}"] = getattr(lc, name) if lc is not None else None
         out["camera_position_withheld"] = camera.position_withheld if camera is not None else None
+        params = getattr(self, "params", None)
+        out["params_refused"] = params.refused if params is not None else None
+        out["params_unknown"] = params.unknown if params is not None else None
         if telemetry is not None:
             out.update({f"telemetry_rejected_{kind}": n for kind, n in telemetry.rejected.items()})
         return out

@@ -168,9 +168,10 @@ ACCEPTED: dict[tuple[str, str], str] = {
        "a detector that does not run needs no model, `barkscan calib classifier` writes the calibration it names"
        for key in ("intrinsics", "segmentation.model", "holes.yolov7.model", "classifier.calibration")},
     ("store.path", "missing path"): "the store is created on first use",
+    ("evidence.dir", "missing path"): "the evidence folder is created on first use",
     ("link.signing_key_file", "missing path"): "read when the link opens (runtime/edges/link)",
     ("link.signing_passphrase_file", "missing path"): "read when the link opens (runtime/edges/link)",
-    ("service.run_key", "empty string"): "'' = today's UTC date (ServiceConfig)",
+    ("service.run_key", "empty string"): "'' = one run key per mission (runtime/edges/missions.py)",
     ("link.camera_vendor", "empty string"): "only text in CAMERA_INFORMATION",
     ("link.camera_model", "empty string"): "only text in CAMERA_INFORMATION",
     # LinkConfig's own bounds belong to the link's change (runtime/edges/link/connection.py); until
