@@ -34,4 +34,6 @@ spray:
   pwm_off_us: 1100
   pulse_s: 0.5
 service:
-  run_key: ""                     # "" = today's UTC date: a restart the same day resumes the flight
+  run_key: ""                     # "" = one run key per mission (new upload or MAV_CMD_USER_1); a restart resumes it
+  max_images_per_tree: 3          # a tree closes after 3 frames when the mission asks for 0 (= until STOP);
+                                  # hover >= 3 frame times at the farthest distance (docs/frames-per-hover.md)

@@ -4,9 +4,15 @@ It is a plain pymavlink endpoint (system 1, component 1) on the companion's link
 mission north along a row of trees (``World``), hovers at each tree, drives the companion's
 camera component with MAV_CMD_IMAGE_START_CAPTURE / STOP_CAPTURE (resent until acknowledged),
 streams DISTANCE_SENSOR (forward LiDAR, cm), LOCAL_POSITION_NED, GLOBAL_POSITION_INT, ATTITUDE
-and MISSION_CURRENT, acknowledges the spray actuator commands and records them, and routes every
+and MISSION_CURRENT (with the MAVLink 2 extension ``mission_id``: a checksum of the mission on
+board, new with every upload, as ArduPilot 4.5+ and PX4 send it), acknowledges the spray
+actuator commands and records them, and routes every
 companion message to the ground-station port like a real autopilot does. ``--garbage`` also sends
-random bytes and malformed messages. At the end it writes a JSON summary (``--summary``).
+random bytes and malformed messages. ``--missions N`` flies the row N times, each as a new
+mission: after one ends the sim "uploads" the next (a new mission_id, items numbered from 0
+again) and flies the same trees from the start of the row, as an afternoon mission over the
+morning's stand would; ``--upload-at TREE`` uploads a new mission while TREE is photographed
+and flies on from the same item. At the end it writes a JSON summary (``--summary``).
 Dev/test only: nothing onboard imports it.
 """
 
@@ -16,12 +22,23 @@ import argparse
 import json
 import math
 import random
+import struct
 import sys
 import time
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
 HOME_LAT, HOME_LON = 49.9, 14.3  # a spruce stand somewhere in Bohemia
+# MISSION_CURRENT with its extensions: seq, total, mission_state, mission_mode, mission_id, fence_id,
+# rally_points_id (pymavlink 2.4.50's common.xml predates the last three)
+MISSION_CURRENT_EXT = struct.Struct("<HHBBIII")
+MISSION_STATE_ACTIVE = 3
+
+
+def mission_id_for(seed: int, mission: int) -> int:
+    """The sim's mission checksum of mission ``mission`` (1-based): a CRC32, never 0 (0 = no id)."""
+    return zlib.crc32(f"barkscan sim mission {seed} {mission}".encode()) or 1
 
 
 @dataclass(frozen=True)
@@ -73,6 +90,9 @@ def _args(argv):
                    help="the companion link goes down for LEN s as soon as this tree's report arrives")
     p.add_argument("--lose-start", type=int, action="append", default=[], metavar="TREE",
                    help="never deliver IMAGE_START_CAPTURE for this tree (every copy lost on the link)")
+    p.add_argument("--missions", type=int, default=1, help="fly the row this many times, each a new mission upload")
+    p.add_argument("--upload-at", type=int, default=None, metavar="TREE",
+                   help="upload a new mission (new mission_id, same items) once TREE's first image is taken")
     p.add_argument("--wait-camera", type=float, default=60.0, help="s to wait for the camera heartbeat")
     p.add_argument("--summary", type=Path, default=None)
     return p.parse_args(argv)
@@ -103,9 +123,14 @@ class Autopilot:
         self.camera_gap = False
         self.acks: dict[int, int] = {}
         self.images = 0
-        self.reported: set[int] = set()
+        self.reported: set[int] = set()  # trees of the mission in flight whose TREE value arrived
         self.spray_cmds: list[dict] = []
         self.texts: list[str] = []
+        self.mission = 1
+        self.mission_id = mission_id_for(a.seed, 1)
+        self.mission_from = (0, 0)  # (texts, spray_cmds) before the mission in flight began
+        self.missions: list[dict] = []
+        self.uploads: list[dict] = []  # --upload-at: the mission uploaded mid-tree
         self.current_tree: int | None = None
         self.nacked = 0
         self.next_tel = 0.0
@@ -143,7 +168,17 @@ class Autopilot:
         lat = HOME_LAT + self.north / 111_320.0
         c.mav.global_position_int_send(self.ms(), int(lat * 1e7), int(HOME_LON * 1e7), 301_500, 1_500,
                                        0, 0, 0, 9000)
-        c.mav.mission_current_send(self.seq, self.world.trees + 2)
+        self.mission_current()
+
+    def mission_current(self) -> None:
+        """MISSION_CURRENT with the mission_id extension, packed here (the dialect lacks the field)."""
+        m, c = self.m, self.comp
+        msg = m.MAVLink_mission_current_message(self.seq, self.world.trees + 2, MISSION_STATE_ACTIVE, 1)
+        payload = MISSION_CURRENT_EXT.pack(self.seq, self.world.trees + 2, MISSION_STATE_ACTIVE, 1, self.mission_id,
+                                           0, 0)
+        msg.pack = lambda mav, force_mavlink1=False: msg._pack(mav, msg.crc_extra, payload,
+                                                               force_mavlink1=force_mavlink1)
+        c.mav.send(msg)
 
     def heartbeat(self) -> None:
         m = self.m
@@ -233,7 +268,8 @@ class Autopilot:
                                                                msg.param5, msg.param6)))
         tree = self.world.tree_in_view(self.north)
         answered = self.nacked >= self.a.nack_first
-        self.spray_cmds.append({"t": round(time.monotonic() - self.t0, 3), "tree": tree, "command": msg.command,
+        self.spray_cmds.append({"t": round(time.monotonic() - self.t0, 3), "mission": self.mission, "tree": tree,
+                                "command": msg.command,
                                 "param1": msg.param1, "param2": msg.param2,
                                 "confirmation": msg.confirmation, "on": on, "acked": answered})
         if not answered:  # as if the ACK were lost: the companion must resend
@@ -279,8 +315,10 @@ class Autopilot:
         if k not in self.a.lose_start:
             self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
         end = time.monotonic() + self.a.hold
-        while self.images - start_images < self.a.images and time.monotonic() < end:
+        while self.images - start_images < self.a.images and time.monotonic() < end and k not in self.reported:
             self.pump(0.05)
+            if k == self.a.upload_at and not self.uploads and self.images > start_images:
+                self.upload(k)
             if self.camera_gap and self.camera_seen and time.monotonic() - self.camera_seen < 1.0:
                 self.camera_gap = False  # the companion restarted: start this tree's burst again
                 self.command(2000, [0, self.a.interval, 0, 0, 0, 0, 0])
@@ -295,6 +333,14 @@ class Autopilot:
                 self.command(2001, [0, 0, 0, 0, 0, 0, 0])
         self.settle(k)
 
+    def upload(self, k: int) -> None:
+        """A new mission is uploaded while tree ``k`` is photographed (a new mission_id); the
+        autopilot flies on from the same item, as ArduPilot and PX4 do when it is still valid."""
+        self.mission += 1
+        self.mission_id = mission_id_for(self.a.seed, self.mission)
+        self.uploads.append({"tree": k, "mission": self.mission, "mission_id": self.mission_id,
+                             "images": self.images})
+
     def settle(self, k: int) -> None:
         """Hover on after the report while the companion marks an infested tree (on ... off)."""
         for spec in self.a.outage_at_report:
@@ -302,11 +348,13 @@ class Autopilot:
             if int(tree) == k:
                 self.outages.append((time.monotonic() - self.t0, float(length)))
         self.pump(0.5)
-        if not any(t.startswith(f"tree {k} INFESTED") for t in self.texts):
+        texts_from, sprays_from = self.mission_from
+        if not any(t.startswith(f"tree {k} INFESTED") for t in self.texts[texts_from:]):
             return
         end = time.monotonic() + 6.0
-        while time.monotonic() < end and not any(c["tree"] == k and not c["on"] for c in self.spray_cmds) \
-                and not any(t.startswith(f"tree {k} no spray") for t in self.texts):
+        sprays, texts = self.spray_cmds, self.texts
+        while time.monotonic() < end and not any(c["tree"] == k and not c["on"] for c in sprays[sprays_from:]) \
+                and not any(t.startswith(f"tree {k} no spray") for t in texts[texts_from:]):
             self.pump(0.05)
         self.pump(0.2)
 
@@ -316,12 +364,23 @@ class Autopilot:
             self.pump(0.1)
         if self.camera_seen is None:
             raise SystemExit("autopilot_sim: no camera heartbeat from the companion")
-        for k in range(1, self.world.trees + 1):
-            self.inspect(k)
-        self.seq = self.world.trees + 1
-        self.fly_to(self.world.north(self.world.trees + 1))
-        self.pump(0.5)
+        for mission in range(1, self.a.missions + 1):
+            if mission > 1:  # the next mission is uploaded: a new id, its items from 0, back at the row's start
+                self.mission += 1
+                self.mission_id = mission_id_for(self.a.seed, self.mission)
+                self.north, self.seq = 0.0, 0
+                self.mission_from = (len(self.texts), len(self.spray_cmds))
+                self.reported = set()
+                self.pump(1.0)
+            for k in range(1, self.world.trees + 1):
+                self.inspect(k)
+            self.seq = self.world.trees + 1
+            self.fly_to(self.world.north(self.world.trees + 1))
+            self.pump(0.5)
+            self.missions.append({"mission": self.mission, "mission_id": self.mission_id,
+                                  "reported": sorted(self.reported)})
         return {"trees": self.world.trees, "infested": self.world.infested(), "reported": sorted(self.reported),
+                "missions": self.missions, "uploads": self.uploads,
                 "spray_commands": self.spray_cmds, "texts": self.texts, "images": self.images,
                 "outages": self.outages, "dropped": self.dropped}
 

@@ -64,6 +64,8 @@ class LinkConfig:
     tree_marker: Literal["capture", "mission"] = "capture"
     camera_vendor: str = "FLIR"
     camera_model: str = "Blackfly S barkscan"
+    # integer parameters in PARAM_VALUE/PARAM_SET (runtime/params.py): c_cast (ArduPilot, MAVProxy) or bytewise (PX4)
+    param_encoding: Literal["c_cast", "bytewise"] = "c_cast"
 
     def __post_init__(self) -> None:
         if self.signing_key_file is not None and self.signing_passphrase_file is not None:
