@@ -2,10 +2,11 @@
 # Per hole detector: folded-normal fits of hpa (thesis ch. 5; or why they are refused) and Gamma
 # hole-rate distributions (poisson-gamma: healthy = the false holes of every tree in soft light, with
 # their hard-light term and floor; infested = the true holes of an infested tree), as the service
-# loads them at boot. The training and held-out trees and scores they came from are in the evidence
-# file named below.
+# loads them at boot; density = the detector's recall and false holes per light class, from which
+# the runtime estimates a tree's true hole density with a 90 % interval (calib/fit_density.py). The
+# training and held-out trees and scores they came from are in the evidence file named below.
 format: barkscan-classifier
-version: 3
+version: 4
 evidence: classifier_evidence.json
 detectors:
   mser:
@@ -75,6 +76,37 @@ detectors:
         infested: 50
       refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.5, the cut of the
         fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
+      density_heldout_coverage_90:
+        all: 38/40
+        light=soft: 22/24
+        light=sun: 16/16
+        lighting=dappled: 5/5
+        lighting=direct_sun: 16/16
+        lighting=overcast: 10/11
+        lighting=overexposed: 3/4
+        lighting=underexposed: 4/4
+        truth_below_interval: 0
+        truth_above_interval: 2
+        median_hi_over_lo: 17.21
+        median_estimate_over_truth: 0.92
+    density:
+      hard_light_pct: 0.45
+      soft:
+        recall: 0.4380250694960385
+        false_per_m2: 0.041982054753902626
+        shape: 1.7471631341240377
+        healthy_trees: 30
+        infested_trees: 37
+        trees_shape: 1.7976
+        recall_log_se: 0.1267
+      sun:
+        recall: 0.32241133628328633
+        false_per_m2: 2.916659309327868
+        shape: 2.5956667120287453
+        healthy_trees: 20
+        infested_trees: 13
+        trees_shape: 2.8752
+        recall_log_se: 0.1935
   yolov7:
     min_hole_score: 0.7
     folded-normal:
@@ -142,6 +174,37 @@ detectors:
         infested: 50
       refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.7, the cut of the
         fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
+      density_heldout_coverage_90:
+        all: 37/40
+        light=soft: 21/24
+        light=sun: 16/16
+        lighting=dappled: 5/5
+        lighting=direct_sun: 16/16
+        lighting=overcast: 9/11
+        lighting=overexposed: 3/4
+        lighting=underexposed: 4/4
+        truth_below_interval: 0
+        truth_above_interval: 3
+        median_hi_over_lo: 17.69
+        median_estimate_over_truth: 0.998
+    density:
+      hard_light_pct: 0.45
+      soft:
+        recall: 0.5349469147848429
+        false_per_m2: 0.025189232852341575
+        shape: 1.702071279340092
+        healthy_trees: 30
+        infested_trees: 37
+        trees_shape: 1.7504
+        recall_log_se: 0.1274
+      sun:
+        recall: 0.3343612677147247
+        false_per_m2: 0.011261232854547753
+        shape: 2.273807041037248
+        healthy_trees: 20
+        infested_trees: 13
+        trees_shape: 2.4642
+        recall_log_se: 0.1843
   fusion:
     min_hole_score: 0.85
     folded-normal:
@@ -209,3 +272,34 @@ detectors:
         infested: 50
       refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.85, the cut of the
         fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
+      density_heldout_coverage_90:
+        all: 38/40
+        light=soft: 22/24
+        light=sun: 16/16
+        lighting=dappled: 5/5
+        lighting=direct_sun: 16/16
+        lighting=overcast: 10/11
+        lighting=overexposed: 3/4
+        lighting=underexposed: 4/4
+        truth_below_interval: 0
+        truth_above_interval: 2
+        median_hi_over_lo: 18.12
+        median_estimate_over_truth: 1.002
+    density:
+      hard_light_pct: 0.45
+      soft:
+        recall: 0.4923822741143208
+        false_per_m2: 0.008396410950780524
+        shape: 1.6824382456837617
+        healthy_trees: 30
+        infested_trees: 37
+        trees_shape: 1.7304
+        recall_log_se: 0.1283
+      sun:
+        recall: 0.30295033970247837
+        false_per_m2: 0.011261232854547753
+        shape: 2.0163483964994002
+        healthy_trees: 20
+        infested_trees: 13
+        trees_shape: 2.1848
+        recall_log_se: 0.1956

@@ -9,7 +9,10 @@ appearance family (bark, background, lighting) of every classifier kind, ``--by-
 writes that as markdown (calib/family_verdicts.py, which also gives the commands that reproduce a
 family campaign set); ``barkscan calib families --calibration FILE --heldout DIR...`` prints the
 same tables from the evaluation stored in a calibration's evidence file (after a fit or a refit,
-``python -m calib.fit_classifier --refit``), with no detector run."""
+``python -m calib.fit_classifier --refit``), with no detector run. ``barkscan calib density
+[--calibration FILE] [--check]`` fits the true-density blocks (the detector's recall and false holes
+per light class) from the evidence file, keeping the classifier fits, and prints how often their 90 %
+interval covers the held-out trees' true density (calib/fit_density.py)."""
 
 from __future__ import annotations
 
@@ -47,6 +50,13 @@ def add_arguments(parser) -> None:
                    help="training campaigns: marks each family in training or held out")
     f.add_argument("--detector", nargs="*", metavar="D", help="detectors (default: every one with an evaluation)")
     f.add_argument("--out", metavar="PATH", help="also write the tables as markdown to PATH")
+    d = sub.add_parser("density", help="fit the true-density estimate's recall per light class from the evidence")
+    d.add_argument("--calibration", default="calib/classifier.yaml", metavar="FILE",
+                   help="calibration to add the density blocks to, from its evidence file "
+                        "(default calib/classifier.yaml)")
+    d.add_argument("--detector", nargs="*", metavar="D", help="detectors (default: every one with evidence)")
+    d.add_argument("--check", action="store_true",
+                   help="only print the coverage of the blocks already in the file on its held-out trees")
 
 
 def _add_model_and_family_arguments(p) -> None:
@@ -157,6 +167,11 @@ def run(args) -> int:
 
     if args.what == "families":
         return _families(args)
+    if args.what == "density":
+        from calib.fit_density import main as density_main
+
+        return density_main([args.calibration, *(["--detector", *args.detector] if args.detector else []),
+                             *(["--check"] if args.check else [])])
     overrides = _overrides(args)
     if args.what == "score":
         from calib.fit_classifier import run_score
@@ -169,7 +184,15 @@ def run(args) -> int:
             progress.close()
         print(f"{res['calibration']}: detector {res['detector']}, {len(res['test'])} held-out trees, "
               f"fits unchanged (min_hole_score {res['fits']['min_hole_score']})")
+        for kind, fit in res["fits"].items():  # a fit refused when it was made is not scored
+            if isinstance(fit, dict) and "refused" in fit:
+                print(f"{kind}  refused when fitted: {' '.join(str(fit['refused']).split())}")
         print_evaluation(res["evaluation"])
+        from calib.fit_classifier import density_coverage
+
+        cov = density_coverage(res["fits"], res["test"])
+        if cov is not None:
+            print(f"true density: the 90 % interval covers {cov['all']} held-out infested trees ({cov})")
         _print_families(args, res["evaluation"], truth, res["detector"])
         return 0
     truth = _family_truth(args, args.heldout, args.campaign)

@@ -53,10 +53,12 @@ from offline.classifier_evidence import (
     write_evidence,
 )
 from runtime.errors import InputError
+from runtime.stages.density import density_from_plain
 from runtime.stages.diagnosis import (
     CALIBRATION_FORMAT,
     CALIBRATION_VERSION,
     MIN_HEALTHY_SHAPE,
+    SAME_MODEL_VERSIONS,
     FoldedNormal,
     FoldedNormalClassifier,
     GammaRate,
@@ -155,8 +157,10 @@ def choose_min_score(trees: Sequence[LabelledTree], prior: float = 0.5) -> tuple
     training trees best (leave-one-out log loss). Returns (cut, {cut: loss}). Leaving a tree out
     refits only its own class, with the full fit's hard-light term, floor and other class kept
     (a full refit per tree costs the light-term grid each time)."""
+    from tqdm import tqdm
+
     losses = {}
-    for cut in SCORE_CANDIDATES:
+    for cut in tqdm(SCORE_CANDIDATES, desc="score cut (leave-one-out)", unit="cut", disable=None):
         ts = [t for t in at_score(trees, cut) if t.area_m2 > 0]
         h, i = [t for t in ts if t.state == "healthy"], [t for t in ts if t.state == "infested"]
         if not h or not i:
@@ -226,13 +230,39 @@ def _loo_infested(rest: Sequence[LabelledTree], full: PoissonGammaFit) -> GammaR
 
 def fit(trees: Sequence[LabelledTree]) -> dict:
     """Both models' fits (``fits_to_plain``) on trees counted at one score cut (``at_score``);
-    the folded normals as the reason they are refused where they cannot be shown monotone."""
+    the folded normals as the reason they are refused where they cannot be shown monotone; and the
+    true-density estimate's recall and false holes per light class (``calib.fit_density``) when
+    the trees carry their true density."""
+    from calib.fit_density import fit_density
+
     h, i = _classes(trees)
     fn = fit_folded_normal(np.array([t.hpa_per_m2 for t in h]), np.array([t.hpa_per_m2 for t in i]))
     if isinstance(fn, str):
         log.warning("folded-normal fits refused: %s", fn)
     pg = fit_gamma(trees)
-    return fits_to_plain(fn, (pg.healthy, pg.infested), pg.sun_gain, pg.sun_cap_pct)
+    out = fits_to_plain(fn, (pg.healthy, pg.infested), pg.sun_gain, pg.sun_cap_pct)
+    try:  # labelled trees without a true density (not simulated) give no density block, and no estimate
+        out["density"] = fit_density(trees)
+    except InputError as err:
+        log.warning("no density fit (the runtime will give no true-density estimate): %s", err)
+    return out
+
+
+def fit_density_entry(train: Sequence[LabelledTree], heldout: Sequence[LabelledTree]) -> tuple[dict, dict]:
+    """The density block from ``train`` and its 90 % coverage on ``heldout`` (``calib.fit_density``)."""
+    from calib.fit_density import coverage, fit_density
+
+    block = fit_density(train)
+    return block, coverage(density_from_plain(block, "density"), heldout)
+
+
+def density_coverage(fits: dict, heldout: Sequence[LabelledTree]) -> dict | None:
+    """The held-out coverage of the fits' density block (None without a block or held-out trees)."""
+    from calib.fit_density import coverage
+
+    if "density" not in fits or not heldout:
+        return None
+    return coverage(density_from_plain(fits["density"], "density"), heldout)
 
 
 def _evidence(t: LabelledTree) -> TreeEvidence:
@@ -317,8 +347,9 @@ HEADER = ("# barkscan tree-classifier calibration, written by `barkscan calib cl
           "# Per hole detector: folded-normal fits of hpa (thesis ch. 5; or why they are refused) and Gamma\n"
           "# hole-rate distributions (poisson-gamma: healthy = the false holes of every tree in soft light, with\n"
           "# their hard-light term and floor; infested = the true holes of an infested tree), as the service\n"
-          "# loads them at boot. The training and held-out trees and scores they came from are in the evidence\n"
-          "# file named below.\n")
+          "# loads them at boot; density = the detector's recall and false holes per light class, from which\n"
+          "# the runtime estimates a tree's true hole density with a 90 % interval (calib/fit_density.py). The\n"
+          "# training and held-out trees and scores they came from are in the evidence file named below.\n")
 
 
 def read_calibration(path: Path) -> tuple[dict[str, dict], dict[str, DetectorEvidence]]:
@@ -332,7 +363,7 @@ def read_calibration(path: Path) -> tuple[dict[str, dict], dict[str, DetectorEvi
     fits = {name: {k: v for k, v in entry.items() if k not in INLINE_KEYS}
             for name, entry in (data.get("detectors") or {}).items() if isinstance(entry, dict)}
     version = data.get("version", 1)
-    if fits and version != CALIBRATION_VERSION:  # another model's fits: a file of one version holds one model
+    if fits and version not in SAME_MODEL_VERSIONS:  # another model's fits: a file of one version holds one model
         log.warning("%s: version %s fits of %s are of an older model and are not carried into version %d; their "
                     "evidence is kept: refit them (python -m calib.fit_classifier --refit %s)", path, version,
                     ", ".join(fits), CALIBRATION_VERSION, path)
@@ -461,6 +492,9 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
             "min_hole_score_loo_log_loss": {str(k): v for k, v in losses.items()},
             "train_trees": {"healthy": sum(t.state == "healthy" for t in train),
                             "infested": sum(t.state == "infested" for t in train)}}
+    cov = density_coverage(fits, test)
+    if cov is not None:
+        meta["density_heldout_coverage_90"] = cov
     files = write(Path(out), pipe.detector_name, fits, train, evaluation, meta, test)
     return {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
 
@@ -507,6 +541,9 @@ def refit(calibration: Path, detectors: Sequence[str] | None = None,
                          f"fit's model)",
                 "train_trees": {"healthy": sum(t.state == "healthy" for t in train),
                                 "infested": sum(t.state == "infested" for t in train)}}
+        cov = density_coverage(fits, test)
+        if cov is not None:
+            meta["density_heldout_coverage_90"] = cov
         files = write(path, det, fits, train, evaluation, meta, test)
         out[det] = {"fits": fits, "evaluation": evaluation, "train": train, "test": test, "files": files}
     return out
@@ -525,10 +562,12 @@ def run_score(heldout, config=None, detector=None, store_path=None, progress=Non
 
     cfg = load_config(config, overrides)
     name = detector or cfg.holes.detector
-    for kind in KINDS:  # the runtime's own checks of the file: format, detector, every number of both fits
-        load_classifier(dataclasses.replace(cfg.classifier, kind=kind), name)
+    load_classifier(cfg.classifier, name)  # the runtime's own checks of the file: format, detector, the fit in use
     path = Path(cfg.classifier.calibration)
     entry = yaml.safe_load(path.read_text(encoding="utf-8"))["detectors"][name]
+    for kind in KINDS:  # and every other kind's numbers, except a fit refused when it was made (scored as refused)
+        if kind != cfg.classifier.kind and not (isinstance(entry.get(kind), dict) and "refused" in entry[kind]):
+            load_classifier(dataclasses.replace(cfg.classifier, kind=kind), name)
     fits = {k: v for k, v in entry.items() if k not in INLINE_KEYS}  # a calibration from before the split
     pipe = Pipeline.from_config(cfg, name, classifier=_Undecided())  # models load once the fits are known good
     with Store.open(Path(store_path or "out/calib/frames.sqlite")) as store:
@@ -561,6 +600,9 @@ def main(argv: Sequence[str] | None = None) -> int:
               f"min(shadow%, {pg['sun_cap_pct']:g})) in hard light; true holes {i['mean_per_m2']:.4g}/m2 "
               f"(shape {i['shape']:.3g})")
         print_evaluation(res["evaluation"])
+        cov = density_coverage(res["fits"], res["test"])
+        if cov is not None:
+            print(f"{det}: true density, 90 % interval covers held-out infested trees: {cov}")
         print("wrote " + ", ".join(str(f) for f in res["files"]))
     return 0
 

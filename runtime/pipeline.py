@@ -192,12 +192,14 @@ class Pipeline:
     def _result(self, frame: Frame, got: _SoFar, t_start: float, reason: str | None,
                 holes: Holes | None = None) -> FrameResult:
         """The FrameResult from what the stages produced: usable (holes counted) when ``reason`` is
-        None; timings rounded to microseconds, ``total_ms`` up to now."""
+        None; ``holes`` every detection, ``n_holes`` those from the classifier's ``min_hole_score``
+        on (as the tree counts them); timings rounded to microseconds, ``total_ms`` up to now."""
         total_ms = (time.perf_counter() - t_start) * 1e3
         usable = reason is None
         if not usable or holes is None:
             holes = Holes.empty(self.detector_name)
-        n = len(holes)
+        cut = getattr(self.classifier, "min_hole_score", 0.0)  # the tree's cut: frames add up to their tree
+        n = int((holes.score >= cut).sum()) if cut > 0 else len(holes)
         trunk = got.trunk
         return FrameResult(
             frame_id=frame.frame_id, tree_id=frame.tree_id, capture_time_s=frame.capture_time_s,

@@ -55,7 +55,10 @@ class Intrinsics:
 
 @dataclass(frozen=True)
 class Pose:
-    """Vehicle pose at capture: local NED position (m) and attitude (rad); global position optional."""
+    """Vehicle pose at capture: local NED position (m) and attitude (rad); global position optional
+    (WGS84 latitude/longitude in degrees, ``alt_m`` metres above mean sea level, as MAVLink's
+    GLOBAL_POSITION_INT gives it). For a tree's position (``TreeDiagnosis.position``) these are the
+    tree's point on the trunk: north/east/down and lat/lon/alt of the point the camera saw."""
 
     north_m: float = 0.0
     east_m: float = 0.0
@@ -288,6 +291,9 @@ class FrameResult:
     """Everything one frame contributes to its tree's diagnosis.
 
     ``usable`` False means the frame is kept with ``reason`` but not counted in the tree's hpa.
+    ``holes`` holds every detection; ``n_holes`` / ``hpa_per_m2`` count those that count as
+    evidence, from the classifier's ``min_hole_score`` on, the same cut as the tree's holes (so a
+    tree's frames' ``n_holes`` add up to its ``holes_total``).
     """
 
     frame_id: str
@@ -311,7 +317,15 @@ class FrameResult:
 
 @dataclass(frozen=True)
 class TreeDiagnosis:
-    """The per-tree verdict from all its frames (pooled holes over pooled area)."""
+    """The per-tree verdict from all its frames (pooled holes over pooled area).
+
+    ``hpa_per_m2`` is the thesis' measure: counted (detected) holes per m2 of bark. ``p_healthy``
+    and ``p_infested`` are the classifier's likelihoods of the evidence under each class (density
+    values, not probabilities: they need not sum to 1 and can be tiny); ``confidence`` (CM) is the
+    probability, P(infested | evidence). ``density_*_per_m2``: the estimated true holes per m2
+    (``runtime.stages.density``: the detected count corrected for the detector's recall and false
+    holes) and its 90 % interval; None when the calibration has no density fit or no bark was seen.
+    ``position``: the tree's estimated position (``runtime.stages.geo``), altitude in ``alt_m``."""
 
     tree_id: str
     images: int  # usable frames counted
@@ -326,3 +340,6 @@ class TreeDiagnosis:
     classifier: str
     detector: str
     position: Pose | None = None
+    density_est_per_m2: float | None = None
+    density_lo90_per_m2: float | None = None
+    density_hi90_per_m2: float | None = None

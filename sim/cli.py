@@ -131,6 +131,34 @@ def _check_out(out: Path) -> str | None:
     return None
 
 
+class _TreeProgress(logging.Handler):
+    """A tqdm bar over a campaign's trees (quiet when stderr is not a terminal: ``disable=None``),
+    advanced by the one ``tree ...`` record ``sim.campaign.write_campaign`` logs per tree written;
+    the log's lines go through tqdm meanwhile, so they print above the bar, not through it."""
+
+    def __init__(self, trees: int):
+        super().__init__(logging.INFO)
+        from tqdm import tqdm
+        from tqdm.contrib.logging import logging_redirect_tqdm
+
+        self.bar = tqdm(total=trees, desc="campaign trees", unit="tree", disable=None)
+        self._redirect = logging_redirect_tqdm()
+
+    def emit(self, record: logging.LogRecord) -> None:
+        if isinstance(record.msg, str) and record.msg.startswith("tree "):
+            self.bar.update(1)
+
+    def __enter__(self) -> "_TreeProgress":
+        self._redirect.__enter__()
+        logging.getLogger("sim.campaign").addHandler(self)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        logging.getLogger("sim.campaign").removeHandler(self)
+        self.bar.close()
+        self._redirect.__exit__(None, None, None)
+
+
 def run(args: argparse.Namespace) -> int:
     problem = _check_out(args.out)
     if problem:
@@ -141,8 +169,10 @@ def run(args: argparse.Namespace) -> int:
     try:
         if args.sim_command == "campaign":
             pixel_format = "BayerRG8" if args.format == "bayer" else "RGB8"
-            sim.write_campaign(args.out, args.trees, args.frames, args.seed, pixel_format=pixel_format,
-                               scale=args.scale, infested_fraction=args.infested_fraction, families=args.families)
+            with _TreeProgress(args.trees):
+                sim.write_campaign(args.out, args.trees, args.frames, args.seed, pixel_format=pixel_format,
+                                   scale=args.scale, infested_fraction=args.infested_fraction,
+                                   families=args.families)
             log.info("campaign of %d trees x %d frames in %s (%.1f s)", args.trees, args.frames, args.out,
                      time.perf_counter() - t0)
         elif args.kind == "segmentation":

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
+from tqdm import tqdm
 
 from .camera import LIGHTINGS, SimCamera
 from .families import FamilyMix, frame_families
@@ -80,7 +81,9 @@ def write_segmentation_dataset(out: Path, count: int, seed: int, scale: float = 
     images: list[dict] = []
     annotations: list[dict] = []
     truth: list[dict] = []
-    for i, f in enumerate(segmentation_frames(count, seed, scale, families)):
+    frames = tqdm(segmentation_frames(count, seed, scale, families), total=count, desc="segmentation images",
+                  unit="img", disable=None)  # disable=None: quiet when stderr is not a terminal
+    for i, f in enumerate(frames):
         tree, frame = f.tree, f.frame
         name = f"{i:06d}.jpg"
         fams = frame_families(tree, frame)
@@ -283,6 +286,7 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
     truth: list[dict] = []
     i = 0
     frame_no = 0
+    bar = tqdm(total=count, desc="hole tiles", unit="tile", disable=None)  # quiet when not on a terminal
     while i < count:
         f = _hole_render(rng, frame_no, healthy_fraction, lightings, cam, families)
         frame_no += 1
@@ -303,6 +307,8 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
                 entry["resize"] = round(factor, 6)
             truth.append(entry)
             i += 1
+            bar.update(1)
+    bar.close()
     (out / "data.yaml").write_text(
         f"path: {out.resolve()}\ntrain: images/train\nval: images/val\ntest: images/test\nnc: 1\nnames: ['hole']\n"
     )

@@ -13,6 +13,11 @@
 
 A missing folder is created; a file that is not an SQLite database, or that cannot be written,
 is a StoreError naming the file.
+
+Schema versions: 2 adds the diagnoses' estimated true density and its 90 % interval
+(``density_est_per_m2``, ``density_lo90_per_m2``, ``density_hi90_per_m2``); a version-1 file is
+upgraded in place when opened (the columns added, empty for its trees: read back as None). A file
+of a newer version than this barkscan's is refused.
 """
 
 from __future__ import annotations
@@ -38,7 +43,7 @@ log = logging.getLogger(__name__)
 
 SERVICE_STORE = Path("out/barkscan.sqlite")  # the onboard service's store when store.path is not set
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 
 @dataclass(frozen=True)
@@ -62,6 +67,7 @@ _SCHEMA = (
         frames_total INTEGER NOT NULL, holes_total INTEGER NOT NULL, area_m2 REAL NOT NULL,
         hpa_per_m2 REAL, p_healthy REAL NOT NULL, p_infested REAL NOT NULL, confidence REAL NOT NULL,
         state TEXT NOT NULL, classifier TEXT NOT NULL, detector TEXT NOT NULL, position_json TEXT,
+        density_est_per_m2 REAL, density_lo90_per_m2 REAL, density_hi90_per_m2 REAL,
         recorded_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
         PRIMARY KEY (run_key, tree_id))""",
 )
@@ -70,7 +76,11 @@ _FRAME_COLS = ("run_key", "tree_id", "frame_id", "capture_time_s", "usable", "re
                "trunk_width_px", "trunk_height_px", "area_m2", "n_holes", "hpa_per_m2", "detector",
                "holes_json", "timings_json", "pose_json", "extra_json")
 _DIAG_COLS = ("run_key", "tree_id", "images", "frames_total", "holes_total", "area_m2", "hpa_per_m2",
-              "p_healthy", "p_infested", "confidence", "state", "classifier", "detector", "position_json")
+              "p_healthy", "p_infested", "confidence", "state", "classifier", "detector", "position_json",
+              "density_est_per_m2", "density_lo90_per_m2", "density_hi90_per_m2")
+# columns each schema version added, (table, column, SQL type): what an upgrade from the version before adds
+_ADDED = {2: (("diagnoses", "density_est_per_m2", "REAL"), ("diagnoses", "density_lo90_per_m2", "REAL"),
+              ("diagnoses", "density_hi90_per_m2", "REAL"))}
 
 
 def _upsert(table: str, cols: tuple[str, ...], key: tuple[str, ...]) -> str:
@@ -82,6 +92,17 @@ def _upsert(table: str, cols: tuple[str, ...], key: tuple[str, ...]) -> str:
 
 _FRAME_SQL = _upsert("frames", _FRAME_COLS, ("run_key", "tree_id", "frame_id"))
 _DIAG_SQL = _upsert("diagnoses", _DIAG_COLS, ("run_key", "tree_id"))
+
+
+def _upgrade(c: sqlite3.Connection, version: int) -> None:
+    """Add what the schema versions after ``version`` added (``_ADDED``), inside the caller's
+    transaction, and record the new version."""
+    for v in range(version + 1, SCHEMA_VERSION + 1):
+        for table, column, kind in _ADDED.get(v, ()):
+            have = {r[1] for r in c.execute(f"PRAGMA table_info({table})").fetchall()}
+            if column not in have:
+                c.execute(f"ALTER TABLE {table} ADD COLUMN {column} {kind}")
+    c.execute("UPDATE meta SET value = ? WHERE key = 'schema_version'", (str(SCHEMA_VERSION),))
 
 
 def _pose_json(p: Pose | None) -> str | None:
@@ -130,6 +151,9 @@ class Store:
                 elif int(row[0]) > SCHEMA_VERSION:
                     raise StoreError(f"{path}: store schema version {row[0]} is newer than this barkscan "
                                      f"({SCHEMA_VERSION})")
+                elif int(row[0]) < SCHEMA_VERSION:
+                    _upgrade(c, int(row[0]))
+                    log.info("%s: result store upgraded from schema version %s to %d", path, row[0], SCHEMA_VERSION)
             ok = conn.execute("PRAGMA quick_check").fetchone()[0]
             if ok != "ok":
                 raise StoreError(f"{path}: result store is corrupt ({ok})")
@@ -236,7 +260,7 @@ class Store:
     def record_diagnosis(self, d: TreeDiagnosis, run_key: str = "") -> None:
         row = (run_key, d.tree_id, d.images, d.frames_total, d.holes_total, float(d.area_m2), d.hpa_per_m2,
                float(d.p_healthy), float(d.p_infested), float(d.confidence), d.state, d.classifier, d.detector,
-               _pose_json(d.position))
+               _pose_json(d.position), d.density_est_per_m2, d.density_lo90_per_m2, d.density_hi90_per_m2)
         with self.transaction() as c:
             c.execute(_DIAG_SQL, row)
 

@@ -54,7 +54,10 @@ detector:
 State: infested if CM >= cm_infested; healthy if CM <= cm_healthy and the tree has at least
 ``min_images`` usable frames and ``min_area_m2`` of bark; otherwise unknown.
 
-Calibration versions: 3 (the model above, ``infested`` = the true-hole rate); 1 and 2 (fitted
+Calibration versions: 4 (version 3 and, per detector, a ``density`` block: the detector's recall
+and false-hole rate per light class, from which ``runtime.stages.density`` estimates the tree's
+true hole density with a 90 % interval; a file without the block loads, and its trees get no
+estimate); 3 (the model above, ``infested`` = the true-hole rate); 1 and 2 (fitted
 with hard light in the healthy class only, ``infested`` = all counted holes of an infested tree)
 still load under this model, their infested fit read as the true-hole rate (it overstates it by
 the false-hole rate, ~0.01-0.04 per m2 against ~40), and are held to the same checks: the shipped
@@ -76,13 +79,16 @@ import yaml
 
 from runtime.errors import ConfigError
 from runtime.records import TreeDiagnosis
+from runtime.stages.density import DensityModel, density_from_plain, estimate_tree
 from runtime.stages.tree import SHADOW_CAP_PCT, TreeEvidence, sun_exposure_m2
 
 CALIBRATION_FORMAT = "barkscan-classifier"
 # 1: each detector's fits with its training trees and evaluation inline; 2: the fits alone;
-# 3: false holes (with their hard light) in both classes, infested = the true-hole rate
-CALIBRATION_VERSIONS = (1, 2, 3)
-CALIBRATION_VERSION = 3  # what the fit writes
+# 3: false holes (with their hard light) in both classes, infested = the true-hole rate;
+# 4: version 3 with each detector's ``density`` block (recall and false holes per light class)
+CALIBRATION_VERSIONS = (1, 2, 3, 4)
+CALIBRATION_VERSION = 4  # what the fit writes
+SAME_MODEL_VERSIONS = (3, 4)  # classifier fits of these versions are of one model (4 only adds the density block)
 # The floor rule's "large healthy tree": 4 frames of ~0.5 m2 each, a trunk seen from one side. One
 # counted hole on this much bark, or more, in soft light or hard, never takes CM above the prior.
 FLOOR_AREA_M2 = 2.0
@@ -123,6 +129,8 @@ class Classifier(Protocol):
 
     @property
     def min_hole_score(self) -> float: ...  # detections below this score are not counted as holes
+
+    # optional: ``density`` (a DensityModel or None), the true-density estimate's fit; read with getattr
 
     def __call__(self, ev: TreeEvidence) -> Verdict: ...
 
@@ -326,6 +334,7 @@ class FoldedNormalClassifier:
     prior_infested: float = 0.5
     min_hole_score: float = 0.0
     name: str = "folded-normal"
+    density: DensityModel | None = None  # the true-density estimate's fit (None: no estimate)
 
     def __post_init__(self) -> None:
         problem = folded_normal_problem(self.healthy, self.infested)
@@ -496,6 +505,7 @@ class PoissonGammaClassifier:
     sun_gain: float = 0.0  # false holes grow as exp(sun_gain * min(shadow%, cap)) in hard light
     sun_cap_pct: float = SHADOW_CAP_PCT
     name: str = "poisson-gamma"
+    density: DensityModel | None = None  # the true-density estimate's fit (None: no estimate)
 
     def __post_init__(self) -> None:
         if not self.healthy.shape >= MIN_HEALTHY_SHAPE:
@@ -531,7 +541,11 @@ def state_of(cm: float, ev: TreeEvidence, cfg: ClassifierConfig) -> str:
 
 
 def diagnose(ev: TreeEvidence, classifier: Classifier, cfg: ClassifierConfig) -> TreeDiagnosis:
+    """The classifier's verdict on the tree and, when its calibration has a density fit, the
+    estimated true hole density with its 90 % interval (``runtime.stages.density``)."""
     v = classifier(ev)
+    dens = estimate_tree(ev.holes_total, ev.area_m2, ev.frame_area_m2, ev.frame_shadow,
+                         getattr(classifier, "density", None))
     return TreeDiagnosis(
         tree_id=ev.tree_id,
         images=ev.images,
@@ -546,6 +560,9 @@ def diagnose(ev: TreeEvidence, classifier: Classifier, cfg: ClassifierConfig) ->
         classifier=classifier.name,
         detector=ev.detector,
         position=ev.position,
+        density_est_per_m2=None if dens is None else dens.est_per_m2,
+        density_lo90_per_m2=None if dens is None else dens.lo90_per_m2,
+        density_hi90_per_m2=None if dens is None else dens.hi90_per_m2,
     )
 
 
@@ -664,6 +681,12 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
         score = (_num(fits, "min_hole_score", f"{path}: detectors.{detector}", lo=0.0, hi=1.0)
                  if "min_hole_score" in fits else 0.0)
     refit = "refit with barkscan calib classifier"
+    density = None
+    if "density" in fits:  # version 4; older files (or a fit without it) give no density estimate
+        try:
+            density = density_from_plain(fits["density"], f"{path}: detectors.{detector}.density")
+        except ValueError as err:
+            raise ConfigError(f"{err}; refit with python -m calib.fit_density {path}") from err
     if cfg.kind == "folded-normal":  # scipy.stats.foldnorm's domain: c >= 0, scale > 0
         if "refused" in model:
             raise ConfigError(f"{where}: refused when fitted ({' '.join(str(model['refused']).split())}); "
@@ -674,7 +697,7 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
         problem = folded_normal_problem(fh, fi)
         if problem is not None:
             raise ConfigError(f"{where}: refused: {problem}; use classifier.kind poisson-gamma")
-        return FoldedNormalClassifier(fh, fi, cfg.prior_infested, score)
+        return FoldedNormalClassifier(fh, fi, cfg.prior_infested, score, density=density)
     h, i = (GammaRate(_num(model.get(k), "shape", f"{where}.{k}", above=0.0),  # a Gamma needs shape, rate > 0
                       _num(model.get(k), "rate_m2", f"{where}.{k}", above=0.0)) for k in ("healthy", "infested"))
     if h.shape < MIN_HEALTHY_SHAPE:
@@ -689,4 +712,4 @@ def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
                           f"above the prior); {refit}")
     gain = _num(model, "sun_gain", where, lo=0.0) if "sun_gain" in model else 0.0
     cap = _num(model, "sun_cap_pct", where, above=0.0) if "sun_cap_pct" in model else SHADOW_CAP_PCT
-    return PoissonGammaClassifier(h, i, cfg.prior_infested, score, gain, cap)
+    return PoissonGammaClassifier(h, i, cfg.prior_infested, score, gain, cap, density=density)

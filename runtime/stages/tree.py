@@ -4,8 +4,9 @@ The tree's holes per area is pooled, total holes over total usable bark area (th
 the per-tree hpa); per-frame values are kept for the report. Holes count as evidence when the
 detector scored them at least ``min_hole_score`` (an operating point fitted with the classifier:
 a stricter cut drops the detector's false positives on sunlit bark faster than true holes). The
-tree's position is the camera position pushed ``distance_m`` along the heading (the gimbal looks
-forward), averaged over the usable frames that carry a pose. Each usable frame's bark area and
+tree's position is the point the camera saw, the LiDAR range along the camera's line of sight
+from the vehicle's pose (``runtime.stages.geo.target_pose``: geodetic with pymap3d, altitude
+kept), averaged over the usable frames that carry a pose. Each usable frame's bark area and
 shadow share (the quality stage's hard-light measure) are kept too: the classifier weighs the
 detector's false holes by the hard light they were found in (``TreeEvidence.exposure_m2``).
 """
@@ -17,8 +18,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 from runtime.records import FrameResult, Pose
+from runtime.stages.geo import mean_pose, target_pose
 
-EARTH_RADIUS_M = 6_371_000.0
 SHADOW_CAP_PCT = 3.0  # hard-light measure clipped at 3 % shadow pixels (calibrations before sun_cap_pct)
 
 
@@ -62,36 +63,25 @@ def sun_exposure_m2(area_shadow: Iterable[tuple[float, float]], sun_gain: float,
     return float(sum(a for a, _ in pairs)) + sun_excess_m2(pairs, sun_gain, cap_pct)
 
 
-def _target(r: FrameResult) -> Pose | None:
+def _target(r: FrameResult, mount_yaw_rad: float = 0.0, mount_pitch_rad: float = 0.0) -> Pose | None:
     p = r.pose
     if p is None:
         return None
-    d = r.distance_m or 0.0
-    dn, de = d * math.cos(p.yaw_rad), d * math.sin(p.yaw_rad)
-    lat = lon = None
-    if p.lat_deg is not None and p.lon_deg is not None:
-        lat = p.lat_deg + math.degrees(dn / EARTH_RADIUS_M)
-        lon = p.lon_deg + math.degrees(de / (EARTH_RADIUS_M * max(1e-9, math.cos(math.radians(p.lat_deg)))))
-    return Pose(p.north_m + dn, p.east_m + de, p.down_m, 0.0, 0.0, p.yaw_rad, lat, lon, p.alt_m)
-
-
-def tree_position(results: Sequence[FrameResult]) -> Pose | None:
-    pts = [t for t in (_target(r) for r in results if r.usable) if t is not None]
-    if not pts:
-        pts = [t for t in (_target(r) for r in results) if t is not None]
-    if not pts:
+    d = r.distance_m if r.distance_m is not None and math.isfinite(r.distance_m) and r.distance_m > 0 else 0.0
+    try:
+        return target_pose(p, d, mount_yaw_rad, mount_pitch_rad)
+    except ValueError:  # a pose that makes no sense (latitude beyond the pole): no position from it
         return None
-    n = len(pts)
-    mean = lambda xs: sum(xs) / len(xs)  # noqa: E731
-    geo = [p for p in pts if p.lat_deg is not None]
-    return Pose(
-        north_m=mean([p.north_m for p in pts]),
-        east_m=mean([p.east_m for p in pts]),
-        down_m=mean([p.down_m for p in pts]),
-        yaw_rad=math.atan2(sum(math.sin(p.yaw_rad) for p in pts) / n, sum(math.cos(p.yaw_rad) for p in pts) / n),
-        lat_deg=mean([p.lat_deg for p in geo]) if geo else None,
-        lon_deg=mean([p.lon_deg for p in geo]) if geo else None,
-    )
+
+
+def tree_position(results: Sequence[FrameResult], mount_yaw_rad: float = 0.0,
+                  mount_pitch_rad: float = 0.0) -> Pose | None:
+    """The mean of the usable frames' targets (all frames' when no usable frame has a pose);
+    None without any pose."""
+    pts = [t for t in (_target(r, mount_yaw_rad, mount_pitch_rad) for r in results if r.usable) if t is not None]
+    if not pts:
+        pts = [t for t in (_target(r, mount_yaw_rad, mount_pitch_rad) for r in results) if t is not None]
+    return mean_pose(pts) if pts else None
 
 
 def _shadow_fraction(r: FrameResult) -> float:

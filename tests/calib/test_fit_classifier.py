@@ -98,7 +98,7 @@ def test_fit_evaluate_write_and_load(tmp_path):
 def test_a_calibration_from_before_the_split_is_read_and_split_on_the_next_fit(tmp_path):
     """A single-file calibration (fits with their trees and evaluation inline, version 1) still
     loads; a fit into it moves the other detectors' evidence to the evidence file, numbers kept,
-    and leaves their fits (of an older model) out of the version 3 file: a refit brings them back."""
+    and leaves their fits (of an older model) out of the version 4 file: a refit brings them back."""
     fits, ev, train, _, _ = fit_and_evaluate(_trees(1, 24), _trees(2, 16), ClassifierConfig())
     old = tmp_path / "classifier.yaml"
     entry = {**fits, "fitted": {"date": "2026-01-01"}, "trees": [t.to_plain() for t in train], "evaluation": ev}
@@ -108,7 +108,7 @@ def test_a_calibration_from_before_the_split_is_read_and_split_on_the_next_fit(t
     assert load_evidence(old)["yolov7"].trees == tuple(train)
     write(old, "mser", fits, train, None, {"test": True})
     detectors, evidence = read_calibration(old)
-    assert list(detectors) == ["mser"] and yaml.safe_load(old.read_text())["version"] == 3
+    assert list(detectors) == ["mser"] and yaml.safe_load(old.read_text())["version"] == 4
     assert evidence["yolov7"].trees == tuple(train) and evidence["yolov7"].evaluation == ev
 
 
@@ -134,7 +134,7 @@ def test_refit_from_the_evidence_alone(tmp_path, capsys):
     res = refit(out)["mser"]
     assert res["fits"] == fits and res["evaluation"] == ev and res["test"] == list(test)
     data = yaml.safe_load(out.read_text())
-    assert data["version"] == 3 and "from classifier_evidence.json (no detector run)" in \
+    assert data["version"] == 4 and "from classifier_evidence.json (no detector run)" in \
         data["detectors"]["mser"]["fitted"]["refit"]
     assert data["detectors"]["mser"]["fitted"]["test"] is True  # the fit's record is kept
     assert main(["--refit", str(out)]) == 0

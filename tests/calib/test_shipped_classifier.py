@@ -97,13 +97,14 @@ def test_calib_score_scores_the_shipped_fits_unchanged(project_root, tmp_path):
 
 
 def test_shipped_fits_are_the_model_that_cannot_invert(project_root):
-    """Version 3 (false holes and their hard light in both classes), every healthy rate at or
-    above the floor of its infested fit; the properties themselves are checked on these fits in
-    tests/runtime/stages/test_diagnosis_properties.py."""
+    """Version 4 (version 3's model, false holes and their hard light in both classes, with each
+    detector's density block), every healthy rate at or above the floor of its infested fit; the
+    properties themselves are checked on these fits in tests/runtime/stages/test_diagnosis_properties.py."""
     from runtime.stages.diagnosis import CALIBRATION_VERSION, GammaRate, healthy_floor_per_m2
 
     data = yaml.safe_load((project_root / "calib" / "classifier.yaml").read_text())
-    assert data["version"] == CALIBRATION_VERSION == 3
+    assert data["version"] == CALIBRATION_VERSION == 4
+    assert all("density" in entry for entry in data["detectors"].values())
     for name, entry in data["detectors"].items():
         pg = entry["poisson-gamma"]
         floor = healthy_floor_per_m2(GammaRate(pg["infested"]["shape"], pg["infested"]["rate_m2"]))

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 import yaml
 
+from offline.report import TREE_EXTRA_COLUMNS
 from tests.support.pipeline import trunk_frame
 
 TREES = {"tree_00": 14, "tree_01": 0, "tree_02": 10}  # holes per frame
@@ -64,9 +65,10 @@ def test_diagnose_writes_report_and_keeps_bad_frames_with_reasons(setup):
     assert p.returncode == 0, p.stderr
     assert "\r[" not in p.stderr  # no progress bar when stderr is not a terminal
     lines = p.stdout.splitlines()
-    assert lines[0].split()[:7] == ["tree", "imgs", "hpa", "p_h", "p_i", "CM", "state"]
+    assert "not probabilities" in lines[0]  # the legend: P(inf) is a probability, L(h) and L(i) likelihoods
+    assert lines[1].split()[:9] == ["tree", "imgs", "hpa", "true/m2", "[90%]", "P(inf)", "L(h)", "L(i)", "state"]
     with open(out / "trees.csv", newline="") as fh:
-        assert fh.readline().strip() == "tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state"
+        assert fh.readline().startswith("tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state,")
     trees = {r["tree_id"]: r for r in _csv(out / "trees.csv")}
     assert trees["tree_00"]["state"] == "infested" and float(trees["tree_00"]["confidence"]) >= 0.8
     assert trees["tree_01"]["state"] == "healthy" and float(trees["tree_01"]["confidence"]) <= 0.2
@@ -235,11 +237,14 @@ def test_a_listed_tree_without_a_folder_is_reported_unknown_with_its_reason(tmp_
     camp = _tiny_campaign(tmp_path / "camp", ["tree_a", "tree_b", "tree_c"], ["tree_a", "tree_c"])
     out, stdout = _diagnose_in_process(tmp_path, camp, capsys)
     with open(out / "trees.csv", newline="") as fh:
-        assert fh.readline().strip() == "tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state,reason"
+        head = fh.readline().strip()
+    assert head.startswith("tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state,")
+    assert head.endswith(",reason")
     rows = {r["tree_id"]: r for r in _csv(out / "trees.csv")}
     assert list(rows) == ["tree_a", "tree_c", "tree_b"]  # the diagnosed trees, then those that could not be
     assert rows["tree_b"] == {"tree_id": "tree_b", "images": "0", "hpa_per_m2": "", "p_healthy": "", "p_infested": "",
-                              "confidence": "", "state": "unknown", "reason": "listed in campaign.json, folder missing"}
+                              "confidence": "", "state": "unknown", "reason": "listed in campaign.json, folder missing",
+                              **{c: "" for c in TREE_EXTRA_COLUMNS}}
     assert rows["tree_a"]["reason"] == "" and rows["tree_a"]["images"] == "1"
     assert {r["tree_id"] for r in _csv(out / "frames.csv")} == {"tree_a", "tree_c"}
     html = (out / "report.html").read_text()
@@ -255,7 +260,8 @@ def test_without_missing_trees_the_report_keeps_its_columns(tmp_path, capsys):
     camp = _tiny_campaign(tmp_path / "camp", ["tree_a"], ["tree_a"], positions=False)
     out, stdout = _diagnose_in_process(tmp_path, camp, capsys)
     with open(out / "trees.csv", newline="") as fh:
-        assert fh.readline().strip() == "tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state"
+        head = fh.readline().strip()
+    assert head.startswith("tree_id,images,hpa_per_m2,p_healthy,p_infested,confidence,state,") and "reason" not in head
     assert not (out / "trees.geojson").exists() and "listed but missing" not in stdout
 
 
@@ -267,7 +273,8 @@ def test_report_writers_take_missing_trees_alone(tmp_path):
     write_trees_csv(tmp_path / "t.csv", [], missing)
     assert _csv(tmp_path / "t.csv") == [{"tree_id": "tree_x", "images": "0", "hpa_per_m2": "", "p_healthy": "",
                                          "p_infested": "", "confidence": "", "state": "unknown",
-                                         "reason": "listed in campaign.json, folder missing"}]
+                                         "reason": "listed in campaign.json, folder missing",
+                                         **{c: "" for c in TREE_EXTRA_COLUMNS}}]
     write_html(tmp_path / "r.html", [], {}, {}, [], {"campaign": "x"}, missing)
     assert "tree_x" in (tmp_path / "r.html").read_text()
     assert write_geojson(tmp_path / "t.geojson", []) is False

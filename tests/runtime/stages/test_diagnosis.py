@@ -167,8 +167,8 @@ def test_load_classifier_from_yaml_and_errors(tmp_path):
     f.write_text("format: other\n")
     with pytest.raises(ConfigError, match="not a classifier calibration"):
         load_classifier(ClassifierConfig(calibration=f), "mser")
-    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 4, "detectors": {"mser": fits}}))
-    with pytest.raises(ConfigError, match=f"{f}: classifier calibration version 4 is not one this barkscan reads"):
+    f.write_text(yaml.safe_dump({"format": "barkscan-classifier", "version": 5, "detectors": {"mser": fits}}))
+    with pytest.raises(ConfigError, match=f"{f}: classifier calibration version 5 is not one this barkscan reads"):
         load_classifier(ClassifierConfig(calibration=f), "mser")
 
 
