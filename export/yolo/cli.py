@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import tempfile
 from pathlib import Path
 
 from runtime.errors import BarkscanError, InputError
@@ -33,10 +34,11 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--exclude-family", action="append", default=[], metavar="AXIS:FAMILY",
                    help="never train or validate on tiles of this simulator family (families.csv; repeat), "
                         "e.g. bark:flakes: the model for a leave-one-family-out score")
-    p.add_argument("--init", default=None,
-                   help="fine-tune from this checkpoint's weights (best.pt / last.pt, or one rebuilt from a shipped "
-                        "ONNX by `barkscan export rebuild`): its architecture, classes and anchors, a fresh "
-                        "schedule, optimiser and EMA")
+    p.add_argument("--init", default=None, metavar="CKPT|ONNX|NAME",
+                   help="fine-tune from a checkpoint (best.pt / last.pt), a shipped ONNX file (rebuilt in memory, as "
+                        "`barkscan export rebuild` does) or its models/ name, e.g. holes-yolov7-tiny: its "
+                        "architecture, classes and anchors, a fresh schedule, optimiser and EMA (an official YOLOv7 "
+                        "best.pt: convert it first with `barkscan export holes --from-official`)")
 
 
 def run_train(args) -> int:
@@ -57,8 +59,21 @@ def run_train(args) -> int:
 
 
 def add_export_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--weights", required=True, help="training checkpoint (best.pt / last.pt)")
-    p.add_argument("--out", required=True, help="ONNX file to write")
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument("--weights", help="training checkpoint (best.pt / last.pt)")
+    src.add_argument("--from-official", metavar="BEST_PT",
+                     help="an official WongKinYiu/yolov7 checkpoint (cfg/training/yolov7-tiny.yaml, e.g. runs/train/"
+                          "exp/weights/best.pt) instead of --weights: its 'ema' (else 'model') weights, read without "
+                          "the official code (docs/interop.md section 6)")
+    p.add_argument("--out", help="ONNX file to write (optional with --official-checkpoint / --checkpoint-out)")
+    p.add_argument("--official-checkpoint", metavar="OUT_PT",
+                   help="with --weights: also write a checkpoint that the official repository's export.py, detect.py "
+                        "and train.py --weights load (yolov7-tiny)")
+    p.add_argument("--checkpoint-out", metavar="OUT_PT",
+                   help="with --from-official: also write our trainer's checkpoint (for barkscan train holes --init)")
+    p.add_argument("--hole-px", type=float, default=None,
+                   help="trained hole diameter in px for the contract, where the checkpoint does not know it (an "
+                        "official best.pt); without it the runtime warns and runs at native resolution")
     p.add_argument("--img-size", type=int, nargs="+", default=[320], help="input H [W], multiples of 32")
     p.add_argument("--batch-size", type=int, default=1)
     p.add_argument("--dynamic-batch", action="store_true", help="dynamic batch dimension (batched tiles)")
@@ -84,16 +99,65 @@ def layout_from_flags(grid: bool, end2end: bool, max_wh: int | None) -> str:
     return "end2end" if end2end else ("grid" if grid else "raw")
 
 
+def _official_steps(args) -> tuple[Path, dict[str, Path], tempfile.TemporaryDirectory | None]:
+    """The checkpoint to export from and what the official-format options wrote: --from-official is
+    imported into our format (a temporary file unless --checkpoint-out names one)."""
+    if args.official_checkpoint and not args.weights:
+        raise InputError("--official-checkpoint needs --weights (our checkpoint to convert)")
+    if args.checkpoint_out and not args.from_official:
+        raise InputError("--checkpoint-out needs --from-official (the official checkpoint to import)")
+    if not (args.out or args.official_checkpoint or args.checkpoint_out):
+        raise InputError("nothing to write: give --out (ONNX), --official-checkpoint or --checkpoint-out")
+    if args.hole_px is not None and not args.hole_px > 0:
+        raise InputError(f"--hole-px {args.hole_px} must be > 0")
+    if args.hole_px is not None and args.weights:
+        raise InputError("--hole-px is for --from-official; a barkscan checkpoint knows its trained hole size")
+    if args.int8 and args.from_official and not args.calib_data:
+        raise InputError("--int8 with --from-official needs --calib-data (an official checkpoint names no dataset)")
+    import torch
+
+    from .official import import_official, write_official
+
+    written: dict[str, Path] = {}
+    if args.weights:
+        weights = Path(args.weights)
+        if args.official_checkpoint:
+            written["official_checkpoint"] = write_official(weights, args.official_checkpoint)
+        return weights, written, None
+    ckpt = import_official(args.from_official, hole_px=args.hole_px)
+    tmp = None
+    if args.checkpoint_out:
+        weights = Path(args.checkpoint_out)
+        weights.parent.mkdir(parents=True, exist_ok=True)
+    else:
+        tmp = tempfile.TemporaryDirectory()
+        weights = Path(tmp.name) / "imported.pt"
+    torch.save(ckpt, weights)
+    if args.checkpoint_out:
+        written["checkpoint"] = weights
+    return weights, written, tmp
+
+
 def run_export(args) -> int:
     layout = layout_from_flags(args.grid, args.end2end, args.max_wh)
+    weights, written, tmp = _official_steps(args)
+    try:
+        if args.out:
+            written.update(_export_onnx(args, weights, layout))
+    finally:
+        if tmp is not None:
+            tmp.cleanup()
+    print(json.dumps({k: str(v) for k, v in written.items()}))
+    return 0
+
+
+def _export_onnx(args, weights: Path, layout: str) -> dict[str, Path]:
     from .export_tools import export_checkpoint
 
     hw = tuple(args.img_size * 2)[:2] if len(args.img_size) == 1 else tuple(args.img_size[:2])
-    written = export_checkpoint(Path(args.weights), Path(args.out), layout, hw,
-                                batch=None if args.dynamic_batch else args.batch_size, max_wh=args.max_wh or 640,
-                                conf=args.conf_thres, iou=args.iou_thres, max_det=args.topk_all,
-                                metadata=not args.no_metadata, int8=Path(args.int8) if args.int8 else None,
-                                calib_data=args.calib_data, calib_count=args.calib_count,
-                                training_data=args.training_data)
-    print(json.dumps({k: str(v) for k, v in written.items()}))
-    return 0
+    return export_checkpoint(weights, Path(args.out), layout, hw,
+                             batch=None if args.dynamic_batch else args.batch_size, max_wh=args.max_wh or 640,
+                             conf=args.conf_thres, iou=args.iou_thres, max_det=args.topk_all,
+                             metadata=not args.no_metadata, int8=Path(args.int8) if args.int8 else None,
+                             calib_data=args.calib_data, calib_count=args.calib_count,
+                             training_data=args.training_data)

@@ -1,6 +1,6 @@
 """ONNX export of a trained YOLOv7(-tiny) in the official layouts, with barkscan's contract.
 
-Layouts (interop.md section 1; the same files the official ``export.py`` writes):
+Layouts (docs/interop.md section 1; the same files the official ``export.py`` writes):
 
 ========== =========================== ==============================================
 layout     official flags              outputs

@@ -3,15 +3,22 @@
 The training side (``export/``) writes it; the runtime reads and checks it at load, so a model
 carries its own preprocessing and output meaning. Keys are prefixed ``barkscan.``; values are
 strings (JSON for lists). Files exported by other tools (e.g. the official YOLOv7 export.py)
-carry no contract: loaders then fall back to documented defaults for that model family.
+carry no contract: loaders then fall back to documented defaults for that model family, or to
+config keys, and say so once per file (:func:`warn_once`); docs/interop.md section 1 lists what
+such files hold.
 """
 
 from __future__ import annotations
 
 import json
+import logging
+import os
 from dataclasses import asdict, dataclass, field, fields
 
 from runtime.errors import ModelError
+
+log = logging.getLogger(__name__)
+_WARNED: set[tuple[str, str]] = set()
 
 PREFIX = "barkscan."
 CONTRACT_VERSION = "1"
@@ -96,3 +103,15 @@ class ModelContract:
 
     def as_dict(self) -> dict:
         return asdict(self)
+
+
+def warn_once(path: str | os.PathLike, key: str, message: str) -> bool:
+    """Log ``path: message`` as a WARNING the first time a process meets this file (by its real path)
+    without what config ``key`` would supply; True when it was logged now. The service opens a model
+    once, but tests, benchmarks and offline runs open the same file many times."""
+    token = (os.path.realpath(os.fspath(path)), key)
+    if token in _WARNED:
+        return False
+    _WARNED.add(token)
+    log.warning("%s: %s", os.fspath(path), message)
+    return True

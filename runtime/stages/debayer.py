@@ -3,7 +3,7 @@
 GenICam pixel-format names give the colour of the top-left 2x2 cell in reading order (BayerRG8 =
 R G / G B). OpenCV's legacy ``COLOR_Bayer*2RGB`` names are shifted by one pixel, so the mapping
 uses the unambiguous four-letter aliases (``COLOR_BayerRGGB2RGB`` for BayerRG8, verified against
-OpenCV 5.1, interop.md section 3).
+OpenCV 5.1, docs/interop.md section 3).
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ def _bn(prefix: str, c: int) -> dict[str, tuple]:
 
 
 def torchvision_deeplabv3_resnet50_keys(aux: bool, nc: int = 1) -> dict[str, tuple]:
-    """The state_dict layout of torchvision's deeplabv3_resnet50 (interop.md section 2), key -> shape."""
+    """The state_dict layout of torchvision's deeplabv3_resnet50 (docs/interop.md section 2), key -> shape."""
     k = {"backbone.conv1.weight": (64, 3, 7, 7), **_bn("backbone.bn1", 64)}
     inplanes = 64
     for li, (planes, blocks) in enumerate([(64, 3), (128, 4), (256, 6), (512, 3)], start=1):

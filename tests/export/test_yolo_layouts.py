@@ -151,6 +151,8 @@ def files(tmp_path_factory):
 
 
 def _detector(path, conf, **kw):
+    if path.name == "official-raw.onnx":  # no metadata: a raw file's anchors come from holes.yolov7.anchors
+        kw.setdefault("anchors", OFFICIAL_ANCHORS["yolov7-tiny"])
     return YoloHoleDetector(YoloConfig(model=path, conf_threshold=conf, overlap_px=16, model_hole_px=HOLE_PX, **kw))
 
 

@@ -2,16 +2,19 @@
 
 Runs files exported by barkscan (``export/yolo``, with a contract in the metadata) and files
 exported by the official WongKinYiu/yolov7 ``export.py`` unchanged. The layout is recognised
-from the file's outputs (interop.md section 1):
+from the file's outputs (docs/interop.md section 1):
 
 * raw (default export): three [B,3,ny,nx,5+nc] logit maps; decoded here with the anchors
-  (contract ``extra.anchors``, else the official yolov7-tiny anchors);
+  (contract ``extra.anchors``, else ``holes.yolov7.anchors``; a raw file with neither is refused:
+  guessed anchors decode wrong boxes without a sign);
 * grid (``--grid``): ``output`` [B,N,5+nc], cx,cy,w,h letterboxed px, obj and cls sigmoids;
 * end2end (``--grid --end2end --max-wh N``): ``output`` [num_det,7] after ONNX NonMaxSuppression.
 
 TensorRT-plugin files (``EfficientNMS_TRT`` nodes or the outputs ``num_dets, det_boxes,
 det_scores, det_classes``) cannot run in ONNX Runtime and are refused with the flags to use.
 Score: raw/grid as detect.py (one class: obj; else obj x best cls); end2end: the file's score.
+A file that does not say its trained hole size (every official export) runs at native resolution
+unless ``holes.yolov7.model_hole_px`` is set; that is logged once per file as a WARNING.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from runtime.errors import InputError, ModelError
+from runtime.inference.contract import warn_once
 from runtime.inference.session import LoadedModel, open_session
 from runtime.records import DetectorSteps, Holes, TrunkMask
 from runtime.stages.holes.tiling import (
@@ -36,12 +40,12 @@ from runtime.stages.holes.tiling import (
     nms,
     source_tile_px,
     tile_grid,
+    tiles_on_mask,
     undo_letterbox,
 )
 
 log = logging.getLogger(__name__)
 
-OFFICIAL_TINY_ANCHORS = ((10, 13, 16, 30, 33, 23), (30, 61, 62, 45, 59, 119), (116, 90, 156, 198, 373, 326))
 TRT_OUTPUTS = ("num_dets", "det_boxes", "det_scores", "det_classes")
 TRT_MESSAGE = ("is a TensorRT-plugin export (EfficientNMS_TRT; outputs num_dets/det_boxes/det_scores/det_classes) "
                "that ONNX Runtime cannot run; re-export with the official export.py using `--grid` "
@@ -70,9 +74,19 @@ class YoloConfig:
     max_scale: float = field(default=4.0, metadata={"min": 0.01, "max": 16.0})
     tile_px: int = field(default=320, metadata={"min": 32, "max": 4096})  # input size of dynamic-shape files
     overlap_px: int = field(default=32, metadata={"min": 0, "max": 1024})  # in model-input px, >= hole size
-    batch: int = field(default=4, metadata={"min": 1, "max": 64})  # tiles per run where the batch is dynamic
+    # tiles per run where the batch is dynamic; 1 measured fastest on 2 cores (docs/bench-2026-12-18-envelope.md)
+    batch: int = field(default=1, metadata={"min": 1, "max": 64})
+    # run only the tiles that own a trunk-mask pixel (the others cannot add a kept detection);
+    # false: every tile of the trunk's bounding box
+    mask_tiles: bool = True
+    # anchors of raw-layout files without barkscan metadata: three levels (P3/8, P4/16, P5/32) of three
+    # (w, h) pairs in input px, e.g. [[10,13, 16,30, 33,23], ...] from the model's cfg; [] = none
+    anchors: tuple[tuple[float, ...], ...] = field(default=(), metadata={"above": 0.0, "max": 4096.0})
 
     def __post_init__(self) -> None:
+        if self.anchors and (len(self.anchors) != 3 or any(len(row) != 6 for row in self.anchors)):
+            raise ValueError(f"anchors {[list(r) for r in self.anchors]} must be 3 levels x 3 (w, h) pairs in px "
+                             "(three rows of six numbers, P3 first)")
         if self.tile_px % 32:
             raise ValueError(f"tile_px {self.tile_px} must be a multiple of 32")
         if self.overlap_px >= self.tile_px:
@@ -88,12 +102,14 @@ class YoloLayout:
     input_hw: tuple[int, int]
     batch: int | None  # None = dynamic
     outputs: tuple[str, ...]  # the outputs to fetch, raw ones P3 first
-    anchors: np.ndarray  # [3, na, 2] px (raw only)
+    anchors: np.ndarray  # [3, na, 2] px (raw only; [3, 0, 2] when the file and the config give none)
     hole_px: float
     color: str
     scale: float
     mean: np.ndarray
     std: np.ndarray
+    anchors_from: str = ""  # "metadata", "holes.yolov7.anchors" or "" (none)
+    hole_px_from: str = ""  # "metadata", "holes.yolov7.model_hole_px" or "" (unknown)
 
 
 def _dim(d: object) -> int | None:
@@ -142,21 +158,24 @@ def _fetch_names(m: LoadedModel, kind: str, outs: dict, rank: dict[str, int]) ->
     raise ModelError(f"{m.path}: output kind {kind!r} is not a YOLOv7 hole layout")
 
 
-def _anchors_and_hole_px(m: LoadedModel, cfg: YoloConfig) -> tuple[object, float]:
-    """Anchors and trained hole size from the contract's extra metadata, else the official tiny
-    anchors and ``cfg.model_hole_px``."""
-    anchors: object = OFFICIAL_TINY_ANCHORS
-    hole_px = cfg.model_hole_px
+def _anchors_and_hole_px(m: LoadedModel, cfg: YoloConfig) -> tuple[object, str, float, str]:
+    """Anchors and trained hole size, each with where it came from: the contract's extra metadata,
+    else ``cfg.anchors`` / ``cfg.model_hole_px``; none: anchors None, hole size 0."""
+    anchors: object = [list(r) for r in cfg.anchors] if cfg.anchors else None
+    anchors_from = "holes.yolov7.anchors" if cfg.anchors else ""
+    hole_px, hole_from = cfg.model_hole_px, "holes.yolov7.model_hole_px" if cfg.model_hole_px > 0 else ""
     c = m.contract
     if c is not None:
         try:
             if "anchors" in c.extra:
-                anchors = json.loads(c.extra["anchors"])
-            if "hole_px" in c.extra:
-                hole_px = float(c.extra["hole_px"])
+                anchors, anchors_from = json.loads(c.extra["anchors"]), "metadata"
+            if "hole_px" in c.extra and float(c.extra["hole_px"]) > 0:
+                hole_px, hole_from = float(c.extra["hole_px"]), "metadata"
         except (ValueError, TypeError) as err:
             raise ModelError(f"{m.path}: metadata barkscan.extra.anchors/hole_px is malformed") from err
-    return anchors, hole_px
+        if anchors_from == "metadata" and cfg.anchors:
+            log.warning("%s: holes.yolov7.anchors ignored: the file's metadata names its anchors", m.path)
+    return anchors, anchors_from, hole_px, hole_from
 
 
 def recognise_layout(m: LoadedModel, cfg: YoloConfig) -> YoloLayout:
@@ -175,19 +194,29 @@ def recognise_layout(m: LoadedModel, cfg: YoloConfig) -> YoloLayout:
     rank = {n: len(s) for n, s in outs.items()}
     kind = _output_kind(m, outs, rank)
     fetch = _fetch_names(m, kind, outs, rank)
-    anchors, hole_px = _anchors_and_hole_px(m, cfg)
+    anchors, anchors_from, hole_px, hole_from = _anchors_and_hole_px(m, cfg)
+    if anchors is None and kind == "yolov7_raw":
+        raise ModelError(f"{m.path}: raw-layout YOLOv7 file (the official export.py without --grid) carries no "
+                         "anchors (no barkscan.extra.anchors metadata), and the raw maps cannot be decoded without "
+                         "them; set holes.yolov7.anchors to the model's anchors (3 rows of 3 (w, h) px pairs, "
+                         "P3 first, as in its cfg .yaml), or re-export with --grid (the anchors are then in the "
+                         "graph)")
     color, scale, mean, std = "RGB", 1.0 / 255.0, (0.0, 0.0, 0.0), (1.0, 1.0, 1.0)
     if c is not None:
         color, scale, mean, std = c.color, c.scale, c.mean, c.std
         if c.input_hw and (h is None or w is None):
             input_hw = (int(c.input_hw[0]), int(c.input_hw[1]))
-    a = np.asarray(anchors, np.float32)
-    if a.size % 6 or a.shape[0] != 3:
-        raise ModelError(f"{m.path}: anchors {anchors} are not three rows of (w, h) pairs")
+    try:
+        a = np.zeros((3, 0, 2), np.float32) if anchors is None else np.asarray(anchors, np.float32)
+    except (ValueError, TypeError):  # ragged rows or not numbers
+        a = np.zeros(0, np.float32)
+    if a.ndim < 1 or a.size % 6 or a.shape[0] != 3 or not (a > 0).all():
+        raise ModelError(f"{m.path}: anchors {anchors} ({anchors_from}) are not three rows of positive (w, h) pairs")
     if input_hw[0] % 32 or input_hw[1] % 32:
         raise ModelError(f"{m.path}: input {input_hw} is not a multiple of 32")
     return YoloLayout(kind, inp.name, input_hw, _dim(inp.shape[0]), fetch, a.reshape(3, -1, 2), hole_px, color,
-                      float(scale), np.asarray(mean, np.float32), np.asarray(std, np.float32))
+                      float(scale), np.asarray(mean, np.float32), np.asarray(std, np.float32),
+                      anchors_from=anchors_from, hole_px_from=hole_from)
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -229,6 +258,12 @@ class YoloHoleDetector:
         self.layout = recognise_layout(self.model, config)
         log.info("%s: %s layout, input %s, batch %s, trained hole size %.1f px (0 = unknown)", path, self.layout.kind,
                  self.layout.input_hw, self.layout.batch or "dynamic", self.layout.hole_px)
+        if not self.layout.hole_px and not config.working_hole_px:
+            warn_once(path, "holes.yolov7.model_hole_px",
+                      "trained hole size unknown (no barkscan.extra.hole_px metadata, as in every official "
+                      "export, and holes.yolov7.model_hole_px is 0): frames run at native resolution, with more "
+                      "tiles and other holes than at the trained size; set holes.yolov7.model_hole_px to the hole "
+                      "diameter in px the model was trained at (`barkscan inspect FILE` shows the plan)")
 
     def __call__(self, rgb: np.ndarray, trunk: TrunkMask, hole_radius_px: float | None = None) -> Holes:
         return self.run(rgb, trunk, hole_radius_px)[0]
@@ -259,6 +294,8 @@ class YoloHoleDetector:
         if trunk.empty:
             return Holes.empty(self.source), DetectorSteps(total_ms=(time.perf_counter() - t0) * 1e3)
         scale, tiles = self.plan((rgb.shape[1], rgb.shape[0]), trunk.bbox_xyxy, hole_radius_px)
+        if self.config.mask_tiles:  # a centre may fall half a stride (<= the overlap) outside its tile
+            tiles = tiles_on_mask(tiles, trunk.mask, int(np.ceil(self.config.overlap_px / scale)))
         lay = self.layout
         step = lay.batch or self.config.batch
         preprocess_ms = infer_ms = 0.0
