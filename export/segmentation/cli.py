@@ -35,7 +35,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
                    help="lraspp = LR-ASPP MobileNetV3-Large (edge), deeplabv3 = DeepLabV3-ResNet50 (thesis)")
     p.add_argument("--out", type=Path, required=True, help="checkpoint folder (last.pt, best.pt, history.json)")
     p.add_argument("--epochs", type=int, default=30)
-    p.add_argument("--size", type=parse_hw, default=(256, 208), help="network input HxW (default 256x208)")
+    p.add_argument("--size", type=parse_hw, default=None,
+                   help="network input HxW (default: the --init weights' size, e.g. 160x128 for the shipped "
+                        "model, else 256x208)")
     p.add_argument("--batch", type=int, default=8)
     p.add_argument("--lr", type=float, default=2e-3)
     p.add_argument("--dice-weight", type=float, default=0.5, help="soft-Dice term beside BCE (0 = BCE only)")
@@ -44,8 +46,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     p.add_argument("--category", default=None, help="COCO category of the trunk (default: 'trunk' or the only one)")
     p.add_argument("--width-mult", type=float, default=1.0, help="lraspp channel multiplier")
-    p.add_argument("--init", type=Path, default=None,
-                   help="start from this checkpoint's weights (fine-tuning, e.g. sim -> real) with a fresh schedule")
+    p.add_argument("--init", default=None, metavar="CKPT|ONNX|NAME",
+                   help="fine-tune (e.g. sim -> real, fresh schedule) from a checkpoint, a shipped ONNX file (rebuilt "
+                        "in memory, as `barkscan export rebuild` does) or its models/ name, e.g. trunk-lraspp-mnv3")
     p.add_argument("--steps-per-epoch", type=int, default=None, help="cap steps per epoch (smoke runs)")
     p.add_argument("--exclude-family", action="append", default=[], metavar="AXIS:FAMILY",
                    help="never train or validate on images of this simulator family (repeat), e.g. bark:flakes: "

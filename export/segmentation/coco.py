@@ -1,11 +1,13 @@
 """COCO segmentation datasets: the simulator's output and real annotation-tool exports alike.
 
 ``load_coco(DIR or JSON)`` finds the annotation file (``annotations.json``, Roboflow's
-``_annotations.coco.json``, ``annotations/*.json`` or the only ``*.json`` in DIR), resolves every
-image (``file_name`` relative to the JSON's folder, to ``images/`` beside it, or by base name)
-and keeps the trunk category's annotations: polygons (lists of x, y) and RLE (compressed string
-or uncompressed counts, column-major as pycocotools writes them). A missing dataset, a JSON that
-names absent images, or an unknown category is an ``InputError`` naming the file.
+``_annotations.coco.json``, Label Studio's ``result.json``, CVAT's ``annotations/*.json`` or the
+only ``*.json`` in DIR), resolves every image and keeps the trunk category's annotations:
+polygons (one object may have several) and RLE (compressed string or uncompressed counts,
+column-major as pycocotools writes them). The tools' quirks (image paths, category ids,
+placeholder categories, crowd masks, empty images) are handled by ``export.labels.coco``; a bad
+annotation, a JSON that names absent images, or an unknown category is an ``InputError``
+naming the file and the annotation.
 
 ``split_samples`` divides images 80/10/10 (thesis ch. 3.1) by a seeded permutation of image ids,
 so a seed gives the same split on any machine.
@@ -21,11 +23,20 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from export.labels import rle as rle_codec
+from export.labels.coco import (
+    annotation_where,
+    check_segmentation,
+    image_bases,
+    pick_category,
+    polygon_points,
+    resolve_image,
+)
 from runtime.errors import InputError
 
 log = logging.getLogger(__name__)
 
-ANNOTATION_NAMES = ("annotations.json", "_annotations.coco.json", "instances.json", "coco.json")
+ANNOTATION_NAMES = ("annotations.json", "_annotations.coco.json", "result.json", "instances.json", "coco.json")
 
 
 @dataclass(frozen=True)
@@ -69,30 +80,6 @@ def find_annotation_file(data: Path) -> Path:
     raise InputError(f"{data}: several JSON files, pass one: {', '.join(p.name for p in candidates[:5])}")
 
 
-def _resolve_image(json_dir: Path, file_name: str) -> Path | None:
-    bases = [json_dir, json_dir / "images", json_dir.parent, json_dir.parent / "images"]
-    for base in bases:
-        for cand in (base / file_name, base / Path(file_name).name):
-            if cand.is_file():
-                return cand
-    return None
-
-
-def _pick_category(cats: list[dict], wanted: str | None, where: Path) -> dict:
-    names = [c.get("name", "") for c in cats]
-    if wanted is not None:
-        for c in cats:
-            if c.get("name") == wanted:
-                return c
-        raise InputError(f"{where}: no category {wanted!r}; categories: {', '.join(names) or '(none)'}")
-    for c in cats:
-        if c.get("name", "").lower() in ("trunk", "tree_trunk", "tree trunk"):
-            return c
-    if len(cats) == 1:
-        return cats[0]
-    raise InputError(f"{where}: cannot tell the trunk category among {names}; pass --category NAME")
-
-
 def _tags_from_truth(json_dir: Path) -> dict[str, dict]:
     """Per-image tags (lighting, ...) from the simulator's truth.json beside the COCO file, if any."""
     path = json_dir / "truth.json"
@@ -115,23 +102,55 @@ def _tags_from_truth(json_dir: Path) -> dict[str, dict]:
     return out
 
 
+def _image_size(path: Path, img: dict, where: Path) -> tuple[int, int]:
+    """(width, height) from the images entry, or from the file when the export left them out."""
+    if img.get("width") and img.get("height"):
+        return int(img["width"]), int(img["height"])
+    im = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if im is None:
+        raise InputError(f"{where}: image id {img.get('id')!r}: {path} is not a readable image")
+    return int(im.shape[1]), int(im.shape[0])
+
+
+def _trunk_segmentations(coco: dict, json_path: Path, cat: dict, images: dict) -> dict:
+    """image id -> the trunk annotations' segmentations (checked, canonical); every annotation
+    must name a known image and category."""
+    cat_ids = {c.get("id") for c in coco.get("categories") or []}
+    by_image: dict = {}
+    for ann in coco.get("annotations") or []:
+        image = images.get(ann.get("image_id"))
+        where = annotation_where(json_path, ann, image)
+        if image is None:
+            raise InputError(f"{where}: image_id {ann.get('image_id')!r} is not in the file's images")
+        if ann.get("category_id") not in cat_ids:
+            known = ", ".join(f"{c.get('id')} {c.get('name')!r}" for c in coco.get("categories") or [])
+            raise InputError(f"{where}: category_id {ann.get('category_id')!r} is no category of the file "
+                             f"(categories: {known or 'none'})")
+        if ann.get("category_id") != cat.get("id"):
+            continue
+        by_image.setdefault(ann["image_id"], []).append(check_segmentation(ann.get("segmentation"), image, where))
+    return by_image
+
+
 def load_coco(data: str | Path, category: str | None = None) -> CocoDataset:
     json_path = find_annotation_file(Path(data))
     try:
-        coco = json.loads(json_path.read_text())
+        coco = json.loads(json_path.read_text(encoding="utf-8-sig"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
         raise InputError(f"{json_path}: not a readable COCO JSON file ({err})") from err
     if not isinstance(coco, dict) or not isinstance(coco.get("images"), list):
         raise InputError(f"{json_path}: not a COCO file (no 'images' list)")
-    cat = _pick_category(coco.get("categories") or [], category, json_path)
-    by_image: dict[int, list] = {}
-    for ann in coco.get("annotations") or []:
-        if ann.get("category_id") == cat.get("id") and ann.get("segmentation"):
-            by_image.setdefault(ann["image_id"], []).append(ann["segmentation"])
+    for img in coco["images"]:
+        if not isinstance(img, dict) or "id" not in img or not img.get("file_name"):
+            raise InputError(f"{json_path}: image entry {str(img)[:80]} needs 'id' and 'file_name'")
+    images = {img["id"]: img for img in coco["images"]}
+    used = {a.get("category_id") for a in coco.get("annotations") or [] if isinstance(a, dict)}
+    cat = pick_category(coco.get("categories") or [], category, json_path, used)
+    by_image = _trunk_segmentations(coco, json_path, cat, images)
     truth_tags = _tags_from_truth(json_path.parent)
     samples, absent = [], []
     for img in coco["images"]:
-        path = _resolve_image(json_path.parent, img["file_name"])
+        path = resolve_image(json_path, img["file_name"])
         if path is None:
             absent.append(img["file_name"])
             continue
@@ -140,14 +159,16 @@ def load_coco(data: str | Path, category: str | None = None) -> CocoDataset:
         families = img.get("families")  # the simulator's appearance families (sim.families)
         if isinstance(families, dict):
             tags.update({f"family:{k}": str(v) for k, v in families.items() if isinstance(v, (str, int))})
-        samples.append(Sample(int(img["id"]), path, int(img["width"]), int(img["height"]),
-                              tuple(by_image.get(img["id"], ())), tags))
+        width, height = _image_size(path, img, json_path)
+        samples.append(Sample(int(img["id"]), path, width, height, tuple(by_image.get(img["id"], ())), tags))
     if absent:
+        looked = ", ".join(str(b) for b in image_bases(json_path))
         raise InputError(f"{json_path}: {len(absent)} of {len(coco['images'])} images named there are absent, "
-                         f"e.g. {absent[0]!r}")
+                         f"e.g. {absent[0]!r} (looked in {looked}, by its path and by its name)")
     if not samples:
         raise InputError(f"{json_path}: the dataset holds no images")
-    log.info("%s: %d images, category %r", json_path, len(samples), cat.get("name"))
+    empty = sum(1 for s in samples if not s.segmentations)
+    log.info("%s: %d images (%d without a trunk), category %r", json_path, len(samples), empty, cat.get("name"))
     return CocoDataset(json_path, str(cat.get("name")), tuple(samples))
 
 
@@ -168,35 +189,11 @@ def load_datasets(paths, category: str | None = None) -> CocoDataset:
 
 def rle_counts(rle: dict) -> list[int]:
     """Run lengths of a COCO RLE; decodes pycocotools' compressed string form too."""
-    counts = rle["counts"]
-    if isinstance(counts, list):
-        return [int(c) for c in counts]
-    s = counts.encode() if isinstance(counts, str) else bytes(counts)
-    out: list[int] = []
-    i = 0
-    while i < len(s):
-        x, k, more = 0, 0, True
-        while more:
-            c = s[i] - 48
-            x |= (c & 0x1F) << (5 * k)
-            more = bool(c & 0x20)
-            i += 1
-            k += 1
-            if not more and (c & 0x10):
-                x |= -1 << (5 * k)
-        if len(out) > 2:
-            x += out[-2]
-        out.append(x)
-    return out
+    return rle_codec.counts_of(rle)
 
 
-def rle_decode(rle: dict) -> np.ndarray:
-    h, w = (int(v) for v in rle["size"])
-    counts = np.asarray(rle_counts(rle), np.int64)
-    if counts.sum() != h * w or (counts < 0).any():
-        raise InputError(f"RLE of size {h}x{w} has run lengths summing to {int(counts.sum())}")
-    flat = np.repeat(np.arange(len(counts)) % 2 == 1, counts)
-    return flat.reshape(w, h).T  # column-major
+def rle_decode(rle: dict, where: str = "RLE") -> np.ndarray:
+    return rle_codec.decode(rle, where)
 
 
 def decode_mask(sample: Sample) -> np.ndarray:
@@ -204,13 +201,12 @@ def decode_mask(sample: Sample) -> np.ndarray:
     mask = np.zeros((sample.height, sample.width), np.uint8)
     for seg in sample.segmentations:
         if isinstance(seg, dict):
-            m = rle_decode(seg)
+            m = rle_codec.decode(seg, str(sample.path))
             if m.shape != mask.shape:
                 raise InputError(f"{sample.path}: RLE size {m.shape} differs from the image {mask.shape}")
             mask |= m.astype(np.uint8)
         else:
-            polys = [np.round(np.asarray(p, np.float64).reshape(-1, 2) * 8).astype(np.int32)
-                     for p in seg if len(p) >= 6]
+            polys = [np.round(p * 8).astype(np.int32) for p in polygon_points(seg) if len(p) >= 3]
             if polys:
                 cv2.fillPoly(mask, polys, 1, lineType=cv2.LINE_8, shift=3)
     return mask.astype(bool)

@@ -120,3 +120,54 @@ def checkpoint(model: nn.Module, shipped: ShippedModel) -> dict:
 
 FAMILY = Family(task="segmentation", build=build_from, export=export_like, forward=forward,
                 inputs=sim_frames, checkpoint=checkpoint)
+
+
+def rebuild_by_name(shipped: ShippedModel):
+    """The shipped file's model without the reference export (``export.rebuild.rebuild``'s step
+    3), for files whose initialisers carry the torch names (the dynamo exporter keeps them, with
+    a ``model.`` prefix): ``<conv>.weight`` is the folded conv weight, ``<conv>.weight_bias`` the
+    folded bias, which goes to the BatchNorm after that conv (identity statistics, as the rebuild
+    sets them). Returns the ``export.rebuild.Rebuilt`` record, or None when a name or shape does
+    not fit (the caller then takes the graph-matching rebuild). The caller must still check it
+    against the file (``export.rebuild.parity``): only that shows the names told the truth."""
+    from onnx import numpy_helper
+
+    from export.rebuild import Rebuilt
+
+    model = build_from(shipped).eval()
+    state = model.state_dict()
+    after: dict[str, str] = {}  # conv module -> the BatchNorm that follows it in the same Sequential
+    for name, mod in model.named_modules():
+        if isinstance(mod, nn.Sequential):
+            kids = list(mod.named_children())
+            for (a, ma), (b, mb) in zip(kids, kids[1:]):
+                if isinstance(ma, nn.Conv2d) and isinstance(mb, nn.BatchNorm2d):
+                    after[f"{name}.{a}" if name else a] = f"{name}.{b}" if name else b
+    written: set[str] = set()
+    fused: list[str] = []
+    with torch.no_grad():
+        for t in shipped.proto.graph.initializer:
+            key = t.name.removeprefix("model.")
+            if key.endswith(".weight_bias") and key[:-len(".weight_bias")] in after:
+                bn = after[key[:-len(".weight_bias")]]
+                key = f"{bn}.bias"
+                fused.append(bn)
+            elif key not in state:
+                continue
+            value = numpy_helper.to_array(t)
+            if tuple(value.shape) != tuple(state[key].shape):
+                return None
+            state[key].copy_(torch.from_numpy(value.copy()))
+            written.add(key)
+    bn_weights = {f"{bn}.weight" for bn in fused}
+    missing = [k for k, _ in model.named_parameters() if k not in written and k not in bn_weights]
+    if missing:
+        return None
+    for bn in fused:
+        mod = model.get_submodule(bn)
+        assert isinstance(mod, nn.BatchNorm2d) and mod.running_mean is not None and mod.running_var is not None
+        with torch.no_grad():
+            mod.weight.fill_(1.0)
+            mod.running_mean.zero_()
+            mod.running_var.fill_(float(torch.tensor(1.0) - torch.tensor(mod.eps)))
+    return Rebuilt(FAMILY, shipped, model.eval(), (), tuple(fused), "identity")

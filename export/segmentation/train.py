@@ -13,7 +13,7 @@ import json
 import logging
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import cv2
@@ -21,6 +21,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
+from tqdm import tqdm
 
 from runtime.errors import InputError, ModelError
 from runtime.stages.segmentation import Preprocessing, preprocess
@@ -36,6 +37,7 @@ log = logging.getLogger(__name__)
 IMAGENET_MEAN = (0.485, 0.456, 0.406)
 IMAGENET_STD = (0.229, 0.224, 0.225)
 CHECKPOINT_FORMAT = "barkscan-segmentation-1"
+DEFAULT_INPUT_HW = (256, 208)
 
 
 @dataclass(frozen=True)
@@ -44,7 +46,7 @@ class TrainConfig:
     out: Path
     arch: str = "lraspp"
     epochs: int = 30
-    input_hw: tuple[int, int] = (256, 208)
+    input_hw: tuple[int, int] | None = DEFAULT_INPUT_HW  # None: the --init or resumed weights' size
     batch: int = 8
     lr: float = 2e-3
     weight_decay: float = 1e-4
@@ -55,9 +57,16 @@ class TrainConfig:
     category: str | None = None
     max_steps_per_epoch: int | None = None  # smoke runs
     width_mult: float = 1.0  # lraspp only
-    init: Path | None = None  # start from these weights (fine-tuning), with a fresh schedule
+    init: Path | str | None = None  # fine-tune from: a checkpoint, a shipped ONNX or its models/ name
     exclude: tuple[str, ...] = ()  # AXIS:FAMILY of images never trained or validated on (leave one family out)
     augment: AugmentConfig = field(default_factory=AugmentConfig)
+
+    @property
+    def hw(self) -> tuple[int, int]:
+        """The input size once known (``train`` fills a None ``input_hw`` from the weights first)."""
+        if self.input_hw is None:
+            raise ValueError("input_hw is not resolved yet")
+        return self.input_hw
 
 
 def _data_paths(data) -> str | list[str]:
@@ -84,7 +93,7 @@ def make_batch(cache: CachedImages, idx: np.ndarray, cfg: TrainConfig, prep: Pre
                rng: np.random.Generator) -> tuple[torch.Tensor, torch.Tensor]:
     xs, ys = [], []
     for i in idx:
-        img, m = augment(cache.images[i], cache.masks[i].astype(np.float32) / 255.0, cfg.input_hw, cfg.augment, rng)
+        img, m = augment(cache.images[i], cache.masks[i].astype(np.float32) / 255.0, cfg.hw, cfg.augment, rng)
         xs.append(preprocess(img, prep)[0])
         ys.append(m[None].astype(np.float32))
     return torch.from_numpy(np.stack(xs)), torch.from_numpy(np.stack(ys))
@@ -161,7 +170,7 @@ def _resume_checkpoint(cfg: TrainConfig, last: Path) -> dict | None:
     ckpt = load_checkpoint(last)
     if ckpt.get("arch") != cfg.arch:
         raise ModelError(f"{last}: checkpoint holds a {ckpt.get('arch')!r} model, not {cfg.arch!r}")
-    if tuple(ckpt.get("input_hw", ())) != tuple(cfg.input_hw):
+    if tuple(ckpt.get("input_hw", ())) != tuple(cfg.hw):
         raise ModelError(f"{last}: checkpoint was trained at {ckpt.get('input_hw')}, not {cfg.input_hw}")
     return ckpt
 
@@ -175,10 +184,10 @@ def _load_data(cfg: TrainConfig, out: Path) -> _Data:
         log.info("exclude %s: %d of %d train/val images left", ", ".join(cfg.exclude), len(train_s) + len(val_s), n0)
     if not train_s:
         raise InputError(f"{dataset.json_path}: too few images to split ({len(dataset)})")
-    cache_hw = cache_hw_for(cfg.input_hw)
+    cache_hw = cache_hw_for(cfg.hw)
     t0 = time.time()
     train_c = load_cached(train_s, cache_hw, out)
-    val_c = load_cached(val_s, cfg.input_hw, out)
+    val_c = load_cached(val_s, cfg.hw, out)
     log.info("data: %d train / %d val images cached at %s in %.0f s", len(train_c), len(val_c), cache_hw,
              time.time() - t0)
     return _Data(dataset, len(train_s), len(val_s), train_c, val_c)
@@ -198,9 +207,40 @@ def _new_run(cfg: TrainConfig, n_train: int, prep: Preprocessing) -> _Run:
     return _Run(model, opt, sched, steps_per_epoch, prep)
 
 
-def _init_weights(cfg: TrainConfig, model: nn.Module, path: Path) -> None:
-    """Fine-tuning: start from the weights in ``path`` (same architecture and options)."""
-    init = load_checkpoint(path)
+def _init_start(cfg: TrainConfig):
+    """Fine-tuning: what ``--init`` names (``export.finetune.Start``: a checkpoint, or a shipped
+    ONNX to rebuild); None without --init or when resuming."""
+    if cfg.init is None or cfg.resume:
+        return None
+    from export.finetune import open_start
+
+    return open_start(cfg.init, "segmentation", load_checkpoint)
+
+
+def _calibration_inputs(cache: CachedImages, count: int = 8):
+    """``inputs(hw)`` for ``export.finetune.start_weights``: up to ``count`` training images as
+    network inputs at ``hw``."""
+    def inputs(hw: tuple[int, int]) -> list[np.ndarray]:
+        prep = Preprocessing(input_hw=hw, mean=IMAGENET_MEAN, std=IMAGENET_STD)
+        return [preprocess(im, prep) for im in cache.images[:count]]
+    return inputs
+
+
+def _with_input_hw(cfg: TrainConfig, source: dict | None, what: str) -> TrainConfig:
+    """``cfg`` with its input size: as given, else ``source``'s (the resumed or initial weights'), else 256x208."""
+    if cfg.input_hw is not None:
+        return cfg
+    hw = (source or {}).get("input_hw")
+    if hw:
+        log.info("input size %dx%d, as the %s weights", hw[0], hw[1], what)
+        return replace(cfg, input_hw=(int(hw[0]), int(hw[1])))
+    return replace(cfg, input_hw=DEFAULT_INPUT_HW)
+
+
+def _init_weights(cfg: TrainConfig, model: nn.Module, init: dict, path: Path) -> None:
+    """Fine-tuning: start from the weights of ``init`` (same architecture and options)."""
+    if init.get("format") == CHECKPOINT_FORMAT and init.get("arch") != cfg.arch:
+        raise ModelError(f"{path}: weights are {init.get('arch')}, not --arch {cfg.arch}")
     if init.get("format") == CHECKPOINT_FORMAT and init.get("arch_kwargs") != arch_kwargs(cfg):
         raise ModelError(f"{path}: weights are {init.get('arch')} {init.get('arch_kwargs')}, not "
                          f"{cfg.arch} {arch_kwargs(cfg)}")
@@ -228,7 +268,7 @@ def _restore(cfg: TrainConfig, run: _Run, ckpt: dict, last: Path, rng: np.random
 def _checkpoint_meta(cfg: TrainConfig, data: _Data) -> dict:
     """What every checkpoint says about the model and how it was trained."""
     return {"format": CHECKPOINT_FORMAT, "arch": cfg.arch, "arch_kwargs": arch_kwargs(cfg),
-            "input_hw": list(cfg.input_hw), "mean": list(IMAGENET_MEAN), "std": list(IMAGENET_STD),
+            "input_hw": list(cfg.hw), "mean": list(IMAGENET_MEAN), "std": list(IMAGENET_STD),
             "category": data.dataset.category, "data": _data_paths(cfg.data), "seed": cfg.seed,
             "n_images": {"train": data.n_train, "val": data.n_val, "total": len(data.dataset)},
             "config": {k: (str(v) if isinstance(v, Path) else v) for k, v in asdict(cfg).items()
@@ -241,7 +281,8 @@ def _train_epoch(cfg: TrainConfig, run: _Run, train_c: CachedImages, rng: np.ran
     run.model.train()
     order = rng.permutation(len(train_c))
     losses = []
-    for step in range(run.steps_per_epoch):
+    for step in tqdm(range(run.steps_per_epoch), desc=f"epoch {epoch + 1}/{cfg.epochs}", unit="batch", leave=False,
+                     disable=None):  # disable=None: quiet when not on a terminal
         idx = order[step * cfg.batch:(step + 1) * cfg.batch]
         if len(idx) < 2:  # BatchNorm needs >1 sample
             idx = rng.choice(len(train_c), size=min(2, len(train_c)) if len(train_c) > 1 else 2)
@@ -271,14 +312,21 @@ def train(cfg: TrainConfig) -> dict:
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     last = out / "last.pt"
+    start = _init_start(cfg)
+    if cfg.input_hw is None and cfg.resume and last.is_file():
+        cfg = _with_input_hw(cfg, load_checkpoint(last), "resumed")
+    cfg = _with_input_hw(cfg, {"input_hw": start.input_hw} if start else None, "initial")
     ckpt = _resume_checkpoint(cfg, last)
     data = _load_data(cfg, out)
-    run = _new_run(cfg, len(data.train), Preprocessing(input_hw=cfg.input_hw, mean=IMAGENET_MEAN, std=IMAGENET_STD))
+    run = _new_run(cfg, len(data.train), Preprocessing(input_hw=cfg.hw, mean=IMAGENET_MEAN, std=IMAGENET_STD))
     rng = np.random.default_rng(cfg.seed)
     history: list[dict] = []
     start_epoch, best = 0, -1.0
-    if cfg.init is not None and ckpt is None:
-        _init_weights(cfg, run.model, cfg.init)
+    if start is not None and ckpt is None:
+        from export.finetune import start_weights
+
+        init = start_weights(start, "segmentation", _calibration_inputs(data.train))
+        _init_weights(cfg, run.model, init, start.path)
     if ckpt is not None:
         start_epoch, best, history = _restore(cfg, run, ckpt, last, rng)
     meta = _checkpoint_meta(cfg, data)

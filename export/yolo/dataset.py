@@ -1,4 +1,7 @@
-"""YOLO-format datasets: ``data.yaml`` + ``images/<split>/*`` + ``labels/<split>/*.txt``.
+"""YOLO-format datasets: ``data.yaml`` + ``images/<split>/*`` + ``labels/<split>/*.txt``, and the
+layouts Roboflow, CVAT and Label Studio export (``export.labels.yolo_txt``: ``../train/images``,
+list files, CVAT YOLO 1.1's ``obj.data``, Label Studio's ``classes.txt``); a dataset without a val
+split has a seeded tenth of its training images held out.
 
 Label lines are ``class cx cy w h`` normalised to [0, 1] (the official format). Bad input is an
 InputError that names the file and the line. Images are kept in memory (tiles are small); the
@@ -17,6 +20,7 @@ import cv2
 import numpy as np
 import yaml
 
+from export.labels.yolo_txt import class_names, read_darknet, split_entry
 from runtime.errors import InputError
 
 log = logging.getLogger(__name__)
@@ -35,49 +39,72 @@ class DataSpec:
         return len(self.names)
 
 
-def load_data_yaml(path: str | Path) -> DataSpec:
-    path = Path(path)
+def _description_file(path: Path) -> Path:
+    """data.yaml (or .yml), or CVAT YOLO 1.1's obj.data, for a folder; the file itself otherwise."""
     if path.is_dir():
+        for name in ("data.yaml", "data.yml", "obj.data", "classes.txt"):
+            if (path / name).is_file():
+                return path / name
         path = path / "data.yaml"
     if not path.is_file():
-        raise InputError(f"{path}: dataset description not found (want data.yaml with train/val and names)")
-    try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except yaml.YAMLError as err:
-        raise InputError(f"{path}: not valid YAML") from err
+        raise InputError(f"{path}: dataset description not found (want data.yaml with train/val and names, "
+                         "CVAT's obj.data, or Label Studio's classes.txt beside images/ and labels/)")
+    return path
+
+
+def _held_out_val(train: tuple[Path, ...], where: Path, fraction: float = 0.1) -> tuple[tuple, tuple]:
+    """(train, val) image files when the dataset names no val split: a seeded tenth of the images."""
+    files = sorted({f for e in train for f in list_images(e)})
+    if len(files) < 2:
+        log.warning("%s: no val split and %d training image: validating on it", where, len(files))
+        return tuple(files), tuple(files)
+    n_val = max(1, round(len(files) * fraction))
+    pick = set(np.random.default_rng(0).permutation(len(files))[:n_val].tolist())
+    log.info("%s: no val split; holding out %d of %d training images for validation", where, n_val, len(files))
+    return (tuple(f for i, f in enumerate(files) if i not in pick), tuple(f for i, f in enumerate(files) if i in pick))
+
+
+def load_data_yaml(path: str | Path) -> DataSpec:
+    """The dataset a data.yaml (Ultralytics, Roboflow, CVAT) or an obj.data (CVAT YOLO 1.1)
+    describes; see ``export.labels.yolo_txt`` for the layouts."""
+    path = _description_file(Path(path))
+    if path.suffix == ".data":
+        data = read_darknet(path)
+    elif path.name == "classes.txt":  # Label Studio's YOLO export: classes.txt, images/, labels/
+        names = [n.strip() for n in path.read_text(encoding="utf-8-sig").splitlines() if n.strip()]
+        data = {"names": names, "train": "images"}
+    else:
+        try:
+            data = yaml.safe_load(path.read_text(encoding="utf-8-sig")) or {}
+        except yaml.YAMLError as err:
+            raise InputError(f"{path}: not valid YAML") from err
     if not isinstance(data, dict):
         raise InputError(f"{path}: top level must be a mapping")
     root = Path(data.get("path") or path.parent)
     if not root.is_absolute():
         root = (path.parent / root).resolve()
-    names = data.get("names")
-    if isinstance(names, dict):
-        names = [names[k] for k in sorted(names)]
-    if not names:
-        nc = int(data.get("nc", 0))
-        if nc < 1:
-            raise InputError(f"{path}: needs 'names' (list) or 'nc'")
-        names = [str(i) for i in range(nc)]
-    if "nc" in data and int(data["nc"]) != len(names):
-        raise InputError(f"{path}: nc={data['nc']} but {len(names)} names")
-    splits = {}
-    for split in ("train", "val", "test"):
-        if data.get(split):
-            entries = data[split] if isinstance(data[split], list) else [data[split]]
-            splits[split] = tuple(Path(e) if Path(e).is_absolute() else root / e for e in entries)
-    for split in ("train", "val"):
-        if split not in splits:
-            raise InputError(f"{path}: missing key {split!r}")
-    return DataSpec(root=root, splits=splits, names=tuple(str(n) for n in names))
+    names = class_names(data.get("names"), data.get("nc"), path)
+    bases = list(dict.fromkeys([root, path.parent.resolve()]))
+    splits = {split: split_entry(data[split], bases, path) for split in ("train", "val", "test") if data.get(split)}
+    if "train" not in splits:
+        raise InputError(f"{path}: missing key 'train'")
+    if "val" not in splits:
+        splits["train"], splits["val"] = _held_out_val(splits["train"], path)
+    return DataSpec(root=root, splits=splits, names=tuple(names))
 
 
 def label_path(image: Path) -> Path:
+    """The label file of ``image``: ``labels/`` in place of its path's last ``images/``
+    (Ultralytics, Roboflow), else the ``.txt`` beside it (CVAT YOLO 1.1); the first one when neither
+    exists (no objects)."""
     parts = list(image.parts)
+    beside = image.with_suffix(".txt")
     for i in range(len(parts) - 1, -1, -1):
         if parts[i] == "images":
             parts[i] = "labels"
-            return Path(*parts).with_suffix(".txt")
-    return image.with_suffix(".txt")
+            swapped = Path(*parts).with_suffix(".txt")
+            return beside if not swapped.is_file() and beside.is_file() else swapped
+    return beside
 
 
 def read_labels(path: Path, nc: int) -> np.ndarray:
@@ -89,16 +116,26 @@ def read_labels(path: Path, nc: int) -> np.ndarray:
         if not line.strip():
             continue
         fields = line.split()
-        if len(fields) != 5:
-            raise InputError(f"{path}:{lineno}: expected 5 values 'class cx cy w h', got {len(fields)}: "
-                             f"{line.strip()!r}")
+        polygon = len(fields) >= 7 and len(fields) % 2 == 1  # class x1 y1 x2 y2 x3 y3 ...: Roboflow's polygons
+        if len(fields) != 5 and not polygon:
+            raise InputError(f"{path}:{lineno}: expected 5 values 'class cx cy w h' (or a polygon 'class x1 y1 "
+                             f"x2 y2 x3 y3 ...'), got {len(fields)}: {line.strip()!r}")
         try:
             values = [float(v) for v in fields]
         except ValueError as err:
             raise InputError(f"{path}:{lineno}: not a number in {line.strip()!r}") from err
+        if not np.isfinite(values).all():
+            raise InputError(f"{path}:{lineno}: not a finite number in {line.strip()!r}")
         cls = values[0]
         if cls != int(cls) or not 0 <= cls < nc:
-            raise InputError(f"{path}:{lineno}: class {fields[0]!r} is not an integer in [0, {nc - 1}]")
+            raise InputError(f"{path}:{lineno}: class {fields[0]!r} is not an integer in [0, {nc - 1}] "
+                             f"({nc} class{'es' if nc > 1 else ''} in the dataset's names)")
+        if polygon:
+            xy = np.asarray(values[1:]).reshape(-1, 2)
+            if xy.min() < 0 or xy.max() > 1:
+                raise InputError(f"{path}:{lineno}: polygon points must be normalised to [0, 1]")
+            (x0, y0), (x1, y1) = xy.min(0), xy.max(0)
+            values = [cls, (x0 + x1) / 2, (y0 + y1) / 2, x1 - x0, y1 - y0]
         cx, cy, w, h = values[1:]
         if not (w > 0 and h > 0 and 0 <= cx <= 1 and 0 <= cy <= 1 and w <= 1 and h <= 1):
             raise InputError(f"{path}:{lineno}: box {cx} {cy} {w} {h} must be normalised to [0, 1] with w, h > 0")
@@ -107,6 +144,9 @@ def read_labels(path: Path, nc: int) -> np.ndarray:
 
 
 def list_images(folder: Path) -> list[Path]:
+    """The images of a split entry: a folder's, or the entry itself when it is an image file."""
+    if folder.is_file() and folder.suffix.lower() in IMAGE_SUFFIXES:
+        return [folder]
     if not folder.is_dir():
         raise InputError(f"{folder}: image folder not found")
     files = sorted(p for p in folder.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)

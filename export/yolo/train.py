@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from tqdm import tqdm
 
 from runtime.errors import InputError
 
@@ -234,7 +235,7 @@ def _train_epoch(s: TrainSettings, run: _Run, view: TrainView, epoch: int) -> tu
     """One epoch of batches; returns the mean loss parts (box, obj, cls) and whether the time budget ran out."""
     ipe = run.iters_per_epoch
     t_epoch, mean = time.time(), np.zeros(3)
-    for it in range(ipe):
+    for it in tqdm(range(ipe), desc=f"epoch {epoch + 1}/{s.epochs}", unit="batch", leave=False, disable=None):
         lr = _learning_rate(s, epoch * ipe + it, run.total_iters, run.clock)
         for g in run.opt.param_groups:
             g["lr"] = lr
@@ -271,6 +272,35 @@ def _validation_row(ema_model: YoloModel, data: _Data, epoch: int, mean: np.ndar
     return row, res.ap50
 
 
+def _calibration_tiles(images: list[np.ndarray], labels: list[np.ndarray], count: int = 8):
+    """``inputs(hw)`` for ``export.finetune.start_weights``: up to ``count`` training images as
+    network inputs of ``hw``, each cut around its first labelled hole (padded with 114)."""
+    def inputs(hw: tuple[int, int]) -> list[np.ndarray]:
+        out = []
+        for img, lab in zip(images[:count], labels[:count]):
+            h, w = hw
+            cx, cy = (lab[0, 1], lab[0, 2]) if len(lab) else (img.shape[1] / 2, img.shape[0] / 2)
+            x0 = int(np.clip(cx - w / 2, 0, max(0, img.shape[1] - w)))
+            y0 = int(np.clip(cy - h / 2, 0, max(0, img.shape[0] - h)))
+            tile = np.full((h, w, 3), 114, np.uint8)
+            crop = img[y0:y0 + h, x0:x0 + w]
+            tile[:crop.shape[0], :crop.shape[1]] = crop
+            out.append(np.ascontiguousarray(tile.transpose(2, 0, 1)[None], np.float32) / np.float32(255.0))
+        return out
+    return inputs
+
+
+def _start_checkpoint(init: str | None, data: _Data) -> tuple[dict | None, str | None]:
+    """The checkpoint ``--init`` names: a checkpoint file, or a shipped ONNX (or its models/ name)
+    rebuilt in memory, its folded BatchNorms calibrated on the training images (``export.finetune``)."""
+    if not init:
+        return None, None
+    from export.finetune import open_start, start_weights
+
+    start = open_start(init, "holes", load_checkpoint)
+    return start_weights(start, "holes", _calibration_tiles(data.train_imgs, data.train_labs)), str(start.path)
+
+
 def train(s: TrainSettings, resume: str | None = None, init: str | None = None) -> dict:
     """Train (or resume from the checkpoint ``resume``, or fine-tune from the weights of the
     checkpoint ``init`` with a fresh schedule, optimiser and EMA); returns the history and the best
@@ -283,12 +313,12 @@ def train(s: TrainSettings, resume: str | None = None, init: str | None = None) 
     out.mkdir(parents=True, exist_ok=True)
     data = _load_data(s)
     ckpt = load_checkpoint(resume) if resume else None
-    init_ckpt = load_checkpoint(init) if init else None
+    init_ckpt, init_path = _start_checkpoint(init, data)
     if init_ckpt is not None:
-        model_kwargs = _init_kwargs(s, data, init_ckpt, str(init))
+        model_kwargs = _init_kwargs(s, data, init_ckpt, str(init_path))
         model = build(**model_kwargs).train()
         model.load_state_dict(init_ckpt["ema"])  # the weights that are exported
-        log.info("initialised from %s (fine-tuning)", init)
+        log.info("initialised from %s (fine-tuning)", init_path)
     else:
         model_kwargs = _model_kwargs(s, data, ckpt)
         model = build(**model_kwargs).train()
