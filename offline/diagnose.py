@@ -1,6 +1,12 @@
-"""``barkscan diagnose CAMPAIGN_DIR --out REPORT_DIR``: every tree of a campaign folder through
-the pipeline, each frame result and diagnosis stored (SQLite) before it is reported, then the
-thesis-style table, trees.csv, frames.csv, report.html and trees.geojson.
+"""``barkscan diagnose CAMPAIGN_DIR [CAMPAIGN_DIR ...] --out REPORT_DIR``: every tree of one or
+more campaign folders through the pipeline, each frame result and diagnosis stored (SQLite) before
+it is reported, then the thesis-style table, trees.csv, frames.csv, report.html and trees.geojson.
+With several campaigns the report names each tree ``<campaign folder name>/<tree_id>`` (the store
+keeps the plain tree id under each campaign's run key).
+
+``--jobs N`` runs the trees on a process pool of N workers (one pipeline per worker, ONNX Runtime
+and MSER threads = cores / N), ``--engine ray`` as Ray tasks, one per tree (``offline.reanalysis``);
+the report is the same as the serial run's, trees in campaign order, frames by capture time.
 
 Re-running on the same input and config resumes: frames already in the store under the same
 run key (campaign folder + detector + config + model files) are not processed again and nothing
@@ -17,7 +23,7 @@ import json
 import logging
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Container, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -33,8 +39,9 @@ MISSING_REASON = "listed in campaign.json, folder missing"
 
 
 def add_arguments(p) -> None:
-    p.add_argument("campaign", metavar="CAMPAIGN_DIR", help="campaign folder (campaign.json + one folder per tree), "
-                   "a folder of tree folders, or one folder of images")
+    p.add_argument("campaign", metavar="CAMPAIGN_DIR", nargs="+",
+                   help="campaign folder (campaign.json + one folder per tree), a folder of tree folders, or one "
+                   "folder of images; several campaigns make one report")
     p.add_argument("--out", required=True, metavar="REPORT_DIR", help="where the report files go")
     p.add_argument("--config", metavar="FILE", help="config YAML (default: the embedded runtime/default.yml)")
     p.add_argument("--detector", choices=("mser", "yolov7", "fusion"), help="hole detector (default: holes.detector)")
@@ -43,6 +50,26 @@ def add_arguments(p) -> None:
     p.add_argument("--fresh", action="store_true", help="process every frame again instead of resuming")
     p.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                    help="progress bar on stderr (auto: only on a terminal)")
+    p.add_argument("--jobs", type=_jobs, default=1, metavar="N",
+                   help="worker processes, one pipeline each (default 1: in this process); with --engine ray, "
+                   "the CPUs of the local Ray instance it starts")
+    p.add_argument("--engine", choices=("local", "ray"), default="local",
+                   help="local (this machine: in process, or a process pool with --jobs) or ray (one Ray task "
+                   "per tree; a cluster from --ray-address or RAY_ADDRESS, else a local Ray instance)")
+    p.add_argument("--ray-address", metavar="ADDR", help="Ray cluster to connect to (e.g. ray://head:10001 or "
+                   "auto; default: RAY_ADDRESS, else a local instance)")
+
+
+def _jobs(text: str) -> int:
+    import argparse
+
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if not 1 <= n <= 256:
+        raise argparse.ArgumentTypeError(f"must be within 1..256, got {n}")
+    return n
 
 
 @dataclass
@@ -60,24 +87,21 @@ class CampaignRun:
 
 
 class Progress:
-    def __init__(self, total: int, enabled: bool, stream=sys.stderr):
-        self.total, self.enabled, self.stream, self.n, self.t0 = total, enabled, stream, 0, time.monotonic()
+    """A tqdm bar over frames on ``stream``. ``enabled`` None: only when ``stream`` is a terminal
+    (tqdm's ``disable=None``); True / False: always / never."""
 
-    def step(self, label: str) -> None:
-        self.n += 1
-        if not self.enabled:
-            return
-        width = 30
-        done = int(width * self.n / max(1, self.total))
-        rate = self.n / max(1e-6, time.monotonic() - self.t0)
-        self.stream.write(f"\r[{'#' * done}{'.' * (width - done)}] {self.n}/{self.total} {rate:4.1f} frames/s "
-                          f"{label[:24]:<24}")
-        self.stream.flush()
+    def __init__(self, total: int, enabled: bool | None = None, stream=sys.stderr):
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=total, disable=None if enabled is None else not enabled, file=stream, unit="frame",
+                        dynamic_ncols=True, smoothing=0.1)
+
+    def step(self, label: str, n: int = 1) -> None:
+        self.bar.set_postfix_str(label[-32:], refresh=False)
+        self.bar.update(n)
 
     def close(self) -> None:
-        if self.enabled:
-            self.stream.write("\n")
-            self.stream.flush()
+        self.bar.close()
 
 
 def run_key_for(campaign_root: Path, cfg, detector: str) -> str:
@@ -87,7 +111,7 @@ def run_key_for(campaign_root: Path, cfg, detector: str) -> str:
     from runtime.configschema import to_plain
 
     plain = to_plain(cfg)
-    for section in ("source_file", "classifier", "store", "link", "spray", "service", "camera"):
+    for section in ("source_file", "classifier", "store", "evidence", "link", "spray", "service", "camera"):
         plain.pop(section, None)  # frame results do not depend on these (diagnoses are recomputed)
     holes = plain.get("holes", {})
     holes.pop("detector", None)  # the key names the detector that ran
@@ -103,49 +127,142 @@ def run_key_for(campaign_root: Path, cfg, detector: str) -> str:
     return f"{campaign_root.resolve()}|{detector}|{h.hexdigest()[:12]}"
 
 
-def diagnose_campaign(pipe, campaign, store=None, run_key: str = "", fresh: bool = False,
-                      on_frame: Callable[[str], None] | None = None, keep_crops: int = 2) -> CampaignRun:
-    """Run every tree of ``campaign`` through ``pipe``; store each result before moving on."""
+FRAME_FILES_SQL = """CREATE TABLE IF NOT EXISTS frame_files (
+    run_key TEXT NOT NULL, tree_id TEXT NOT NULL, frame_id TEXT NOT NULL, path TEXT NOT NULL,
+    PRIMARY KEY (run_key, tree_id, frame_id))"""  # the image each stored frame came from (``harvest``)
+
+
+def record_frame_files(store, run_key: str, tree_id: str, files: Sequence[tuple[str, str]]) -> None:
+    """Remember which file each frame of ``tree_id`` came from: (frame_id, path) pairs. A table of
+    its own beside ``frames``, so that stores written before it stay readable (``frame_files``)."""
+    if not files:
+        return
+    with store.transaction() as c:
+        c.executemany("INSERT INTO frame_files (run_key, tree_id, frame_id, path) VALUES (?, ?, ?, ?) "
+                      "ON CONFLICT (run_key, tree_id, frame_id) DO UPDATE SET path=excluded.path",
+                      [(run_key, tree_id, f, str(Path(path).resolve())) for f, path in files])
+
+
+def frame_files(store, run_key: str | None = None) -> dict[tuple[str, str, str], Path]:
+    """(run_key, tree_id, frame_id) -> image path of the frames ``diagnose`` recorded; empty for a
+    store without the table (older stores, flight stores)."""
+    import sqlite3
+
+    sql, args = "SELECT run_key, tree_id, frame_id, path FROM frame_files", []
+    if run_key is not None:
+        sql, args = sql + " WHERE run_key = ?", [run_key]
+    with store.lock:
+        try:
+            rows = store.connection.execute(sql, args).fetchall()
+        except sqlite3.OperationalError:  # no such table
+            return {}
+    return {(k, t, f): Path(p) for k, t, f, p in rows}
+
+
+@dataclass
+class TreeWork:
+    """What processing one tree's new frames produced: their results in file order, the file of
+    each (frame_id, path) and the best evidence crops (n_holes, frame_id, result, BGR crop)."""
+
+    tree_id: str
+    results: list[FrameResult] = field(default_factory=list)
+    files: list[tuple[str, str]] = field(default_factory=list)
+    best: list[tuple[int, str, FrameResult, np.ndarray]] = field(default_factory=list)
+
+
+@dataclass
+class TreeDone:
+    """One tree finished: its diagnosis, every frame result (by capture time) and the crops."""
+
+    diagnosis: TreeDiagnosis
+    results: list[FrameResult]
+    crops: list[tuple[FrameResult, np.ndarray]]
+    processed: int
+    resumed: int
+
+
+def process_tree(pipe, tree, skip: Container[str] = (), keep_crops: int = 2,
+                 on_result: Callable[[FrameResult, str], None] | None = None) -> TreeWork:
+    """The frames of ``tree`` not in ``skip`` through ``pipe``; ``on_result(result, path)`` after
+    each (the serial run stores it there). The unit of work of every engine."""
     from offline.report import evidence_crop
 
-    run = CampaignRun(run_key, missing={t: MISSING_REASON for t in campaign.missing})
-    t0 = time.monotonic()
-    stored = {}
+    work = TreeWork(tree.tree_id)
+    for item in tree.items(skip=skip):
+        r = pipe.process_item(item)
+        work.results.append(r)
+        work.files.append((r.frame_id, item.source))
+        if on_result:
+            on_result(r, item.source)
+        if keep_crops and r.usable and hasattr(item, "pixels"):
+            work.best.append((r.n_holes, r.frame_id, r, evidence_crop(_rgb(item), r)))
+            work.best = sorted(work.best, key=lambda b: (-b[0], b[1]))[:keep_crops]
+    return work
+
+
+def finish_tree(pipe, tree, work: TreeWork, stored: Sequence[FrameResult], store=None, run_key: str = "",
+                keep_crops: int = 2) -> TreeDone:
+    """A tree's processed and stored frame results pooled into its diagnosis (stored before it
+    is returned), with its evidence crops (stored frames' crops read again from disk)."""
+    results = sorted([*work.results, *stored], key=lambda r: (r.capture_time_s, r.frame_id))
+    diag = pipe.diagnose(tree.tree_id, results)
+    if store is not None:
+        store.record_diagnosis(diag, run_key)
+    crops: list[tuple[FrameResult, np.ndarray]] = []
+    if keep_crops:
+        crops = [(b[2], b[3]) for b in work.best]
+        if len(crops) < keep_crops:
+            have = {c[0].frame_id for c in crops}
+            crops += _crops_from_disk(tree, [r for r in results if r.usable and r.frame_id not in have],
+                                      keep_crops - len(crops))
+    return TreeDone(diag, results, crops, len(work.results), len(stored))
+
+
+def stored_results(store, run_key: str, fresh: bool = False) -> dict[str, list[FrameResult]]:
+    """The frame results already stored under ``run_key``, by tree (none with ``fresh``)."""
+    out: dict[str, list[FrameResult]] = {}
     if store is not None and not fresh:
         for r in store.frames(run_key=run_key):
-            stored[(r.tree_id, r.frame_id)] = r
-    for tree in campaign.trees:
-        results, best = [], []
-        for item in tree.items(skip={f for (t, f) in stored if t == tree.tree_id}):
-            r = pipe.process_item(item)
-            if store is not None:
-                store.record_frame(run_key, r)
-            run.processed += 1
-            results.append(r)
-            if keep_crops and r.usable and hasattr(item, "pixels"):
-                best.append((r.n_holes, r.frame_id, r, evidence_crop(_rgb(item), r)))
-                best = sorted(best, key=lambda b: (-b[0], b[1]))[:keep_crops]
-            if on_frame:
-                on_frame(f"{tree.tree_id}/{r.frame_id}")
-        for (t, f), r in stored.items():
-            if t == tree.tree_id:
-                results.append(r)
-                run.resumed += 1
-                if on_frame:
-                    on_frame(f"{t}/{f} (stored)")
-        results.sort(key=lambda r: (r.capture_time_s, r.frame_id))
-        diag = pipe.diagnose(tree.tree_id, results)
+            out.setdefault(r.tree_id, []).append(r)
+    return out
+
+
+def add_tree(run: CampaignRun, done: TreeDone) -> None:
+    d = done.diagnosis
+    run.diagnoses.append(d)
+    run.frames[d.tree_id] = done.results
+    run.crops[d.tree_id] = done.crops
+    run.processed += done.processed
+    run.resumed += done.resumed
+
+
+def diagnose_campaign(pipe, campaign, store=None, run_key: str = "", fresh: bool = False,
+                      on_frame: Callable[[str], None] | None = None, keep_crops: int = 2) -> CampaignRun:
+    """Run every tree of ``campaign`` through ``pipe`` in this process; store each frame result
+    before moving on (a killed run resumes frame by frame)."""
+    run = CampaignRun(run_key, missing={t: MISSING_REASON for t in campaign.missing})
+    t0 = time.monotonic()
+    stored = stored_results(store, run_key, fresh)
+    if store is not None:
+        store.ensure_table(FRAME_FILES_SQL)
+
+    def keep(r: FrameResult, path: str) -> None:
         if store is not None:
-            store.record_diagnosis(diag, run_key)
-        run.diagnoses.append(diag)
-        run.frames[tree.tree_id] = results
-        if keep_crops:
-            crops = [(b[2], b[3]) for b in best]
-            if len(crops) < keep_crops:
-                have = {c[0].frame_id for c in crops}
-                crops += _crops_from_disk(tree, [r for r in results if r.usable and r.frame_id not in have],
-                                          keep_crops - len(crops))
-            run.crops[tree.tree_id] = crops
+            store.record_frame(run_key, r)
+            record_frame_files(store, run_key, r.tree_id, [(r.frame_id, path)])
+        if on_frame:
+            on_frame(f"{r.tree_id}/{r.frame_id}")
+
+    for tree in campaign.trees:
+        old = stored.get(tree.tree_id, [])
+        work = process_tree(pipe, tree, {r.frame_id for r in old}, keep_crops, keep)
+        if on_frame:
+            for r in old:
+                on_frame(f"{r.tree_id}/{r.frame_id} (stored)")
+        done = finish_tree(pipe, tree, work, old, store, run_key, keep_crops)
+        add_tree(run, done)
+        if not keep_crops:
+            run.crops.pop(tree.tree_id, None)
     run.seconds = time.monotonic() - t0
     return run
 
@@ -206,7 +323,36 @@ def write_report(out: Path, pipe, run: CampaignRun, meta: dict) -> list[Path]:
     return written
 
 
+def campaign_labels(roots: Sequence[Path]) -> list[str]:
+    """How the report names each campaign's trees when there are several: the folder's name, or
+    its whole path where two campaigns share a name."""
+    names = [r.resolve().name for r in roots]
+    return [n if names.count(n) == 1 else str(r.resolve()) for n, r in zip(names, roots)]
+
+
+def merge_runs(runs: Sequence[CampaignRun], labels: Sequence[str]) -> CampaignRun:
+    """One CampaignRun of several campaigns, each tree named ``label/tree_id`` (a single run is
+    returned as it is)."""
+    import dataclasses
+
+    if len(runs) == 1:
+        return runs[0]
+    out = CampaignRun("; ".join(r.run_key for r in runs))
+    for run, label in zip(runs, labels):
+        for d in run.diagnoses:
+            name = f"{label}/{d.tree_id}"
+            out.diagnoses.append(dataclasses.replace(d, tree_id=name))
+            out.frames[name] = [dataclasses.replace(r, tree_id=name) for r in run.frames[d.tree_id]]
+            if d.tree_id in run.crops:
+                out.crops[name] = run.crops[d.tree_id]
+        out.missing.update({f"{label}/{t}": why for t, why in run.missing.items()})
+        out.processed += run.processed
+        out.resumed += run.resumed
+    return out
+
+
 def run(args) -> int:
+    from offline.reanalysis import diagnose_campaigns
     from offline.report import format_table
     from runtime.config import load_config
     from runtime.edges.frames import open_campaign
@@ -214,24 +360,36 @@ def run(args) -> int:
     from runtime.intrinsics import load_calibration
     from runtime.pipeline import Pipeline
 
+    roots = args.campaign if isinstance(args.campaign, list) else [args.campaign]
+    jobs, engine = getattr(args, "jobs", 1), getattr(args, "engine", "local")
     cfg = load_config(args.config)
     camera = load_calibration(cfg.intrinsics)
-    campaign = open_campaign(args.campaign, cfg.frames, default_pixel_format=camera.pixel_format)
+    campaigns = [open_campaign(c, cfg.frames, default_pixel_format=camera.pixel_format) for c in roots]
     out = Path(args.out)
     store_path = Path(args.store) if args.store else (cfg.store.path or out / "barkscan.sqlite")
     Store.open(store_path, cfg.store.busy_timeout_s).close()  # a bad store fails before the models load
-    pipe = Pipeline.from_config(cfg, args.detector).with_camera(campaign.calibration)
-    key = run_key_for(campaign.root, cfg, pipe.detector_name)
-    total = sum(len(t.files()) for t in campaign.trees)
-    show = args.progress == "always" or (args.progress == "auto" and sys.stderr.isatty())
-    progress = Progress(total, show)
+    pipe = Pipeline.from_config(cfg, args.detector)
+    keys = [run_key_for(c.root, cfg, pipe.detector_name) for c in campaigns]
+    total = sum(len(t.files()) for c in campaigns for t in c.trees)
+    progress = Progress(total, {"auto": None, "always": True, "never": False}[args.progress])
+    t0 = time.monotonic()
     with Store.open(store_path, cfg.store.busy_timeout_s) as store:
-        result = diagnose_campaign(pipe, campaign, store, key, fresh=args.fresh, on_frame=progress.step)
+        if engine == "local" and jobs == 1:
+            runs = [diagnose_campaign(pipe.with_camera(c.calibration), c, store, k, fresh=args.fresh,
+                                      on_frame=progress.step) for c, k in zip(campaigns, keys)]
+        else:
+            runs = diagnose_campaigns(pipe, campaigns, keys, store, fresh=args.fresh,
+                                      engine="ray" if engine == "ray" else "pool", jobs=jobs,
+                                      on_frames=progress.step, ray_address=getattr(args, "ray_address", None))
     progress.close()
-    meta = {"campaign": str(campaign.root), "config": cfg.source_file, "detector": pipe.detector_name,
-            "classifier": pipe.classifier.name, "store": str(store_path), "run key": key,
-            "frames processed": result.processed, "frames resumed from store": result.resumed,
-            "seconds": f"{result.seconds:.1f}"}
+    result = merge_runs(runs, campaign_labels([c.root for c in campaigns]))
+    result.seconds = time.monotonic() - t0
+    meta = {"campaign": ", ".join(str(c.root) for c in campaigns), "config": cfg.source_file,
+            "detector": pipe.detector_name, "classifier": pipe.classifier.name, "store": str(store_path),
+            "run key": result.run_key, "frames processed": result.processed,
+            "frames resumed from store": result.resumed, "seconds": f"{result.seconds:.1f}",
+            "engine": "in process" if engine == "local" and jobs == 1 else
+            (f"ray ({jobs} CPUs)" if engine == "ray" else f"process pool of {jobs}")}
     if result.missing:
         meta["trees listed but missing"] = ", ".join(result.missing)
     files = write_report(out, pipe, result, meta)
