@@ -1,13 +1,17 @@
 """``barkscan bench``: per-stage speed, memory and start-up of each configuration on 2 cores.
 
-    barkscan bench --out out/bench                  # the full bench (make bench)
-    barkscan bench --tiny --out /tmp/b              # a tiny campaign at small size, seconds (CI)
+    barkscan bench --out out/bench                  # the full bench (make bench): 32 frames over the envelope
+    barkscan bench --quick --out /tmp/b             # 4 frames (one per distance band) at 1/2 size (tests)
     barkscan bench --compare out/bench/old.json     # also print the change per row
 
 Writes ``OUT/bench.json`` and ``OUT/bench.md``; per-configuration logs and stores in ``OUT/work``.
-The campaign and the stand-in models are generated once into ``--cache`` (default
-``out/bench-cache``). Exit status 1 when a configuration failed to run (skipped ones, e.g. a
-model that is not shipped or torch not installed, are reported, not failures).
+The campaign (frames over the flight envelope, ``bench.envelope``: per distance band 1-1.75,
+1.75-2.5, 2.5-3.25, 3.25-4 m, every lighting and trunk diameter of the sim) and the stand-in models
+are generated once into ``--cache`` (default ``out/bench-cache``). Exit status 1 when a
+configuration failed to run (skipped ones, e.g. a model that is not shipped or torch not
+installed, are reported, not failures). The per-band table (wall and CPU ms, tiles, m2 of bark
+per second, hole P / R / F1 at the counting cut, ratios against the thesis-style baseline) leads
+``bench.md``.
 """
 
 from __future__ import annotations
@@ -27,6 +31,9 @@ CONFIG_NAMES = ("mser", "yolov7-fp32", "yolov7-int8", "fusion", "deeplabv3-ort",
                 "yolov7-torch")
 
 
+QUICK_SCALE = 0.5  # --quick renders at half size: holes stay >= 1 px to 4 m, so every band is usable
+
+
 def _positive(text: str) -> int:
     try:
         v = int(text)
@@ -41,7 +48,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, default=Path("out/bench"), help="folder for bench.json, bench.md, work/")
     p.add_argument("--cache", type=Path, default=None,
                    help="folder for the generated campaign and stand-in models (default out/bench-cache)")
-    p.add_argument("--frames", type=_positive, default=None, help="frames in the campaign (default 8; --tiny 2)")
+    p.add_argument("--frames", type=_positive, default=None,
+                   help="frames over the envelope, rounded up to whole trees of one frame per band (default 32; "
+                        "--quick 4)")
     p.add_argument("--repeats", type=_positive, default=None,
                    help="passes over the frames per configuration, within --budget-s (default 3; --tiny 1)")
     p.add_argument("--budget-s", type=float, default=None,
@@ -49,13 +58,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=7, help="seed of the sim campaign")
     p.add_argument("--threads", type=_positive, default=2, help="cores to pin to (default 2, the companion computer)")
     p.add_argument("--only", default="", help=f"comma-separated configurations ({', '.join(CONFIG_NAMES)})")
-    p.add_argument("--tiny", action="store_true", help="tiny campaign at 1/4 size, 1 pass, tiny stand-in models (CI)")
+    p.add_argument("--quick", "--tiny", dest="tiny", action="store_true",
+                   help="4 frames (one per band) at 1/2 size, 1 pass, tiny stand-in models (tests)")
     p.add_argument("--compare", type=Path, default=None, metavar="OLD.json", help="print the change against OLD.json")
     p.add_argument("--from-json", type=Path, default=None, metavar="RESULT.json",
                    help="run nothing: recompute ratios and targets of an earlier result and write its tables to --out")
 
 
 def run(args: argparse.Namespace) -> int:
+    from .envelope import FRAMES_PER_TREE
     from .speed import Settings, run_bench
 
     only = tuple(x.strip() for x in args.only.split(",") if x.strip())
@@ -71,12 +82,12 @@ def run(args: argparse.Namespace) -> int:
         res["roofline"] = roofline(res)
         res["checks"] = checks(res)
         return _write(args, res, old)
-    frames = args.frames or (2 if args.tiny else 8)
-    per_tree = 2 if frames >= 2 else 1
+    frames = args.frames or (4 if args.tiny else 32)
+    per_tree = FRAMES_PER_TREE
     cache = args.cache or (args.out / "cache" if args.tiny else Path("out/bench-cache"))
     settings = Settings(
         out=args.out, cache=cache, trees=math.ceil(frames / per_tree), frames_per_tree=per_tree, seed=args.seed,
-        scale=0.25 if args.tiny else 1.0, repeats=args.repeats or (1 if args.tiny else 3),
+        scale=QUICK_SCALE if args.tiny else 1.0, repeats=args.repeats or (1 if args.tiny else 3),
         budget_s=args.budget_s if args.budget_s is not None else (5.0 if args.tiny else 90.0), threads=args.threads,
         only=only, tiny=args.tiny, gemm_n=512 if args.tiny else 2048,
         extra={"argv": _argv(args)},
@@ -121,5 +132,5 @@ def _argv(args: argparse.Namespace) -> list[str]:
     if args.seed != 7:
         out += ["--seed", str(args.seed)]
     if args.tiny:
-        out.append("--tiny")
+        out.append("--quick")
     return out

@@ -66,7 +66,8 @@ _SUMMARY: tuple[tuple[str, Callable[[dict], str]], ...] = (
 def markdown(res: dict) -> str:
     """The bench report: run header, per-stage times, configurations, ratios, roofline, targets."""
     ok = [n for n, c in res["configs"].items() if c.get("status") == "ok"]
-    lines = _header(res) + _stage_table(res, ok) + _configurations(res) + _ratios(res) + _roofline(res) + _targets(res)
+    lines = (_header(res) + envelope_table(res, ok) + hover_table(res, ok) + _stage_table(res, ok)
+             + _configurations(res) + _ratios(res) + _roofline(res) + _targets(res))
     lines.append("")
     return "\n".join(lines)
 
@@ -77,7 +78,8 @@ def _header(res: dict) -> list[str]:
         "# barkscan bench",
         "",
         f"`{res['command']}` at {res['started_utc']}, {res['wall_s']} s; campaign of {camp['frames']} frames "
-        f"({camp['trees']} trees x {camp['frames_per_tree']}, seed {camp['seed']}), {camp['size_wh'][0]}x"
+        f"({camp['trees']} trees x {camp['frames_per_tree']}, one per distance band, seed {camp['seed']}), "
+        f"{camp['size_wh'][0]}x"
         f"{camp['size_wh'][1]} {camp['pixel_format']}; {res['settings']['threads']} cores "
         f"(applied: {_applied(res.get('limits_applied'))}).",
         f"git {((res.get('git') or {}).get('revision'))} ({len((res.get('git') or {}).get('modified') or [])} tracked "
@@ -85,6 +87,87 @@ def _header(res: dict) -> list[str]:
         f"Load average at start {_load(res.get('load_at_start'))}, at end {_load(res.get('load_at_end'))} "
         "(the machine is shared; compare configurations by their ratios, all measured in this run).",
     ]
+
+
+BASELINE = "thesis-torch"
+ENVELOPE_COLUMNS = ("config", "band", "timed frames (usable)", "wall ms median / p90", "CPU ms median", "YOLO tiles",
+                    "bark m2 / frame", "m2/s (wall)", "m2 per CPU-s", "P / R / F1 at the cut",
+                    f"wall x {BASELINE}", f"CPU x {BASELINE}")
+
+
+def _band_ratio(ours: dict, base: dict | None, key: str) -> str:
+    """baseline / ours for one band (> 1: ours faster)."""
+    if not base or not ours.get(key) or not base.get(key):
+        return "–"
+    return f"{base[key] / ours[key]:.2f}x"
+
+
+def envelope_table(res: dict, ok: list[str]) -> list[str]:
+    """Per configuration and distance band: wall and CPU ms, tiles, m2 of bark per second, hole
+    P / R / F1 at the counting cut, and the ratios against the thesis-style baseline of the run."""
+    camp = res["campaign"]
+    base_cfg = res["configs"].get(BASELINE, {})
+    base = {b["band"]: b for b in base_cfg.get("bands", [])} if base_cfg.get("status") == "ok" else {}
+    lines = ["", "## Over the flight envelope (per distance band)", "",
+             f"{camp['frames']} frames ({camp.get('frames_per_band')} per band 1-1.75 / 1.75-2.5 / 2.5-3.25 / "
+             f"3.25-4 m; lightings {', '.join(camp.get('lightings') or [])}; trunk diameters "
+             f"{_range(camp.get('diameters_m'))} m), each timed frame of every pass. "
+             "ms: one usable frame end to end (debayer to store; a refused frame costs about a millisecond), "
+             "wall and process CPU (all threads). m2/s: the frames' visible bark (true trunk mask, thesis "
+             "eq. 5.1) over their wall seconds; m2 per CPU-s likewise over CPU seconds. P / R / F1: detections "
+             "scoring at least the counting cut (the classifier's min_hole_score) against the sim's true holes, "
+             "one-to-one (offline.evaluate), on the first pass; an unusable frame counts its holes as missed. "
+             f"Ratios: {BASELINE} median / ours median, same band, same run (> 1: ours faster). The median row "
+             "holds the frames within 2.125-2.875 m (the envelope's median distance is 2.5 m).", "",
+             "| " + " | ".join(ENVELOPE_COLUMNS) + " |", "| --- | --- |" + " ---: |" * (len(ENVELOPE_COLUMNS) - 2)]
+    for n in ok:
+        c = res["configs"][n]
+        for b in c.get("bands", []):
+            frames = f"{b['frames_all']} ({b['frames']})"
+            prf = "–" if b.get("f1") is None else f"{b['precision']:.2f} / {b['recall']:.2f} / {b['f1']:.2f}"
+            lines.append(
+                f"| {n} | {b['band']} | {frames} | {_fmt(b['wall_ms_median'], 0)} / {_fmt(b['wall_ms_p90'], 0)} | "
+                f"{_fmt(b['cpu_ms_median'], 0)} | {_fmt(b['tiles_mean'], 1)} | {_fmt(b['bark_m2_mean'], 3)} | "
+                f"{_fmt(b['m2_per_s'], 2)} | {_fmt(b['m2_per_cpu_s'], 2)} | {prf} | "
+                f"{_band_ratio(b, base.get(b['band']), 'wall_ms_median')} | "
+                f"{_band_ratio(b, base.get(b['band']), 'cpu_ms_median')} |")
+    cuts = {n: res["configs"][n].get("counting_cut") for n in ok}
+    lines += ["", "Counting cuts: " + ", ".join(f"{n} {_fmt(v, 2)}" for n, v in cuts.items()) + "."]
+    return lines
+
+
+HOVERS_S = (4.0, 8.0, 12.0)
+CAPTURE_INTERVAL_S = 0.2  # IMAGE_START_CAPTURE interval of the missions (devtools/autopilot_sim.py)
+
+
+def hover_table(res: dict, ok: list[str]) -> list[str]:
+    """Frames per tree that a hover of N s yields, per configuration and distance band: the onboard
+    loop processes one frame at a time (the camera queue drops the rest), no faster than the
+    capture interval. From this run's median wall ms, and from its median CPU ms taken as wall
+    (an unloaded 2-core box takes between CPU/2 and CPU per frame: the CPU figure is the
+    load-free lower bound of frames)."""
+    from .envelope import frames_per_hover
+
+    hovers = " | ".join(f"{h:g} s" for h in HOVERS_S)
+    lines = ["", "## Frames per tree in a hover (onboard loop, one frame at a time)", "",
+             f"Capture interval {CAPTURE_INTERVAL_S} s. Each cell: frames from this run's median wall ms / from its "
+             "median CPU ms taken as wall (no other load, one core's worth: the lower bound on an idle 2-core box). "
+             "The wall figure carries this run's machine load.", "",
+             f"| config | band | wall ms | CPU ms | {hovers} |",
+             "| --- | --- | ---: | ---: |" + " ---: |" * len(HOVERS_S)]
+    for n in ok:
+        for b in res["configs"][n].get("bands", []):
+            if b["band"] == "all" or b["band"].startswith("median"):
+                continue
+            cells = [f"{_fmt(frames_per_hover(b['wall_ms_median'], h, CAPTURE_INTERVAL_S), 0)} / "
+                     f"{_fmt(frames_per_hover(b['cpu_ms_median'], h, CAPTURE_INTERVAL_S), 0)}" for h in HOVERS_S]
+            lines.append(f"| {n} | {b['band']} | {_fmt(b['wall_ms_median'], 0)} | {_fmt(b['cpu_ms_median'], 0)} | "
+                         + " | ".join(cells) + " |")
+    return lines
+
+
+def _range(vals) -> str:
+    return "?" if not vals else f"{min(vals):.2f}-{max(vals):.2f}"
 
 
 def _stage_table(res: dict, ok: list[str]) -> list[str]:

@@ -1,7 +1,8 @@
 """The speed benchmark: configurations, one subprocess each, statistics, ratios, roofline.
 
-``run_bench(settings)`` prepares the fixed campaign and the models (``campaign_cache``,
-``models_cache``), measures the fp32 GEMM peak of the pinned cores, runs every configuration in
+``run_bench(settings)`` prepares the campaign over the flight envelope (``bench.envelope``: frames
+in every distance band, lighting and trunk diameter; ``campaign_cache.ensure_envelope``) and the
+models (``models_cache``), measures the fp32 GEMM peak of the pinned cores, runs every configuration in
 its own ``bench.worker`` process on the same frames, and returns the results dict that
 ``bench.report`` writes as JSON and markdown.
 """
@@ -21,7 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .campaign_cache import CachedFrame, ensure_campaign
+from .campaign_cache import CachedFrame, ensure_envelope
+from .envelope import BANDS, FRAMES_PER_TREE, band_rows
 from .models_cache import (
     EDGE_INPUT_HW,
     THESIS_INPUT_HW,
@@ -35,6 +37,8 @@ from .models_cache import (
 log = logging.getLogger(__name__)
 
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
+# per timed frame, kept in the result (the per-band table is recomputable from them)
+FRAME_KEYS = ("frame", "pass", "band", "distance_m", "lighting", "diameter_m", "usable", "e2e_ms", "tiles", "bark_m2")
 STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classification", "store", "other")
 THREAD_ENV = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUMEXPR_NUM_THREADS",
               "VECLIB_MAXIMUM_THREADS")
@@ -71,8 +75,8 @@ PAIRS = (
 class Settings:
     out: Path
     cache: Path
-    trees: int = 4
-    frames_per_tree: int = 2
+    trees: int = 8
+    frames_per_tree: int = FRAMES_PER_TREE  # one frame per distance band (bench.envelope)
     seed: int = 7
     scale: float = 1.0
     repeats: int = 3
@@ -188,7 +192,7 @@ def run_bench(s: Settings) -> dict:
     work.mkdir(exist_ok=True)
     load_start = machine_load()
     t0 = time.time()
-    folder, frames = ensure_campaign(s.cache, s.trees, s.frames_per_tree, s.seed, s.scale)
+    folder, frames = ensure_envelope(s.cache, s.trees * s.frames_per_tree, s.seed, s.scale)
     res = _header(s, t0, load_start, folder, frames)
     frame_dicts = [f.__dict__ for f in frames]
     gemm_spec = {"name": "gemm-peak", "engine": "gemm", "detector": "", "gemm_n": s.gemm_n,
@@ -221,7 +225,11 @@ def _header(s: Settings, t0: float, load_start: dict, folder: Path, frames: list
         "load_at_start": load_start, "git": _git(),
         "campaign": {"folder": str(folder), "trees": s.trees, "frames_per_tree": s.frames_per_tree, "seed": s.seed,
                      "scale": s.scale, "frames": len(frames), "pixel_format": "BayerRG8",
-                     "size_wh": _size_of(folder, frames)},
+                     "size_wh": _size_of(folder, frames), "envelope": True,
+                     "bands_m": [list(b) for b in BANDS],
+                     "frames_per_band": [sum(1 for f in frames if f.band == b) for b in range(len(BANDS))],
+                     "lightings": sorted({f.lighting for f in frames}),
+                     "diameters_m": sorted({f.diameter_m for f in frames if f.diameter_m is not None})},
         "settings": {"repeats": s.repeats, "budget_s_per_config": s.budget_s, "threads": s.threads, "tiny": s.tiny},
         "targets": TARGETS, "configs": {},
     }
@@ -326,7 +334,10 @@ def analyse(out: dict) -> dict:
         "peak_rss_mib": rss.get("VmHWM", rss.get("ru_maxrss_mib")), "rss_mib_after_load": out.get("rss_mib_after_load"),
         "startup_s": out["startup_s"], "applied": out.get("applied"),
         "holes_found": sum(r["n_holes"] for r in runs), "holes_true": sum(r["truth_holes"] for r in runs),
-        "wall_s": out.get("wall_s"),
+        "wall_s": out.get("wall_s"), "counting_cut": out.get("counting_cut"), "bands": band_rows(runs),
+        "detections": {r["frame"]: r["match"] for r in runs if r.get("match") is not None},
+        "frames": [{k: r.get(k) for k in FRAME_KEYS} | {"cpu_e2e_ms": (r.get("cpu_ms") or {}).get("e2e")}
+                   for r in runs],
     }
 
 

@@ -213,6 +213,7 @@ def main(spec_path: str) -> int:
         "notes": notes, "passes": timed.passes, "runs": timed.runs,
         "startup_s": startup_times(spec["spawn_time"], t_import0, t_import1, t_loaded, timed.first_result_time),
         "rss_mib_after_load": rss_loaded, "rss_mib": proc_status(), "wall_s": round(t_end - T_MAIN, 2),
+        "counting_cut": counting_cut(pipe),
     })
     det = pipe.detector.inner
     if isinstance(det, StepRecorder):  # without the warm-up frames; mser_ms/pair_ms: null but for the fusion
@@ -300,6 +301,7 @@ class FrameTimes:
     store_ms: float
     e2e_ms: float
     cpu_ms: dict[str, float | None]  # e2e, segmentation, hole_detection
+    tiles: int | None = None  # YOLOv7 tiles of this frame (None: the detector reports none or did not run)
 
 
 def run_passes(spec: dict, pipe: Pipeline, seg: object, folder: Path, frames: list[CachedFrame],
@@ -332,8 +334,14 @@ def run_passes(spec: dict, pipe: Pipeline, seg: object, folder: Path, frames: li
             continue
         if f is frames[-1]:
             passes_done = pass_no + 1
-        runs.append(run_record(f, pass_no, r, times))
+        match = match_at_cut(folder, f, r, counting_cut(pipe)) if pass_no == 0 else None
+        runs.append(run_record(f, pass_no, r, times, match))
     return TimedPasses(runs, passes_done, t_first, marks)
+
+
+def counting_cut(pipe: Pipeline) -> float:
+    """The score from which the pipeline's classifier counts a detection as a hole."""
+    return float(getattr(pipe.classifier, "min_hole_score", 0.0) or 0.0)
 
 
 def load_frame(folder: Path, f: CachedFrame, pipe: Pipeline) -> Frame:
@@ -373,6 +381,8 @@ def process_timed(name: str, pipe: Pipeline, frame: Frame, tree_results: list[Fr
     both, timing each step; the frame's result and its times."""
     segmenter, detector = cast(CpuTimed, pipe.segmenter), cast(CpuTimed, pipe.detector)
     n_seg, n_det = len(segmenter.cpu_ms), len(detector.cpu_ms)
+    steps = getattr(detector.inner, "steps", None)
+    n_steps = len(steps) if steps is not None else 0
     c0 = time.process_time()
     t0 = time.perf_counter()
     r = pipe.process(frame)
@@ -388,18 +398,49 @@ def process_timed(name: str, pipe: Pipeline, frame: Frame, tree_results: list[Fr
     det_cpu = detector.cpu_ms[n_det:]
     cpu = {"e2e": (c3 - c0) * 1e3, "segmentation": seg_cpu[0] if seg_cpu else None,
            "hole_detection": det_cpu[0] if det_cpu else None}
-    return r, FrameTimes((t2 - t1) * 1e3, (t3 - t2) * 1e3, (t3 - t0) * 1e3, cpu)
+    tiles = steps[-1].n_tiles if steps is not None and len(steps) > n_steps else None
+    return r, FrameTimes((t2 - t1) * 1e3, (t3 - t2) * 1e3, (t3 - t0) * 1e3, cpu, tiles)
 
 
-def run_record(f: CachedFrame, pass_no: int, r: FrameResult, times: FrameTimes) -> dict:
-    """One timed frame as the result JSON holds it: stage ms ("other": the rest of e2e), CPU ms."""
+def run_record(f: CachedFrame, pass_no: int, r: FrameResult, times: FrameTimes,
+               match: dict | None = None) -> dict:
+    """One timed frame as the result JSON holds it: stage ms ("other": the rest of e2e), CPU ms,
+    its envelope cell (band, distance, light, bark m2), YOLOv7 tiles and ``match`` (tp/fp/fn of
+    the counted holes against the truth; the first pass only, the detections are the same on every
+    pass)."""
     tm = r.timings
     stages = {"debayer": tm.debayer_ms, "segmentation": tm.segment_ms, "hole_detection": tm.holes_ms,
               "area_gates": tm.quality_ms, "classification": times.classification_ms, "store": times.store_ms}
     stages["other"] = times.e2e_ms - sum(v for v in stages.values() if v is not None)
     return {"frame": f"{f.tree_id}/{f.frame_id}", "pass": pass_no, "usable": r.usable, "reason": r.reason,
             "n_holes": r.n_holes, "truth_holes": f.truth_holes, "e2e_ms": times.e2e_ms, "stages_ms": stages,
-            "cpu_ms": times.cpu_ms, "pipeline_total_ms": tm.total_ms}
+            "cpu_ms": times.cpu_ms, "pipeline_total_ms": tm.total_ms, "band": f.band, "distance_m": f.distance_m,
+            "lighting": f.lighting, "diameter_m": f.diameter_m, "bark_m2": f.bark_m2, "tiles": times.tiles,
+            "match": match}
+
+
+def match_at_cut(folder: Path, f: CachedFrame, r: FrameResult, cut: float) -> dict | None:
+    """tp / fp / fn of the frame's holes scoring at least ``cut`` (the counting cut) against the
+    sim's true holes (``offline.evaluate.match_holes``); None for a frame without a truth file.
+    An unusable frame reports no holes: its true holes count as missed."""
+    if not f.truth_json:
+        return None
+    import hashlib
+
+    import numpy as np
+
+    from offline.evaluate import match_holes
+    from runtime.records import Holes
+
+    from .campaign_cache import load_truth_holes
+
+    truth = Holes.from_circles(load_truth_holes(folder, f), "truth")
+    found = r.holes[r.holes.score >= cut] if len(r.holes) else r.holes
+    c = match_holes(found, truth).counts
+    digest = hashlib.sha1(np.round(np.column_stack((r.holes.xy_px, r.holes.radius_px, r.holes.score)), 3)
+                          .astype(np.float32).tobytes()).hexdigest()[:16]  # every detection, for "identical"
+    return {"tp": c.tp, "fp": c.fp, "fn": c.fn, "found": len(found), "true": len(truth), "usable": r.usable,
+            "all_detections": len(r.holes), "digest": digest}
 
 
 def segmenter_breakdown(seg, folder, frames, spec, first: int = 0, intrinsics: Intrinsics | None = None) -> list[dict]:

@@ -5,6 +5,8 @@
 * Each tile *owns* the part of the plane up to the middle of its overlaps with its neighbours
   (:attr:`Tile.owned_xyxy`); a detection is kept only by the tile that owns its centre, so an
   object no larger than the overlap is reported exactly once even when it sits on a tile border.
+* :func:`tiles_on_mask`: the tiles that own a pixel of the trunk mask (the others cannot add a
+  detection that the merge keeps).
 * :func:`letterbox_geometry` / :func:`letterbox`: the official YOLOv7 ``detect.py`` letterbox
   (``r = min(H/h, W/w)``, INTER_LINEAR, pad 114, pads ``round(d - 0.1)`` top/left and
   ``round(d + 0.1)`` bottom/right) and its undo (``box -= [dw, dh, dw, dh]; box /= r``).
@@ -88,6 +90,29 @@ def tile_grid(bbox_xyxy: tuple[float, float, float, float], image_wh: tuple[int,
     own_x, own_y = owned_intervals(xs, tw), owned_intervals(ys, th)
     return [Tile((sx, sy, sx + tw, sy + th), (ox[0], oy[0], ox[1], oy[1]))
             for sy, oy in zip(ys, own_y) for sx, ox in zip(xs, own_x)]
+
+
+def tiles_on_mask(tiles: list[Tile], mask: np.ndarray, margin_px: int = 0) -> list[Tile]:
+    """The tiles that own at least one ``mask`` pixel, in order.
+
+    A detection is kept only by the tile that owns its centre (``Tile.owns``) and only when the
+    pixel holding that centre is on the mask (the detector's merge), so a tile that owns no mask
+    pixel can add no detection: over a slanted or narrow trunk its bounding box has many such
+    tiles. A model may place a centre up to half a stride outside its tile: ``margin_px`` widens
+    the tile by that much (the owned bounds still apply)."""
+    h, w = mask.shape[:2]
+    out = []
+    for t in tiles:
+        x0, y0, x1, y1 = t.xyxy
+        ox0, oy0, ox1, oy1 = t.owned_xyxy
+        # centres cx in [ox0, ox1) lie in the pixels floor(ox0) .. ceil(ox1) - 1
+        px0 = max(x0 - margin_px, math.floor(ox0) if math.isfinite(ox0) else x0 - margin_px, 0)
+        py0 = max(y0 - margin_px, math.floor(oy0) if math.isfinite(oy0) else y0 - margin_px, 0)
+        px1 = min(x1 + margin_px, math.ceil(ox1) if math.isfinite(ox1) else x1 + margin_px, w)
+        py1 = min(y1 + margin_px, math.ceil(oy1) if math.isfinite(oy1) else y1 + margin_px, h)
+        if px1 > px0 and py1 > py0 and mask[py0:py1, px0:px1].any():
+            out.append(t)
+    return out
 
 
 @dataclass(frozen=True)

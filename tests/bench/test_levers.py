@@ -1,0 +1,34 @@
+"""The lever bench's detector variants run the real detector with the changed setting or session
+option, and find what the reference finds on a hand-built model (bit for bit where exact)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+pytest.importorskip("onnx")
+from bench.levers import VARIANTS, _same, make_detector  # noqa: E402
+from runtime.stages.holes.yolo import YoloConfig  # noqa: E402
+from tests.runtime.stages.holes.test_yolo_detector import HOLE, _frame, _trunk, dark_square_detector  # noqa: E402
+
+
+def test_variants_apply_their_settings_and_find_the_same_holes(tmp_path):
+    model = dark_square_detector(tmp_path / "squares.onnx")
+    cfg = YoloConfig(model=model, conf_threshold=0.9, overlap_px=16, model_hole_px=HOLE, expected_hole_px=HOLE)
+    h, w = 200, 300
+    mask = np.zeros((h, w), bool)
+    mask[:, 40:260] = True
+    frame = _frame(h, w, [(60, 50), (150, 120), (230, 30)])
+    ref = make_detector(cfg, "base", 2)
+    assert ref.config.mask_tiles is False
+    want = ref(frame, _trunk(mask))
+    assert len(want) == 3
+    for name in ("mask", "mask-b1", "mask-spin", "mask-1thread"):
+        det = make_detector(cfg, name, 2)
+        changes, session = VARIANTS[name]
+        assert dataclasses.asdict(det.config) | changes == dataclasses.asdict(det.config)
+        if "intra_op_num_threads" in session:
+            assert det.model.session.get_session_options().intra_op_num_threads == 1
+        assert _same(det(frame, _trunk(mask)), want), name
