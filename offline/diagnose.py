@@ -90,9 +90,11 @@ class Progress:
     """A tqdm bar over frames on ``stream``. ``enabled`` None: only when ``stream`` is a terminal
     (tqdm's ``disable=None``); True / False: always / never."""
 
-    def __init__(self, total: int, enabled: bool | None = None, stream=sys.stderr):
+    def __init__(self, total: int, enabled: bool | None = None, stream=None):
         from tqdm import tqdm
 
+        # sys.stderr as it is now, not as it was at import (a test's captured stream is closed by then)
+        stream = sys.stderr if stream is None else stream
         self.bar = tqdm(total=total, disable=None if enabled is None else not enabled, file=stream, unit="frame",
                         dynamic_ncols=True, smoothing=0.1)
 
