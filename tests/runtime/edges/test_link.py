@@ -14,6 +14,7 @@ from runtime.edges.link import CameraComponent, Link, LinkConfig, Telemetry, mav
 from runtime.edges.link.connection import check_url
 from runtime.edges.spray import CommandSender
 from runtime.errors import LinkError
+from tests.support.mavlink_peer import expect
 
 mu = mavutil()
 m = mu.mavlink
@@ -44,14 +45,6 @@ def pair(tmp_path):
         link.join(3)
         peer.close()
 
-
-def expect(peer, pred, timeout_s: float = 3.0):
-    end = time.monotonic() + timeout_s
-    while time.monotonic() < end:
-        msg = peer.recv_match(blocking=True, timeout=0.1)
-        if msg is not None and msg.get_type() != "BAD_DATA" and pred(msg):
-            return msg
-    return None
 
 
 def command(peer, cmd, *params, target_component=100, confirmation=0):

@@ -20,6 +20,7 @@ from runtime.edges.link import Link, LinkConfig, Reporter, mavutil
 from runtime.edges.link.missions import MAV_CMD_USER_1, MissionEvent, MissionWatcher, extension_u32
 from runtime.edges.missions import MissionLedger, run_key_for
 from runtime.edges.store import Store
+from tests.support.mavlink_peer import expect
 
 mu = mavutil()
 m = mu.mavlink
@@ -108,14 +109,6 @@ def watched():
         link.join(3)
         peer.close()
 
-
-def expect(peer, pred, timeout_s: float = 3.0):
-    end = time.monotonic() + timeout_s
-    while time.monotonic() < end:
-        msg = peer.recv_match(blocking=True, timeout=0.1)
-        if msg is not None and msg.get_type() != "BAD_DATA" and pred(msg):
-            return msg
-    return None
 
 
 def events(watcher, n: int, timeout_s: float = 3.0) -> list[MissionEvent]:
