@@ -14,6 +14,7 @@ so a restart never sprays a tree twice; an intent without outcome found at start
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import queue
@@ -119,10 +120,12 @@ class SprayLedger:
                             "VALUES (?,?,?,?,?,?)", (self.run_key, tree_id, utc_now(), cm, distance_m, command))
             return cur.rowcount == 1
 
-    def record_outcome(self, tree_id: str, outcome: str, detail: str, attempts: int) -> None:
+    def record_outcome(self, tree_id: str, outcome: str, detail: str, attempts: int,
+                       run_key: str | None = None) -> None:
+        """The outcome of ``tree_id``'s intent in ``run_key`` (default: the run in force)."""
         with self.store.transaction() as c:
             c.execute("UPDATE spray SET outcome=?, detail=?, attempts=?, done_utc=? WHERE run_key=? AND tree_id=?",
-                      (outcome, detail, attempts, utc_now(), self.run_key, tree_id))
+                      (outcome, detail, attempts, utc_now(), self.run_key if run_key is None else run_key, tree_id))
 
     def close_interrupted(self) -> list[str]:
         """Intents left without outcome by a crash: closed as 'interrupted' (never resent)."""
@@ -193,6 +196,7 @@ class SprayTarget:
     label: str
     mission_seq: int | None = None
     pose: Pose | None = None
+    run_key: str | None = None  # the run its intent was recorded in (set by Sprayer.consider)
 
 
 @dataclass(frozen=True)
@@ -264,7 +268,7 @@ class Sprayer(threading.Thread):
         if not self.ledger.record_intent(target.tree_id, diag.confidence, distance_m, command):
             log.info("tree %s already has a spray record; not commanding again", target.tree_id)
             return "already sprayed"
-        self._jobs.put(target)
+        self._jobs.put(dataclasses.replace(target, run_key=self.ledger.run_key))
         return "queued"
 
     def run(self) -> None:
@@ -297,27 +301,30 @@ class Sprayer(threading.Thread):
 
     def _spray(self, target: SprayTarget) -> None:
         cfg, tree_id, label = self.cfg, target.tree_id, target.label
-        why = tree_in_front(target, self.view_now(), cfg)
+        run_key = self.ledger.run_key if target.run_key is None else target.run_key
+        # a new mission renumbers its items: the nozzle check against the old tree's item means nothing
+        why = (f"the mission changed before the spray (run {run_key} ended)" if run_key != self.ledger.run_key
+               else tree_in_front(target, self.view_now(), cfg))
         if why is not None:  # the drone moved on while the verdict was made or the job waited
             outcome = "tree left" if why.startswith("tree left") else "skipped"
-            self.ledger.record_outcome(tree_id, outcome, why, 0)
+            self.ledger.record_outcome(tree_id, outcome, why, 0, run_key)
             self.outcomes[tree_id] = outcome
             self.report(clip_statustext(f"tree {label} not sprayed: {why}"), "notice")
             return
-        self.ledger.valve.set(self.ledger.run_key, tree_id, "opening")  # durable before the first byte of ON
+        self.ledger.valve.set(run_key, tree_id, "opening")  # durable before the first byte of ON
         self.guard.opened()
         on, tries_on, off, tries_off = "not sent", 0, "not sent", 0
         try:
             on, tries_on = self._command(True)
             if on == "accepted":
-                self.ledger.valve.set(self.ledger.run_key, tree_id, "open")
+                self.ledger.valve.set(run_key, tree_id, "open")
                 log.info("tree %s: valve open", tree_id)
             time.sleep(cfg.pulse_s)  # the paint pulse; finishing it beats leaving the valve open
         finally:  # OFF even when ON got no ACK: the ON may have arrived and only its ACK been lost
             off, tries_off = self._command(False)
             if off == "accepted":
                 self.guard.closed()
-            self.ledger.valve.set(self.ledger.run_key, tree_id, "closed" if off == "accepted" else "close failed")
+            self.ledger.valve.set(run_key, tree_id, "closed" if off == "accepted" else "close failed")
         if on == "accepted" and off == "accepted":
             outcome, text, sev = "sprayed", f"tree {label} SPRAYED (on: try {tries_on})", "warning"
         elif on == "accepted":
@@ -325,7 +332,7 @@ class Sprayer(threading.Thread):
         else:
             outcome, text, sev = "failed", f"tree {label} spray FAILED: {on}", "error"
         self.ledger.record_outcome(tree_id, outcome, f"on: {on} ({tries_on}), off: {off} ({tries_off})",
-                                   tries_on + tries_off)
+                                   tries_on + tries_off, run_key)
         self.outcomes[tree_id] = outcome
         self.report(clip_statustext(text), sev)
         log.info("tree %s spray %s: on %s after %d, off %s after %d", tree_id, outcome, on, tries_on, off, tries_off)

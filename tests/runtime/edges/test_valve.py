@@ -221,3 +221,20 @@ def test_an_unacknowledged_off_at_start_leaves_the_guard_resending_it(rig, tmp_p
     assert sprayer.guard.may_be_open and _valve(store, "3") == "close failed"
     time.sleep(CFG.max_on_s * 2.5)
     assert sprayer.guard.forced >= 1 and all(not on for _, on, _ in ap.commands)
+
+
+def test_a_job_queued_before_a_new_mission_sends_nothing_and_stays_in_its_run(rig):
+    """A new mission renumbers its items, so the nozzle check of a job queued in the old run means
+    nothing: the job is skipped (no ON, no OFF) and recorded under the run its intent was made in;
+    the new run's tree of the same id is still free to be sprayed."""
+    sprayer, ap, texts, store = rig()
+    assert sprayer.consider(SprayTarget("6", "6", 6, HERE), diag(0.95), 1.5) == "queued"
+    job = sprayer._jobs.get_nowait()
+    assert job.run_key == "run"
+    sprayer.ledger.run_key = "next"  # the service starts the new mission's run
+    sprayer._spray(job)
+    assert ap.commands == [] and not ap.valve_open
+    assert sprayer.outcomes == {"6": "skipped"}
+    rows = store.connection.execute("SELECT run_key, outcome, detail FROM spray").fetchall()
+    assert rows == [("run", "skipped", "the mission changed before the spray (run run ended)")]
+    assert sprayer.consider(SprayTarget("6", "6", 6, HERE), diag(0.95), 1.5) == "queued"  # the new mission's tree 6
