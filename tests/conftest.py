@@ -24,10 +24,16 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 from tests.support.pipeline import write_classifier, write_trunk_model
 
 ROOT = Path(__file__).resolve().parent.parent
+
+# Property tests draw the same examples on every run (a CI run must not fail on a draw no one can
+# replay); the examples are still many and varied, and a failure prints the case to pin with @example.
+settings.register_profile("barkscan", derandomize=True, print_blob=True)
+settings.load_profile("barkscan")
 TORCH_FREE = pytest.StashKey[bool]()  # whether this run's -m expression deselects every torch test
 TORCH_SEEN = pytest.StashKey[str]()  # where torch was first found imported in a torch-free run ("" = excused)
 

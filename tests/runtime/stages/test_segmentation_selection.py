@@ -21,7 +21,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from runtime.config import load_config
@@ -83,6 +83,7 @@ def test_axis_width_is_the_strip_width_at_any_rotation(width, angle):
 
 @settings(max_examples=60, deadline=None)
 @given(width=st.floats(8.0, 50.0), tilt=st.floats(-0.35, 0.35), sx=st.floats(1.0, 5.0), sy=st.floats(1.0, 5.0))
+@example(width=9.0, tilt=0.001953125, sx=4.0, sy=1.0)  # both edges on cell centres: the midpoints step by a cell
 def test_a_trunk_through_the_whole_frame_measures_its_width_across_its_tilt(width, tilt, sx, sy):
     """A tilted trunk running off the top and bottom of the frame (a parallelogram), drawn on a
     coarse grid (the model's) whose cells are sx x sy frame pixels: its width across its axis and
@@ -97,7 +98,10 @@ def test_a_trunk_through_the_whole_frame_measures_its_width_across_its_tilt(widt
     m = np.abs(across) <= want / 2
     got = axis_width_px(m, (sx, sy), max_tilt_rad=math.radians(45))
     assert abs(got.width_px - want) <= 1.5 * max(sx, sy) + 0.03 * want, (got, want)
-    assert abs(got.tilt_rad - tilt) <= 0.01 + max(sx, sy) / (h * sy), (got, tilt)
+    # The mask's edges sit within half a cell of the true ones, so the row midpoints do too (e = sx/2);
+    # a least-squares line through points off by at most e over a length L tilts by at most 3e/L
+    # (the worst case is a one-cell step halfway, which a near-vertical trunk on a cell boundary draws).
+    assert abs(got.tilt_rad - tilt) <= 0.01 + 1.5 * max(sx, sy) / (h * sy), (got, tilt)
 
 
 def test_axis_width_of_almost_nothing_is_zero():
