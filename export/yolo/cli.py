@@ -34,6 +34,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--exclude-family", action="append", default=[], metavar="AXIS:FAMILY",
                    help="never train or validate on tiles of this simulator family (families.csv; repeat), "
                         "e.g. bark:flakes: the model for a leave-one-family-out score")
+    p.add_argument("--input-gain", action="store_true",
+                   help="divide out the local shading in the model's first step (export/yolo/shading.py): "
+                        "exposure, backlight, shadows and dark bark look alike to the layers after it")
     p.add_argument("--init", default=None, metavar="CKPT|ONNX|NAME",
                    help="fine-tune from a checkpoint (best.pt / last.pt), a shipped ONNX file (rebuilt in memory, as "
                         "`barkscan export rebuild` does) or its models/ name, e.g. holes-yolov7-tiny: its "
@@ -51,7 +54,8 @@ def run_train(args) -> int:
                       epochs=args.epochs, iters_per_epoch=args.iters_per_epoch, lr0=args.lr0, threads=args.threads,
                       optimizer=args.optimizer, warmup_iters=args.warmup_iters,
                       seed=args.seed, anchors=args.anchors, max_minutes=args.max_minutes, val_limit=args.val_limit,
-                      augment=Augment(mosaic=args.mosaic), exclude=tuple(args.exclude_family))
+                      augment=Augment(mosaic=args.mosaic), exclude=tuple(args.exclude_family),
+                      input_gain=args.input_gain)
     result = train(s, resume=args.resume, init=args.init)
     print(json.dumps({"out": result["out"], "best_map50": round(result["best_map50"], 4),
                       "epochs": len(result["history"]), "stopped_early": result["stopped_early"]}))

@@ -15,6 +15,7 @@ import torch
 from torch import nn
 
 from .blocks import MP, SP, SPPCSPC, Concat, Conv, ImplicitA, ImplicitM, RepConv, Upsample
+from .shading import LocalGain, ShadingGain
 
 OFFICIAL_ANCHORS = {
     "yolov7-tiny": ((10, 13, 16, 30, 33, 23), (30, 61, 62, 45, 59, 119), (116, 90, 156, 198, 373, 326)),
@@ -131,9 +132,11 @@ class IDetect(nn.Module):
 
 
 class YoloModel(nn.Module):
-    def __init__(self, arch: str, layers: nn.ModuleList, sources: list, nc: int, names: tuple[str, ...]):
+    def __init__(self, arch: str, layers: nn.ModuleList, sources: list, nc: int, names: tuple[str, ...],
+                 input_gain: ShadingGain | None = None):
         super().__init__()
         self.arch, self.nc, self.names = arch, nc, names
+        self.gain = LocalGain(input_gain) if input_gain is not None else None  # first step, in the graph
         self.layers = layers
         self.sources = sources
         self.keep = {j for s in sources for j in (s if isinstance(s, list) else [s]) if j >= 0}
@@ -142,7 +145,13 @@ class YoloModel(nn.Module):
     def head(self) -> IDetect:
         return cast(IDetect, self.layers[-1])
 
+    @property
+    def input_gain(self) -> ShadingGain | None:
+        return self.gain.settings if self.gain is not None else None
+
     def forward(self, x: torch.Tensor) -> list[torch.Tensor]:
+        if self.gain is not None:
+            x = self.gain(x)
         saved: dict[int, torch.Tensor] = {}
         inp: torch.Tensor | list[torch.Tensor]
         for i, (layer, src) in enumerate(zip(self.layers, self.sources)):
@@ -157,8 +166,10 @@ class YoloModel(nn.Module):
 
 
 def build(arch: str = "yolov7-tiny", nc: int = 1, anchors=None, names: tuple[str, ...] = ("hole",),
-          image_px: int = 640) -> YoloModel:
-    """Build ``arch`` for ``nc`` classes; ``anchors`` as three rows of 6 pixel values (P3, P4, P5)."""
+          image_px: int = 640, input_gain: dict | ShadingGain | None = None) -> YoloModel:
+    """Build ``arch`` for ``nc`` classes; ``anchors`` as three rows of 6 pixel values (P3, P4, P5);
+    ``input_gain`` (settings of :mod:`.shading`, a dict as checkpoints keep them) puts the local
+    shading gain in front of the first layer."""
     if arch not in ARCHITECTURES:
         raise ValueError(f"unknown architecture {arch!r}; choose from {', '.join(ARCHITECTURES)}")
     table_fn, act = ARCHITECTURES[arch]
@@ -196,6 +207,7 @@ def build(arch: str = "yolov7-tiny", nc: int = 1, anchors=None, names: tuple[str
         layers.append(layer)
         sources.append(absolute if isinstance(absolute, list) or absolute != i - 1 else -1)
         channels.append(cout)
-    model = YoloModel(arch, nn.ModuleList(layers), sources, nc, tuple(names))
+    gain = ShadingGain.from_dict(input_gain) if isinstance(input_gain, dict) else input_gain
+    model = YoloModel(arch, nn.ModuleList(layers), sources, nc, tuple(names), gain)
     model.head.init_biases(image_px)
     return model

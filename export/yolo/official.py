@@ -205,6 +205,9 @@ def to_official(model: YoloModel) -> nn.Module:
     """Our yolov7-tiny as an official ``models.yolo.Model`` built from stand-ins (eval mode, float32)."""
     if model.arch != ARCH:
         raise ModelError(f"official checkpoints are written for {ARCH} only, this model is {model.arch}")
+    if model.input_gain is not None:
+        raise ModelError("this model divides out the local shading in its first step (export/yolo/shading.py), "
+                         "which official YOLOv7 has no layer for; its official checkpoint would see other inputs")
     cfg = official_yaml(model.nc, model.head.anchors)
     rows = cfg["backbone"] + cfg["head"]
     layers = [_official_layer(i, row, ours, model) for i, (row, ours) in enumerate(zip(rows, model.layers))]

@@ -42,6 +42,9 @@ def contract_for(model, layout: str, image_hw: tuple[int, int], hole_px: float |
              "strides": "[8, 16, 32]"}
     if hole_px:
         extra["hole_px"] = f"{hole_px:.2f}"
+    gain = getattr(model, "input_gain", None)
+    if gain is not None:  # in the graph already; recorded so a rebuild puts it back (export/yolo/shading.py)
+        extra["input_gain"] = json.dumps(gain.as_dict())
     for k, v in (end2end or {}).items():
         extra[f"end2end_{k}"] = str(v)
     return ModelContract(task="holes", output_kind=LAYOUTS[layout], input_name="images", output_name="output",
@@ -136,6 +139,12 @@ def _head_and_tail(m, head_channels: int) -> list[str]:
     return sorted(tail)
 
 
+def _shading_gain(m) -> list[str]:
+    """The input's shading gain (export/yolo/shading.py: a blur of the luma and a division): kept float,
+    an 8-bit blur of a dark tile would lose the few grey levels the gain is there to stretch."""
+    return [n.name for n in m.graph.node if "/gain/" in n.name]
+
+
 def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.ndarray]) -> Path:
     """Static QDQ int8 (``export.quantize``) of the backbone and neck; the detection convs and the
     decode / NMS tail stay float. ``calibration_tiles`` are RGB uint8 at the model input size."""
@@ -149,7 +158,7 @@ def quantize_int8(src: str | Path, dst: str | Path, calibration_tiles: list[np.n
     head_channels = 3 * (5 + len(json.loads(meta.get("barkscan.class_names", '["hole"]'))))
     quantize_qdq(src, dst, _TileReader(fp32.graph.input[0].name, calibration_tiles),
                  op_types=["Conv", "MaxPool", "Concat", "LeakyRelu"],
-                 exclude=lambda m: _head_and_tail(m, head_channels))
+                 exclude=lambda m: _head_and_tail(m, head_channels) + _shading_gain(m))
     if meta:
         meta["barkscan.extra.quantization"] = "int8 static QDQ, per-channel"
         write_metadata(dst, meta)

@@ -22,6 +22,7 @@ from runtime.errors import ModelError
 from .decode import End2EndExport, GridExport, RawExport
 from .model import ARCHITECTURES, YoloModel, build
 from .onnx_export import LAYOUTS, export_onnx
+from .shading import ShadingGain
 from .train import TrainSettings, param_groups
 
 
@@ -51,7 +52,15 @@ def build_from(shipped: ShippedModel) -> YoloModel:
     if anchors.shape != (3, 6):
         raise ModelError(f"{shipped.path}: barkscan.extra.anchors has shape {list(anchors.shape)}, want 3 rows "
                          "of 6 (w, h of 3 anchors per level, px)")
-    return build(arch, nc=len(names), anchors=anchors.tolist(), names=tuple(names), image_px=_hw(shipped)[0])
+    gain = None
+    if "extra.input_gain" in shipped.meta:
+        try:
+            gain = ShadingGain.from_dict(shipped.json("extra.input_gain"))
+        except (TypeError, ValueError) as err:
+            raise ModelError(f"{shipped.path}: barkscan.extra.input_gain={shipped.meta['extra.input_gain']!r}: "
+                             f"{err}") from err
+    return build(arch, nc=len(names), anchors=anchors.tolist(), names=tuple(names), image_px=_hw(shipped)[0],
+                 input_gain=gain)
 
 
 def _wrapper(model: YoloModel, shipped: ShippedModel) -> torch.nn.Module:

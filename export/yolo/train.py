@@ -24,6 +24,7 @@ from .decode import decode_maps
 from .loss import YoloLoss
 from .metrics import Evaluator, cxcywh_to_xyxy, nms
 from .model import OFFICIAL_ANCHORS, YoloModel, build
+from .shading import ShadingGain
 
 log = logging.getLogger(__name__)
 
@@ -52,6 +53,7 @@ class TrainSettings:
     log_every: int = 20
     augment: Augment = field(default_factory=Augment)
     exclude: tuple[str, ...] = ()  # AXIS:FAMILY of tiles never trained or validated on (leave one family out)
+    input_gain: bool = False  # the local shading gain (export/yolo/shading.py) before the first layer
 
 
 class Ema:
@@ -180,7 +182,8 @@ def _model_kwargs(s: TrainSettings, data: _Data, ckpt: dict | None) -> dict:
     if ckpt:
         return ckpt["model_kwargs"]
     anchors = as_rows(kmeans_anchors(data.wh, 9, s.seed)) if s.anchors == "kmeans" else OFFICIAL_ANCHORS[s.arch]
-    return dict(arch=s.arch, nc=data.spec.nc, anchors=anchors, names=data.spec.names, image_px=s.image_px)
+    return dict(arch=s.arch, nc=data.spec.nc, anchors=anchors, names=data.spec.names, image_px=s.image_px,
+                input_gain=ShadingGain().as_dict() if s.input_gain else None)
 
 
 def _init_kwargs(s: TrainSettings, data: _Data, init: dict, where: str) -> dict:
@@ -194,7 +197,13 @@ def _init_kwargs(s: TrainSettings, data: _Data, init: dict, where: str) -> dict:
                          f"{data.spec.nc} {list(data.spec.names)}")
     if s.anchors != "kmeans":
         log.info("--anchors %s ignored: --init keeps the anchors its weights were trained for", s.anchors)
-    return dict(kw, names=tuple(data.spec.names), image_px=s.image_px)
+    gain = kw.get("input_gain")
+    if s.input_gain and gain is None:
+        gain = ShadingGain().as_dict()
+        log.info("--input-gain: the local shading gain goes in front of %s's first layer", where)
+    elif gain is not None and not s.input_gain:
+        log.info("%s normalises its input (shading gain %s): kept, its weights were trained for it", where, gain)
+    return dict(kw, names=tuple(data.spec.names), image_px=s.image_px, input_gain=gain)
 
 
 def _optimizer(s: TrainSettings, model: torch.nn.Module) -> torch.optim.Optimizer:
