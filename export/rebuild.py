@@ -313,13 +313,15 @@ def match_graphs(shipped: ShippedModel, reference, index: _Index) -> list[Match]
 
 
 def _fingerprint(model, seed: int) -> None:
-    """Distinct random values in every float parameter and buffer; BatchNorms get g = 1, m = 0,
-    v = 1 - eps (so that a fused conv keeps the conv's weight and takes the BatchNorm's beta)."""
+    """Distinct random values in every float tensor of the state_dict (parameters and persistent
+    buffers; a non-persistent buffer is a constant of the architecture, as the shading gain's kernel,
+    and stays); BatchNorms get g = 1, m = 0, v = 1 - eps (so that a fused conv keeps the conv's
+    weight and takes the BatchNorm's beta)."""
     import torch
 
     gen = torch.Generator().manual_seed(seed)
     with torch.no_grad():
-        for t in list(model.parameters()) + list(model.buffers()):
+        for t in model.state_dict(keep_vars=True).values():
             if t.dtype.is_floating_point:
                 t.copy_(torch.rand(t.shape, generator=gen) + 0.5)
         for bn in _batchnorms(model):
@@ -344,6 +346,20 @@ def _identity_stats(bn) -> None:
         bn.running_var.fill_(float(var))
 
 
+# The reference exports of this process: (family, contract, graph inputs, state_dict shapes) -> ONNX bytes.
+# The reference is the fingerprinted model (seed 17) built from exactly that, so equal keys export equal files.
+_REFERENCES: dict[tuple, bytes] = {}
+_DESCRIPTIVE = {"date", "git_revision", "training_data", "extra.hole_px", "extra.quantization"}
+
+
+def _reference_key(family: Family, shipped: ShippedModel, model) -> tuple:
+    meta = tuple(sorted((k, v) for k, v in shipped.meta.items() if k not in _DESCRIPTIVE))
+    inputs = tuple((i.name, tuple(d.dim_param or d.dim_value for d in i.type.tensor_type.shape.dim))
+                   for i in shipped.proto.graph.input)
+    shapes = tuple((k, tuple(v.shape), str(v.dtype)) for k, v in model.state_dict().items())
+    return family.task, meta, inputs, shapes
+
+
 def rebuild(path: str | Path, work_dir: Path | None = None) -> Rebuilt:
     """The torch model whose eval forward is the shipped file's, from ``path`` alone."""
     import onnx
@@ -353,10 +369,15 @@ def rebuild(path: str | Path, work_dir: Path | None = None) -> Rebuilt:
     family = family_of(shipped)
     reference_model = family.build(shipped).eval()
     _fingerprint(reference_model, seed=17)
-    with tempfile.TemporaryDirectory(dir=work_dir) as tmp:
-        ref_path = Path(tmp) / "reference.onnx"
-        family.export(reference_model, shipped, ref_path)
-        reference = onnx.load(str(ref_path))
+    key = _reference_key(family, shipped, reference_model)
+    if key not in _REFERENCES:  # an export takes ~30 s (the trunk's dynamo exporter); its input is fixed by the key
+        with tempfile.TemporaryDirectory(dir=work_dir) as tmp:
+            ref_path = Path(tmp) / "reference.onnx"
+            family.export(reference_model, shipped, ref_path)
+            if len(_REFERENCES) >= 4:
+                _REFERENCES.pop(next(iter(_REFERENCES)))
+            _REFERENCES[key] = ref_path.read_bytes()
+    reference = onnx.load_from_string(_REFERENCES[key])
     index = _Index(reference_model)
     matches = match_graphs(shipped, reference, index)
 
