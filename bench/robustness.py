@@ -47,6 +47,7 @@ import yaml
 from offline.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, match_holes
 from runtime.records import Holes, TrunkMask
 from runtime.stages.holes.geometry import expected_hole_radius_px
+from sim.visibility import VISIBLE, visible
 
 log = logging.getLogger(__name__)
 
@@ -224,12 +225,20 @@ class HoleScores:
     counts: dict[str, MatchCounts] = field(default_factory=lambda: defaultdict(MatchCounts))  # at the counting cut
     uncut: dict[str, MatchCounts] = field(default_factory=lambda: defaultdict(MatchCounts))  # every detection
     ms: list[float] = field(default_factory=list)
+    # visible holes (sim/visibility.py): [found at the cut, found by any detection, how many]
+    vis: dict[str, list[int]] = field(default_factory=lambda: defaultdict(lambda: [0, 0, 0]))
 
-    def add(self, keys: list[str], c: MatchCounts, uncut: MatchCounts | None = None) -> None:
+    def add(self, keys: list[str], c: MatchCounts, uncut: MatchCounts | None = None,
+            vis: tuple[int, int, int] = (0, 0, 0)) -> None:
         for k in keys:
             self.counts[k] = self.counts[k] + c
             if uncut is not None:
                 self.uncut[k] = self.uncut[k] + uncut
+            self.vis[k] = [a + b for a, b in zip(self.vis[k], vis)]
+
+    def visible_recall(self, key: str, uncut: bool = False) -> float:
+        found_cut, found_any, n = self.vis.get(key, [0, 0, 0])
+        return (found_any if uncut else found_cut) / n if n else float("nan")
 
 
 def score_detector(detector, frames: list[TestFrame], cut: float, tolerance_px: float) -> HoleScores:
@@ -239,8 +248,13 @@ def score_detector(detector, frames: list[TestFrame], cut: float, tolerance_px: 
         found = detector(f.rgb, true_trunk(f), f.hole_radius_px)
         out.ms.append((time.perf_counter() - t0) * 1000)
         counted = found[found.score >= cut]
-        out.add(_keys(f.plan), match_holes(counted, f.truth, tolerance_px).counts,
-                match_holes(found, f.truth, tolerance_px).counts)
+        at_cut, every = match_holes(counted, f.truth, tolerance_px), match_holes(found, f.truth, tolerance_px)
+        seen = visible(f.rgb, f.truth.xy_px, f.truth.radius_px)
+        hit_cut, hit_any = (np.zeros(len(seen), bool) for _ in range(2))
+        hit_cut[at_cut.pairs[:, 1]] = True
+        hit_any[every.pairs[:, 1]] = True
+        out.add(_keys(f.plan), at_cut.counts, every.counts,
+                (int((hit_cut & seen).sum()), int((hit_any & seen).sum()), int(seen.sum())))
     return out
 
 
@@ -338,13 +352,28 @@ def heldout_seg_table(base: SegScores, heldout: dict[str, SegScores]) -> list[st
     return out
 
 
-def heldout_hole_table(base: HoleScores, heldout: dict[str, HoleScores]) -> list[str]:
-    out = ["| held-out family | holes | in-family P / R / F1 | held-out P / R / F1 | F1 gap |",
-           "| --- | --- | --- | --- | --- |"]
+def heldout_hole_table(base: HoleScores, heldout: dict[str, HoleScores], uncut: bool = False) -> list[str]:
+    out = ["| held-out family | holes | in-family P / R / F1 | held-out P / R / F1 | F1 gap | "
+           "visible holes: in-family R / held-out R |",
+           "| --- | --- | --- | --- | --- | --- |"]
     for key, r in heldout.items():
-        a, b = base.counts.get(key, MatchCounts()), r.counts.get(key, MatchCounts())
+        a, b = ((x.uncut if uncut else x.counts).get(key, MatchCounts()) for x in (base, r))
         out.append(f"| {key} | {b.tp + b.fn} | {a.precision:.2f} / {a.recall:.2f} / {a.f1:.2f} | "
-                   f"{b.precision:.2f} / {b.recall:.2f} / {b.f1:.2f} | {a.f1 - b.f1:+.2f} |")
+                   f"{b.precision:.2f} / {b.recall:.2f} / {b.f1:.2f} | {a.f1 - b.f1:+.2f} | "
+                   f"{base.visible_recall(key, uncut):.2f} / {r.visible_recall(key, uncut):.2f} |")
+    return out
+
+
+def visible_table(results: dict[str, HoleScores], keys: list[str]) -> list[str]:
+    """Recall on the holes that can be seen (contrast >= 1 to their surroundings, sim/visibility.py)."""
+    names = list(results)
+    out = ["| family | visible holes / all | " + " | ".join(f"{n} R at the cut / uncut" for n in names) + " |",
+           "| --- | --- |" + " --- |" * len(names)]
+    first = next(iter(results.values()))
+    for k in ["all"] + keys:
+        c = first.counts.get(k, MatchCounts())
+        cells = [f"{r.visible_recall(k):.2f} / {r.visible_recall(k, uncut=True):.2f}" for r in results.values()]
+        out.append(f"| {k} | {first.vis.get(k, [0, 0, 0])[2]} / {c.tp + c.fn} | " + " | ".join(cells) + " |")
     return out
 
 
@@ -422,13 +451,22 @@ def main(argv: list[str] | None = None) -> int:
         md += ["A new model's counting cut comes from its calibration (`barkscan calib classifier`); until it has "
                "one, compare models here.", ""]
         md += hole_table(hole_res, keys, uncut=True) + [""]
+        md += [f"### Visible holes (contrast >= {VISIBLE:g} to the bark around them, `sim/visibility.py`)", ""]
+        md += ["The truth lists every hole on the visible side of the trunk, also those the light and the noise "
+               "hide; here only the holes a person sees in the frame.", ""]
+        md += visible_table(hole_res, keys) + [""]
         md += ["Median ms per frame (detector call): "
                + ", ".join(f"{n} {statistics.median(r.ms):.0f}" for n, r in hole_res.items()), ""]
         js["holes"] = {n: {k: vars(c) for k, c in r.counts.items()} for n, r in hole_res.items()}
         js["holes_uncut"] = {n: {k: vars(c) for k, c in r.uncut.items()} for n, r in hole_res.items()}
+        js["holes_visible"] = {n: {k: dict(zip(("found_at_cut", "found_uncut", "visible"), v))
+                                   for k, v in r.vis.items()} for n, r in hole_res.items()}
     if yolo_ho_res and yolos:
         md += ["### Held-out families (leave one family out)", ""]
+        md += [f"At the counting cut (score >= {cut_y}):", ""]
         md += heldout_hole_table(hole_res[f"YOLOv7 {yolos[0][0]}"], yolo_ho_res) + [""]
+        md += ["Every detection:", ""]
+        md += heldout_hole_table(hole_res[f"YOLOv7 {yolos[0][0]}"], yolo_ho_res, uncut=True) + [""]
         js["holes_heldout"] = {k: vars(r.counts.get(k, MatchCounts())) for k, r in yolo_ho_res.items()}
 
     if args.hard_negatives > 0:

@@ -57,3 +57,8 @@ def test_small_run_scores_against_truth(tmp_path):
     # the same model as its own held-out stand-in: no gap
     assert js["seg_heldout"]["bark:plates"] == pytest.approx(js["seg"]["shipped"]["bark:plates"])
     assert "Held-out families" in out.with_suffix(".md").read_text()
+    # visible holes are a subset of the true holes, found at the cut no more often than by any detection
+    vis = js["holes_visible"]["YOLOv7 shipped"]["all"]
+    assert 0 < vis["visible"] <= holes["all"]["tp"] + holes["all"]["fn"]
+    assert vis["found_at_cut"] <= min(vis["found_uncut"], holes["all"]["tp"]) and vis["found_uncut"] <= vis["visible"]
+    assert "Visible holes" in out.with_suffix(".md").read_text()
