@@ -8,29 +8,23 @@ and the markdown have the structure the issue asks for, and that --compare reads
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
+from tests.bench.conftest import run_bench
+
 CONFIGS = ("mser", "yolov7-fp32", "yolov7-int8", "fusion", "deeplabv3-ort", "thesis-torch", "mser-torch",
            "yolov7-torch")
 STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classification", "store")
 
 
-def _bench(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "barkscan", "bench", *args], cwd=ROOT,
-                          capture_output=True, text=True, timeout=timeout)
+_bench = run_bench
 
 
-@pytest.fixture(scope="module")
-def tiny(tmp_path_factory) -> Path:
-    out = tmp_path_factory.mktemp("bench")
-    proc = _bench("--tiny", "--out", str(out))
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    return out
+@pytest.fixture
+def tiny(tiny_bench) -> Path:
+    return tiny_bench
 
 
 @pytest.mark.slow

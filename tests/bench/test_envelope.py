@@ -9,9 +9,6 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 from hypothesis import given
@@ -27,8 +24,6 @@ from bench.envelope import (
     envelope_plan,
     frames_per_hover,
 )
-
-ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_plan_covers_every_band_lighting_and_diameter():
@@ -117,14 +112,12 @@ def test_frames_per_hover():
 
 
 @pytest.mark.slow
-def test_quick_bench_writes_the_per_band_table(tmp_path):
+def test_quick_bench_writes_the_per_band_table(tiny_bench):
+    """The tiny run (--quick is its other name) of tests/bench/conftest.py."""
     from bench.report import ENVELOPE_COLUMNS
 
-    out = tmp_path / "b"
+    out = tiny_bench
     configs = ("mser", "yolov7-fp32", "thesis-torch")
-    proc = subprocess.run([sys.executable, "-m", "barkscan", "bench", "--quick", "--out", str(out), "--only",
-                           ",".join(configs)], cwd=ROOT, capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, proc.stderr[-2000:]
     res = json.loads((out / "bench.json").read_text())
     assert res["campaign"]["frames_per_band"] == [1, 1, 1, 1]
     md = (out / "bench.md").read_text()

@@ -16,12 +16,14 @@ DENSE = 300.0  # holes/m2: a clear infestation; these tests are about the loop, 
 
 @pytest.fixture
 def rig_factory(tmp_path: Path) -> Iterator[Callable[..., tuple[FlightRig, GroundStation]]]:
-    """make(**FlightRig kwargs) -> (rig, ground station); 3 trees, dense infestations, overcast light
-    unless given."""
+    """make(**FlightRig kwargs) -> (rig, ground station); 3 trees, 2 images per tree, dense
+    infestations, overcast light unless given (2 images diagnose a dense tree as surely as 3, and
+    every scenario here is about the link, the valve or the store, not the count)."""
     made: list[tuple[FlightRig, GroundStation]] = []
 
     def make(**kw) -> tuple[FlightRig, GroundStation]:
         kw.setdefault("trees", 3)
+        kw.setdefault("images", 2)
         kw.setdefault("infested_density_per_m2", DENSE)
         kw.setdefault("lighting", "overcast")
         rig = FlightRig(tmp_path / f"flight{len(made)}", **kw)
