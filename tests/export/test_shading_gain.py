@@ -131,8 +131,8 @@ def test_weights_of_a_model_without_the_gain_load_into_one_with_it():
 @pytest.mark.slow
 def test_onnx_export_runs_the_gain_in_the_graph_and_rebuild_puts_it_back(tmp_path):
     from export.rebuild import rebuild
-    from export.yolo.onnx_export import export_onnx
     from export.yolo.official import to_official
+    from export.yolo.onnx_export import export_onnx
 
     torch.manual_seed(0)
     model = build("yolov7-tiny", anchors=ANCHORS, image_px=320, input_gain=ShadingGain(sigma_px=6.0).as_dict())
