@@ -198,11 +198,15 @@ def test_flight_on_loopback_then_report(tmp_path):
     assert {t: r["state"] for t, r in rows.items()} == truth
     db = sqlite3.connect(store)
     (run,), = db.execute("SELECT DISTINCT run_key FROM diagnoses").fetchall()  # one mission flown
-    stored = {t: (int(i), round(c, 6)) for t, i, c in db.execute("SELECT tree_id, images, confidence FROM diagnoses")}
+    stored = {t: (int(i), c) for t, i, c in db.execute("SELECT tree_id, images, confidence FROM diagnoses")}
     counted = dict(db.execute("SELECT tree_id, COUNT(*) FROM evidence WHERE kind='hole' GROUP BY tree_id"))
     paths = [Path(p) for (p,) in db.execute("SELECT path FROM evidence")]
     db.close()
-    assert {t: (int(r["images"]), round(float(r["confidence"]), 6)) for t, r in rows.items()} == stored
+    # trees.csv writes 6 significant digits: the store's value to that precision (rounding both again
+    # would differ in the last place when the 7th digit is a 5)
+    assert {t: int(r["images"]) for t, r in rows.items()} == {t: i for t, (i, _) in stored.items()}
+    for t, r in rows.items():
+        assert float(r["confidence"]) == pytest.approx(stored[t][1], rel=1e-5, abs=1e-12), t
     page = (out / "report.html").read_text()
     for t in truth:
         crops = list((out / "evidence" / run / t).glob("*-trunk.jpg"))
