@@ -4,7 +4,7 @@
                           [--families MIX]
     barkscan sim dataset --kind segmentation|holes --count N --out DIR [--seed S]
                          [--lightings direct_sun,dappled] [--healthy-fraction F] [--tiles-per-render N]
-                         [--families MIX] [--hole-px X]
+                         [--families MIX] [--hole-px X] [--label-min-contrast C]
 
 MIX is a ``sim.families.FamilyMix`` in text form, e.g. ``all``, ``classic`` (the default: today's
 look) or ``bark=plates,flakes;background=all;lighting=-dappled`` (``-x``: all but x).
@@ -111,6 +111,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     d.add_argument("--families", type=_families, default="classic", metavar="MIX", help=_FAMILIES_HELP)
     d.add_argument("--hole-px", type=_float_within(1.0, 64.0), default=None, metavar="X",
                    help="holes: resize each render (INTER_AREA) so a 2.5 mm hole is X px across before tiling")
+    d.add_argument("--label-min-contrast", type=_float_within(0.01, 20.0), default=None, metavar="C",
+                   help="holes: label only holes at least C visible (pit below the bark around it in units "
+                        "of its variation, sim/visibility.py; 1 = visible): hidden pits are bark to a detector")
 
 
 def _error(message: str) -> int:
@@ -176,15 +179,17 @@ def run(args: argparse.Namespace) -> int:
             log.info("campaign of %d trees x %d frames in %s (%.1f s)", args.trees, args.frames, args.out,
                      time.perf_counter() - t0)
         elif args.kind == "segmentation":
-            if args.hole_px is not None:
-                return _error("--hole-px is for --kind holes only")
+            for flag, value in (("--hole-px", args.hole_px), ("--label-min-contrast", args.label_min_contrast)):
+                if value is not None:
+                    return _error(f"{flag} is for --kind holes only")
             sim.write_segmentation_dataset(args.out, args.count, args.seed, scale=args.scale, families=args.families)
             log.info("segmentation dataset of %d images in %s (%.1f s)", args.count, args.out, time.perf_counter() - t0)
         else:
             sim.write_hole_dataset(args.out, args.count, args.seed, tile_px=args.tile_px,
                                    lightings=args.lightings or sim.LIGHTINGS,
                                    healthy_fraction=args.healthy_fraction, tiles_per_render=args.tiles_per_render,
-                                   families=args.families, hole_px=args.hole_px)
+                                   families=args.families, hole_px=args.hole_px,
+                                   label_min_contrast=args.label_min_contrast)
             log.info("hole dataset of %d tiles in %s (%.1f s)", args.count, args.out, time.perf_counter() - t0)
     except ValueError as err:
         return _error(str(err))

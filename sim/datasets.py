@@ -31,6 +31,7 @@ from .families import FamilyMix, frame_families
 from .render import SimFrame, render_frame
 from .sensor import to_mosaic_u8
 from .specs import sample_frame, sample_tree
+from .visibility import hole_contrast
 
 log = logging.getLogger(__name__)
 
@@ -184,12 +185,15 @@ def _hole_render(rng: np.random.Generator, frame_no: int, healthy_fraction: floa
     return render_frame(tree, frame, cam, scale=1.0)
 
 
-def _hole_labels(f: SimFrame, x0: int, y0: int, tile_px: int) -> list[str]:
+def _hole_labels(f: SimFrame, x0: int, y0: int, tile_px: int, keep: np.ndarray | None = None) -> list[str]:
     """YOLO label lines ("0 cx cy w h", normalised) of the holes whose centre lies in the tile at
-    (x0, y0): the box of each (foreshortened) hole, >= 2 px, clipped to the tile."""
+    (x0, y0): the box of each (foreshortened) hole, >= 2 px, clipped to the tile; ``keep`` (one
+    bool per hole) leaves the others out."""
     lines = []
-    for (x, y, _), (ex, ey) in zip(f.holes, f.hole_extent_px):
+    for k, ((x, y, _), (ex, ey)) in enumerate(zip(f.holes, f.hole_extent_px)):
         lx, ly = x - x0, y - y0
+        if keep is not None and not keep[k]:
+            continue
         if 0 <= lx < tile_px and 0 <= ly < tile_px:
             ex, ey = max(float(ex), 1.0), max(float(ey), 1.0)
             bx0, by0 = max(lx - ex, 0.0), max(ly - ey, 0.0)
@@ -256,7 +260,7 @@ def _crop(rgb: np.ndarray, x0: int, y0: int, tile_px: int) -> np.ndarray:
 def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
                        lightings: tuple[str, ...] = LIGHTINGS, healthy_fraction: float = 0.3,
                        tiles_per_render: int = 16, families: FamilyMix | None = None,
-                       hole_px: float | None = None) -> Path:
+                       hole_px: float | None = None, label_min_contrast: float | None = None) -> Path:
     """``count`` tiles of ``tile_px`` from full-resolution renders, with YOLO hole labels.
 
     ``lightings`` cycles over the renders (all five by default; e.g. only ``direct_sun`` and
@@ -266,11 +270,19 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
     ``families`` draws the scenes from a family mix (its lightings narrow ``lightings``);
     ``hole_px`` resizes each render (INTER_AREA) so that a nominal 2.5 mm hole at its distance is
     ``hole_px`` across before tiles are cut (tiles past the resized image's edge are padded grey).
+    ``label_min_contrast`` labels only the holes at least that visible in the (resized) render
+    (``sim.visibility.hole_contrast``: pit below its surroundings in units of their variation; a hole
+    whose surroundings leave the render keeps its label): a pit the light and the noise hide is bark
+    to any detector, and a label there teaches the model to fire on bark. Each tile's truth entry
+    counts the holes left unlabelled (``faint``).
     """
     out = Path(out)
     cam = SimCamera()
     lightings = tuple(lightings)
     _check_hole_args(count, tile_px, lightings, healthy_fraction, tiles_per_render, hole_px)
+    if label_min_contrast is not None and not (0.0 < label_min_contrast <= 20.0):
+        raise ValueError(f"label_min_contrast must be within (0, 20] (contrast to the bark around), "
+                         f"got {label_min_contrast}")
     if families is not None:
         lightings = tuple(name for name in lightings if name in families.lighting)
         if not lightings:
@@ -295,9 +307,13 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
             factor = hole_resize_factor(f, hole_px)
             f = resize_frame(f, factor)
         fams = frame_families(f.tree, f.frame)
+        keep = None
+        if label_min_contrast is not None:
+            contrast = hole_contrast(f.rgb, f.holes[:, :2], f.holes[:, 2]) if len(f.holes) else np.zeros(0)
+            keep = np.isnan(contrast) | (contrast >= label_min_contrast)
         for x0, y0 in _tile_origins(f, rng, min(tiles_per_frame, count - i), tile_px):
             split, name = splits[i], f"{i:06d}"
-            lines = _hole_labels(f, x0, y0, tile_px)
+            lines = _hole_labels(f, x0, y0, tile_px, keep)
             _write_tile(out, split, name, _crop(f.rgb, x0, y0, tile_px), lines)
             entry = {"file": f"images/{split}/{name}.png", "split": split, "lighting": f.lighting,
                      "state": f.tree.state, "holes": len(lines), "distance_m": f.distance_m,
@@ -305,6 +321,8 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
                      "families": fams, "scan_texture": f.tree.scan_texture}
             if hole_px is not None:
                 entry["resize"] = round(factor, 6)
+            if keep is not None:
+                entry["faint"] = len(_hole_labels(f, x0, y0, tile_px)) - len(lines)
             truth.append(entry)
             i += 1
             bar.update(1)
@@ -320,5 +338,8 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
                              t["families"]["lighting"]])
     (out / "truth.json").write_text(json.dumps({"seed": seed, "tile_px": tile_px, "lightings": list(lightings),
                                                 "healthy_fraction": healthy_fraction, "families": _mix_text(families),
-                                                "hole_px": hole_px, "tiles": truth}, indent=1))
+                                                "hole_px": hole_px,
+                                                **({"label_min_contrast": label_min_contrast}
+                                                   if label_min_contrast is not None else {}),
+                                                "tiles": truth}, indent=1))
     return out

@@ -150,3 +150,27 @@ def test_cli_families_option(tmp_path):
     assert ok.returncode == 0, ok.stderr
     images = json.loads((tmp_path / "s" / "annotations.json").read_text())["images"]
     assert {(i["families"]["bark"], i["families"]["background"]) for i in images} == {("smooth", "foliage_front")}
+
+
+def test_hole_labels_can_leave_out_the_pits_no_one_can_see(tmp_path):
+    """--label-min-contrast: the same tiles, the faint holes unlabelled and counted per tile; under-
+    exposed and backlit renders hold such holes (issue 13: a quarter of the truth's holes)."""
+    mix = FamilyMix.parse("all;lighting=underexposed")
+    args = dict(count=8, seed=6, tile_px=192, healthy_fraction=0.0, tiles_per_render=4, families=mix, hole_px=4.5)
+    every = write_hole_dataset(tmp_path / "every", **args)
+    seen = write_hole_dataset(tmp_path / "seen", label_min_contrast=1.0, **args)
+    t_every = json.loads((every / "truth.json").read_text())
+    t_seen = json.loads((seen / "truth.json").read_text())
+    assert t_seen["label_min_contrast"] == 1.0 and "label_min_contrast" not in t_every
+    faint = 0
+    for a, b in zip(t_every["tiles"], t_seen["tiles"]):
+        assert a["file"] == b["file"]
+        assert (every / a["file"]).read_bytes() == (seen / b["file"]).read_bytes()  # the same pixels
+        assert b["holes"] + b["faint"] == a["holes"] and "faint" not in a
+        kept = (seen / b["file"].replace("images", "labels").replace(".png", ".txt")).read_text().splitlines()
+        assert set(kept) <= set((every / a["file"].replace("images", "labels").replace(".png", ".txt"))
+                                .read_text().splitlines())
+        faint += b["faint"]
+    assert faint > 0 and sum(t["holes"] for t in t_seen["tiles"]) > 0
+    with pytest.raises(ValueError, match="label_min_contrast"):
+        write_hole_dataset(tmp_path / "x", count=1, seed=0, label_min_contrast=0.0)
