@@ -30,6 +30,7 @@ first ``--seg`` model (trained on all families) and the gap. ``--yolo-heldout`` 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import logging
 import math
@@ -101,6 +102,11 @@ class TestFrame:
     @property
     def hole_radius_px(self) -> float:
         return expected_hole_radius_px(self.fx_px, self.distance_m)
+
+    @functools.cached_property
+    def visible(self) -> np.ndarray:
+        """Per true hole: visible in the frame (sim/visibility.py), once per frame for every detector."""
+        return visible(self.rgb, self.truth.xy_px, self.truth.radius_px)
 
 
 def classic_plan(seed: int, count: int) -> list[PlannedFrame]:
@@ -249,7 +255,7 @@ def score_detector(detector, frames: list[TestFrame], cut: float, tolerance_px: 
         out.ms.append((time.perf_counter() - t0) * 1000)
         counted = found[found.score >= cut]
         at_cut, every = match_holes(counted, f.truth, tolerance_px), match_holes(found, f.truth, tolerance_px)
-        seen = visible(f.rgb, f.truth.xy_px, f.truth.radius_px)
+        seen = f.visible
         hit_cut, hit_any = (np.zeros(len(seen), bool) for _ in range(2))
         hit_cut[at_cut.pairs[:, 1]] = True
         hit_any[every.pairs[:, 1]] = True
