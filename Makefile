@@ -9,6 +9,9 @@ APT_PKGS := aravis-tools gir1.2-aravis-0.8 libgirepository1.0-dev libcairo2-dev 
 DEMO_DIR ?= out/demo
 # Pin BLAS / OpenMP / OpenCV to the two cores of the companion computer.
 export OMP_NUM_THREADS ?= 2
+# pytest-xdist workers of `make test` (tests/conftest.py groups the tests that share a resource);
+# the flight tests wait on real time, so two workers overlap them with the computing ones.
+TEST_WORKERS ?= 2
 
 .PHONY: setup apt venv demo demo-flight test test-fast lint bench clean
 
@@ -43,7 +46,7 @@ demo-flight: setup
 
 # Everything: lint and types first (seconds), then the whole suite.
 test: setup lint
-	$(BIN)/python -m pytest -q -p no:cacheprovider
+	$(BIN)/python -m pytest -q -p no:cacheprovider -n $(TEST_WORKERS) --dist loadgroup
 
 lint: setup
 	$(BIN)/ruff check .

@@ -96,6 +96,36 @@ def pytest_configure(config: pytest.Config) -> None:
     config.stash[TORCH_FREE] = _deselects_torch(config)
 
 
+def xdist_group_of(nodeid: str, aravis: bool) -> str:
+    """The pytest-xdist group of a test under ``--dist loadgroup`` (``make test``): one worker runs a
+    group, in file order. The Aravis fake camera serves on the fixed GVCP port 3956, so every test
+    that starts one shares a group; tests/bench shares one tiny bench run (a session fixture, ~50 s);
+    every other module is its own group, so its module fixtures are built once."""
+    path = nodeid.split("::")[0]
+    if aravis:
+        return "gige"
+    if path.startswith("tests/bench/"):
+        return "tests/bench"
+    return path
+
+
+@pytest.hookimpl(tryfirst=True)  # before xdist reads the groups
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Under pytest-xdist's loadgroup distribution, put each test in its group (xdist_group_of), and
+    the groups with the most slow tests first (the flight missions, the training runs): the longest
+    jobs first keeps both workers busy to the end. Collection runs in the workers, where xdist sets
+    ``option.loadgroup`` (and ``dist`` to "no"); the order is the same in every worker."""
+    if not getattr(config.option, "loadgroup", False):
+        return
+    groups: dict[str, list[pytest.Item]] = {}
+    for item in items:
+        group = xdist_group_of(item.nodeid, item.get_closest_marker("aravis") is not None)
+        item.add_marker(pytest.mark.xdist_group(group))
+        groups.setdefault(group, []).append(item)
+    slow = {g: sum(i.get_closest_marker("slow") is not None for i in members) for g, members in groups.items()}
+    items[:] = [i for g in sorted(groups, key=lambda g: -slow[g]) for i in groups[g]]  # stable: ties keep their order
+
+
 def pytest_ignore_collect(collection_path: Path, config: pytest.Config) -> bool | None:
     """In a torch-free run, a module marked torch as a whole is not imported at all."""
     if (config.stash[TORCH_FREE] and collection_path.suffix == ".py" and collection_path.name.startswith("test_")
@@ -153,3 +183,4 @@ def trunk_model(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def classifier_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The test calibration of tests/support/pipeline.py (MSER fits), written once."""
     return write_classifier(tmp_path_factory.mktemp("calib") / "classifier.yaml")
+
