@@ -11,7 +11,11 @@ first variant, tiles, whether its detections equal the first variant's (same cen
 scores, bit for bit) and hole P / R / F1 at the counting cut against the sim's truth.
 
 Variants (``VARIANTS``): YoloConfig changes (``mask_tiles``, ``batch``) and ONNX Runtime session
-options (the session is reopened with them; the runtime's own options otherwise).
+options (the session is reopened with them; the runtime's own options otherwise). ``--model
+NAME=ONNX[:CUT]`` adds a variant ``NAME`` that runs another hole model (trunk-mask tiles), scored at
+its own counting cut ``CUT`` (its calibration's ``min_hole_score``; default the shipped one's):
+
+    python -m bench.levers --frames 16 --variants mask,p3 --model p3=out/holes/p3.onnx:0.6
 """
 
 from __future__ import annotations
@@ -67,9 +71,30 @@ def _session(path: str, threads: int, changes: dict):
     return ort.InferenceSession(path, sess_options=opts, providers=["CPUExecutionProvider"])
 
 
-def make_detector(base_cfg, name: str, threads: int):
+def parse_model(text: str) -> tuple[str, str, float | None]:
+    """``NAME=ONNX[:CUT]`` -> (name, path, cut or None)."""
+    name, sep, rest = text.partition("=")
+    if not sep or not name or not rest:
+        raise ValueError(f"--model {text!r}: expected NAME=ONNX or NAME=ONNX:CUT")
+    path, cut = rest, None
+    head, colon, tail = rest.rpartition(":")
+    if colon and head:
+        try:
+            path, cut = head, float(tail)
+        except ValueError:
+            path, cut = rest, None  # a ':' of the path itself
+    if cut is not None and not 0.0 <= cut <= 1.0:
+        raise ValueError(f"--model {text!r}: counting cut {cut} must be within 0-1")
+    if name in VARIANTS:
+        raise ValueError(f"--model {text!r}: {name!r} is a built-in variant; choose another name")
+    return name, path, cut
+
+
+def make_detector(base_cfg, name: str, threads: int, models: dict | None = None):
     from runtime.stages.holes.yolo import YoloHoleDetector
 
+    if models and name in models:
+        return YoloHoleDetector(dataclasses.replace(base_cfg, model=models[name][0], mask_tiles=True))
     cfg_changes, sess_changes = VARIANTS[name]
     det = YoloHoleDetector(dataclasses.replace(base_cfg, **cfg_changes))
     if sess_changes:
@@ -89,11 +114,20 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--json", type=Path, default=None)
+    p.add_argument("--model", action="append", default=[], metavar="NAME=ONNX[:CUT]",
+                   help="a variant NAME running another hole model, counted at CUT (repeat)")
     args = p.parse_args(argv)
+    try:
+        args.models = {n: (path, cut) for n, path, cut in map(parse_model, args.model)}
+    except ValueError as err:
+        p.error(str(err))
+    for name, (path, _) in args.models.items():
+        if not Path(path).is_file():
+            p.error(f"--model {name}={path}: no such file")
     names = [v.strip() for v in args.variants.split(",") if v.strip()]
-    unknown = [v for v in names if v not in VARIANTS]
+    unknown = [v for v in names if v not in VARIANTS and v not in args.models]
     if unknown or not names:
-        p.error(f"unknown variant {unknown[0] if unknown else '(none)'}; known: {', '.join(VARIANTS)}")
+        p.error(f"unknown variant {unknown[0] if unknown else '(none)'}; known: {', '.join([*VARIANTS, *args.models])}")
     logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, set(sorted(os.sched_getaffinity(0))[: args.threads]))
@@ -142,7 +176,9 @@ def measure(args, names: list[str]) -> dict:
     load_start = os.getloadavg()
     cfg, frames = _frames(args)
     cut = float(getattr(load_classifier(cfg.classifier, "yolov7"), "min_hole_score", 0.0) or 0.0)
-    dets = {n: make_detector(cfg.holes.yolov7, n, args.threads) for n in names}
+    models = getattr(args, "models", {})
+    cuts = {n: models[n][1] if n in models and models[n][1] is not None else cut for n in names}
+    dets = {n: make_detector(cfg.holes.yolov7, n, args.threads, models) for n in names}
     rng = random.Random(args.seed)
     wall: dict[str, list[list[float]]] = {n: [[] for _ in frames] for n in names}
     cpu: dict[str, list[list[float]]] = {n: [[] for _ in frames] for n in names}
@@ -179,7 +215,7 @@ def measure(args, names: list[str]) -> dict:
         counts = MatchCounts()
         for i in used:
             h = holes[n][i]
-            counts = counts + match_holes(h[h.score >= cut] if len(h) else h,
+            counts = counts + match_holes(h[h.score >= cuts[n]] if len(h) else h,
                                           Holes.from_circles(frames[i][4], "truth")).counts
         out["variants"][n] = {"wall_ms_median": round(statistics.median(mw), 1),
                               "cpu_ms_median": round(statistics.median(mc), 1),
@@ -188,6 +224,7 @@ def measure(args, names: list[str]) -> dict:
                               "cpu_ratio_median": round(statistics.median(rc), 3),
                               "tiles_mean": round(float(np.mean([tiles[n][i] for i in used])), 2),
                               "identical_to_ref": same, "tp": counts.tp, "fp": counts.fp, "fn": counts.fn,
+                              "counting_cut": cuts[n], "model": models[n][0] if n in models else None,
                               "f1": round(counts.f1, 4), "precision": round(counts.precision, 4),
                               "recall": round(counts.recall, 4)}
     out["load_end"] = [round(v, 2) for v in os.getloadavg()]
@@ -207,9 +244,11 @@ def table(res: dict) -> str:
              "| tiles | detections = ref | P / R / F1 at the cut |", "| --- |" + " ---: |" * 7]
     for n in names:
         v = res["variants"][n]
+        own = v.get("counting_cut", res["counting_cut"])
         lines.append(f"| {n} | {v['wall_ms_median']} | {v['cpu_ms_median']} | {v['wall_ratio_median']} | "
                      f"{v['cpu_ratio_median']} | {v['tiles_mean']} | {'yes' if v['identical_to_ref'] else 'no'} | "
-                     f"{v['precision']:.3f} / {v['recall']:.3f} / {v['f1']:.3f} |")
+                     f"{v['precision']:.3f} / {v['recall']:.3f} / {v['f1']:.3f}"
+                     + (f" (cut {own})" if own != res["counting_cut"] else "") + " |")
     return "\n".join(lines)
 
 

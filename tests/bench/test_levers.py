@@ -32,3 +32,35 @@ def test_variants_apply_their_settings_and_find_the_same_holes(tmp_path):
         if "intra_op_num_threads" in session:
             assert det.model.session.get_session_options().intra_op_num_threads == 1
         assert _same(det(frame, _trunk(mask)), want), name
+
+
+def test_a_model_variant_runs_its_own_file_with_trunk_mask_tiles(tmp_path):
+
+    model = dark_square_detector(tmp_path / "squares.onnx")
+    other = dark_square_detector(tmp_path / "other.onnx")
+    cfg = YoloConfig(model=model, conf_threshold=0.9, overlap_px=16, model_hole_px=HOLE, expected_hole_px=HOLE)
+    det = make_detector(cfg, "other", 2, {"other": (str(other), 0.6)})
+    assert det.config.model == str(other) and det.config.mask_tiles is True
+    h, w = 200, 300
+    mask = np.zeros((h, w), bool)
+    mask[:, 40:260] = True
+    frame = _frame(h, w, [(60, 50), (150, 120)])
+    assert _same(det(frame, _trunk(mask)), make_detector(cfg, "mask", 2)(frame, _trunk(mask)))
+
+
+@pytest.mark.parametrize("text, want", [("p3=out/p3.onnx:0.6", ("p3", "out/p3.onnx", 0.6)),
+                                        ("p3=out/p3.onnx", ("p3", "out/p3.onnx", None)),
+                                        ("c=C:/m.onnx", ("c", "C:/m.onnx", None))])
+def test_model_variant_argument_is_parsed(text, want):
+    from bench.levers import parse_model
+
+    assert parse_model(text) == want
+
+
+@pytest.mark.parametrize("text, why", [("p3", "expected NAME=ONNX"), ("=x.onnx", "expected NAME=ONNX"),
+                                       ("p3=x.onnx:1.5", "must be within 0-1"), ("mask=x.onnx", "built-in variant")])
+def test_bad_model_variant_argument_says_why(text, why):
+    from bench.levers import parse_model
+
+    with pytest.raises(ValueError, match=why):
+        parse_model(text)
