@@ -230,7 +230,7 @@ class _Index:
             if t.dtype.is_floating_point:
                 self._add(name, None, t.detach().cpu().numpy())
         for name, t in model.named_buffers():
-            if t.dtype.is_floating_point and t.ndim >= 2:
+            if t.dtype.is_floating_point and t.ndim >= 2 and t.shape[0] > 1:  # a single row is the whole buffer
                 for r in range(t.shape[0]):
                     self._add(name, r, t[r].detach().cpu().numpy())
 

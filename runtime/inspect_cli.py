@@ -78,8 +78,8 @@ def _holes(path: Path, cfg: Config, distance_m: float, trunk_m: float) -> dict:
         "input_hw": list(lay.input_hw), "batch": lay.batch or "dynamic",
         "preprocessing": {"color": lay.color, "scale": lay.scale, "mean": lay.mean.tolist(), "std": lay.std.tolist(),
                           "letterbox_pad": 114},
-        "anchors_px": [[round(float(v), 3) for v in row] for row in lay.anchors.reshape(3, -1)] if lay.anchors.size
-        else None,
+        "anchors_px": [[round(float(v), 3) for v in row] for row in lay.anchors.reshape(len(lay.anchors), -1)]
+        if lay.anchors.size else None,
         "anchors_from": lay.anchors_from or ("not needed (decoded in the graph)" if lay.kind != "yolov7_raw" else ""),
         "hole_px": lay.hole_px, "hole_px_from": lay.hole_px_from or "unknown",
         "plan": {"frame_wh": list(wh), "distance_m": distance_m, "trunk_m": trunk_m,

@@ -1,7 +1,7 @@
 """Anchor estimation: k-means on the training boxes' (w, h) with 1 - IoU as the distance.
 
-Returns nine anchors sorted by area, three per scale (P3/8, P4/16, P5/32), in pixels of the
-training input; holes are small, so all nine are far below the official COCO anchors.
+Returns anchors sorted by area, three per scale (nine for P3/8, P4/16, P5/32; three for a P3-only
+head), in pixels of the training input; holes are small, so all are far below the official COCO anchors.
 """
 
 from __future__ import annotations
@@ -45,6 +45,6 @@ def anchor_fitness(wh: np.ndarray, anchors: np.ndarray, thr: float = 4.0) -> flo
 
 
 def as_rows(anchors: np.ndarray) -> tuple[tuple[float, ...], ...]:
-    """Nine (w, h) anchors -> three rows of six values, rounded to 0.1 px."""
-    a = np.round(np.asarray(anchors, np.float64).reshape(3, 6), 1)
+    """3 x levels (w, h) anchors -> one row of six values per level, rounded to 0.1 px."""
+    a = np.round(np.asarray(anchors, np.float64).reshape(-1, 6), 1)
     return tuple(tuple(float(v) for v in row) for row in a)

@@ -16,7 +16,9 @@ log = logging.getLogger(__name__)
 def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data", required=True, help="YOLO dataset: data.yaml or the folder holding it")
     p.add_argument("--out", default="out/train-holes", help="folder for last.pt, best.pt, history.json")
-    p.add_argument("--arch", default="yolov7-tiny", choices=("yolov7-tiny", "yolov7"))
+    p.add_argument("--arch", default="yolov7-tiny", choices=("yolov7-tiny", "yolov7", "yolov7-tiny-p3"),
+                   help="yolov7-tiny-p3: the tiny model's detection head on P3/8 only (about 3/4 of its time per "
+                        "tile); --init with yolov7-tiny weights carries their layers over")
     p.add_argument("--img", type=int, default=256, help="training crop size in px (multiple of 32)")
     p.add_argument("--batch", type=int, default=16)
     p.add_argument("--epochs", type=int, default=30)

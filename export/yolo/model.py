@@ -2,8 +2,15 @@
 
 Each row is ``(from, module, args)`` as in the official configs (``from`` -1 = previous layer,
 a list = several layers concatenated); :func:`build` turns a table into a ``YoloModel`` whose
-``forward`` returns the three raw head maps ``[B, na, ny, nx, 5 + nc]`` (logits, the training
+``forward`` returns the raw head maps ``[B, na, ny, nx, 5 + nc]``, P3 first (logits, the training
 layout and the official default export layout). Decoding to boxes lives in :mod:`.decode`.
+
+``yolov7-tiny-p3`` is yolov7-tiny with its detection head on the P3/8 map only: every entrance hole
+is a few pixels wide, so the strided P4/P5 path after the P3 output (layers 58-73 and their two
+detection convs, about a quarter of the tiny model's time per tile) finds nothing that P3 cannot.
+The backbone and the top-down path that feed P3 are the tiny model's own, layer for layer, so a
+trained yolov7-tiny hands its weights on (:func:`transfer`). It is still a YOLOv7 the official code
+describes: a cfg whose ``IDetect`` reads one layer and has one row of anchors.
 """
 
 from __future__ import annotations
@@ -96,11 +103,28 @@ def yolov7_table() -> list[Row]:
     return t
 
 
-ARCHITECTURES = {"yolov7-tiny": (tiny_table, "leaky"), "yolov7": (yolov7_table, "silu")}
+def tiny_p3_table() -> list[Row]:
+    """yolov7-tiny up to its P3 output (layer 57), then its P3 detection conv (74 there) and the head."""
+    return tiny_table()[:58] + [(57, "Conv", (128, 3, 1)), ([58], "IDetect", ())]
+
+
+ARCHITECTURES = {"yolov7-tiny": (tiny_table, "leaky"), "yolov7": (yolov7_table, "silu"),
+                 "yolov7-tiny-p3": (tiny_p3_table, "leaky")}
+# an architecture whose layers are a subset of another's: (parent, {own layer: parent layer} where they differ)
+PARENTS: dict[str, tuple[str, dict[int, int]]] = {"yolov7-tiny-p3": ("yolov7-tiny", {58: 74, 59: 77})}
+
+
+def levels(arch: str) -> int:
+    """How many detection levels (P3, P4, P5 in turn) ``arch`` has."""
+    if arch not in ARCHITECTURES:
+        raise ValueError(f"unknown architecture {arch!r}; choose from {', '.join(ARCHITECTURES)}")
+    src = ARCHITECTURES[arch][0]()[-1][0]
+    return len(src) if isinstance(src, list) else 1
 
 
 class IDetect(nn.Module):
-    """Three-scale detection head with implicit add/multiply; returns raw maps [B, na, ny, nx, no]."""
+    """Detection head (P3, P4, P5 or fewer levels, one row of anchors each) with implicit add/multiply;
+    returns raw maps [B, na, ny, nx, no]."""
 
     anchors: torch.Tensor  # buffers, registered in __init__
     stride: torch.Tensor
@@ -109,7 +133,7 @@ class IDetect(nn.Module):
         super().__init__()
         self.nc, self.no, self.nl, self.na = nc, nc + 5, anchors.shape[0], anchors.shape[1]
         self.register_buffer("anchors", anchors.float().clone())  # [nl, na, 2] pixels
-        self.register_buffer("stride", torch.tensor(STRIDES, dtype=torch.float32))
+        self.register_buffer("stride", torch.tensor(STRIDES[:self.nl], dtype=torch.float32))
         self.m = nn.ModuleList(nn.Conv2d(c, self.no * self.na, 1) for c in ch)
         self.ia = nn.ModuleList(ImplicitA(c) for c in ch)
         self.im = nn.ModuleList(ImplicitM(self.no * self.na) for _ in ch)
@@ -167,14 +191,16 @@ class YoloModel(nn.Module):
 
 def build(arch: str = "yolov7-tiny", nc: int = 1, anchors=None, names: tuple[str, ...] = ("hole",),
           image_px: int = 640, input_gain: dict | ShadingGain | None = None) -> YoloModel:
-    """Build ``arch`` for ``nc`` classes; ``anchors`` as three rows of 6 pixel values (P3, P4, P5);
-    ``input_gain`` (settings of :mod:`.shading`, a dict as checkpoints keep them) puts the local
-    shading gain in front of the first layer."""
-    if arch not in ARCHITECTURES:
-        raise ValueError(f"unknown architecture {arch!r}; choose from {', '.join(ARCHITECTURES)}")
+    """Build ``arch`` for ``nc`` classes; ``anchors`` as one row of 6 pixel values per level (P3, P4,
+    P5; ``levels(arch)`` rows); ``input_gain`` (settings of :mod:`.shading`, a dict as checkpoints
+    keep them) puts the local shading gain in front of the first layer."""
+    nl = levels(arch)
     table_fn, act = ARCHITECTURES[arch]
-    anchors = OFFICIAL_ANCHORS[arch] if anchors is None else anchors
-    anchor_t = torch.tensor(anchors, dtype=torch.float32).view(3, -1, 2)
+    anchors = OFFICIAL_ANCHORS[PARENTS.get(arch, (arch,))[0]][:nl] if anchors is None else anchors
+    anchor_t = torch.tensor(anchors, dtype=torch.float32)
+    if anchor_t.ndim != 2 or anchor_t.shape[0] != nl or anchor_t.shape[1] % 2 or not anchor_t.shape[1]:
+        raise ValueError(f"{arch} needs {nl} rows of anchors (w, h pairs in px, P3 first), got {anchors}")
+    anchor_t = anchor_t.view(nl, -1, 2)
     channels: list[int] = []
     layers: list[nn.Module] = []
     sources: list[int | list[int]] = []
@@ -211,3 +237,29 @@ def build(arch: str = "yolov7-tiny", nc: int = 1, anchors=None, names: tuple[str
     model = YoloModel(arch, nn.ModuleList(layers), sources, nc, tuple(names), gain)
     model.head.init_biases(image_px)
     return model
+
+
+def transfer(source: YoloModel, arch: str) -> YoloModel:
+    """A new ``arch`` model (a subset of ``source``'s architecture, ``PARENTS``) carrying ``source``'s
+    weights, classes, input gain and the anchors of the levels it keeps: its outputs are exactly
+    ``source``'s first ``levels(arch)`` maps. Every tensor of the new model must come from the source."""
+    parent, moved = PARENTS.get(arch, (arch, {}))
+    if source.arch != parent:
+        raise ValueError(f"cannot carry {source.arch} weights into {arch} (its layers are those of {parent})")
+    nl = levels(arch)
+    anchors = source.head.anchors[:nl].reshape(nl, -1).tolist()
+    target = build(arch, nc=source.nc, anchors=anchors, names=source.names, input_gain=source.input_gain)
+    old = source.state_dict()
+    state = {}
+    head = f"layers.{len(target.layers) - 1}."
+    for key, value in target.state_dict().items():
+        if key in (head + "anchors", head + "stride"):  # the kept levels' own, set by build
+            state[key] = value
+            continue
+        _, index, rest = key.split(".", 2) if key.startswith("layers.") else ("", "", key)
+        src_key = f"layers.{moved.get(int(index), int(index))}.{rest}" if index else key
+        if src_key not in old or old[src_key].shape != value.shape:
+            raise ValueError(f"{source.arch} has no tensor {src_key} of shape {list(value.shape)} for {arch}'s {key}")
+        state[key] = old[src_key]
+    target.load_state_dict(state)
+    return target

@@ -5,7 +5,7 @@ Layouts (docs/interop.md section 1; the same files the official ``export.py`` wr
 ========== =========================== ==============================================
 layout     official flags              outputs
 ========== =========================== ==============================================
-raw        (none)                      ``output`` [B,3,H/8,W/8,5+nc], ``output_p4``, ``output_p5``
+raw        (none)                      ``output`` [B,3,H/8,W/8,5+nc], ``output_p4``, ``output_p5`` (P3 only: ``output``)
 grid       ``--grid``                  ``output`` [B,N,5+nc]  cx,cy,w,h px, obj, cls (sigmoid)
 end2end    ``--grid --end2end --max-wh`` ``output`` [num_det,7] batch,x0,y0,x1,y1,cls,score
 ========== =========================== ==============================================
@@ -37,9 +37,10 @@ OPSET = 12
 
 def contract_for(model, layout: str, image_hw: tuple[int, int], hole_px: float | None, training_data: str,
                  end2end: dict | None = None) -> ModelContract:
-    anchors = model.head.anchors.reshape(3, -1).tolist()
+    head = model.head
+    anchors = head.anchors.reshape(head.nl, -1).tolist()
     extra = {"anchors": json.dumps([[round(v, 3) for v in row] for row in anchors]), "letterbox_pad": "114",
-             "strides": "[8, 16, 32]"}
+             "strides": json.dumps([int(s) for s in head.stride.tolist()])}
     if hole_px:
         extra["hole_px"] = f"{hole_px:.2f}"
     gain = getattr(model, "input_gain", None)
@@ -80,7 +81,7 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
     e2e = None
     wrapper: torch.nn.Module
     if layout == "raw":
-        wrapper, outputs = RawExport(model), ["output", "output_p4", "output_p5"]
+        wrapper, outputs = RawExport(model), ["output", "output_p4", "output_p5"][:model.head.nl]
     elif layout == "grid":
         wrapper, outputs = GridExport(model), ["output"]
     else:
@@ -123,7 +124,7 @@ class _TileReader:
 
 
 def _head_and_tail(m, head_channels: int) -> list[str]:
-    """The three 1x1 detection convs (their outputs are the box/objectness logits) and every node
+    """The 1x1 detection convs, one per level (their outputs are the box/objectness logits) and every node
     after them (sigmoid, grid, anchors, the concat of px boxes with 0..1 scores): kept float."""
     weights = {t.name: tuple(t.dims) for t in m.graph.initializer}
     head = [n.name for n in m.graph.node if n.op_type == "Conv" and len(n.input) > 1

@@ -20,7 +20,7 @@ from export.rebuild import Family, ShippedModel
 from runtime.errors import ModelError
 
 from .decode import End2EndExport, GridExport, RawExport
-from .model import ARCHITECTURES, YoloModel, build
+from .model import ARCHITECTURES, YoloModel, build, levels
 from .onnx_export import LAYOUTS, export_onnx
 from .shading import ShadingGain
 from .train import TrainSettings, param_groups
@@ -49,9 +49,10 @@ def build_from(shipped: ShippedModel) -> YoloModel:
                          f"{', '.join(ARCHITECTURES)}")
     names = shipped.json("class_names")
     anchors = np.asarray(shipped.json("extra.anchors"), np.float64)
-    if anchors.shape != (3, 6):
-        raise ModelError(f"{shipped.path}: barkscan.extra.anchors has shape {list(anchors.shape)}, want 3 rows "
-                         "of 6 (w, h of 3 anchors per level, px)")
+    nl = levels(arch)
+    if anchors.shape != (nl, 6):
+        raise ModelError(f"{shipped.path}: barkscan.extra.anchors has shape {list(anchors.shape)}, want {nl} rows "
+                         f"of 6 for {arch} (w, h of 3 anchors per level, px)")
     gain = None
     if "extra.input_gain" in shipped.meta:
         try:
@@ -119,7 +120,7 @@ def sim_tiles(shipped: ShippedModel, seed: int, count: int) -> list[np.ndarray]:
 def checkpoint(model: YoloModel, shipped: ShippedModel) -> dict:
     """The trainer's checkpoint (``export.yolo.train``): weights as both ``model`` and ``ema``, a fresh
     SGD state, no epochs done; the anchors are the graph's exact ones."""
-    anchors = model.head.anchors.reshape(3, -1).tolist()
+    anchors = model.head.anchors.reshape(model.head.nl, -1).tolist()
     kwargs = dict(arch=model.arch, nc=model.nc, anchors=[tuple(float(v) for v in row) for row in anchors],
                   names=tuple(model.names), image_px=_hw(shipped)[0])
     state = {k: v.clone() for k, v in model.state_dict().items()}

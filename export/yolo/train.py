@@ -23,7 +23,7 @@ from .dataset import Augment, DataSpec, TrainView, all_box_wh, load_data_yaml, l
 from .decode import decode_maps
 from .loss import YoloLoss
 from .metrics import Evaluator, cxcywh_to_xyxy, nms
-from .model import OFFICIAL_ANCHORS, YoloModel, build
+from .model import OFFICIAL_ANCHORS, PARENTS, YoloModel, build, levels, transfer
 from .shading import ShadingGain
 
 log = logging.getLogger(__name__)
@@ -181,7 +181,9 @@ def _model_kwargs(s: TrainSettings, data: _Data, ckpt: dict | None) -> dict:
     """The checkpoint's model when resuming, else a new one with k-means (or the official) anchors."""
     if ckpt:
         return ckpt["model_kwargs"]
-    anchors = as_rows(kmeans_anchors(data.wh, 9, s.seed)) if s.anchors == "kmeans" else OFFICIAL_ANCHORS[s.arch]
+    nl = levels(s.arch)
+    anchors = (as_rows(kmeans_anchors(data.wh, 3 * nl, s.seed)) if s.anchors == "kmeans"
+               else OFFICIAL_ANCHORS[PARENTS.get(s.arch, (s.arch,))[0]][:nl])
     return dict(arch=s.arch, nc=data.spec.nc, anchors=anchors, names=data.spec.names, image_px=s.image_px,
                 input_gain=ShadingGain().as_dict() if s.input_gain else None)
 
@@ -190,8 +192,10 @@ def _init_kwargs(s: TrainSettings, data: _Data, init: dict, where: str) -> dict:
     """Fine-tuning: the model of the checkpoint ``init`` (its architecture, classes and anchors,
     which its weights were trained for), checked against the data and ``s.arch``."""
     kw = init["model_kwargs"]
-    if kw["arch"] != s.arch:
-        raise InputError(f"{where}: --init weights are {kw['arch']}, not --arch {s.arch}")
+    if kw["arch"] != s.arch and PARENTS.get(s.arch, ("",))[0] != kw["arch"]:
+        raise InputError(f"{where}: --init weights are {kw['arch']}, not --arch {s.arch}"
+                         + "".join(f" (nor {p}, whose layers {a} keeps)" for a, (p, _) in PARENTS.items()
+                                   if a == s.arch))
     if kw["nc"] != data.spec.nc:
         raise InputError(f"{where}: --init weights have {kw['nc']} classes {list(kw['names'])}, the data "
                          f"{data.spec.nc} {list(data.spec.names)}")
@@ -325,8 +329,16 @@ def train(s: TrainSettings, resume: str | None = None, init: str | None = None) 
     init_ckpt, init_path = _start_checkpoint(init, data)
     if init_ckpt is not None:
         model_kwargs = _init_kwargs(s, data, init_ckpt, str(init_path))
-        model = build(**model_kwargs).train()
-        model.load_state_dict(init_ckpt["ema"])  # the weights that are exported
+        if model_kwargs["arch"] == s.arch:
+            model = build(**model_kwargs).train()
+            model.load_state_dict(init_ckpt["ema"])  # the weights that are exported
+        else:  # a subset of the init's layers (yolov7-tiny-p3 from yolov7-tiny): they carry over as they are
+            source = build(**model_kwargs)
+            source.load_state_dict(init_ckpt["ema"])
+            model = transfer(source, s.arch).train()
+            nl = model.head.nl
+            model_kwargs = dict(model_kwargs, arch=s.arch, anchors=[tuple(r) for r in model_kwargs["anchors"][:nl]])
+            log.info("%s: the %s layers of %s carried over", s.arch, init_ckpt["model_kwargs"]["arch"], init_path)
         log.info("initialised from %s (fine-tuning)", init_path)
     else:
         model_kwargs = _model_kwargs(s, data, ckpt)

@@ -162,8 +162,8 @@ def test_raw_file_decodes_with_the_configured_anchors(tmp_path):
     np.testing.assert_allclose(holes.circles[0], [(5 + 0.5) * 8, (3 + 0.5) * 8, (6 + 8) / 4], atol=1e-3)
 
 
-@pytest.mark.parametrize("bad, why", [([[10, 13, 16, 30, 33, 23]], "3 levels x 3"),
-                                      ([[1, 2, 3, 4, 5, 6]] * 2 + [[1, 2, 3, 4, 5]], "3 levels x 3"),
+@pytest.mark.parametrize("bad, why", [([[10, 13, 16, 30, 33, 23]] * 4, "1-3 levels x 3"),
+                                      ([[1, 2, 3, 4, 5, 6]] * 2 + [[1, 2, 3, 4, 5]], "1-3 levels x 3"),
                                       ([[1, 2, 3, 4, 5, 6]] * 2 + [[1, 2, 3, 4, 5, 0]], "not above 0"),
                                       ("10,13", "expected a list")])
 def test_configured_anchors_are_validated(tmp_path, bad, why):
@@ -182,5 +182,5 @@ def test_malformed_metadata_anchors_are_refused(tmp_path, anchors):
                  "extra.anchors": anchors}.items():
         m.metadata_props.add(key=f"barkscan.{k}", value=v)
     onnx.save(m, str(path))
-    with pytest.raises(ModelError, match=r"anchors .*\(metadata\) are not three rows of positive"):
+    with pytest.raises(ModelError, match=r"anchors .*\(metadata\) are not 3 row\(s\) of positive"):
         YoloHoleDetector(YoloConfig(model=path, anchors=tuple(tuple(r) for r in TINY_ANCHORS)))

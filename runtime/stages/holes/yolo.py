@@ -79,14 +79,15 @@ class YoloConfig:
     # run only the tiles that own a trunk-mask pixel (the others cannot add a kept detection);
     # false: every tile of the trunk's bounding box
     mask_tiles: bool = True
-    # anchors of raw-layout files without barkscan metadata: three levels (P3/8, P4/16, P5/32) of three
-    # (w, h) pairs in input px, e.g. [[10,13, 16,30, 33,23], ...] from the model's cfg; [] = none
+    # anchors of raw-layout files without barkscan metadata: one row of three (w, h) pairs in input px
+    # per level (P3/8, P4/16, P5/32; P3 first), e.g. [[10,13, 16,30, 33,23], ...] from the model's cfg;
+    # [] = none
     anchors: tuple[tuple[float, ...], ...] = field(default=(), metadata={"above": 0.0, "max": 4096.0})
 
     def __post_init__(self) -> None:
-        if self.anchors and (len(self.anchors) != 3 or any(len(row) != 6 for row in self.anchors)):
-            raise ValueError(f"anchors {[list(r) for r in self.anchors]} must be 3 levels x 3 (w, h) pairs in px "
-                             "(three rows of six numbers, P3 first)")
+        if self.anchors and (len(self.anchors) > 3 or any(len(row) != 6 for row in self.anchors)):
+            raise ValueError(f"anchors {[list(r) for r in self.anchors]} must be 1-3 levels x 3 (w, h) pairs in px "
+                             "(a row of six numbers per level, P3 first)")
         if self.tile_px % 32:
             raise ValueError(f"tile_px {self.tile_px} must be a multiple of 32")
         if self.overlap_px >= self.tile_px:
@@ -102,7 +103,7 @@ class YoloLayout:
     input_hw: tuple[int, int]
     batch: int | None  # None = dynamic
     outputs: tuple[str, ...]  # the outputs to fetch, raw ones P3 first
-    anchors: np.ndarray  # [3, na, 2] px (raw only; [3, 0, 2] when the file and the config give none)
+    anchors: np.ndarray  # [levels, na, 2] px (raw only; [levels, 0, 2] when the file and the config give none)
     hole_px: float
     color: str
     scale: float
@@ -133,7 +134,7 @@ def _output_kind(m: LoadedModel, outs: dict, rank: dict[str, int]) -> str:
         return "yolov7_end2end"
     if any(r == 3 for r in rank.values()):
         return "yolov7_grid"
-    if sum(r == 5 for r in rank.values()) == 3:
+    if 1 <= sum(r == 5 for r in rank.values()) <= 3:
         return "yolov7_raw"
     raise ModelError(f"{m.path}: outputs {outs} match no YOLOv7 layout (raw, --grid, --grid --end2end --max-wh)")
 
@@ -152,8 +153,9 @@ def _fetch_names(m: LoadedModel, kind: str, outs: dict, rank: dict[str, int]) ->
         return ("output",) if "output" in grid else (grid[0],)
     if kind == "yolov7_raw":
         raw = [n for n, r in rank.items() if r == 5]
-        if len(raw) != 3:
-            raise ModelError(f"{m.path}: raw layout needs three [B, 3, ny, nx, 5+nc] outputs, got {outs}")
+        if not 1 <= len(raw) <= 3:
+            raise ModelError(f"{m.path}: raw layout needs one [B, 3, ny, nx, 5+nc] output per level (1-3: P3, "
+                             f"P4, P5), got {outs}")
         return tuple(raw)  # ordered by map size at decode time
     raise ModelError(f"{m.path}: output kind {kind!r} is not a YOLOv7 hole layout")
 
@@ -198,24 +200,27 @@ def recognise_layout(m: LoadedModel, cfg: YoloConfig) -> YoloLayout:
     if anchors is None and kind == "yolov7_raw":
         raise ModelError(f"{m.path}: raw-layout YOLOv7 file (the official export.py without --grid) carries no "
                          "anchors (no barkscan.extra.anchors metadata), and the raw maps cannot be decoded without "
-                         "them; set holes.yolov7.anchors to the model's anchors (3 rows of 3 (w, h) px pairs, "
-                         "P3 first, as in its cfg .yaml), or re-export with --grid (the anchors are then in the "
+                         "them; set holes.yolov7.anchors to the model's anchors (a row of 3 (w, h) px pairs per "
+                         "level, P3 first, as in its cfg .yaml), or re-export with --grid (the anchors are then in the "
                          "graph)")
     color, scale, mean, std = "RGB", 1.0 / 255.0, (0.0, 0.0, 0.0), (1.0, 1.0, 1.0)
     if c is not None:
         color, scale, mean, std = c.color, c.scale, c.mean, c.std
         if c.input_hw and (h is None or w is None):
             input_hw = (int(c.input_hw[0]), int(c.input_hw[1]))
+    nl = len(fetch) if kind == "yolov7_raw" else None  # grid and end2end files decode in their graph
     try:
-        a = np.zeros((3, 0, 2), np.float32) if anchors is None else np.asarray(anchors, np.float32)
+        a = np.zeros((nl or 3, 0, 2), np.float32) if anchors is None else np.asarray(anchors, np.float32)
     except (ValueError, TypeError):  # ragged rows or not numbers
         a = np.zeros(0, np.float32)
-    if a.ndim < 1 or a.size % 6 or a.shape[0] != 3 or not (a > 0).all():
-        raise ModelError(f"{m.path}: anchors {anchors} ({anchors_from}) are not three rows of positive (w, h) pairs")
+    if (a.ndim < 1 or a.size % 6 or not 1 <= a.shape[0] <= 3 or (nl and a.shape[0] != nl)
+            or not (a > 0).all()):
+        want = f"{nl} row(s)" if nl else "one row per level (1-3)"
+        raise ModelError(f"{m.path}: anchors {anchors} ({anchors_from}) are not {want} of positive (w, h) pairs")
     if input_hw[0] % 32 or input_hw[1] % 32:
         raise ModelError(f"{m.path}: input {input_hw} is not a multiple of 32")
-    return YoloLayout(kind, inp.name, input_hw, _dim(inp.shape[0]), fetch, a.reshape(3, -1, 2), hole_px, color,
-                      float(scale), np.asarray(mean, np.float32), np.asarray(std, np.float32),
+    return YoloLayout(kind, inp.name, input_hw, _dim(inp.shape[0]), fetch, a.reshape(a.shape[0], -1, 2), hole_px,
+                      color, float(scale), np.asarray(mean, np.float32), np.asarray(std, np.float32),
                       anchors_from=anchors_from, hole_px_from=hole_from)
 
 
