@@ -23,6 +23,8 @@ log = logging.getLogger(__name__)
 
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 SHIPPED_SEG = ("models/trunk-lraspp-mnv3.onnx",)
+# the runtime's default hole model (holes.yolov7.model of runtime/default.yml, which equals the code's
+# default; tests/bench/test_models_cache.py keeps them in step) and its int8 copy
 SHIPPED_YOLO = "models/holes-yolov7-tiny.onnx"
 SHIPPED_YOLO_INT8 = ("models/holes-yolov7-tiny-int8.onnx", "models/holes-yolov7-tiny.int8.onnx")
 EDGE_INPUT_HW = (256, 208)  # export.segmentation default training size (H x W, portrait)
