@@ -134,6 +134,7 @@ detectors:
       date: '2026-12-18'
       detector: yolov7
       segmentation_model: trunk-lraspp-mnv3.onnx
+      hole_model: holes-yolov7-tiny.onnx
       train_campaigns:
       - train_121
       - train_122
@@ -232,6 +233,7 @@ detectors:
       date: '2026-12-18'
       detector: fusion
       segmentation_model: trunk-lraspp-mnv3.onnx
+      hole_model: holes-yolov7-tiny.onnx
       train_campaigns:
       - train_121
       - train_122

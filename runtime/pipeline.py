@@ -45,6 +45,27 @@ HoleDetector = Callable[[np.ndarray, TrunkMask, float | None], Holes]
 Segmenter = Callable[..., TrunkMask]
 
 
+YOLO_DETECTORS = ("yolov7", "fusion")  # the detectors that run holes.yolov7.model
+
+
+def _check_fitted_hole_model(cfg: Config, detector: str) -> None:
+    """Warn (once per calibration file) when the fit for ``detector`` was made with another hole
+    model than the configured one: its counting cut and false-hole rates belong to that model, and
+    another model's counts read against them can call trees wrongly. Refit it: barkscan calib classifier."""
+    from pathlib import Path
+
+    from runtime.inference.contract import warn_once
+    from runtime.stages.diagnosis import fitted_hole_model
+
+    fitted = fitted_hole_model(cfg.classifier, detector) if detector in YOLO_DETECTORS else None
+    running = Path(cfg.holes.yolov7.model).name
+    if fitted and fitted != running:
+        warn_once(cfg.classifier.calibration, f"fitted-hole-model:{detector}:{running}",
+                  f"detectors.{detector} was fitted with the hole model {fitted}, but holes.yolov7.model is "
+                  f"{running}: its counting cut and false-hole rates belong to {fitted}; refit it "
+                  f"(barkscan calib classifier --detector {detector}) before trusting the diagnoses")
+
+
 def make_detector(cfg: Config, name: str) -> HoleDetector:
     """The configured hole detector; ConfigError when it is not available in this build."""
     if name == "mser":
@@ -124,7 +145,9 @@ class Pipeline:
 
         name = detector or cfg.holes.detector
         calibration = load_calibration(cfg.intrinsics)
-        classifier = classifier or load_classifier(cfg.classifier, name)
+        if classifier is None:
+            classifier = load_classifier(cfg.classifier, name)
+            _check_fitted_hole_model(cfg, name)
         seg_cfg = cfg.segmentation
         if not isinstance(seg_cfg, SegmentationConfig):  # the config still assembles a placeholder section
             seg_cfg = SegmentationConfig(**{f.name: getattr(seg_cfg, f.name) for f in dataclasses.fields(seg_cfg)})

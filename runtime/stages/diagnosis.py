@@ -650,6 +650,16 @@ def _read_calibration(path: str) -> Any:
         raise ConfigError(f"{path}: classifier calibration unreadable ({' '.join(str(err).split())})") from err
 
 
+def fitted_hole_model(cfg: ClassifierConfig, detector: str) -> str | None:
+    """The hole model file name the calibration's fit for ``detector`` was made with
+    (``fitted.hole_model``, written by ``barkscan calib classifier`` since 2026-12-18), or None."""
+    data = _read_calibration(os.fspath(cfg.calibration))
+    fits = (data.get("detectors") or {}).get(detector) if isinstance(data, dict) else None
+    fitted = fits.get("fitted") if isinstance(fits, dict) else None
+    name = fitted.get("hole_model") if isinstance(fitted, dict) else None
+    return str(name) if name else None
+
+
 def load_classifier(cfg: ClassifierConfig, detector: str) -> Classifier:
     """The configured classifier with its fit for ``detector`` from ``cfg.calibration``. Every
     problem of the file (unreadable, not a calibration, no fit for the detector, a fit parameter

@@ -1,0 +1,70 @@
+"""A classifier fit names the hole model it was made with; a pipeline running another hole model
+with that fit warns once, naming both files (its counting cut and false-hole rates belong to the
+other model)."""
+
+from __future__ import annotations
+
+import logging
+
+import pytest
+import yaml
+
+pytest.importorskip("onnx")
+from runtime.inference import contract  # noqa: E402
+from runtime.pipeline import Pipeline  # noqa: E402
+from runtime.stages.diagnosis import fitted_hole_model  # noqa: E402
+from tests.runtime.stages.holes.test_yolo_detector import HOLE, dark_square_detector  # noqa: E402
+from tests.support.pipeline import test_config, write_classifier  # noqa: E402
+
+
+def _calibration(path, hole_model):
+    write_classifier(path, detectors=("mser", "yolov7", "fusion"))
+    data = yaml.safe_load(path.read_text())
+    if hole_model:
+        for d in ("yolov7", "fusion"):
+            data["detectors"][d]["fitted"] = {"detector": d, "hole_model": hole_model}
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+@pytest.fixture
+def setup(tmp_path, monkeypatch):
+    monkeypatch.setattr(contract, "_WARNED", set())  # warn_once remembers files per process
+    model = dark_square_detector(tmp_path / "squares.onnx")
+
+    def cfg(hole_model):
+        calib = _calibration(tmp_path / f"classifier-{hole_model}.yaml", hole_model)
+        return test_config(tmp_path, classifier={"calibration": str(calib)},
+                           holes={"yolov7": {"model": str(model), "model_hole_px": HOLE}})
+    return cfg
+
+
+@pytest.mark.parametrize("detector", ["yolov7", "fusion"])
+def test_a_fit_made_with_another_hole_model_warns_naming_both(setup, caplog, detector):
+    cfg = setup("holes-yolov7-tiny.onnx")
+    assert fitted_hole_model(cfg.classifier, detector) == "holes-yolov7-tiny.onnx"
+    with caplog.at_level(logging.WARNING):
+        Pipeline.from_config(cfg, detector)
+        Pipeline.from_config(cfg, detector)
+    warned = [r.getMessage() for r in caplog.records if "was fitted with the hole model" in r.getMessage()]
+    assert len(warned) == 1
+    assert "holes-yolov7-tiny.onnx" in warned[0] and "squares.onnx" in warned[0]
+    assert f"--detector {detector}" in warned[0]
+
+
+@pytest.mark.parametrize("hole_model", ["squares.onnx", None])
+def test_the_same_model_or_a_fit_that_names_none_is_quiet(setup, caplog, hole_model):
+    cfg = setup(hole_model)
+    with caplog.at_level(logging.WARNING):
+        Pipeline.from_config(cfg, "yolov7")
+        Pipeline.from_config(cfg, "mser")
+    assert not [r for r in caplog.records if "was fitted with the hole model" in r.getMessage()]
+
+
+def test_the_shipped_fits_name_the_shipped_hole_model(project_root):
+    from runtime.config import load_config
+
+    cfg = load_config(None)
+    for detector in ("yolov7", "fusion"):
+        assert fitted_hole_model(cfg.classifier, detector) == "holes-yolov7-tiny.onnx"
+    assert fitted_hole_model(cfg.classifier, "mser") is None
