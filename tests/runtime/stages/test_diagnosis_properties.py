@@ -54,18 +54,22 @@ def cm(clf, holes: int, frames: Frames) -> float:
 
 
 def shipped() -> list[tuple[str, str, object]]:
-    """(detector, kind, classifier) of the committed calib/classifier.yaml; every entry must load
-    (a refused folded-normal fit would be one clear line, checked in test_every_shipped_fit_loads)."""
+    """(detector, kind, classifier) of the committed calibrations: calib/classifier.yaml (the
+    default; detectors by name) and calib/int8/classifier.yaml (the int8 hole model's; detectors as
+    ``NAME@int8``); every entry must load (a refused folded-normal fit would be one clear line,
+    checked in test_every_shipped_fit_loads)."""
     from pathlib import Path
 
-    cal = Path(__file__).resolve().parents[3] / "calib" / "classifier.yaml"
+    calib = Path(__file__).resolve().parents[3] / "calib"
     out = []
-    for det in DETECTORS:
-        for kind in KINDS:
-            try:
-                out.append((det, kind, load_classifier(ClassifierConfig(kind=kind, calibration=cal), det)))
-            except ConfigError as err:
-                out.append((det, kind, err))
+    for cal, suffix in ((calib / "classifier.yaml", ""), (calib / "int8" / "classifier.yaml", "@int8")):
+        for det in DETECTORS:
+            for kind in KINDS:
+                try:
+                    clf = load_classifier(ClassifierConfig(kind=kind, calibration=cal), det)
+                    out.append((det + suffix, kind, clf))
+                except ConfigError as err:
+                    out.append((det + suffix, kind, err))
     return out
 
 
