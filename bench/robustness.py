@@ -30,6 +30,7 @@ first ``--seg`` model (trained on all families) and the gap. ``--yolo-heldout`` 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import functools
 import json
 import logging
@@ -220,10 +221,15 @@ def true_trunk(f: TestFrame) -> TrunkMask:
     return trunk_from_mask(f.mask, float(width), float(rows))
 
 
-def make_detector(name: str, yolo: Path | None, threads: int):
+def make_detector(name: str, yolo: Path | None, threads: int, downscale: str = "linear"):
+    """``downscale``: holes.yolov7.downscale of the YOLOv7 (and fusion) detector."""
     from bench.hole_accuracy import DETECTORS, YOLO_MODEL
 
-    return DETECTORS[name](threads, yolo or YOLO_MODEL)
+    det = DETECTORS[name](threads, yolo or YOLO_MODEL)
+    yolo_det = getattr(det, "yolo", det) if name != "MSER" else None
+    if yolo_det is not None and downscale != yolo_det.config.downscale:
+        yolo_det.config = dataclasses.replace(yolo_det.config, downscale=downscale)
+    return det
 
 
 @dataclass
@@ -287,6 +293,17 @@ def hard_negative_rate(detector, cut: float, seed: int, frames_per_texture: int)
                 area[key + " (uncut)"] += a
             log.info("hard negative %s #%d: %d holes on %.2f m2", tex, k, n, a)
     return {k: holes[k] / area[k] for k in area if area[k] > 0}
+
+
+def output_path(out: Path, suffix: str) -> Path:
+    """OUT + suffix: a dot inside OUT's name is part of the name (``p3-at-0.65`` -> ``p3-at-0.65.md``,
+    where ``with_suffix`` wrote ``p3-at-0.md``); an OUT already ending in .md or .json loses that end."""
+    name = out.name
+    for known in (".md", ".json"):
+        if name.endswith(known):
+            name = name[: -len(known)]
+            break
+    return out.with_name(name + suffix)
 
 
 def _bbox(mask: np.ndarray) -> tuple[int, int, int, int]:
@@ -410,7 +427,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--calibration", type=Path, default=CALIBRATION, help="where the counting cuts come from")
     p.add_argument("--tolerance-px", type=float, default=DEFAULT_TOLERANCE_PX)
     p.add_argument("--cache", type=Path, help="keep rendered frames here (.npz) for the next run")
-    p.add_argument("--out", type=Path, required=True, help="writes OUT.md and OUT.json")
+    p.add_argument("--downscale", choices=("linear", "area"), default="linear",
+                   help="holes.yolov7.downscale for the YOLOv7 and fusion detectors (default linear)")
+    p.add_argument("--out", type=Path, required=True,
+                   help="writes OUT.md and OUT.json (a dot in OUT stays: p3-at-0.65 -> p3-at-0.65.md)")
     args = p.parse_args(argv)
     if args.frames < 1 or args.threads < 1:
         p.error("--frames and --threads must be >= 1")
@@ -440,15 +460,15 @@ def main(argv: list[str] | None = None) -> int:
     hole_res: dict[str, HoleScores] = {}
     cut_y = counting_cut("YOLOv7", args.calibration)
     for name, path in yolos:
-        hole_res[f"YOLOv7 {name}"] = score_detector(make_detector("YOLOv7", path, args.threads), frames, cut_y,
+        hole_res[f"YOLOv7 {name}"] = score_detector(make_detector("YOLOv7", path, args.threads, args.downscale), frames, cut_y,
                                                     args.tolerance_px)
     if args.mser:
         hole_res["MSER"] = score_detector(make_detector("MSER", None, args.threads), frames,
                                           counting_cut("MSER", args.calibration), args.tolerance_px)
         first = yolos[0][1] if yolos else None
-        hole_res["fusion"] = score_detector(make_detector("YOLOv7+MSER", first, args.threads), frames,
+        hole_res["fusion"] = score_detector(make_detector("YOLOv7+MSER", first, args.threads, args.downscale), frames,
                                             counting_cut("YOLOv7+MSER", args.calibration), args.tolerance_px)
-    yolo_ho_res = {key: score_detector(make_detector("YOLOv7", path, args.threads), frames, cut_y, args.tolerance_px)
+    yolo_ho_res = {key: score_detector(make_detector("YOLOv7", path, args.threads, args.downscale), frames, cut_y, args.tolerance_px)
                    for key, path in yolo_ho}
     if hole_res:
         md += [f"## Holes at the counting cut (YOLOv7 score >= {cut_y}), true trunk mask", ""]
@@ -481,7 +501,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.mser:
             dets += [("MSER", "MSER", None), ("fusion", "YOLOv7+MSER", yolos[0][1] if yolos else None)]
         for label, kind, model in dets:
-            rates[label] = hard_negative_rate(make_detector(kind, model, args.threads),
+            rates[label] = hard_negative_rate(make_detector(kind, model, args.threads, args.downscale),
                                               counting_cut(kind, args.calibration), args.seed + 50000,
                                               args.hard_negatives)
         textures = sorted({t for r in rates.values() for t in r})
@@ -492,8 +512,8 @@ def main(argv: list[str] | None = None) -> int:
         js["hard_negatives_per_m2"] = rates
 
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.with_suffix(".md").write_text("\n".join(md) + "\n")
-    args.out.with_suffix(".json").write_text(json.dumps(js, indent=1, default=float) + "\n")
+    output_path(args.out, ".md").write_text("\n".join(md) + "\n")
+    output_path(args.out, ".json").write_text(json.dumps(js, indent=1, default=float) + "\n")
     print("\n".join(md))
     return 0
 

@@ -36,6 +36,18 @@ def test_heldout_arguments_are_checked(arg, message):
         robustness._heldout_arg([arg], "--seg-heldout")
 
 
+@pytest.mark.parametrize("out, md, js", [
+    ("out/p3-at-0.65", "out/p3-at-0.65.md", "out/p3-at-0.65.json"),
+    ("out/plain", "out/plain.md", "out/plain.json"),
+    ("out/named.md", "out/named.md", "out/named.json"),
+    ("out/named.json", "out/named.md", "out/named.json"),
+])
+def test_output_paths_keep_dots_in_the_name(out, md, js):
+    from pathlib import Path
+    assert robustness.output_path(Path(out), ".md") == Path(md)
+    assert robustness.output_path(Path(out), ".json") == Path(js)
+
+
 @pytest.mark.slow
 def test_small_run_scores_against_truth(tmp_path):
     out = tmp_path / "r"
