@@ -17,6 +17,7 @@ import numpy as np
 
 from runtime.records import ExposureStats, Frame, Intrinsics, TrunkMask
 from runtime.stages.area import expected_hole_radius_px
+from runtime.stages.resample import area_downscale
 
 
 @dataclass(frozen=True)
@@ -78,7 +79,7 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
     scale = min(1.0, cfg.sample_width_px / w)
     if scale < 1.0:
         size = (max(8, round(w * scale)), max(8, round(h * scale)))
-        rgb = cv2.resize(rgb, size, interpolation=cv2.INTER_AREA)
+        rgb = area_downscale(rgb, size)
         mask = cv2.resize(mask.astype(np.uint8), size, interpolation=cv2.INTER_NEAREST).astype(bool)
     m8 = mask.astype(np.uint8)
     n_mask = cv2.countNonZero(m8)

@@ -55,6 +55,7 @@ from runtime.inference.contract import ModelContract
 from runtime.inference.session import open_session
 from runtime.intrinsics import for_frame
 from runtime.records import Intrinsics, TrunkMask, TrunkSelection
+from runtime.stages.resample import area_downscale
 
 log = logging.getLogger(__name__)
 
@@ -131,8 +132,7 @@ def preprocess(rgb: np.ndarray, prep: Preprocessing) -> np.ndarray:
     """HxWx3 uint8 RGB -> [1, 3, h, w] float32 as the model wants (pure function)."""
     check_rgb(rgb)
     h, w = prep.input_hw
-    interp = cv2.INTER_AREA if (rgb.shape[0] >= h and rgb.shape[1] >= w) else cv2.INTER_LINEAR
-    small = cv2.resize(rgb, (w, h), interpolation=interp)
+    small = area_downscale(rgb, (w, h))  # INTER_AREA, through exact halvings (runtime.stages.resample)
     if prep.color == "BGR":
         small = small[:, :, ::-1]
     x = small.astype(np.float32) * np.float32(prep.scale)
@@ -266,7 +266,7 @@ def sharpness_map(rgb: np.ndarray, out_hw: tuple[int, int], work_width_px: int =
     h, w = rgb.shape[:2]
     grey = cv2.cvtColor(rgb, cv2.COLOR_RGB2GRAY)  # before the resize: a third of its work
     if w > work_width_px:
-        grey = cv2.resize(grey, (work_width_px, max(8, round(h * work_width_px / w))), interpolation=cv2.INTER_AREA)
+        grey = area_downscale(grey, (work_width_px, max(8, round(h * work_width_px / w))))
     g = grey.astype(np.float32)
     smooth = np.asarray(cv2.GaussianBlur(g, (0, 0), 1.2), np.float32)
     fine = smooth - np.asarray(cv2.GaussianBlur(smooth, (0, 0), 4.0), np.float32)
