@@ -13,9 +13,11 @@ scores, bit for bit) and hole P / R / F1 at the counting cut against the sim's t
 Variants (``VARIANTS``): YoloConfig changes (``mask_tiles``, ``batch``) and ONNX Runtime session
 options (the session is reopened with them; the runtime's own options otherwise). ``--model
 NAME=ONNX[:CUT]`` adds a variant ``NAME`` that runs another hole model (trunk-mask tiles), scored at
-its own counting cut ``CUT`` (its calibration's ``min_hole_score``; default the shipped one's):
+its own counting cut ``CUT`` (its calibration's ``min_hole_score``; default the shipped one's); a
+NAME ending in ``+area`` shrinks its tiles by the box average (``holes.yolov7.downscale: area``):
 
-    python -m bench.levers --frames 16 --variants mask,p3 --model p3=out/holes/p3.onnx:0.6
+    python -m bench.levers --frames 16 --variants mask,p3,p3+area --model p3=out/holes/p3.onnx:0.6 \
+        --model p3+area=out/holes/p3.onnx:0.6
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ VARIANTS: dict[str, tuple[dict, dict]] = {
     "mask-daz": ({"mask_tiles": True}, {"session.set_denormal_as_zero": "1"}),
     "mask-extended": ({"mask_tiles": True}, {"graph_optimization_level": "ORT_ENABLE_EXTENDED"}),
     "mask-1thread": ({"mask_tiles": True}, {"intra_op_num_threads": 1}),
+    "mask-area": ({"mask_tiles": True, "downscale": "area"}, {}),
 }
 
 
@@ -94,7 +97,8 @@ def make_detector(base_cfg, name: str, threads: int, models: dict | None = None)
     from runtime.stages.holes.yolo import YoloHoleDetector
 
     if models and name in models:
-        return YoloHoleDetector(dataclasses.replace(base_cfg, model=models[name][0], mask_tiles=True))
+        return YoloHoleDetector(dataclasses.replace(base_cfg, model=models[name][0], mask_tiles=True,
+                                                    downscale="area" if name.endswith("+area") else "linear"))
     cfg_changes, sess_changes = VARIANTS[name]
     det = YoloHoleDetector(dataclasses.replace(base_cfg, **cfg_changes))
     if sess_changes:

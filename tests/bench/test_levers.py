@@ -25,7 +25,7 @@ def test_variants_apply_their_settings_and_find_the_same_holes(tmp_path):
     assert ref.config.mask_tiles is False
     want = ref(frame, _trunk(mask))
     assert len(want) == 3
-    for name in ("mask", "mask-b1", "mask-spin", "mask-1thread"):
+    for name in ("mask", "mask-b1", "mask-spin", "mask-1thread", "mask-area"):
         det = make_detector(cfg, name, 2)
         changes, session = VARIANTS[name]
         assert dataclasses.asdict(det.config) | changes == dataclasses.asdict(det.config)
@@ -46,6 +46,8 @@ def test_a_model_variant_runs_its_own_file_with_trunk_mask_tiles(tmp_path):
     mask[:, 40:260] = True
     frame = _frame(h, w, [(60, 50), (150, 120)])
     assert _same(det(frame, _trunk(mask)), make_detector(cfg, "mask", 2)(frame, _trunk(mask)))
+    area = make_detector(cfg, "other+area", 2, {"other+area": (str(other), 0.6)})
+    assert area.config.downscale == "area" and det.config.downscale == "linear"
 
 
 @pytest.mark.parametrize("text, want", [("p3=out/p3.onnx:0.6", ("p3", "out/p3.onnx", 0.6)),

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from runtime.stages.resample import area_downscale
+
 PAD_VALUE = 114
 
 
@@ -138,10 +140,16 @@ def letterbox_geometry(src_hw: tuple[int, int], dst_hw: tuple[int, int], max_rat
     return Letterbox(r, (new_w, new_h), (left, top, right, bottom), ((W - w * r) / 2, (H - h * r) / 2))
 
 
-def letterbox(img: np.ndarray, dst_hw: tuple[int, int], max_ratio: float | None = None) -> tuple[np.ndarray, Letterbox]:
+def letterbox(img: np.ndarray, dst_hw: tuple[int, int], max_ratio: float | None = None,
+              downscale: int = cv2.INTER_LINEAR) -> tuple[np.ndarray, Letterbox]:
+    """detect.py's letterbox; ``downscale``: the interpolation where the content shrinks
+    (detect.py: INTER_LINEAR; YOLOv7's training loader: INTER_AREA)."""
     g = letterbox_geometry(img.shape[:2], dst_hw, max_ratio)
     if (img.shape[1], img.shape[0]) != g.new_wh:
-        img = cv2.resize(img, g.new_wh, interpolation=cv2.INTER_LINEAR)
+        if g.ratio < 1.0 and downscale == cv2.INTER_AREA:
+            img = area_downscale(img, g.new_wh)  # the box average, through exact halvings
+        else:
+            img = cv2.resize(img, g.new_wh, interpolation=cv2.INTER_LINEAR if g.ratio >= 1.0 else downscale)
     left, top, right, bottom = g.pad_ltrb
     out = cv2.copyMakeBorder(img, top, bottom, left, right, cv2.BORDER_CONSTANT, value=(PAD_VALUE,) * 3)
     return out, g

@@ -25,7 +25,9 @@ import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
+import cv2
 import numpy as np
 
 from runtime.errors import InputError, ModelError
@@ -79,6 +81,9 @@ class YoloConfig:
     # run only the tiles that own a trunk-mask pixel (the others cannot add a kept detection);
     # false: every tile of the trunk's bounding box
     mask_tiles: bool = True
+    # how a tile shrinks where the frame is scaled down (scale < 1): linear (detect.py's letterbox) or
+    # area (a box average, as YOLOv7's training loader and `barkscan sim dataset --hole-px` shrink)
+    downscale: Literal["linear", "area"] = "linear"
     # anchors of raw-layout files without barkscan metadata: one row of three (w, h) pairs in input px
     # per level (P3/8, P4/16, P5/32; P3 first), e.g. [[10,13, 16,30, 33,23], ...] from the model's cfg;
     # [] = none
@@ -335,9 +340,10 @@ class YoloHoleDetector:
         H, W = lay.input_hw
         batch = np.full((n, 3, H, W), 114, np.float32)
         geoms = []
+        interp = cv2.INTER_AREA if self.config.downscale == "area" else cv2.INTER_LINEAR
         for j, t in enumerate(tiles):
             x0, y0, x1, y1 = t.xyxy
-            img, g = letterbox(rgb[y0:y1, x0:x1], (H, W), max_ratio=scale)
+            img, g = letterbox(rgb[y0:y1, x0:x1], (H, W), max_ratio=scale, downscale=interp)
             if lay.color == "BGR":
                 img = img[..., ::-1]
             batch[j] = img.transpose(2, 0, 1)

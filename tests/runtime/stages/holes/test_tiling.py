@@ -212,3 +212,30 @@ def test_nms_keeps_exactly_what_greedy_nms_keeps(boxes, grouped):
     xyxy, score, group, iou = boxes
     g = group if grouped else None
     assert nms(xyxy, score, iou, g).tolist() == _greedy_reference(xyxy, score, iou, g)
+
+
+@pytest.mark.parametrize("src, ratio", [((640, 640), 0.5), ((533, 533), 0.6), ((1280, 900), 0.25), ((300, 200), 0.9)])
+def test_letterbox_shrinks_by_the_box_average_when_asked(src, ratio):
+    import cv2
+
+    from runtime.stages.resample import area_downscale
+
+    rng = np.random.default_rng(5)
+    img = cv2.GaussianBlur(rng.integers(0, 256, (*src, 3), np.uint8), (0, 0), 1.5)
+    linear, g_lin = letterbox(img, (320, 320), max_ratio=ratio)
+    area, g_area = letterbox(img, (320, 320), max_ratio=ratio, downscale=cv2.INTER_AREA)
+    assert g_lin == g_area  # the geometry (and so the undo) does not depend on the interpolation
+    left, top, right, bottom = g_area.pad_ltrb
+    content = area[top:320 - bottom, left:320 - right]
+    assert np.array_equal(content, area_downscale(img, g_area.new_wh))
+    assert np.array_equal(linear[top:320 - bottom, left:320 - right],
+                          cv2.resize(img, g_lin.new_wh, interpolation=cv2.INTER_LINEAR))
+
+
+def test_letterbox_enlarges_linearly_whatever_the_downscale():
+    import cv2
+
+    img = np.random.default_rng(6).integers(0, 256, (100, 120, 3), np.uint8)
+    a, _ = letterbox(img, (320, 320), max_ratio=2.0, downscale=cv2.INTER_AREA)
+    b, _ = letterbox(img, (320, 320), max_ratio=2.0)
+    assert np.array_equal(a, b)
