@@ -92,6 +92,7 @@ holes:
     overlap_px: 32
     batch: 1  # tiles per ONNX Runtime run (dynamic-batch files); 1 measured fastest on 2 cores
     mask_tiles: true  # only the tiles that own a trunk-mask pixel (false: the trunk's whole bounding box)
+    downscale: linear  # how tiles shrink where scale < 1: linear (detect.py) or area (box average, as training shrinks)
     anchors: []  # raw-layout files without metadata: [[w,h, w,h, w,h] P3, P4, P5] px, as in the model's cfg
   fusion:  # holes.detector: fusion; YOLOv7 and MSER run with their own sections above
     rule: agree
