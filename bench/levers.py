@@ -14,7 +14,9 @@ Variants (``VARIANTS``): YoloConfig changes (``mask_tiles``, ``batch``) and ONNX
 options (the session is reopened with them; the runtime's own options otherwise). ``--model
 NAME=ONNX[:CUT]`` adds a variant ``NAME`` that runs another hole model (trunk-mask tiles), scored at
 its own counting cut ``CUT`` (its calibration's ``min_hole_score``; default the shipped one's); a
-NAME ending in ``+area`` shrinks its tiles by the box average (``holes.yolov7.downscale: area``):
+NAME with ``+area`` shrinks its tiles by the box average (``holes.yolov7.downscale: area``), with
+``+fit`` its tiles are fitted to the trunk (``holes.yolov7.fit_tiles``, files of dynamic input size),
+with ``+ovN`` its tiles overlap by N model px (``holes.yolov7.overlap_px``, default 32):
 
     python -m bench.levers --frames 16 --variants mask,p3,p3+area --model p3=out/holes/p3.onnx:0.6 \
         --model p3+area=out/holes/p3.onnx:0.6
@@ -90,7 +92,24 @@ def parse_model(text: str) -> tuple[str, str, float | None]:
         raise ValueError(f"--model {text!r}: counting cut {cut} must be within 0-1")
     if name in VARIANTS:
         raise ValueError(f"--model {text!r}: {name!r} is a built-in variant; choose another name")
+    model_changes(name)  # an unknown +option is refused here, before anything runs
     return name, path, cut
+
+
+def model_changes(name: str) -> dict:
+    """The YoloConfig changes a ``--model`` name asks for after its ``+``: ``area`` (downscale),
+    ``ovN`` (overlap_px N), e.g. ``p3+area+ov16``."""
+    changes: dict = {}
+    for part in name.split("+")[1:]:
+        if part == "area":
+            changes["downscale"] = "area"
+        elif part == "fit":
+            changes["fit_tiles"] = True
+        elif part.startswith("ov") and part[2:].isdigit():
+            changes["overlap_px"] = int(part[2:])
+        else:
+            raise ValueError(f"--model {name!r}: unknown option +{part} (known: +area, +fit, +ovN)")
+    return changes
 
 
 def make_detector(base_cfg, name: str, threads: int, models: dict | None = None):
@@ -98,7 +117,7 @@ def make_detector(base_cfg, name: str, threads: int, models: dict | None = None)
 
     if models and name in models:
         return YoloHoleDetector(dataclasses.replace(base_cfg, model=models[name][0], mask_tiles=True,
-                                                    downscale="area" if name.endswith("+area") else "linear"))
+                                                    **model_changes(name)))
     cfg_changes, sess_changes = VARIANTS[name]
     det = YoloHoleDetector(dataclasses.replace(base_cfg, **cfg_changes))
     if sess_changes:

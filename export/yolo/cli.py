@@ -83,6 +83,8 @@ def add_export_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--img-size", type=int, nargs="+", default=[320], help="input H [W], multiples of 32")
     p.add_argument("--batch-size", type=int, default=1)
     p.add_argument("--dynamic-batch", action="store_true", help="dynamic batch dimension (batched tiles)")
+    p.add_argument("--dynamic-size", action="store_true",
+                   help="dynamic input height and width (tiles fitted to the trunk: holes.yolov7.fit_tiles)")
     p.add_argument("--grid", action="store_true", help="decoded [B,N,5+nc] output, as the official --grid")
     p.add_argument("--end2end", action="store_true", help="with --grid and --max-wh: ONNX NMS, [num_det,7]")
     p.add_argument("--max-wh", type=int, default=None, help="class offset for NMS (end2end), e.g. 640")
@@ -166,4 +168,4 @@ def _export_onnx(args, weights: Path, layout: str) -> dict[str, Path]:
                              conf=args.conf_thres, iou=args.iou_thres, max_det=args.topk_all,
                              metadata=not args.no_metadata, int8=Path(args.int8) if args.int8 else None,
                              calib_data=args.calib_data, calib_count=args.calib_count,
-                             training_data=args.training_data)
+                             training_data=args.training_data, dynamic_size=args.dynamic_size)

@@ -31,7 +31,7 @@ def calibration_tiles(data: str | Path, hw: tuple[int, int], count: int, split: 
 def export_checkpoint(weights: Path, out: Path, layout: str, hw: tuple[int, int], batch: int | None = 1,
                       max_wh: int = 640, conf: float = 0.25, iou: float = 0.45, max_det: int = 100,
                       metadata: bool = True, int8: Path | None = None, calib_data: str | None = None,
-                      calib_count: int = 64, training_data: str = "") -> dict[str, Path]:
+                      calib_count: int = 64, training_data: str = "", dynamic_size: bool = False) -> dict[str, Path]:
     ckpt = load_checkpoint(weights)
     model = model_from_checkpoint(ckpt)
     data = training_data or f"{ckpt.get('data', '')} ({len(ckpt.get('history', []))} epochs)"
@@ -42,7 +42,7 @@ def export_checkpoint(weights: Path, out: Path, layout: str, hw: tuple[int, int]
         log.info("trained hole size %.2f px (%s)", hole_px, how)
     written = {"fp32": export_onnx(model, out, layout, hw, batch=batch, hole_px=hole_px,
                                    training_data=data, max_wh=max_wh, conf=conf, iou=iou, max_det=max_det,
-                                   metadata=metadata)}
+                                   metadata=metadata, dynamic_size=dynamic_size)}
     if int8 is not None:
         tiles = calibration_tiles(calib_data or ckpt["data"], hw, calib_count)
         written["int8"] = quantize_int8(out, int8, tiles)

@@ -67,8 +67,10 @@ def write_metadata(path: Path, meta: dict[str, str]) -> None:
 def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[int, int] = (256, 256),
                 batch: int | None = 1, hole_px: float | None = None, training_data: str = "",
                 max_wh: int = 640, conf: float = 0.25, iou: float = 0.45, max_det: int = 100,
-                metadata: bool = True) -> Path:
-    """Export ``model`` to ``path``; ``batch`` None gives a dynamic batch dimension."""
+                metadata: bool = True, dynamic_size: bool = False) -> Path:
+    """Export ``model`` to ``path``; ``batch`` None gives a dynamic batch dimension, ``dynamic_size``
+    a dynamic input height and width (any multiple of 32 runs; ``image_hw`` is the traced size and
+    the contract's ``input_hw``, the tile side the runtime caps a fitted tile at)."""
     if layout not in LAYOUTS:
         raise ValueError(f"unknown layout {layout!r}; choose from {', '.join(LAYOUTS)}")
     h, w = image_hw
@@ -92,6 +94,14 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
         dynamic = {"images": {0: "batch"}}
         if layout != "end2end":
             dynamic.update({o: {0: "batch"} for o in outputs})
+    if dynamic_size:
+        dynamic = dynamic or {}
+        dynamic["images"] = {**dynamic.get("images", {}), 2: "height", 3: "width"}
+        if layout == "raw":  # [B, 3, ny, nx, 5+nc] per level
+            for o in outputs:
+                dynamic[o] = {**dynamic.get(o, {}), 2: f"ny_{o}", 3: f"nx_{o}"}
+        elif layout == "grid":  # [B, N, 5+nc]: N rows follow the input size
+            dynamic["output"] = {**dynamic.get("output", {}), 1: "rows"}
     if layout == "end2end":
         dynamic = dict(dynamic or {}, output={0: "num_det"})
     wrapper.eval()  # the exporter restores the wrapper's mode afterwards, and with it the model's
@@ -105,7 +115,7 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
     model.train(was_training)
     if metadata:
         write_metadata(path, contract_for(model, layout, image_hw, hole_px, training_data, e2e).to_metadata())
-    log.info("wrote %s (%s layout, input %s)", path, layout, list(dummy.shape) if batch else ["batch", 3, h, w])
+    log.info("wrote %s (%s layout, input %s)", path, layout, [batch or "batch", 3] + (["height", "width"] if dynamic_size else [h, w]))
     return path
 
 

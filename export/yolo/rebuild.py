@@ -77,12 +77,14 @@ def _wrapper(model: YoloModel, shipped: ShippedModel) -> torch.nn.Module:
 
 
 def export_like(model: YoloModel, shipped: ShippedModel, path: Path) -> None:
-    batch = shipped.input_dims()[0]
+    dims = shipped.input_dims()
+    batch = dims[0]
     e = shipped.meta
     export_onnx(model, path, _layout(shipped), _hw(shipped), batch=batch if isinstance(batch, int) else None,
                 metadata=False, max_wh=int(e.get("extra.end2end_max_wh", 640)),
                 conf=float(e.get("extra.end2end_conf", 0.25)), iou=float(e.get("extra.end2end_iou", 0.45)),
-                max_det=int(e.get("extra.end2end_max_det", 100)))
+                max_det=int(e.get("extra.end2end_max_det", 100)),
+                dynamic_size=not all(isinstance(d, int) for d in dims[2:]))
 
 
 def forward(model: YoloModel, shipped: ShippedModel, x: np.ndarray) -> list[np.ndarray]:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 pytest.importorskip("onnx")
-from bench.levers import VARIANTS, _same, make_detector  # noqa: E402
+from bench.levers import VARIANTS, _same, make_detector, parse_model  # noqa: E402
 from runtime.stages.holes.yolo import YoloConfig  # noqa: E402
 from tests.runtime.stages.holes.test_yolo_detector import HOLE, _frame, _trunk, dark_square_detector  # noqa: E402
 
@@ -46,8 +46,13 @@ def test_a_model_variant_runs_its_own_file_with_trunk_mask_tiles(tmp_path):
     mask[:, 40:260] = True
     frame = _frame(h, w, [(60, 50), (150, 120)])
     assert _same(det(frame, _trunk(mask)), make_detector(cfg, "mask", 2)(frame, _trunk(mask)))
-    area = make_detector(cfg, "other+area", 2, {"other+area": (str(other), 0.6)})
+    area = make_detector(cfg, "other+area+ov24", 2, {"other+area+ov24": (str(other), 0.6)})
     assert area.config.downscale == "area" and det.config.downscale == "linear"
+    assert (area.config.overlap_px, det.config.overlap_px) == (24, 16)
+    fit = make_detector(cfg, "other+fit", 2, {"other+fit": (str(other), 0.6)})
+    assert fit.config.fit_tiles and not det.config.fit_tiles
+    with pytest.raises(ValueError, match=r"\+fast"):
+        parse_model("x+fast=m.onnx")
 
 
 @pytest.mark.parametrize("text, want", [("p3=out/p3.onnx:0.6", ("p3", "out/p3.onnx", 0.6)),
@@ -60,7 +65,8 @@ def test_model_variant_argument_is_parsed(text, want):
 
 
 @pytest.mark.parametrize("text, why", [("p3", "expected NAME=ONNX"), ("=x.onnx", "expected NAME=ONNX"),
-                                       ("p3=x.onnx:1.5", "must be within 0-1"), ("mask=x.onnx", "built-in variant")])
+                                       ("p3=x.onnx:1.5", "must be within 0-1"), ("mask=x.onnx", "built-in variant"),
+                                       ("p3+fast=x.onnx", "unknown option")])
 def test_bad_model_variant_argument_says_why(text, why):
     from bench.levers import parse_model
 

@@ -61,16 +61,18 @@ def _sigmoid(x):
     return 1 / (1 + np.exp(-x))
 
 
-def _reference(model, img, ratio, conf, iou=0.45, score_kind="obj"):
-    """Independent decode of one image that fits a single tile: letterbox, raw maps, decode, NMS, undo."""
+def _reference(model, img, ratio, conf, iou=0.45, score_kind="obj", hw=(INPUT, INPUT)):
+    """Independent decode of one image that fits a single tile of input ``hw``: letterbox, raw maps,
+    decode, NMS, undo."""
     h, w = img.shape[:2]
-    r = min(INPUT / h, INPUT / w, ratio)
+    H, W = hw
+    r = min(H / h, W / w, ratio)
     nw, nh = int(round(w * r)), int(round(h * r))
     import cv2
 
     resized = cv2.resize(img, (nw, nh), interpolation=cv2.INTER_LINEAR)
-    canvas = np.full((INPUT, INPUT, 3), 114, np.uint8)
-    top, left = int(round((INPUT - nh) / 2 - 0.1)), int(round((INPUT - nw) / 2 - 0.1))
+    canvas = np.full((H, W, 3), 114, np.uint8)
+    top, left = int(round((H - nh) / 2 - 0.1)), int(round((W - nw) / 2 - 0.1))
     canvas[top:top + nh, left:left + nw] = resized
     x = torch.from_numpy(canvas.transpose(2, 0, 1)[None].astype(np.float32) / 255.0)
     assert not model.training
@@ -79,7 +81,7 @@ def _reference(model, img, ratio, conf, iou=0.45, score_kind="obj"):
     anchors = model.head.anchors.numpy()
     rows = []
     for i, m in enumerate(maps):
-        stride = INPUT // m.shape[2]
+        stride = H // m.shape[2]
         for a in range(m.shape[1]):
             for gy in range(m.shape[2]):
                 for gx in range(m.shape[3]):
@@ -98,7 +100,7 @@ def _reference(model, img, ratio, conf, iou=0.45, score_kind="obj"):
         if all(_iou(row, k) <= iou for k in kept):
             kept.append(row)
     kept = np.array(kept).reshape(-1, 5)
-    dw, dh = (INPUT - w * r) / 2, (INPUT - h * r) / 2
+    dw, dh = (W - w * r) / 2, (H - h * r) / 2
     x0 = np.clip((kept[:, 0] - dw) / r, 0, w)
     x1 = np.clip((kept[:, 2] - dw) / r, 0, w)
     y0 = np.clip((kept[:, 1] - dh) / r, 0, h)
@@ -129,6 +131,10 @@ def files(tmp_path_factory):
         out[f"official_{layout}"] = export_onnx(official, d / f"official-{layout}.onnx", layout, (INPUT, INPUT),
                                                 batch=1, conf=0.001, max_det=100, metadata=False)
     out["grid_dynamic"] = export_onnx(ours, d / "grid-dyn.onnx", "grid", (INPUT, INPUT), batch=None, hole_px=HOLE_PX)
+    out["grid_size"] = export_onnx(ours, d / "grid-size.onnx", "grid", (INPUT, INPUT), hole_px=HOLE_PX,
+                                   dynamic_size=True)
+    out["raw_size"] = export_onnx(ours, d / "raw-size.onnx", "raw", (INPUT, INPUT), hole_px=HOLE_PX,
+                                  dynamic_size=True)
     out["end2end_dynamic"] = export_onnx(ours, d / "e2e-dyn.onnx", "end2end", (INPUT, INPUT), batch=None,
                                          hole_px=HOLE_PX, conf=0.001)
 
@@ -230,3 +236,64 @@ def test_metadata_carries_the_contract(files):
     assert c.scale == pytest.approx(1 / 255)
     np.testing.assert_allclose(det.layout.anchors.reshape(3, 6), np.array(ANCHORS, np.float32))
     assert _detector(files["official_raw"], 0.5).model.contract is None
+
+
+@pytest.mark.parametrize("layout", ["grid_size", "raw_size"])
+def test_dynamic_size_file_decodes_a_fitted_tile_as_the_reference(files, layout):
+    """A file exported with a dynamic height and width runs a tile fitted to the image (here 40 x 56 px
+    at ratio 0.8: a 32 x 64 input, not the traced 64 x 64) and decodes it as the reference does."""
+    img = _image(40, 56)
+    ratio = 0.8
+    det = _detector(files[layout], 0.5, fit_tiles=True)
+    assert det.layout.dynamic_hw and det.fits_tiles and det.layout.input_hw == (INPUT, INPUT)
+    scale, tiles = det.plan((56, 40), (0, 0, 56, 40), HOLE_PX / ratio / 2)
+    assert scale == pytest.approx(ratio) and len(tiles) == 1
+    assert det.input_hw(tiles[0], scale) == (32, 64)
+    probe, probe_score = _reference(files["model"], img, ratio, conf=0.0, hw=(32, 64))
+    conf = float(np.sort(probe_score)[-8]) - 1e-6
+    want, want_score = _reference(files["model"], img, ratio, conf, hw=(32, 64))
+    holes = _detector(files[layout], conf, fit_tiles=True)(img, _trunk(40, 56), hole_radius_px=HOLE_PX / ratio / 2)
+    got, got_score = _sorted(holes.circles, holes.score)
+    want, want_score = _sorted(want.astype(np.float32), want_score)
+    assert len(got) == len(want) >= 3
+    np.testing.assert_allclose(got, want, atol=0.02)
+    np.testing.assert_allclose(got_score, want_score, atol=1e-4)
+
+
+def test_fixed_size_files_ignore_fit_tiles_and_dynamic_files_run_squares_without_it(files):
+    img, trunk = _image(150, 230, seed=1), _trunk(150, 230)
+    fixed = _detector(files["grid"], 0.55, fit_tiles=True)
+    assert not fixed.layout.dynamic_hw and not fixed.fits_tiles
+    square = _detector(files["grid_size"], 0.55)
+    assert not square.fits_tiles
+    assert [t.xyxy for t in square.plan((230, 150), trunk.bbox_xyxy, HOLE_PX / 2)[1]] == [
+        t.xyxy for t in fixed.plan((230, 150), trunk.bbox_xyxy, HOLE_PX / 2)[1]]
+    a, sa = _sorted(*(lambda h: (h.circles, h.score))(fixed(img, trunk, HOLE_PX / 2)))
+    b, sb = _sorted(*(lambda h: (h.circles, h.score))(square(img, trunk, HOLE_PX / 2)))
+    np.testing.assert_allclose(b, a, atol=0.02)
+    np.testing.assert_allclose(sb, sa, atol=1e-4)
+
+
+@pytest.mark.parametrize("wh, box, radius", [((230, 150), (0, 0, 230, 150), HOLE_PX / 2),
+                                             ((230, 150), (37.5, 12.0, 121.0, 149.0), HOLE_PX / 2),
+                                             ((500, 300), (100.0, 0.0, 260.0, 300.0), HOLE_PX / 0.6 / 2),
+                                             ((90, 70), (0, 0, 90, 70), HOLE_PX / 1.7 / 2)])
+def test_fitted_tiles_cover_the_box_with_fewer_model_pixels(files, wh, box, radius):
+    fitted = _detector(files["grid_size"], 0.5, fit_tiles=True)
+    square = _detector(files["grid_size"], 0.5)
+    scale, tiles = fitted.plan(wh, box, radius)
+    _, squares = square.plan(wh, box, radius)
+    inputs = [fitted.input_hw(t, scale) for t in tiles]
+    for (h, w), t in zip(inputs, tiles):
+        assert h % 32 == 0 and w % 32 == 0 and max(h, w) <= INPUT
+        assert t.height_px * scale <= h + 1e-6 and t.width_px * scale <= w + 1e-6  # the tile fits its input
+    assert len(tiles) <= len(squares)
+    assert sum(h * w for h, w in inputs) <= len(squares) * INPUT * INPUT
+    x0, y0, x1, y1 = (int(np.floor(box[0])), int(np.floor(box[1])), int(np.ceil(box[2])), int(np.ceil(box[3])))
+    ys, xs = np.mgrid[y0:y1, x0:x1]
+    centres = np.column_stack([xs.ravel() + 0.5, ys.ravel() + 0.5])
+    owners = sum(t.owns(centres).astype(int) for t in tiles)  # each pixel of the box: exactly one tile
+    assert (owners == 1).all()
+    for t in tiles:  # and a tile holds what it owns
+        mine = centres[t.owns(centres)]
+        assert (mine >= t.xyxy[:2]).all() and (mine < t.xyxy[2:]).all()

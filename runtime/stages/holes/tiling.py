@@ -81,14 +81,16 @@ class Tile:
         return (xy[:, 0] >= x0) & (xy[:, 0] < x1) & (xy[:, 1] >= y0) & (xy[:, 1] < y1)
 
 
-def tile_grid(bbox_xyxy: tuple[float, float, float, float], image_wh: tuple[int, int], tile_px: int,
-              overlap_px: int) -> list[Tile]:
-    """Tiles of ``tile_px`` (cut to the image when it is smaller) covering ``bbox_xyxy``, row-major."""
+def tile_grid(bbox_xyxy: tuple[float, float, float, float], image_wh: tuple[int, int],
+              tile_px: int | tuple[int, int], overlap_px: int) -> list[Tile]:
+    """Tiles of ``tile_px`` (a side, or (width, height); cut to the image when it is smaller)
+    covering ``bbox_xyxy``, row-major."""
     x0, y0, x1, y1 = bbox_xyxy
     w, h = image_wh
-    xs = axis_starts(x0, x1, tile_px, overlap_px, w)
-    ys = axis_starts(y0, y1, tile_px, overlap_px, h)
-    tw, th = min(tile_px, w), min(tile_px, h)
+    tile_w, tile_h = (tile_px, tile_px) if isinstance(tile_px, int) else tile_px
+    xs = axis_starts(x0, x1, tile_w, min(overlap_px, tile_w - 1), w)
+    ys = axis_starts(y0, y1, tile_h, min(overlap_px, tile_h - 1), h)
+    tw, th = min(tile_w, w), min(tile_h, h)
     own_x, own_y = owned_intervals(xs, tw), owned_intervals(ys, th)
     return [Tile((sx, sy, sx + tw, sy + th), (ox[0], oy[0], ox[1], oy[1]))
             for sy, oy in zip(ys, own_y) for sx, ox in zip(xs, own_x)]
@@ -202,6 +204,19 @@ def hole_scale(expected_hole_px: float, model_hole_px: float, lo: float = 0.25, 
     if expected_hole_px <= 0 or model_hole_px <= 0:
         raise ValueError(f"hole sizes must be > 0, got expected {expected_hole_px}, model {model_hole_px}")
     return float(min(max(model_hole_px / expected_hole_px, lo), hi))
+
+
+def fitted_tile_px(span_px: float, max_tile_px: int, overlap_px: int, limit_px: int) -> int:
+    """The shortest tile length (source px) whose fewest tiles of at most ``max_tile_px``, overlapping
+    by ``overlap_px``, cover a span of ``span_px`` on an axis of ``limit_px``: one tile of the span
+    when it fits, else n tiles of equal length, n = ceil((span - overlap) / (max - overlap))."""
+    if max_tile_px <= overlap_px:
+        raise ValueError(f"tile length {max_tile_px} must exceed the overlap {overlap_px}")
+    span = max(1.0, min(float(span_px), float(limit_px)))
+    if span <= max_tile_px:
+        return max(1, min(int(math.ceil(span)), limit_px))
+    n = math.ceil((span - overlap_px) / (max_tile_px - overlap_px))
+    return min(int(math.ceil((span + (n - 1) * overlap_px) / n)), max_tile_px, limit_px)
 
 
 def source_tile_px(input_px: int, scale: float) -> int:

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -37,6 +38,7 @@ from runtime.records import DetectorSteps, Holes, TrunkMask
 from runtime.stages.holes.tiling import (
     Letterbox,
     Tile,
+    fitted_tile_px,
     hole_scale,
     letterbox,
     nms,
@@ -84,6 +86,10 @@ class YoloConfig:
     # how a tile shrinks where the frame is scaled down (scale < 1): linear (detect.py's letterbox) or
     # area (a box average, as YOLOv7's training loader and `barkscan sim dataset --hole-px` shrink)
     downscale: Literal["linear", "area"] = "linear"
+    # files with a dynamic input size (`barkscan export holes --dynamic-size`): rectangular tiles fitted to
+    # the trunk's box, each side at most tile_px and rounded up to a multiple of 32, one tile per run, so
+    # that few pixels are run twice or run as padding; false (and every fixed-size file): tile_px squares
+    fit_tiles: bool = False
     # anchors of raw-layout files without barkscan metadata: one row of three (w, h) pairs in input px
     # per level (P3/8, P4/16, P5/32; P3 first), e.g. [[10,13, 16,30, 33,23], ...] from the model's cfg;
     # [] = none
@@ -116,6 +122,7 @@ class YoloLayout:
     std: np.ndarray
     anchors_from: str = ""  # "metadata", "holes.yolov7.anchors" or "" (none)
     hole_px_from: str = ""  # "metadata", "holes.yolov7.model_hole_px" or "" (unknown)
+    dynamic_hw: bool = False  # the file's input height and width are symbolic (any multiple of 32 runs)
 
 
 def _dim(d: object) -> int | None:
@@ -226,7 +233,7 @@ def recognise_layout(m: LoadedModel, cfg: YoloConfig) -> YoloLayout:
         raise ModelError(f"{m.path}: input {input_hw} is not a multiple of 32")
     return YoloLayout(kind, inp.name, input_hw, _dim(inp.shape[0]), fetch, a.reshape(a.shape[0], -1, 2), hole_px,
                       color, float(scale), np.asarray(mean, np.float32), np.asarray(std, np.float32),
-                      anchors_from=anchors_from, hole_px_from=hole_from)
+                      anchors_from=anchors_from, hole_px_from=hole_from, dynamic_hw=h is None and w is None)
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -285,13 +292,33 @@ class YoloHoleDetector:
         expected = 2.0 * hole_radius_px if hole_radius_px else cfg.expected_hole_px
         target = cfg.working_hole_px or lay.hole_px
         scale = hole_scale(expected, target, cfg.min_scale, cfg.max_scale) if expected > 0 and target > 0 else 1.0
-        tile = source_tile_px(min(lay.input_hw), scale)
+        tile = source_tile_px(min(lay.input_hw), scale)  # a fitted tile's longest side
         overlap = min(int(np.ceil(cfg.overlap_px / scale)), tile - 1)
         # widen the box by half the overlap so that a hole centred on the trunk's edge is seen whole
         m = overlap / 2
         x0, y0, x1, y1 = bbox_xyxy
         box = (max(0, x0 - m), max(0, y0 - m), min(image_wh[0], x1 + m), min(image_wh[1], y1 + m))
-        return scale, tile_grid(box, image_wh, tile, overlap)
+        if not self.fits_tiles:
+            return scale, tile_grid(box, image_wh, tile, overlap)
+        tw = fitted_tile_px(box[2] - math.floor(box[0]), tile, overlap, image_wh[0])
+        th = fitted_tile_px(box[3] - math.floor(box[1]), tile, overlap, image_wh[1])
+        return scale, tile_grid(box, image_wh, (tw, th), overlap)
+
+    @property
+    def fits_tiles(self) -> bool:
+        """Tiles fitted to the trunk (``fit_tiles`` on a file of dynamic input size)."""
+        return self.config.fit_tiles and self.layout.dynamic_hw
+
+    def input_hw(self, tile: Tile, scale: float) -> tuple[int, int]:
+        """The model input (height, width) a tile runs at: the file's, or fitted to the tile at
+        ``scale``, each side rounded up to a multiple of 32 (the letterbox pads the rest)."""
+        if not self.fits_tiles:
+            return self.layout.input_hw
+
+        def side(px: int) -> int:
+            return max(32, 32 * math.ceil(math.ceil(px * scale - 1e-6) / 32))
+
+        return side(tile.height_px), side(tile.width_px)
 
     def run(self, rgb: np.ndarray, trunk: TrunkMask,
             hole_radius_px: float | None = None) -> tuple[Holes, DetectorSteps]:
@@ -307,19 +334,20 @@ class YoloHoleDetector:
         if self.config.mask_tiles:  # a centre may fall half a stride (<= the overlap) outside its tile
             tiles = tiles_on_mask(tiles, trunk.mask, int(np.ceil(self.config.overlap_px / scale)))
         lay = self.layout
-        step = lay.batch or self.config.batch
+        step = 1 if self.fits_tiles else (lay.batch or self.config.batch)
         preprocess_ms = infer_ms = 0.0
         found = []
         for k in range(0, len(tiles), step):
             chunk = tiles[k:k + step]
             t1 = time.perf_counter()
-            batch, boxes = self._prepare(rgb, chunk, scale, step if lay.batch else len(chunk))
+            hw = self.input_hw(chunk[0], scale)
+            batch, boxes = self._prepare(rgb, chunk, scale, step if lay.batch else len(chunk), hw)
             t2 = time.perf_counter()
             outputs = self.model.session.run(list(lay.outputs), {lay.input_name: batch})
             t3 = time.perf_counter()
             preprocess_ms += (t2 - t1) * 1e3
             infer_ms += (t3 - t2) * 1e3
-            for j, (rows, sc) in enumerate(self._detections(outputs, len(chunk))):
+            for j, (rows, sc) in enumerate(self._detections(outputs, len(chunk), hw)):
                 tile, g = chunk[j], boxes[j]
                 x0, y0 = tile.xyxy[:2]
                 xyxy = undo_letterbox(rows, g, None) + [x0, y0, x0, y0]  # frame px, clipped to the frame
@@ -334,10 +362,10 @@ class YoloHoleDetector:
         return holes, DetectorSteps(n_tiles=len(tiles), scale=scale, preprocess_ms=preprocess_ms, infer_ms=infer_ms,
                                     postprocess_ms=(t5 - t4) * 1e3, total_ms=(t5 - t0) * 1e3)
 
-    def _prepare(self, rgb: np.ndarray, tiles: list[Tile], scale: float,
-                 n: int) -> tuple[np.ndarray, list[Letterbox]]:
+    def _prepare(self, rgb: np.ndarray, tiles: list[Tile], scale: float, n: int,
+                 hw: tuple[int, int]) -> tuple[np.ndarray, list[Letterbox]]:
         lay = self.layout
-        H, W = lay.input_hw
+        H, W = hw
         batch = np.full((n, 3, H, W), 114, np.float32)
         geoms = []
         interp = cv2.INTER_AREA if self.config.downscale == "area" else cv2.INTER_LINEAR
@@ -353,7 +381,8 @@ class YoloHoleDetector:
             batch = (batch - lay.mean.reshape(1, 3, 1, 1)) / lay.std.reshape(1, 3, 1, 1)
         return batch, geoms
 
-    def _detections(self, outputs: list[np.ndarray], n: int) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    def _detections(self, outputs: list[np.ndarray], n: int,
+                    hw: tuple[int, int]) -> Iterator[tuple[np.ndarray, np.ndarray]]:
         """Per tile: (xyxy letterboxed px [k, 4], score [k]) after the confidence threshold and NMS."""
         lay, cfg = self.layout, self.config
         if lay.kind == "yolov7_end2end":
@@ -363,7 +392,7 @@ class YoloHoleDetector:
                 yield d[:, 1:5], d[:, 6]
             return
         if lay.kind == "yolov7_raw":
-            per_image = decode_raw(outputs, lay.anchors, lay.input_hw)
+            per_image = decode_raw(outputs, lay.anchors, hw)
         else:
             per_image = list(np.asarray(outputs[0], np.float32))
         for j in range(n):

@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from runtime.stages.holes.tiling import (
     axis_starts,
+    fitted_tile_px,
     hole_scale,
     letterbox,
     letterbox_geometry,
@@ -239,3 +240,31 @@ def test_letterbox_enlarges_linearly_whatever_the_downscale():
     a, _ = letterbox(img, (320, 320), max_ratio=2.0, downscale=cv2.INTER_AREA)
     b, _ = letterbox(img, (320, 320), max_ratio=2.0)
     assert np.array_equal(a, b)
+
+
+@settings(max_examples=300, deadline=None)
+@given(lo=st.integers(0, 3000), span=st.floats(1, 3000), tile=st.integers(40, 700), overlap=st.integers(0, 39),
+       limit=st.integers(50, 5000))
+def test_fitted_tiles_are_as_few_as_squares_and_no_longer_than_the_span_needs(lo, span, tile, overlap, limit):
+    lo = min(lo, limit - 1)
+    hi = min(lo + span, limit)
+    length = fitted_tile_px(hi - lo, tile, overlap, limit)
+    assert 1 <= length <= min(tile, limit)
+    fitted = axis_starts(lo, hi, length, min(overlap, length - 1), limit)
+    square = axis_starts(lo, hi, tile, overlap, limit)
+    assert len(fitted) <= len(square)  # never more tiles (runs) than squares
+    assert fitted[0] <= math.floor(lo) and fitted[-1] + length >= math.ceil(hi)  # covers the range
+    n = len(fitted)  # and is the shortest length that covers it in n tiles, to a px of rounding per tile
+    assert n * length <= math.ceil(hi) - math.floor(lo) + (n - 1) * overlap + n + 1
+
+
+@pytest.mark.parametrize("span, tile, overlap, limit, want", [
+    (250, 320, 32, 2448, 250), (320, 320, 32, 2448, 320), (321, 320, 32, 2448, 177), (900, 320, 32, 2448, 249), (896, 320, 32, 2448, 320),
+    (5000, 320, 32, 2448, 301), (3000, 4000, 32, 2448, 2448)])
+def test_fitted_tile_px_table(span, tile, overlap, limit, want):
+    assert fitted_tile_px(span, tile, overlap, limit) == want
+
+
+def test_fitted_tile_px_rejects_an_overlap_as_long_as_the_tile():
+    with pytest.raises(ValueError, match="must exceed the overlap"):
+        fitted_tile_px(500, 32, 32, 1000)
