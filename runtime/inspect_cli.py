@@ -70,7 +70,8 @@ def _holes(path: Path, cfg: Config, distance_m: float, trunk_m: float) -> dict:
         mask = np.zeros((intr.height_px, intr.width_px), bool)
         mask[:, int(round(bbox[0])):int(round(bbox[2]))] = True
         tiles = tiles_on_mask(tiles, mask, int(np.ceil(ycfg.overlap_px / scale)))
-    step = lay.batch or ycfg.batch
+    step = 1 if det.fits_tiles else (lay.batch or ycfg.batch)
+    model_px = sum(h * w for h, w in (det.input_hw(t, scale) for t in tiles))  # what the runs cost
     score = ("the file's score (obj x cls, after its own NMS)" if lay.kind == "yolov7_end2end"
              else "obj" if _nc(det) <= 1 else "obj x best cls")
     out: dict[str, Any] = {
@@ -85,7 +86,8 @@ def _holes(path: Path, cfg: Config, distance_m: float, trunk_m: float) -> dict:
         "plan": {"frame_wh": list(wh), "distance_m": distance_m, "trunk_m": trunk_m,
                  "expected_hole_px": round(2 * radius, 2), "target_hole_px": ycfg.working_hole_px or lay.hole_px,
                  "scale": round(scale, 4), "source_tile_px": tiles[0].xyxy[2] - tiles[0].xyxy[0] if tiles else 0,
-                 "tiles": len(tiles), "runs": -(-len(tiles) // step), "tiles_per_run": step},
+                 "tiles": len(tiles), "runs": -(-len(tiles) // step), "tiles_per_run": step,
+                 "fitted_tiles": det.fits_tiles, "model_mpx": round(model_px / 1e6, 3)},
         "cut": {"conf_threshold": ycfg.conf_threshold, "iou_threshold": ycfg.iou_threshold, "score": score},
     }
     if not lay.hole_px and not ycfg.working_hole_px:
@@ -183,7 +185,8 @@ def render(info: dict) -> str:
         lines.append(f"plan for a {w}x{h} frame at {plan['distance_m']} m, trunk {plan['trunk_m']} m: holes "
                      f"{plan['expected_hole_px']} px -> {plan['target_hole_px']} px, scale {plan['scale']}, source "
                      f"tile {plan['source_tile_px']} px, {plan['tiles']} tiles in {plan['runs']} runs of "
-                     f"{plan['tiles_per_run']}")
+                     f"{plan['tiles_per_run']}" + (" (fitted to the trunk)" if plan.get("fitted_tiles") else "")
+                     + (f", {plan['model_mpx']} model Mpx" if "model_mpx" in plan else ""))
     else:
         lines.append(f"plan: {plan['resize']}")
     lines.append("cut: " + ", ".join(f"{k} {v}" for k, v in rt["cut"].items()))

@@ -63,6 +63,22 @@ def _raw_file(path: Path, nc: int = 1, hw: int = 64, logits: np.ndarray | None =
     return path
 
 
+def _dynamic_size_grid(path: Path) -> Path:
+    """A grid-layout file of dynamic input height and width (as ``--dynamic-size`` exports): one row
+    [B, N, 6] per input pixel; inspect runs no inference, so the values do not matter."""
+    shape = numpy_helper.from_array(np.array([1, -1, 1], np.int64), "shape")
+    nodes = [helper.make_node("ReduceMean", ["images"], ["gray"], axes=[1], keepdims=1),
+             helper.make_node("Reshape", ["gray", "shape"], ["col"]),
+             helper.make_node("Concat", ["col"] * 6, ["output"], axis=2)]
+    graph = helper.make_graph(nodes, "dyn", [helper.make_tensor_value_info("images", TensorProto.FLOAT,
+                                                                           [1, 3, "height", "width"])],
+                              [helper.make_tensor_value_info("output", TensorProto.FLOAT, [1, "rows", 6])], [shape])
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 12)])
+    model.ir_version = 7
+    onnx.save(model, str(path))
+    return path
+
+
 # ---------------------------------------------------------------------------------- shipped files
 
 @pytest.mark.parametrize("path", [HOLES, HOLES_INT8], ids=["fp32", "int8"])
@@ -79,10 +95,29 @@ def test_inspect_shipped_hole_models(capsys, path):
     # 2.5 mm holes at 2 m with the Blackfly S + 25 mm (fx 7246.4 px): 9.06 px, brought to the trained 6.9 px
     assert plan["frame_wh"] == [2048, 2448] and plan["expected_hole_px"] == pytest.approx(9.06, abs=0.01)
     assert plan["scale"] == pytest.approx(6.9 / 9.058, abs=1e-3)
-    assert plan["source_tile_px"] == round(320 / plan["scale"])
-    step = load_config().holes.yolov7.batch  # tiles per run of a dynamic-batch file
-    assert plan["tiles"] == 28 and plan["tiles_per_run"] == step and plan["runs"] == -(-28 // step)
+    ycfg = load_config().holes.yolov7
+    if plan["fitted_tiles"]:  # a dynamic-size file with holes.yolov7.fit_tiles: one fitted tile per run
+        assert ycfg.fit_tiles and plan["source_tile_px"] <= round(320 / plan["scale"])
+        assert plan["tiles"] == 28 and plan["tiles_per_run"] == 1 and plan["runs"] == 28
+    else:
+        step = ycfg.batch  # tiles per run of a dynamic-batch file
+        assert plan["source_tile_px"] == round(320 / plan["scale"])
+        assert plan["tiles"] == 28 and plan["tiles_per_run"] == step and plan["runs"] == -(-28 // step)
+    assert plan["model_mpx"] <= 28 * 320 * 320 / 1e6 + 1e-9  # fitted tiles never cost more than squares
     assert rt["cut"] == {"conf_threshold": 0.4, "iou_threshold": 0.45, "score": "obj"}
+
+
+def test_inspect_plans_fitted_tiles_for_a_dynamic_size_file(capsys, tmp_path):
+    """A file exported with --dynamic-size and holes.yolov7.fit_tiles: the plan names its fitted tiles
+    and their model pixels, fewer than the same tiles as 320 px squares."""
+    dyn = _dynamic_size_grid(tmp_path / "dyn.onnx")
+    cfg = tmp_path / "fit.yml"
+    cfg.write_text("holes:\n  yolov7:\n    fit_tiles: true\n    model_hole_px: 6.9\n")
+    rc, info = _inspect(capsys, dyn, "--config", str(cfg), "--trunk-m", "0.3")
+    plan = info["runtime"]["plan"]
+    assert rc == 0 and plan["fitted_tiles"] and plan["runs"] == plan["tiles"]
+    assert plan["model_mpx"] < plan["tiles"] * 320 * 320 / 1e6
+    assert plan["source_tile_px"] < round(320 / plan["scale"])
 
 
 def test_inspect_shipped_trunk_model(capsys):
