@@ -108,30 +108,48 @@ detectors:
         trees_shape: 2.8752
         recall_log_se: 0.1935
   yolov7:
-    min_hole_score: 0.7
+    min_hole_score: 0.65
     folded-normal:
       healthy:
-        c: 0.00047608021698043507
-        loc: -1.12723040324109e-13
-        scale: 0.05
+        c: 0.003138880729348352
+        loc: -1.6664591192029402e-12
+        scale: 0.32732567804368184
       infested:
-        c: 0.15202595278963826
-        loc: 0.8342999998273986
-        scale: 56.90102739209888
+        c: 0.006127638095991844
+        loc: 1.24169999995945
+        scale: 65.831869040729
     poisson-gamma:
       healthy:
-        shape: 4.999999999999999
-        rate_m2: 677.7346649432702
-        mean_per_m2: 0.0073775184576378786
+        shape: 1.099270910404229
+        rate_m2: 171.31261537732493
+        mean_per_m2: 0.006416754002517723
       infested:
-        shape: 0.9627680692338731
-        rate_m2: 0.02247452776932306
-        mean_per_m2: 42.83818904297592
-      sun_gain: 0.0
-      sun_cap_pct: 0.5
-      healthy_floor_per_m2: 0.006419316833782126
+        shape: 0.9801849551461033
+        rate_m2: 0.019930338499335034
+        mean_per_m2: 49.18054729370535
+      sun_gain: 4.0
+      sun_cap_pct: 1.0
+      healthy_floor_per_m2: 0.005361032887824529
+    density:
+      hard_light_pct: 0.45
+      soft:
+        recall: 0.6132295097607489
+        false_per_m2: 0.008347159986492958
+        shape: 1.8681603561630231
+        healthy_trees: 30
+        infested_trees: 36
+        trees_shape: 1.9225
+        recall_log_se: 0.123
+      sun:
+        recall: 0.39530609858482313
+        false_per_m2: 0.2601348186021097
+        shape: 2.4308339780963224
+        healthy_trees: 20
+        infested_trees: 14
+        trees_shape: 2.6205
+        recall_log_se: 0.1726
     fitted:
-      date: '2026-12-18'
+      date: '2026-12-24'
       detector: yolov7
       segmentation_model: trunk-lraspp-mnv3.onnx
       hole_model: holes-yolov7-tiny.onnx
@@ -156,25 +174,23 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.11359
-        '0.3': 0.11359
-        '0.35': 0.11359
-        '0.4': 0.11359
-        '0.45': 0.10335
-        '0.5': 0.09639
-        '0.55': 0.09636
-        '0.6': 0.07126
-        '0.65': 0.04729
-        '0.7': 0.0236
-        '0.75': 0.05532
-        '0.8': 0.12322
-        '0.85': 0.22417
-        '0.9': 0.41494
+        '0.0': 0.11628
+        '0.3': 0.11628
+        '0.35': 0.11628
+        '0.4': 0.11628
+        '0.45': 0.11445
+        '0.5': 0.07582
+        '0.55': 0.06488
+        '0.6': 0.0689
+        '0.65': 0.06229
+        '0.7': 0.09346
+        '0.75': 0.11144
+        '0.8': 0.14968
+        '0.85': 0.23425
+        '0.9': 0.49629
       train_trees:
         healthy: 50
         infested: 50
-      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.7, the cut of the
-        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
       density_heldout_coverage_90:
         all: 37/40
         light=soft: 21/24
@@ -186,51 +202,51 @@ detectors:
         lighting=underexposed: 4/4
         truth_below_interval: 0
         truth_above_interval: 3
-        median_hi_over_lo: 17.69
-        median_estimate_over_truth: 0.998
-    density:
-      hard_light_pct: 0.45
-      soft:
-        recall: 0.5349469147848429
-        false_per_m2: 0.025189232852341575
-        shape: 1.702071279340092
-        healthy_trees: 30
-        infested_trees: 37
-        trees_shape: 1.7504
-        recall_log_se: 0.1274
-      sun:
-        recall: 0.3343612677147247
-        false_per_m2: 0.011261232854547753
-        shape: 2.273807041037248
-        healthy_trees: 20
-        infested_trees: 13
-        trees_shape: 2.4642
-        recall_log_se: 0.1843
+        median_hi_over_lo: 15.08
+        median_estimate_over_truth: 1.065
   fusion:
     min_hole_score: 0.85
     folded-normal:
       healthy:
-        c: 0.0
-        loc: 0.0
-        scale: 0.05
+        c: 0.008773952715237055
+        loc: -3.0097341647567456e-11
+        scale: 0.17019968197827479
       infested:
-        c: 0.009591163868764442
-        loc: 0.5561999990623496
-        scale: 52.333658594575056
+        c: 0.00042471742583735823
+        loc: 0.6208999999998709
+        scale: 51.52717146205973
     poisson-gamma:
       healthy:
-        shape: 4.999999999999999
-        rate_m2: 699.8165862717993
-        mean_per_m2: 0.007144729202028468
+        shape: 1.0
+        rate_m2: 117.10780953885875
+        mean_per_m2: 0.008539140164415591
       infested:
-        shape: 0.9571149988600423
-        rate_m2: 0.024602252947604975
-        mean_per_m2: 38.903550861719644
-      sun_gain: 0.0
-      sun_cap_pct: 0.5
-      healthy_floor_per_m2: 0.00714472205730641
+        shape: 0.9501626422174774
+        rate_m2: 0.024922802912402064
+        mean_per_m2: 38.12422886611434
+      sun_gain: 2.0
+      sun_cap_pct: 1.0
+      healthy_floor_per_m2: 0.007410610446903177
+    density:
+      hard_light_pct: 0.45
+      soft:
+        recall: 0.48253344496834
+        false_per_m2: 0.008347159986492958
+        shape: 1.6787783984704128
+        healthy_trees: 30
+        infested_trees: 36
+        trees_shape: 1.7279
+        recall_log_se: 0.1302
+      sun:
+        recall: 0.3018536812355086
+        false_per_m2: 0.07917146653107686
+        shape: 2.2375933161055612
+        healthy_trees: 20
+        infested_trees: 14
+        trees_shape: 2.4126
+        recall_log_se: 0.1801
     fitted:
-      date: '2026-12-18'
+      date: '2026-12-24'
       detector: fusion
       segmentation_model: trunk-lraspp-mnv3.onnx
       hole_model: holes-yolov7-tiny.onnx
@@ -255,25 +271,23 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.09809
-        '0.3': 0.09809
-        '0.35': 0.09809
-        '0.4': 0.09809
-        '0.45': 0.09809
-        '0.5': 0.09809
-        '0.55': 0.09809
-        '0.6': 0.09403
-        '0.65': 0.09772
-        '0.7': 0.068
-        '0.75': 0.06718
-        '0.8': 0.0382
-        '0.85': 0.01493
-        '0.9': 0.09505
+        '0.0': 0.11192
+        '0.3': 0.11192
+        '0.35': 0.11192
+        '0.4': 0.11192
+        '0.45': 0.11192
+        '0.5': 0.11192
+        '0.55': 0.11192
+        '0.6': 0.10639
+        '0.65': 0.09627
+        '0.7': 0.09294
+        '0.75': 0.09751
+        '0.8': 0.08479
+        '0.85': 0.05858
+        '0.9': 0.13891
       train_trees:
         healthy: 50
         infested: 50
-      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.85, the cut of the
-        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
       density_heldout_coverage_90:
         all: 38/40
         light=soft: 22/24
@@ -285,23 +299,5 @@ detectors:
         lighting=underexposed: 4/4
         truth_below_interval: 0
         truth_above_interval: 2
-        median_hi_over_lo: 18.12
-        median_estimate_over_truth: 1.002
-    density:
-      hard_light_pct: 0.45
-      soft:
-        recall: 0.4923822741143208
-        false_per_m2: 0.008396410950780524
-        shape: 1.6824382456837617
-        healthy_trees: 30
-        infested_trees: 37
-        trees_shape: 1.7304
-        recall_log_se: 0.1283
-      sun:
-        recall: 0.30295033970247837
-        false_per_m2: 0.011261232854547753
-        shape: 2.0163483964994002
-        healthy_trees: 20
-        infested_trees: 13
-        trees_shape: 2.1848
-        recall_log_se: 0.1956
+        median_hi_over_lo: 18.2
+        median_estimate_over_truth: 1.021

@@ -93,7 +93,7 @@ holes:
     batch: 1  # tiles per ONNX Runtime run (dynamic-batch files); 1 measured fastest on 2 cores
     mask_tiles: true  # only the tiles that own a trunk-mask pixel (false: the trunk's whole bounding box)
     downscale: linear  # how tiles shrink where scale < 1: linear (detect.py) or area (box average, as training shrinks)
-    fit_tiles: false  # files of dynamic input size (export --dynamic-size): rectangular tiles fitted to the trunk
+    fit_tiles: true  # files of dynamic input size (export --dynamic-size): rectangular tiles fitted to the trunk
     anchors: []  # raw-layout files without metadata: [[w,h, w,h, w,h] P3, P4, P5] px, as in the model's cfg
   fusion:  # holes.detector: fusion; YOLOv7 and MSER run with their own sections above
     rule: agree

@@ -133,8 +133,12 @@ def test_inspect_text_names_layout_plan_and_warning(capsys, bare_grid):
     text = capsys.readouterr().out
     assert "barkscan contract: none" in text and "layout: yolov7_grid (--grid)" in text
     assert "trained hole size: 0.00 px (unknown)" in text
-    step = load_config().holes.yolov7.batch
-    assert f"scale 1.0, source tile 320 px, 54 tiles in {-(-54 // step)} runs of {step}" in text
+    ycfg = load_config().holes.yolov7
+    if ycfg.fit_tiles:  # the shipped file has a dynamic input size: tiles fitted to the trunk's 1449 px
+        assert "scale 1.0, source tile 274 px, 54 tiles in 54 runs of 1 (fitted to the trunk), 4.977 model Mpx" in text
+    else:
+        assert (f"scale 1.0, source tile 320 px, 54 tiles in {-(-54 // ycfg.batch)} runs of {ycfg.batch}, 5.53 "
+                "model Mpx") in text
     assert "WARNING: trained hole size unknown" in text and "holes.yolov7.model_hole_px" in text
 
 

@@ -86,10 +86,11 @@ class YoloConfig:
     # how a tile shrinks where the frame is scaled down (scale < 1): linear (detect.py's letterbox) or
     # area (a box average, as YOLOv7's training loader and `barkscan sim dataset --hole-px` shrink)
     downscale: Literal["linear", "area"] = "linear"
-    # files with a dynamic input size (`barkscan export holes --dynamic-size`): rectangular tiles fitted to
-    # the trunk's box, each side at most tile_px and rounded up to a multiple of 32, one tile per run, so
-    # that few pixels are run twice or run as padding; false (and every fixed-size file): tile_px squares
-    fit_tiles: bool = False
+    # files with a dynamic input size (`barkscan export holes --dynamic-size`, as the shipped fp32 file):
+    # rectangular tiles fitted to the trunk's box, each side at most the file's input side and rounded
+    # up to a multiple of 32, one tile per run, so that fewer pixels run twice or as padding (0.88x the
+    # detector's CPU on the envelope frames); false (and every fixed-size file): squares
+    fit_tiles: bool = True
     # anchors of raw-layout files without barkscan metadata: one row of three (w, h) pairs in input px
     # per level (P3/8, P4/16, P5/32; P3 first), e.g. [[10,13, 16,30, 33,23], ...] from the model's cfg;
     # [] = none
