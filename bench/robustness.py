@@ -41,6 +41,7 @@ import time
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -226,7 +227,7 @@ def make_detector(name: str, yolo: Path | None, threads: int, downscale: str = "
     from bench.hole_accuracy import DETECTORS, YOLO_MODEL
 
     det = DETECTORS[name](threads, yolo or YOLO_MODEL)
-    yolo_det = getattr(det, "yolo", det) if name != "MSER" else None
+    yolo_det: Any = getattr(det, "yolo", det) if name != "MSER" else None
     if yolo_det is not None and downscale != yolo_det.config.downscale:
         yolo_det.config = dataclasses.replace(yolo_det.config, downscale=downscale)
     return det
@@ -460,15 +461,16 @@ def main(argv: list[str] | None = None) -> int:
     hole_res: dict[str, HoleScores] = {}
     cut_y = counting_cut("YOLOv7", args.calibration)
     for name, path in yolos:
-        hole_res[f"YOLOv7 {name}"] = score_detector(make_detector("YOLOv7", path, args.threads, args.downscale), frames, cut_y,
-                                                    args.tolerance_px)
+        det = make_detector("YOLOv7", path, args.threads, args.downscale)
+        hole_res[f"YOLOv7 {name}"] = score_detector(det, frames, cut_y, args.tolerance_px)
     if args.mser:
         hole_res["MSER"] = score_detector(make_detector("MSER", None, args.threads), frames,
                                           counting_cut("MSER", args.calibration), args.tolerance_px)
         first = yolos[0][1] if yolos else None
         hole_res["fusion"] = score_detector(make_detector("YOLOv7+MSER", first, args.threads, args.downscale), frames,
                                             counting_cut("YOLOv7+MSER", args.calibration), args.tolerance_px)
-    yolo_ho_res = {key: score_detector(make_detector("YOLOv7", path, args.threads, args.downscale), frames, cut_y, args.tolerance_px)
+    yolo_ho_res = {key: score_detector(make_detector("YOLOv7", path, args.threads, args.downscale), frames, cut_y,
+                                       args.tolerance_px)
                    for key, path in yolo_ho}
     if hole_res:
         md += [f"## Holes at the counting cut (YOLOv7 score >= {cut_y}), true trunk mask", ""]

@@ -115,7 +115,8 @@ def export_onnx(model, path: str | Path, layout: str = "grid", image_hw: tuple[i
     model.train(was_training)
     if metadata:
         write_metadata(path, contract_for(model, layout, image_hw, hole_px, training_data, e2e).to_metadata())
-    log.info("wrote %s (%s layout, input %s)", path, layout, [batch or "batch", 3] + (["height", "width"] if dynamic_size else [h, w]))
+    shape = [batch or "batch", 3] + (["height", "width"] if dynamic_size else [h, w])
+    log.info("wrote %s (%s layout, input %s)", path, layout, shape)
     return path
 
 

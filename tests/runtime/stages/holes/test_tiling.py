@@ -259,7 +259,8 @@ def test_fitted_tiles_are_as_few_as_squares_and_no_longer_than_the_span_needs(lo
 
 
 @pytest.mark.parametrize("span, tile, overlap, limit, want", [
-    (250, 320, 32, 2448, 250), (320, 320, 32, 2448, 320), (321, 320, 32, 2448, 177), (900, 320, 32, 2448, 249), (896, 320, 32, 2448, 320),
+    (250, 320, 32, 2448, 250), (320, 320, 32, 2448, 320), (321, 320, 32, 2448, 177), (900, 320, 32, 2448, 249),
+    (896, 320, 32, 2448, 320),
     (5000, 320, 32, 2448, 301), (3000, 4000, 32, 2448, 2448)])
 def test_fitted_tile_px_table(span, tile, overlap, limit, want):
     assert fitted_tile_px(span, tile, overlap, limit) == want
