@@ -438,6 +438,9 @@ def _seed_column(profile_above: np.ndarray, x: float) -> int | None:
     return int(cols[np.argmin(np.abs(cols - x))])
 
 
+_TIE_LOGIT = 1e-3  # logits closer than this are one value to the valley cut (float noise is ~1e-5)
+
+
 def clip_at_valleys(logits: np.ndarray, comp: np.ndarray, threshold_logit: float, tilt_rad: float, grid: _Grid,
                     config: SegmentationConfig, search_px: int = 3) -> tuple[np.ndarray, str]:
     """``comp`` cut where it stops being one trunk, and which sides were cut ('' if none).
@@ -478,15 +481,28 @@ def clip_at_valleys(logits: np.ndarray, comp: np.ndarray, threshold_logit: float
         run = profile[np.arange(seed, end + step, step)]  # from the seed out to the run's last column
         cut: int | None = end + step if 0 <= end + step < w else None
         for k in range(1, len(run) - 1):
-            if run[k] <= valley and run[k] <= run[k - 1] and run[k] <= run[k + 1] and \
-                    run[k + 1:].max() - run[k] >= rise and run[:k].max() - run[k] >= rise:
+            v = run[k]
+            if v > valley or v > run[k - 1] + _TIE_LOGIT or v > run[k + 1] + _TIE_LOGIT:
+                continue
+            j = k + 1  # a flat stretch is a valley only if the profile rises after it, not falls on
+            while j < len(run) and abs(run[j] - v) <= _TIE_LOGIT:
+                j += 1
+            if j < len(run) and run[j] < v:
+                continue
+            if run[k + 1:].max() - v >= rise and run[:k].max() - v >= rise:
                 cut = seed + step * k
                 break
         beyond = inside[:, cut + 1:] if cut is not None and step > 0 else inside[:, :cut]
         if cut is None or np.count_nonzero(beyond) < _MIN_CUT_SHARE * area:
             continue  # the trunk ends there (what goes on beyond is at most its ragged edge)
         lo_c, hi_c = max(0, cut - search_px), min(w, cut + search_px + 1)
-        at = (lo_c + np.argmin(raw[:, lo_c:hi_c], axis=1)).astype(np.float32)
+        # each row's lowest logit near the cut; columns within _TIE_LOGIT of it count as equally low and
+        # the one nearest the profile's valley wins, so that float noise (ORT vs torch, threads) does
+        # not move the boundary along a flat stretch (an 8-bit input gives many equal logits)
+        near = raw[:, lo_c:hi_c]
+        tied = near <= near.min(axis=1, keepdims=True) + _TIE_LOGIT
+        dist = np.abs(np.arange(lo_c, hi_c) - cut)[None, :]
+        at = (lo_c + np.argmin(np.where(tied, dist, w + 1), axis=1)).astype(np.float32)
         if h >= 5:
             at = cv2.medianBlur(at.reshape(-1, 1), 5).ravel()
         keep &= (cols < at[:, None]) if step > 0 else (cols > at[:, None])

@@ -50,7 +50,7 @@ def test_a_model_variant_runs_its_own_file_with_trunk_mask_tiles(tmp_path):
     assert area.config.downscale == "area" and det.config.downscale == "linear"
     assert (area.config.overlap_px, det.config.overlap_px) == (24, 16)
     fit = make_detector(cfg, "other+fit", 2, {"other+fit": (str(other), 0.6)})
-    assert fit.config.fit_tiles and not det.config.fit_tiles
+    assert fit.config.fit_tiles  # +fit asks for it (the default has it too; a fixed-size file ignores it)
     with pytest.raises(ValueError, match=r"\+fast"):
         parse_model("x+fast=m.onnx")
 

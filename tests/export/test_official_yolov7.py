@@ -308,7 +308,8 @@ def test_round_trip_through_the_official_format_gives_the_shipped_detections(tmp
                       float(mask.mean()))
     found = {}
     for name, path in (("shipped", SHIPPED), ("again", again)):
-        det = YoloHoleDetector(YoloConfig(model=path, conf_threshold=0.25))
+        # squares for both: the round trip writes a fixed 320 x 320 file, the shipped one is of dynamic size
+        det = YoloHoleDetector(YoloConfig(model=path, conf_threshold=0.25, fit_tiles=False))
         assert det.layout.hole_px == 6.9 and det.layout.kind == "yolov7_grid" and det.layout.batch is None
         found[name] = det(rgb, trunk, hole_radius_px=4.53)  # 2.5 mm at 2 m: scale 6.9 / 9.06
     a, b = found["shipped"], found["again"]

@@ -264,7 +264,7 @@ def test_fixed_size_files_ignore_fit_tiles_and_dynamic_files_run_squares_without
     img, trunk = _image(150, 230, seed=1), _trunk(150, 230)
     fixed = _detector(files["grid"], 0.55, fit_tiles=True)
     assert not fixed.layout.dynamic_hw and not fixed.fits_tiles
-    square = _detector(files["grid_size"], 0.55)
+    square = _detector(files["grid_size"], 0.55, fit_tiles=False)
     assert not square.fits_tiles
     assert [t.xyxy for t in square.plan((230, 150), trunk.bbox_xyxy, HOLE_PX / 2)[1]] == [
         t.xyxy for t in fixed.plan((230, 150), trunk.bbox_xyxy, HOLE_PX / 2)[1]]
@@ -280,7 +280,7 @@ def test_fixed_size_files_ignore_fit_tiles_and_dynamic_files_run_squares_without
                                              ((90, 70), (0, 0, 90, 70), HOLE_PX / 1.7 / 2)])
 def test_fitted_tiles_cover_the_box_with_fewer_model_pixels(files, wh, box, radius):
     fitted = _detector(files["grid_size"], 0.5, fit_tiles=True)
-    square = _detector(files["grid_size"], 0.5)
+    square = _detector(files["grid_size"], 0.5, fit_tiles=False)
     scale, tiles = fitted.plan(wh, box, radius)
     _, squares = square.plan(wh, box, radius)
     inputs = [fitted.input_hw(t, scale) for t in tiles]
