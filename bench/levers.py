@@ -98,7 +98,7 @@ def parse_model(text: str) -> tuple[str, str, float | None]:
 
 def model_changes(name: str) -> dict:
     """The YoloConfig changes a ``--model`` name asks for after its ``+``: ``area`` (downscale),
-    ``ovN`` (overlap_px N), e.g. ``p3+area+ov16``."""
+    ``fit`` (fit_tiles), ``ovN`` (overlap_px N), e.g. ``p3+area+ov16``."""
     changes: dict = {}
     for part in name.split("+")[1:]:
         if part == "area":

@@ -268,8 +268,9 @@ def test_fixed_size_files_ignore_fit_tiles_and_dynamic_files_run_squares_without
     assert not square.fits_tiles
     assert [t.xyxy for t in square.plan((230, 150), trunk.bbox_xyxy, HOLE_PX / 2)[1]] == [
         t.xyxy for t in fixed.plan((230, 150), trunk.bbox_xyxy, HOLE_PX / 2)[1]]
-    a, sa = _sorted(*(lambda h: (h.circles, h.score))(fixed(img, trunk, HOLE_PX / 2)))
-    b, sb = _sorted(*(lambda h: (h.circles, h.score))(square(img, trunk, HOLE_PX / 2)))
+    want, got = fixed(img, trunk, HOLE_PX / 2), square(img, trunk, HOLE_PX / 2)
+    a, sa = _sorted(want.circles, want.score)
+    b, sb = _sorted(got.circles, got.score)
     np.testing.assert_allclose(b, a, atol=0.02)
     np.testing.assert_allclose(sb, sa, atol=1e-4)
 
