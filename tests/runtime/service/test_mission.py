@@ -79,7 +79,10 @@ def test_signed_mission_with_garbage_every_tree_once(rig_factory, tmp_path):
     first = summary["spray_commands"][:2]
     assert [(c["on"], c["confirmation"]) for c in first] == [(True, 0), (True, 1)]  # resent, confirmation 1
     print(f"signed mission with garbage: {res['frames']} frames, diagnoses {res['diagnoses']}, sprays {res['sprays']}")
-    assert notes[0].startswith("READY=1") and notes[-1] == "STOPPING=1"
+    # the service pings the watchdog while the camera opens (runtime/service.py), so on a loaded machine
+    # WATCHDOG=1 may come first; nothing else may come before READY=1
+    before_ready = notes[:next(i for i, n in enumerate(notes) if n.startswith("READY=1"))]
+    assert set(before_ready) <= {"WATCHDOG=1"} and notes[-1] == "STOPPING=1"
     assert notes.count("WATCHDOG=1") >= 3 and any(n.startswith("STATUS=") and "fps" in n for n in notes)
     assert any("last: tree" in n for n in notes)
     log = (rig.out / "service.log").read_text()
