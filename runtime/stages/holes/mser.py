@@ -323,13 +323,23 @@ class MserHoleDetector:
         every region the exact filters could accept, then the exact filters, one detection per nest."""
         if not regions:
             return Holes.empty(self.source)
-        t = _RegionTable.of(regions, work.gray)
+        t = _RegionTable.of(regions, work.gray, self._dark_bound(work))
+        if not len(t.area):
+            return Holes.empty(self.source)
         dark_thr = self._dark_thresholds(work, t)
         cos = work.cos_view(t.cx, t.cy)
         found = self._judge_nests(work, t, self._candidates(work, t, dark_thr, cos), dark_thr, cos)
         if not found:
             return Holes.empty(self.source)
         return self._to_frame(work, np.asarray(found, np.float64))
+
+    def _dark_bound(self, work: _Work) -> float:
+        """A level above every region's filter-(c) threshold: a region whose mean is not below it
+        fails (c) whatever its shape (most MSER regions: it spares their moments)."""
+        cfg = self.config
+        if cfg.dark_reference == "trunk":
+            return cfg.dark_ratio * work.trunk_mean
+        return cfg.dark_ratio * float(work.bright.max())
 
     def _dark_thresholds(self, work: _Work, t: "_RegionTable") -> np.ndarray:
         """Per region, the level its mean must stay below (filter (c))."""
@@ -508,16 +518,28 @@ class _RegionTable:
     radius: np.ndarray  # equivalent radius sqrt(area / pi)
 
     @classmethod
-    def of(cls, windows: list[_Window], gray: np.ndarray) -> "_RegionTable":
-        """From (regions in window coords, x, y of the window) per window."""
+    def of(cls, windows: list[_Window], gray: np.ndarray, mean_below: float = math.inf) -> "_RegionTable":
+        """From (regions in window coords, x, y of the window) per window; only the regions whose
+        mean gray value is below ``mean_below`` (the others' moments are never computed)."""
         regions = [r for regs, _, _ in windows for r in regs]
-        area = np.fromiter((len(r) for r in regions), np.int64, len(regions))
-        start = np.concatenate([[0], np.cumsum(area)[:-1]])
-        per_window = np.fromiter((sum(len(r) for r in regs) for regs, _, _ in windows), np.int64, len(windows))
-        offset = np.repeat(np.array([(x, y) for _, x, y in windows], np.int32), per_window, axis=0)
+        area = np.fromiter(map(len, regions), np.int64, len(regions))
+        per_window = np.fromiter((len(regs) for regs, _, _ in windows), np.int64, len(windows))
+        offset = np.repeat(np.array([(x, y) for _, x, y in windows], np.int32),
+                           np.add.reduceat(area, np.cumsum(per_window) - per_window), axis=0)
         pts = np.concatenate(regions).reshape(-1, 2) + offset
         vals = gray[pts[:, 1], pts[:, 0]]
+        start = np.cumsum(area) - area
+        mean = np.add.reduceat(vals.astype(np.float64), start) / area
+        keep = mean < mean_below
+        if not keep.all():
+            inside = np.repeat(keep, area)
+            pts, vals, area, mean = pts[inside], vals[inside], area[keep], mean[keep]
+            start = np.cumsum(area) - area
         x, y = pts[:, 0].astype(np.float64), pts[:, 1].astype(np.float64)
+        if not len(area):
+            e = np.empty(0)
+            return cls(pts, vals, start, area, e, e, e, np.empty((0, 4), np.int32), np.empty((0, 3)),
+                       np.empty((0, 2)), e, e)
         sums = lambda v: np.add.reduceat(v, start)  # noqa: E731
         cx, cy = sums(x) / area, sums(y) / area
         sxx = sums(x * x) / area - cx * cx + 1 / 12  # + pixel extent
@@ -530,7 +552,7 @@ class _RegionTable:
             np.maximum.reduceat(pts[:, 0], start), np.maximum.reduceat(pts[:, 1], start),
         ])
         return cls(
-            pts, vals, start, area, sums(vals.astype(np.float64)) / area, cx, cy, bbox,
+            pts, vals, start, area, mean, cx, cy, bbox,
             np.column_stack([sxx, syy, sxy]),
             np.column_stack([2 * np.sqrt(lam1), 2 * np.sqrt(lam2)]),
             np.degrees(0.5 * np.arctan2(2 * sxy, sxx - syy)),

@@ -211,6 +211,31 @@ def test_whole_crop_fallback_finds_the_same_holes_in_small_bands(monkeypatch):
     assert np.allclose(one.score, many.score, atol=1e-5)
 
 
+def test_region_table_drops_bright_regions_before_their_moments():
+    """Regions whose mean fails filter (c) are dropped before the moments: the kept rows are those
+    of the full table, to the bit; a detector with the early cut finds exactly what one without finds."""
+    import runtime.stages.holes.mser as mser_mod
+
+    img = bark(9, 300, 300)
+    rng = np.random.default_rng(9)
+    for _ in range(20):
+        cv2.circle(img, (int(rng.integers(10, 290)), int(rng.integers(10, 290))), 4, 35, -1)
+    rgb, tr, det = to_rgb(img), trunk(np.ones((300, 300), bool)), MserHoleDetector(MserConfig(threads=1))
+    work = det._prepare(rgb, tr, 4.0)
+    windows = det._regions(work)
+    full = mser_mod._RegionTable.of(windows, work.gray)
+    bound = det._dark_bound(work)
+    cut = mser_mod._RegionTable.of(windows, work.gray, bound)
+    keep = full.mean < bound
+    assert 0 < len(cut.area) < len(full.area) and len(cut.area) == keep.sum()
+    for name in ("area", "mean", "cx", "cy", "bbox", "cov", "semi_axes", "angle_deg", "radius"):
+        assert np.array_equal(getattr(cut, name), getattr(full, name)[keep]), name
+    for j, i in enumerate(np.flatnonzero(keep)[:50]):
+        assert np.array_equal(cut.points(j), full.points(i)) and np.array_equal(cut.values(j), full.values(i))
+    none = mser_mod._RegionTable.of(windows, work.gray, -1.0)
+    assert len(none.area) == 0 and none.bbox.shape == (0, 4)
+
+
 def test_unknown_distance_uses_the_nominal_radius():
     img = bark(7)
     draw("dark disc", img)
