@@ -122,6 +122,30 @@ class StepRecorder:
         return holes
 
 
+def calibration_for(cfg, detector: str) -> str | None:
+    """A shipped calibration whose fit for ``detector`` was made with the configured hole model,
+    where the configured calibration's was not (None: keep the configured one)."""
+    from pathlib import Path
+
+    from runtime.config import PROJECT_ROOT
+    from runtime.errors import ConfigError
+    from runtime.stages.diagnosis import fitted_hole_model
+
+    running = Path(cfg.holes.yolov7.model).name
+    try:
+        if fitted_hole_model(cfg.classifier, detector) in (running, None):
+            return None
+    except ConfigError:
+        return None
+    for path in sorted((PROJECT_ROOT / "calib").glob("*/classifier.yaml")):
+        try:
+            if fitted_hole_model(dataclasses.replace(cfg.classifier, calibration=path), detector) == running:
+                return str(path)
+        except ConfigError:
+            continue
+    return None
+
+
 def build(spec: dict, campaign):
     """(pipeline, segmenter for the breakdown, notes)."""
     from runtime.config import load_config
@@ -130,14 +154,23 @@ def build(spec: dict, campaign):
     from runtime.stages.diagnosis import GammaRate, PoissonGammaClassifier, load_classifier
     from runtime.stages.holes.mser import MserHoleDetector
 
+    from pathlib import Path
+
     notes = []
     detector_name = ("fusion" if spec["detector"] == "fusion" else
                      "yolov7" if spec["detector"].startswith("yolov7") else "mser")
-    cfg = load_config(None, overrides={
+    overrides: dict = {
         "segmentation": {"model": spec.get("seg_model") or "models/none.onnx", "threads": spec["threads"]},
         "holes": {"detector": detector_name, "yolov7": {"model": spec.get("yolo_model") or "models/none.onnx",
                                                          "threads": spec["threads"]}},
-    })
+    }
+    cfg = load_config(None, overrides=overrides)
+    if detector_name != "mser" and spec.get("yolo_model"):
+        own = calibration_for(cfg, detector_name)
+        if own is not None:  # e.g. the int8 file: counted at its own cut, read with its own rates
+            overrides["classifier"] = {"calibration": own}
+            cfg = load_config(None, overrides=overrides)
+            notes.append(f"classifier fit for {Path(cfg.holes.yolov7.model).name}: {own}")
     try:
         classifier = load_classifier(cfg.classifier, detector_name)
     except ConfigError:
