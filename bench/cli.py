@@ -27,8 +27,8 @@ from runtime.errors import InputError
 log = logging.getLogger(__name__)
 
 # the names of bench.speed.CONFIGS (repeated here: parsing the command line must not import it)
-CONFIG_NAMES = ("mser", "yolov7-fp32", "yolov7-int8", "fusion", "deeplabv3-ort", "thesis-torch", "mser-torch",
-                "yolov7-torch")
+CONFIG_NAMES = ("mser", "yolov7-fp32", "yolov7-int8", "yolov7-p3", "fusion", "deeplabv3-ort",
+                "thesis-torch", "mser-torch", "yolov7-torch")
 
 
 QUICK_SCALE = 0.5  # --quick renders at half size: holes stay >= 1 px to 4 m, so every band is usable

@@ -49,6 +49,8 @@ CONFIGS = (
     ("mser", "ours: edge trunk model (ORT) + MSER at working scale", "ort", "mser", "edge"),
     ("yolov7-fp32", "ours: edge trunk model (ORT) + YOLOv7-tiny fp32 (ORT), tiled", "ort", "yolov7", "edge"),
     ("yolov7-int8", "ours: edge trunk model (ORT) + YOLOv7-tiny int8 (ORT), tiled", "ort", "yolov7-int8", "edge"),
+    ("yolov7-p3", "ours: edge trunk model (ORT) + YOLOv7-tiny P3-only fp32 (ORT, 4.5 px holes; calib/p3/), tiled",
+     "ort", "yolov7-p3", "edge"),
     ("fusion", "ours: edge trunk model + YOLOv7-tiny fp32 + MSER only where YOLOv7 saw a candidate (agreement)",
      "ort", "fusion", "edge"),
     ("deeplabv3-ort", "thesis' DeepLabV3-ResNet50 @520 as segmenter (ORT) + our MSER", "ort", "mser", "thesis"),
@@ -66,6 +68,7 @@ PAIRS = (
     ("mser", "mser-torch", "our edge trunk model: ONNX Runtime vs PyTorch eager"),
     ("yolov7-fp32", "yolov7-torch", "our models (edge trunk + YOLOv7-tiny): ONNX Runtime vs PyTorch eager"),
     ("yolov7-int8", "yolov7-fp32", "YOLOv7-tiny int8 vs fp32"),
+    ("yolov7-p3", "yolov7-fp32", "P3-only YOLOv7-tiny (4.5 px holes) vs the default file"),
     ("fusion", "yolov7-fp32", "YOLOv7+MSER agreement fusion vs YOLOv7 alone"),
     ("mser", "deeplabv3-ort", "edge trunk model vs DeepLabV3-R50, both ORT"),
 )
@@ -175,15 +178,22 @@ def _model_specs(cache: Path, kind: str, detector: str, engine: str,
                     seg_weights="random", truth_mask=True)
         notes.append(f"segmenter in torch eager, random weights at {hw[0]}x{hw[1]} (speed does not depend on weights)")
     if detector.startswith("yolov7") or detector == "fusion":
-        yolo = yolo_file(cache, "int8" if detector.endswith("int8") else "fp32")
+        yolo = yolo_file(cache, _precision(detector))
         if yolo.path is None:
-            return spec, notes, f"YOLOv7 int8 model: {yolo.note}" if detector.endswith("int8") else yolo.note
+            return spec, notes, (f"YOLOv7 {_precision(detector)} model: {yolo.note}" if _precision(detector) != "fp32"
+                                 else yolo.note)
         spec["yolo_model"] = str(Path(yolo.path).resolve())
         spec["yolo_weights"] = "random" if detector == "yolov7-torch" else yolo.weights
         if yolo.note or detector == "yolov7-torch":
             eager = "torch eager, random weights, layout of " if detector == "yolov7-torch" else ""
             notes.append(f"hole model: {eager}{Path(yolo.path).name}" + (f": {yolo.note}" if yolo.note else ""))
     return spec, notes, None
+
+
+def _precision(detector: str) -> str:
+    """yolov7 -> fp32, yolov7-int8 -> int8, yolov7-p3 -> p3."""
+    rest = detector.removeprefix("yolov7").removeprefix("-")
+    return rest if rest in ("int8", "p3") else "fp32"
 
 
 def run_bench(s: Settings) -> dict:

@@ -122,6 +122,9 @@ class StepRecorder:
         return holes
 
 
+YOLO_ORT = ("yolov7", "yolov7-int8", "yolov7-p3")  # bench detectors run by the runtime's YOLOv7
+
+
 def calibration_for(cfg, detector: str) -> str | None:
     """A shipped calibration whose fit for ``detector`` was made with the configured hole model,
     where the configured calibration's was not (None: keep the configured one)."""
@@ -148,13 +151,13 @@ def calibration_for(cfg, detector: str) -> str | None:
 
 def build(spec: dict, campaign):
     """(pipeline, segmenter for the breakdown, notes)."""
+    from pathlib import Path
+
     from runtime.config import load_config
     from runtime.errors import ConfigError
     from runtime.pipeline import Pipeline
     from runtime.stages.diagnosis import GammaRate, PoissonGammaClassifier, load_classifier
     from runtime.stages.holes.mser import MserHoleDetector
-
-    from pathlib import Path
 
     notes = []
     detector_name = ("fusion" if spec["detector"] == "fusion" else
@@ -176,7 +179,7 @@ def build(spec: dict, campaign):
     except ConfigError:
         classifier = PoissonGammaClassifier(GammaRate(1.0, 40.0), GammaRate(2.0, 0.02))
         notes.append("no classifier calibration shipped: a fixed poisson-gamma stand-in classifies (same cost)")
-    if spec["engine"] == "ort" and spec["detector"] in ("mser", "yolov7", "yolov7-int8", "fusion"):
+    if spec["engine"] == "ort" and spec["detector"] in ("mser", "fusion", *YOLO_ORT):
         pipe = Pipeline.from_config(cfg, detector=detector_name, classifier=classifier)
         seg = pipe.segmenter
     else:

@@ -55,15 +55,21 @@ def cm(clf, holes: int, frames: Frames) -> float:
 
 def shipped() -> list[tuple[str, str, object]]:
     """(detector, kind, classifier) of the committed calibrations: calib/classifier.yaml (the
-    default; detectors by name) and calib/int8/classifier.yaml (the int8 hole model's; detectors as
-    ``NAME@int8``); every entry must load (a refused folded-normal fit would be one clear line,
-    checked in test_every_shipped_fit_loads)."""
+    default; every detector, by name) and each calib/NAME/classifier.yaml (another hole model's,
+    e.g. int8 or p3; the detectors it holds, as ``DETECTOR@NAME``); every entry must load (a refused
+    folded-normal fit would be one clear line, checked in test_every_shipped_fit_loads)."""
     from pathlib import Path
 
+    import yaml
+
     calib = Path(__file__).resolve().parents[3] / "calib"
+    files = [(calib / "classifier.yaml", "", DETECTORS)]
+    for cal in sorted(calib.glob("*/classifier.yaml")):
+        held = (yaml.safe_load(cal.read_text()) or {}).get("detectors") or {}
+        files.append((cal, "@" + cal.parent.name, tuple(d for d in DETECTORS if d in held)))
     out = []
-    for cal, suffix in ((calib / "classifier.yaml", ""), (calib / "int8" / "classifier.yaml", "@int8")):
-        for det in DETECTORS:
+    for cal, suffix, detectors in files:
+        for det in detectors:
             for kind in KINDS:
                 try:
                     clf = load_classifier(ClassifierConfig(kind=kind, calibration=cal), det)

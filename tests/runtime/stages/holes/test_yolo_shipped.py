@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -10,7 +12,7 @@ from runtime.records import Holes, TrunkMask
 from runtime.stages.holes.geometry import expected_hole_radius_px
 from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 
-MODELS = ("holes-yolov7-tiny.onnx", "holes-yolov7-tiny-int8.onnx")
+MODELS = ("holes-yolov7-tiny.onnx", "holes-yolov7-tiny-int8.onnx", "holes-yolov7-tiny-p3.onnx")
 
 
 @pytest.mark.parametrize("name", MODELS)
@@ -21,6 +23,24 @@ def test_shipped_model_carries_its_contract(project_root, name):
     assert det.layout.kind == "yolov7_grid" and det.layout.batch is None
     assert 4.0 < det.layout.hole_px < 8.0
     assert "SYNTHETIC" in c.training_data
+
+
+def test_the_p3_file_is_the_p3_architecture_with_its_own_calibration(project_root):
+    """The P3-only file detects on stride 8 alone at 4.5 px holes, and calib/p3/ holds the fit made
+    with it (the pipeline then runs quietly, no other model's fit)."""
+    import yaml
+
+    from runtime.stages.diagnosis import ClassifierConfig, fitted_hole_model, load_classifier
+
+    det = YoloHoleDetector(YoloConfig(model=project_root / "models" / "holes-yolov7-tiny-p3.onnx"))
+    c = det.model.contract
+    assert c.architecture == "yolov7-tiny-p3" and json.loads(c.extra["strides"]) == [8]
+    assert det.layout.hole_px == pytest.approx(4.5) and det.layout.dynamic_hw
+    cal = project_root / "calib" / "p3" / "classifier.yaml"
+    cfg = ClassifierConfig(calibration=cal)
+    assert fitted_hole_model(cfg, "yolov7") == "holes-yolov7-tiny-p3.onnx"
+    assert load_classifier(cfg, "yolov7").min_hole_score == pytest.approx(0.55)
+    assert "fusion" not in yaml.safe_load(cal.read_text())["detectors"]  # its fusion fit was not kept
 
 
 def _band(f) -> tuple[TrunkMask, Holes]:
