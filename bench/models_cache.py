@@ -27,7 +27,7 @@ SHIPPED_SEG = ("models/trunk-lraspp-mnv3.onnx",)
 # default; tests/bench/test_models_cache.py keeps them in step) and its int8 copy
 SHIPPED_YOLO = "models/holes-yolov7-tiny.onnx"
 SHIPPED_YOLO_INT8 = ("models/holes-yolov7-tiny-int8.onnx", "models/holes-yolov7-tiny.int8.onnx")
-SHIPPED_YOLO_P3 = {"p3": "models/holes-yolov7-tiny-p3.onnx"}
+SHIPPED_YOLO_P3 = "models/holes-yolov7-tiny-p3.onnx"  # an option with its own fits (calib/p3/)
 EDGE_INPUT_HW = (256, 208)  # export.segmentation default training size (H x W, portrait)
 THESIS_INPUT_HW = (520, 520)
 YOLO_TILE = 320
@@ -144,11 +144,8 @@ def segmenter_file(cache: Path, kind: str, tiny: bool = False) -> ModelFile:
 def yolo_file(cache: Path, precision: str) -> ModelFile:
     """The hole model of a bench configuration: precision fp32 / int8 (the default file), or p3
     (the P3-only file, with its own calibration in calib/p3/)."""
-    if precision in SHIPPED_YOLO_P3:
-        shipped = _shipped((SHIPPED_YOLO_P3[precision],))
-        return ModelFile(str(shipped), "shipped") if shipped else ModelFile(None, "", "not shipped")
-    if precision == "int8":
-        shipped = _shipped(SHIPPED_YOLO_INT8)
+    if precision in ("int8", "p3"):
+        shipped = _shipped(SHIPPED_YOLO_INT8 if precision == "int8" else (SHIPPED_YOLO_P3,))
         return ModelFile(str(shipped), "shipped") if shipped else ModelFile(None, "", "not shipped")
     shipped = _shipped((SHIPPED_YOLO,))
     if shipped is not None:

@@ -178,10 +178,10 @@ def _model_specs(cache: Path, kind: str, detector: str, engine: str,
                     seg_weights="random", truth_mask=True)
         notes.append(f"segmenter in torch eager, random weights at {hw[0]}x{hw[1]} (speed does not depend on weights)")
     if detector.startswith("yolov7") or detector == "fusion":
-        yolo = yolo_file(cache, _precision(detector))
+        precision = _precision(detector)
+        yolo = yolo_file(cache, precision)
         if yolo.path is None:
-            return spec, notes, (f"YOLOv7 {_precision(detector)} model: {yolo.note}" if _precision(detector) != "fp32"
-                                 else yolo.note)
+            return spec, notes, yolo.note if precision == "fp32" else f"YOLOv7 {precision} model: {yolo.note}"
         spec["yolo_model"] = str(Path(yolo.path).resolve())
         spec["yolo_weights"] = "random" if detector == "yolov7-torch" else yolo.weights
         if yolo.note or detector == "yolov7-torch":

@@ -523,9 +523,8 @@ class _RegionTable:
         mean gray value is below ``mean_below`` (the others' moments are never computed)."""
         regions = [r for regs, _, _ in windows for r in regs]
         area = np.fromiter(map(len, regions), np.int64, len(regions))
-        per_window = np.fromiter((len(regs) for regs, _, _ in windows), np.int64, len(windows))
-        offset = np.repeat(np.array([(x, y) for _, x, y in windows], np.int32),
-                           np.add.reduceat(area, np.cumsum(per_window) - per_window), axis=0)
+        per_window = np.fromiter((sum(map(len, regs)) for regs, _, _ in windows), np.int64, len(windows))
+        offset = np.repeat(np.array([(x, y) for _, x, y in windows], np.int32), per_window, axis=0)
         pts = np.concatenate(regions).reshape(-1, 2) + offset
         vals = gray[pts[:, 1], pts[:, 0]]
         start = np.cumsum(area) - area
