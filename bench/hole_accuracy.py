@@ -49,7 +49,8 @@ YOLO_MODEL = Path(__file__).resolve().parent.parent / "models" / "holes-yolov7-t
 DETECTORS: dict[str, Callable[[int, Path], Detector]] = {  # (threads, YOLOv7 model) -> detector
     "MSER": lambda threads, model: MserHoleDetector(MserConfig(threads=threads)),
     "YOLOv7": lambda threads, model: YoloHoleDetector(YoloConfig(model=model, threads=threads)),
-    "YOLOv7+MSER": lambda threads, model: FusionHoleDetector(YoloConfig(model=model, threads=threads), FusionConfig(),
+    "YOLOv7+MSER": lambda threads, model: FusionHoleDetector(YoloConfig(model=model, threads=threads),
+                                                             FusionConfig(yolov7_model=None),  # runs --yolo-model
                                                              MserHoleDetector(MserConfig(threads=threads))),
 }
 

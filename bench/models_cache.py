@@ -24,10 +24,11 @@ log = logging.getLogger(__name__)
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 SHIPPED_SEG = ("models/trunk-lraspp-mnv3.onnx",)
 # the runtime's default hole model (holes.yolov7.model of runtime/default.yml, which equals the code's
-# default; tests/bench/test_models_cache.py keeps them in step) and its int8 copy
-SHIPPED_YOLO = "models/holes-yolov7-tiny.onnx"
+# default; tests/bench/test_models_cache.py keeps them in step): the P3-only file; the three-head file
+# (the fusion's holes.fusion.yolov7_model, the default hole model until 2026-12-25) and its int8 copy
+SHIPPED_YOLO = "models/holes-yolov7-tiny-p3.onnx"
+SHIPPED_YOLO_TINY = "models/holes-yolov7-tiny.onnx"
 SHIPPED_YOLO_INT8 = ("models/holes-yolov7-tiny-int8.onnx", "models/holes-yolov7-tiny.int8.onnx")
-SHIPPED_YOLO_P3 = "models/holes-yolov7-tiny-p3.onnx"  # an option with its own fits (calib/p3/)
 EDGE_INPUT_HW = (256, 208)  # export.segmentation default training size (H x W, portrait)
 THESIS_INPUT_HW = (520, 520)
 YOLO_TILE = 320
@@ -142,12 +143,12 @@ def segmenter_file(cache: Path, kind: str, tiny: bool = False) -> ModelFile:
 
 
 def yolo_file(cache: Path, precision: str) -> ModelFile:
-    """The hole model of a bench configuration: precision fp32 / int8 (the default file), or p3
-    (the P3-only file, with its own calibration in calib/p3/)."""
+    """The hole model of a bench configuration: p3 (the P3-only file, the runtime's default), fp32 /
+    int8 (the three-head file, which the fusion runs, and its int8 copy; fits in calib/tiny/, calib/int8/)."""
     if precision in ("int8", "p3"):
-        shipped = _shipped(SHIPPED_YOLO_INT8 if precision == "int8" else (SHIPPED_YOLO_P3,))
+        shipped = _shipped(SHIPPED_YOLO_INT8 if precision == "int8" else (SHIPPED_YOLO,))
         return ModelFile(str(shipped), "shipped") if shipped else ModelFile(None, "", "not shipped")
-    shipped = _shipped((SHIPPED_YOLO,))
+    shipped = _shipped((SHIPPED_YOLO_TINY,))
     if shipped is not None:
         return ModelFile(str(shipped), "shipped")
     out = Path(cache) / "models" / f"yolov7-tiny-{YOLO_TILE}-grid-random-quiet.onnx"

@@ -134,7 +134,10 @@ def calibration_for(cfg, detector: str) -> str | None:
     from runtime.errors import ConfigError
     from runtime.stages.diagnosis import fitted_hole_model
 
-    running = Path(cfg.holes.yolov7.model).name
+    model = cfg.holes.yolo_model(detector)
+    if model is None:
+        return None
+    running = Path(model).name
     try:
         if fitted_hole_model(cfg.classifier, detector) in (running, None):
             return None
@@ -167,13 +170,15 @@ def build(spec: dict, campaign):
         "holes": {"detector": detector_name, "yolov7": {"model": spec.get("yolo_model") or "models/none.onnx",
                                                          "threads": spec["threads"]}},
     }
+    if detector_name == "fusion":  # the fusion runs the configuration's file, not a default of its own
+        overrides["holes"]["fusion"] = {"yolov7_model": spec.get("yolo_model") or "models/none.onnx"}
     cfg = load_config(None, overrides=overrides)
     if detector_name != "mser" and spec.get("yolo_model"):
         own = calibration_for(cfg, detector_name)
         if own is not None:  # e.g. the int8 file: counted at its own cut, read with its own rates
             overrides["classifier"] = {"calibration": own}
             cfg = load_config(None, overrides=overrides)
-            notes.append(f"classifier fit for {Path(cfg.holes.yolov7.model).name}: {own}")
+            notes.append(f"classifier fit for {Path(spec['yolo_model']).name}: {own}")
     try:
         classifier = load_classifier(cfg.classifier, detector_name)
     except ConfigError:

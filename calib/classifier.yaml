@@ -5,6 +5,11 @@
 # loads them at boot; density = the detector's recall and false holes per light class, from which
 # the runtime estimates a tree's true hole density with a 90 % interval (calib/fit_density.py). The
 # training and held-out trees and scores they came from are in the evidence file named below.
+# This file (the default since 2026-12-25): yolov7 = the fit for holes.yolov7.model: models/holes-yolov7-tiny-p3.onnx
+# (P3 head only, 4.5 px holes; fitted 2026-12-25); fusion = the fit for holes.fusion.yolov7_model:
+# models/holes-yolov7-tiny.onnx (fitted 2026-12-24: the fusion keeps that file; its fit with the P3 file called
+# 1 of 80 held-out trees wrongly); mser fitted 2026-12-18. Campaigns 121-130, held out 221-228 for every block.
+# The previous default (every block for holes-yolov7-tiny.onnx): calib/tiny/classifier.yaml.
 format: barkscan-classifier
 version: 4
 evidence: classifier_evidence.json
@@ -74,8 +79,9 @@ detectors:
       train_trees:
         healthy: 50
         infested: 50
-      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.5, the cut of the
-        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
+      refit: from classifier_evidence.json (no detector run); training trees counted
+        at min_hole_score 0.5, the cut of the fit before (its min_hole_score_loo_log_loss,
+        if any, is of that fit's model)
       density_heldout_coverage_90:
         all: 38/40
         light=soft: 22/24
@@ -108,51 +114,51 @@ detectors:
         trees_shape: 2.8752
         recall_log_se: 0.1935
   yolov7:
-    min_hole_score: 0.65
+    min_hole_score: 0.55
     folded-normal:
       healthy:
-        c: 0.003138880729348352
-        loc: -1.6664591192029402e-12
-        scale: 0.32732567804368184
+        c: 0.07946975313656812
+        loc: -3.6987906481415675e-10
+        scale: 0.7889708005965325
       infested:
-        c: 0.006127638095991844
-        loc: 1.24169999995945
-        scale: 65.831869040729
+        c: 0.39176325372060894
+        loc: 2.0178999995487166
+        scale: 67.80089282083011
     poisson-gamma:
       healthy:
-        shape: 1.099270910404229
-        rate_m2: 171.31261537732493
-        mean_per_m2: 0.006416754002517723
+        shape: 2.6302321171723273
+        rate_m2: 53.87499388379816
+        mean_per_m2: 0.04882101931826516
       infested:
-        shape: 0.9801849551461033
-        rate_m2: 0.019930338499335034
-        mean_per_m2: 49.18054729370535
-      sun_gain: 4.0
-      sun_cap_pct: 1.0
-      healthy_floor_per_m2: 0.005361032887824529
+        shape: 1.0587580129505563
+        rate_m2: 0.019197914637284583
+        mean_per_m2: 55.149636455530704
+      sun_gain: 6.0
+      sun_cap_pct: 0.5
+      healthy_floor_per_m2: 0.0038492099630051406
     density:
       hard_light_pct: 0.45
       soft:
-        recall: 0.6132295097607489
-        false_per_m2: 0.008347159986492958
-        shape: 1.8681603561630231
+        recall: 0.6689152662142293
+        false_per_m2: 0.12520739979739437
+        shape: 2.33298379242189
         healthy_trees: 30
         infested_trees: 36
-        trees_shape: 1.9225
-        recall_log_se: 0.123
+        trees_shape: 2.4018
+        recall_log_se: 0.1108
       sun:
-        recall: 0.39530609858482313
-        false_per_m2: 0.2601348186021097
-        shape: 2.4308339780963224
+        recall: 0.46278372952471275
+        false_per_m2: 0.8708930465297796
+        shape: 3.4283609216584674
         healthy_trees: 20
         infested_trees: 14
-        trees_shape: 2.6205
-        recall_log_se: 0.1726
+        trees_shape: 3.7116
+        recall_log_se: 0.1492
     fitted:
-      date: '2026-12-24'
+      date: '2026-12-25'
       detector: yolov7
       segmentation_model: trunk-lraspp-mnv3.onnx
-      hole_model: holes-yolov7-tiny.onnx
+      hole_model: holes-yolov7-tiny-p3.onnx
       train_campaigns:
       - train_121
       - train_122
@@ -174,36 +180,36 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.11628
-        '0.3': 0.11628
-        '0.35': 0.11628
-        '0.4': 0.11628
-        '0.45': 0.11445
-        '0.5': 0.07582
-        '0.55': 0.06488
-        '0.6': 0.0689
-        '0.65': 0.06229
-        '0.7': 0.09346
-        '0.75': 0.11144
-        '0.8': 0.14968
-        '0.85': 0.23425
-        '0.9': 0.49629
+        '0.0': 0.12382
+        '0.3': 0.12382
+        '0.35': 0.12382
+        '0.4': 0.12382
+        '0.45': 0.09856
+        '0.5': 0.10882
+        '0.55': 0.05534
+        '0.6': 0.05836
+        '0.65': 0.07695
+        '0.7': 0.07196
+        '0.75': 0.1378
+        '0.8': 0.35728
+        '0.85': .inf
+        '0.9': .inf
       train_trees:
         healthy: 50
         infested: 50
       density_heldout_coverage_90:
-        all: 37/40
-        light=soft: 21/24
+        all: 36/40
+        light=soft: 20/24
         light=sun: 16/16
-        lighting=dappled: 5/5
+        lighting=dappled: 4/5
         lighting=direct_sun: 16/16
         lighting=overcast: 9/11
         lighting=overexposed: 3/4
         lighting=underexposed: 4/4
-        truth_below_interval: 0
+        truth_below_interval: 1
         truth_above_interval: 3
-        median_hi_over_lo: 15.08
-        median_estimate_over_truth: 1.065
+        median_hi_over_lo: 10.77
+        median_estimate_over_truth: 1.027
   fusion:
     min_hole_score: 0.85
     folded-normal:

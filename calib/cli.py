@@ -4,8 +4,9 @@ calibration file as it is on more labelled campaigns, without refitting; see cal
 Progress goes to stderr on a terminal (``offline.diagnose.Progress``, as ``barkscan diagnose``).
 
 ``--yolo-model FILE`` / ``--seg-model FILE`` run a candidate model in place of the config's
-``holes.yolov7.model`` / ``segmentation.model``. ``--by-family`` prints the held-out trees per
-appearance family (bark, background, lighting) of every classifier kind, ``--by-family-out PATH``
+``holes.yolov7.model`` (and the fusion's ``holes.fusion.yolov7_model``) / ``segmentation.model``.
+``--by-family`` prints the held-out trees per appearance family (bark, background, lighting) of
+every classifier kind, ``--by-family-out PATH``
 writes that as markdown (calib/family_verdicts.py, which also gives the commands that reproduce a
 family campaign set); ``barkscan calib families --calibration FILE --heldout DIR...`` prints the
 same tables from the evaluation stored in a calibration's evidence file (after a fit or a refit,
@@ -60,7 +61,8 @@ def add_arguments(parser) -> None:
 
 
 def _add_model_and_family_arguments(p) -> None:
-    p.add_argument("--yolo-model", metavar="FILE", help="YOLOv7 ONNX to run instead of holes.yolov7.model")
+    p.add_argument("--yolo-model", metavar="FILE",
+                   help="YOLOv7 ONNX to run instead of holes.yolov7.model (and the fusion's holes.fusion.yolov7_model)")
     p.add_argument("--seg-model", metavar="FILE", help="trunk ONNX to run instead of segmentation.model")
     p.add_argument("--by-family", action="store_true",
                    help="print the held-out trees per bark, background and lighting family (needs --heldout)")
@@ -74,17 +76,19 @@ def _overrides(args) -> dict | None:
     from runtime.errors import InputError
 
     out: dict = {}
-    for flag, value, section in (("--yolo-model", args.yolo_model, ("holes", "yolov7")),
-                                 ("--seg-model", args.seg_model, ("segmentation",))):
+    for flag, value, keys in (("--yolo-model", args.yolo_model, (("holes", "yolov7", "model"),
+                                                                 ("holes", "fusion", "yolov7_model"))),
+                              ("--seg-model", args.seg_model, (("segmentation", "model"),))):
         if value is None:
             continue
         path = Path(value)
         if not path.is_file():
             raise InputError(f"{flag} {value}: no such model file")
-        node = out
-        for key in section:
-            node = node.setdefault(key, {})
-        node["model"] = str(path.resolve())
+        for *section, key in keys:
+            node = out
+            for name in section:
+                node = node.setdefault(name, {})
+            node[key] = str(path.resolve())
     return out or None
 
 

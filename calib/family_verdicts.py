@@ -45,8 +45,8 @@ gives the held-out trees' ``scan`` bark the CC0 textures no training scene uses)
         --out out/calib_fam/classifier.yaml --store out/calib_fam/frames.sqlite \\
         --by-family --by-family-out out/calib_fam/classifier_yolov7_families.md
 
-``--yolo-model`` / ``--seg-model`` override ``holes.yolov7.model`` / ``segmentation.model`` of
-the config (``--config FILE`` sets any other key); ``--out`` away from ``calib/`` keeps the
+``--yolo-model`` / ``--seg-model`` override ``holes.yolov7.model`` (and ``holes.fusion.yolov7_model``) /
+``segmentation.model`` of the config (``--config FILE`` sets any other key); ``--out`` away from ``calib/`` keeps the
 shipped calibration untouched, and the previous models on the same sets are the same command
 without the overrides (another ``--out``). Leave-one-family-out: train on
 ``--families 'all;bark=-smooth'`` and hold out ``--families 'all;bark=smooth'`` (likewise

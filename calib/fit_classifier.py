@@ -487,7 +487,8 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
     fits, evaluation, train, test, losses = fit_and_evaluate(train, test, cfg.classifier)
     meta = {"date": dt.date.today().isoformat(), "detector": pipe.detector_name,
             "segmentation_model": Path(cfg.segmentation.model).name,
-            **({"hole_model": Path(cfg.holes.yolov7.model).name} if pipe.detector_name in YOLO_DETECTORS else {}),
+            **({"hole_model": Path(model).name} if pipe.detector_name in YOLO_DETECTORS
+               and (model := cfg.holes.yolo_model(pipe.detector_name)) is not None else {}),
             "train_campaigns": [Path(c).name for c in campaigns],
             "heldout_campaigns": [Path(c).name for c in heldout or []],
             "min_hole_score_loo_log_loss": {str(k): v for k, v in losses.items()},

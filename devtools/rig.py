@@ -92,7 +92,8 @@ class FlightRig:
         cfg: dict[str, Any] = {
             "intrinsics": str(base.intrinsics),
             "segmentation": {"model": str(base.segmentation.model)},
-            "holes": {"yolov7": {"model": str(base.holes.yolov7.model)}},
+            "holes": {"yolov7": {"model": str(base.holes.yolov7.model)},
+                      "fusion": {"yolov7_model": str(base.holes.fusion.yolov7_model or base.holes.yolov7.model)}},
             "classifier": {"calibration": str(Path(classifier).resolve() if classifier
                                               else base.classifier.calibration)},
             "store": {"path": str(self.out / "barkscan.sqlite")},

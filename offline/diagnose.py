@@ -122,7 +122,7 @@ def run_key_for(campaign_root: Path, cfg, detector: str) -> str:
         if name not in uses:
             holes.pop(name, None)
     h = hashlib.sha256(json.dumps(plain, sort_keys=True, default=str).encode())
-    for path in (cfg.segmentation.model, cfg.holes.yolov7.model if detector in ("yolov7", "fusion") else None):
+    for path in (cfg.segmentation.model, cfg.holes.yolo_model(detector)):
         if path is not None and Path(path).is_file():
             st = Path(path).stat()
             h.update(f"{path}:{st.st_size}:{st.st_mtime_ns}".encode())

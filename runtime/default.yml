@@ -79,7 +79,7 @@ holes:
     view_cos_min: 0.25
     threads: 2
   yolov7:
-    model: models/holes-yolov7-tiny.onnx
+    model: models/holes-yolov7-tiny-p3.onnx  # P3 head only, 4.5 px holes (the three-head file: calib/tiny/)
     threads: 2
     conf_threshold: 0.4
     iou_threshold: 0.45
@@ -99,6 +99,7 @@ holes:
     rule: agree
     yolov7_low: 0.25
     pair_px: 3.0
+    yolov7_model: models/holes-yolov7-tiny.onnx  # the fusion's own YOLOv7 file (its fit in calib/classifier.yaml); null: holes.yolov7.model
 
 # frame gates (runtime/stages/quality.py): a failed gate keeps the frame with its reason, not counted
 quality:

@@ -45,23 +45,29 @@ HoleDetector = Callable[[np.ndarray, TrunkMask, float | None], Holes]
 Segmenter = Callable[..., TrunkMask]
 
 
-YOLO_DETECTORS = ("yolov7", "fusion")  # the detectors that run holes.yolov7.model
+YOLO_DETECTORS = ("yolov7", "fusion")  # the detectors that run a YOLOv7 file (cfg.holes.yolo_model)
 
 
 def _check_fitted_hole_model(cfg: Config, detector: str) -> None:
     """Warn (once per calibration file) when the fit for ``detector`` was made with another hole
-    model than the configured one: its counting cut and false-hole rates belong to that model, and
-    another model's counts read against them can call trees wrongly. Refit it: barkscan calib classifier."""
+    model than the one it runs (``holes.yolov7.model``; the fusion's ``holes.fusion.yolov7_model``
+    where set): its counting cut and false-hole rates belong to that model, and another model's
+    counts read against them can call trees wrongly. Refit it: barkscan calib classifier."""
     from pathlib import Path
 
     from runtime.inference.contract import warn_once
     from runtime.stages.diagnosis import fitted_hole_model
 
-    fitted = fitted_hole_model(cfg.classifier, detector) if detector in YOLO_DETECTORS else None
-    running = Path(cfg.holes.yolov7.model).name
+    model = cfg.holes.yolo_model(detector)
+    if model is None:
+        return
+    fitted = fitted_hole_model(cfg.classifier, detector)
+    running = Path(model).name
+    own = detector == "fusion" and cfg.holes.fusion.yolov7_model is not None
+    key = "holes.fusion.yolov7_model" if own else "holes.yolov7.model"
     if fitted and fitted != running:
         warn_once(cfg.classifier.calibration, f"fitted-hole-model:{detector}:{running}",
-                  f"detectors.{detector} was fitted with the hole model {fitted}, but holes.yolov7.model is "
+                  f"detectors.{detector} was fitted with the hole model {fitted}, but {key} is "
                   f"{running}: its counting cut and false-hole rates belong to {fitted}; refit it "
                   f"(barkscan calib classifier --detector {detector}) before trusting the diagnoses")
 

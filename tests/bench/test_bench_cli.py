@@ -33,15 +33,15 @@ def test_tiny_run_writes_json_with_every_configuration(tiny):
     assert res["format"] == "barkscan-bench"
     assert res["campaign"]["pixel_format"] == "BayerRG8"
     assert set(res["configs"]) == set(CONFIGS)
-    # each hole file is counted at the cut of the fit made for it (calib/int8/, calib/p3/)
+    # each hole file is counted at the cut of the fit made for it (calib/tiny/, calib/int8/, the default)
     from runtime.stages.diagnosis import ClassifierConfig, load_classifier
 
     def cut(cal: str) -> float:
         return load_classifier(ClassifierConfig(calibration=ROOT / cal), "yolov7").min_hole_score
 
     cuts = {n: res["configs"][n].get("counting_cut") for n in ("yolov7-fp32", "yolov7-int8", "yolov7-p3")}
-    assert cuts == {"yolov7-fp32": cut("calib/classifier.yaml"), "yolov7-int8": cut("calib/int8/classifier.yaml"),
-                    "yolov7-p3": cut("calib/p3/classifier.yaml")}, cuts
+    assert cuts == {"yolov7-fp32": cut("calib/tiny/classifier.yaml"), "yolov7-int8": cut("calib/int8/classifier.yaml"),
+                    "yolov7-p3": cut("calib/classifier.yaml")}, cuts
     assert len(set(cuts.values())) == 3  # three different fits, so this tells them apart
     assert res["limits_applied"]["cores_requested"] == 2
     assert res["gemm"]["median_gflops"] > 0

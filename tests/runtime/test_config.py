@@ -166,7 +166,8 @@ _BEYOND_FLOAT = 10 ** 400  # an integer no float can hold
 ACCEPTED: dict[tuple[str, str], str] = {
     **{(key, "missing path"): "checked where the file is opened, one line naming it (see the command cases below): "
        "a detector that does not run needs no model, `barkscan calib classifier` writes the calibration it names"
-       for key in ("intrinsics", "segmentation.model", "holes.yolov7.model", "classifier.calibration")},
+       for key in ("intrinsics", "segmentation.model", "holes.yolov7.model", "holes.fusion.yolov7_model",
+                   "classifier.calibration")},
     ("store.path", "missing path"): "the store is created on first use",
     ("evidence.dir", "missing path"): "the evidence folder is created on first use",
     ("link.signing_key_file", "missing path"): "read when the link opens (runtime/edges/link)",

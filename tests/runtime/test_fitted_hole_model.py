@@ -4,7 +4,9 @@ other model)."""
 
 from __future__ import annotations
 
+import dataclasses
 import logging
+import shutil
 
 import pytest
 import yaml
@@ -65,6 +67,24 @@ def test_the_shipped_fits_name_the_shipped_hole_model(project_root):
     from runtime.config import load_config
 
     cfg = load_config(None)
-    for detector in ("yolov7", "fusion"):
-        assert fitted_hole_model(cfg.classifier, detector) == "holes-yolov7-tiny.onnx"
+    assert fitted_hole_model(cfg.classifier, "yolov7") == "holes-yolov7-tiny-p3.onnx"
+    assert fitted_hole_model(cfg.classifier, "fusion") == "holes-yolov7-tiny.onnx"  # holes.fusion.yolov7_model
     assert fitted_hole_model(cfg.classifier, "mser") is None
+
+
+def test_the_fusions_own_file_is_the_one_checked(setup, caplog, tmp_path):
+    """With holes.fusion.yolov7_model set, the fusion runs that file, and its fit is checked against it."""
+    own = tmp_path / "fusion-own.onnx"
+    shutil.copy(tmp_path / "squares.onnx", own)
+    cfg = setup("fusion-own.onnx")
+    cfg_own = dataclasses.replace(cfg, holes=dataclasses.replace(
+        cfg.holes, fusion=dataclasses.replace(cfg.holes.fusion, yolov7_model=own)))
+    assert cfg_own.holes.yolo_model("fusion") == own and cfg_own.holes.yolo_model("yolov7") != own
+    with caplog.at_level(logging.WARNING):
+        pipe = Pipeline.from_config(cfg_own, "fusion")
+    assert not [r for r in caplog.records if "was fitted with the hole model" in r.getMessage()]
+    assert pipe.detector.yolo.config.model == own
+    with caplog.at_level(logging.WARNING):
+        Pipeline.from_config(cfg_own, "yolov7")  # the yolov7 detector runs squares.onnx: the fit names another
+    warned = [r.getMessage() for r in caplog.records if "was fitted with the hole model" in r.getMessage()]
+    assert len(warned) == 1 and "holes.yolov7.model is squares.onnx" in warned[0]

@@ -102,6 +102,9 @@ def test_config(tmp_path: Path, **sections):
             "holes": {"detector": "mser"}}
     for k, v in sections.items():
         over[k] = {**over.get(k, {}), **v}
+    holes = over["holes"]
+    if "model" in holes.get("yolov7", {}) and "yolov7_model" not in holes.get("fusion", {}):
+        holes["fusion"] = {**holes.get("fusion", {}), "yolov7_model": None}  # the fixture's model serves both
     return load_config(None, overrides=over)
 
 

@@ -1,6 +1,8 @@
 """YOLOv7 + MSER hole fusion (thesis future work, ch. 6.1): two detectors that fail differently.
 
-Its settings are ``holes.fusion`` (``FusionConfig``); YOLOv7 and MSER keep their own sections.
+Its settings are ``holes.fusion`` (``FusionConfig``); YOLOv7 and MSER keep their own sections, except
+that the fusion may run its own YOLOv7 file (``holes.fusion.yolov7_model``; null: ``holes.yolov7.model``),
+so that the YOLOv7 detector and the fusion each run the file their classifier fit was made with.
 YOLOv7 runs down to ``yolov7_low``; its candidates are paired with the MSER detector's holes
 (CLAHE, circularity and intensity filters) lying within ``max(r_yolo, r_mser, pair_px)`` of them.
 ``rule``:
@@ -22,6 +24,7 @@ import dataclasses
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Literal
 
 import numpy as np
@@ -64,6 +67,12 @@ class FusionConfig:
     rule: Literal["agree", "confirm"] = "agree"  # agree: both found it; confirm: MSER confirms weak YOLOv7 holes
     yolov7_low: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})  # YOLOv7 candidates from this score
     pair_px: float = field(default=3.0, metadata={"min": 0.0, "max": 100.0})  # pairing distance floor, px
+    # the fusion's own YOLOv7 ONNX file: the three-head file its shipped fit was made with; null: holes.yolov7.model
+    yolov7_model: Path | None = Path("models/holes-yolov7-tiny.onnx")
+
+    def yolo(self, yolo: YoloConfig) -> YoloConfig:
+        """The YOLOv7 section the fusion runs: ``yolo`` with the fusion's own file, where it names one."""
+        return yolo if self.yolov7_model is None else dataclasses.replace(yolo, model=self.yolov7_model)
 
 
 class FusionHoleDetector:
@@ -73,6 +82,7 @@ class FusionHoleDetector:
 
     def __init__(self, yolo: YoloConfig, fusion: FusionConfig,
                  mser: Callable[[np.ndarray, TrunkMask, float | None], Holes]) -> None:
+        yolo = fusion.yolo(yolo)
         self.yolo_config, self.config = yolo, fusion
         self.yolo = YoloHoleDetector(dataclasses.replace(yolo, conf_threshold=min(fusion.yolov7_low,
                                                                                    yolo.conf_threshold)))

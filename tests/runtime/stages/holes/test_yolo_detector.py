@@ -217,7 +217,7 @@ def test_fusion_keeps_confident_yolo_holes_and_weak_ones_only_when_mser_confirms
     img[70:78, 100:108] = 30  # an 8 px square: score 64/81, a weak candidate
     img[70:78, 30:38] = 30  # another weak one, that MSER does not confirm
     cfg = YoloConfig(model=squares_model, conf_threshold=0.9, overlap_px=16, model_hole_px=HOLE, expected_hole_px=HOLE)
-    fusion = FusionConfig(rule="confirm", yolov7_low=0.75)
+    fusion = FusionConfig(rule="confirm", yolov7_low=0.75, yolov7_model=None)  # runs cfg.model
     trunk = _trunk(np.ones((h, w), bool))
     fused = FusionHoleDetector(cfg, fusion, _Blobs([(104.5, 74.0, 4.0)]))(img, trunk)
     assert fused.source == "fusion"
@@ -237,7 +237,7 @@ def test_fusion_agree_keeps_only_holes_both_detectors_found(squares_model):
     img[70:78, 100:108] = 30  # a weak YOLOv7 candidate that MSER also found
     img[70:78, 30:38] = 30  # a weak one that MSER did not find
     cfg = YoloConfig(model=squares_model, conf_threshold=0.9, overlap_px=16, model_hole_px=HOLE, expected_hole_px=HOLE)
-    fusion = FusionConfig(rule="agree", yolov7_low=0.75)
+    fusion = FusionConfig(rule="agree", yolov7_low=0.75, yolov7_model=None)
     trunk = _trunk(np.ones((h, w), bool))
     # MSER: the weak square (2 px off centre) and a blob YOLOv7 does not see at all
     fused = FusionHoleDetector(cfg, fusion, _Blobs([(106.0, 75.0, 4.0), (140.0, 100.0, 4.0)]))(img, trunk)
