@@ -27,7 +27,7 @@ from runtime.errors import InputError
 log = logging.getLogger(__name__)
 
 # the names of bench.speed.CONFIGS (repeated here: parsing the command line must not import it)
-CONFIG_NAMES = ("mser", "yolov7-fp32", "yolov7-int8", "yolov7-p3", "fusion", "deeplabv3-ort",
+CONFIG_NAMES = ("mser", "yolov7-fp32", "yolov7-int8", "yolov7-p3", "yolov7-p3-int8", "fusion", "deeplabv3-ort",
                 "thesis-torch", "mser-torch", "yolov7-torch")
 
 

@@ -27,6 +27,7 @@ SHIPPED_SEG = ("models/trunk-lraspp-mnv3.onnx",)
 # default; tests/bench/test_models_cache.py keeps them in step): the P3-only file; the three-head file
 # (the fusion's holes.fusion.yolov7_model, the default hole model until 2026-12-25) and its int8 copy
 SHIPPED_YOLO = "models/holes-yolov7-tiny-p3.onnx"
+SHIPPED_YOLO_P3_INT8 = "models/holes-yolov7-tiny-p3-int8.onnx"  # its int8 copy (fits: calib/p3-int8/)
 SHIPPED_YOLO_TINY = "models/holes-yolov7-tiny.onnx"
 SHIPPED_YOLO_INT8 = ("models/holes-yolov7-tiny-int8.onnx", "models/holes-yolov7-tiny.int8.onnx")
 EDGE_INPUT_HW = (256, 208)  # export.segmentation default training size (H x W, portrait)
@@ -143,10 +144,12 @@ def segmenter_file(cache: Path, kind: str, tiny: bool = False) -> ModelFile:
 
 
 def yolo_file(cache: Path, precision: str) -> ModelFile:
-    """The hole model of a bench configuration: p3 (the P3-only file, the runtime's default), fp32 /
-    int8 (the three-head file, which the fusion runs, and its int8 copy; fits in calib/tiny/, calib/int8/)."""
-    if precision in ("int8", "p3"):
-        shipped = _shipped(SHIPPED_YOLO_INT8 if precision == "int8" else (SHIPPED_YOLO,))
+    """The hole model of a bench configuration: p3 / p3-int8 (the P3-only file, the runtime's default,
+    and its int8 copy; fits in calib/, calib/p3-int8/), fp32 / int8 (the three-head file, which the
+    fusion runs, and its int8 copy; fits in calib/tiny/, calib/int8/)."""
+    if precision in ("int8", "p3", "p3-int8"):
+        files = {"int8": SHIPPED_YOLO_INT8, "p3": (SHIPPED_YOLO,), "p3-int8": (SHIPPED_YOLO_P3_INT8,)}[precision]
+        shipped = _shipped(files)
         return ModelFile(str(shipped), "shipped") if shipped else ModelFile(None, "", "not shipped")
     shipped = _shipped((SHIPPED_YOLO_TINY,))
     if shipped is not None:

@@ -54,6 +54,8 @@ CONFIGS = (
      "yolov7-int8", "edge"),
     ("yolov7-p3", "DEFAULT ours: edge trunk model (ORT) + YOLOv7-tiny P3-only fp32 (ORT, 4.5 px holes), tiled",
      "ort", "yolov7-p3", "edge"),
+    ("yolov7-p3-int8", "ours: edge trunk model (ORT) + YOLOv7-tiny P3-only int8 (ORT; calib/p3-int8/), tiled", "ort",
+     "yolov7-p3-int8", "edge"),
     ("fusion", "ours: edge trunk model + YOLOv7-tiny three-head fp32 + MSER only where YOLOv7 saw a candidate "
      "(agreement; holes.fusion.yolov7_model)", "ort", "fusion", "edge"),
     ("deeplabv3-ort", "thesis' DeepLabV3-ResNet50 @520 as segmenter (ORT) + our MSER", "ort", "mser", "thesis"),
@@ -73,6 +75,7 @@ PAIRS = (
     ("yolov7-fp32", "yolov7-torch", "our models (edge trunk + YOLOv7-tiny): ONNX Runtime vs PyTorch eager"),
     ("yolov7-int8", "yolov7-fp32", "YOLOv7-tiny three-head int8 vs fp32"),
     ("yolov7-p3", "yolov7-fp32", "P3-only YOLOv7-tiny (4.5 px holes, the default) vs the three-head file"),
+    ("yolov7-p3-int8", "yolov7-p3", "P3-only YOLOv7-tiny int8 vs fp32 (the default)"),
     ("fusion", "yolov7-fp32", "YOLOv7+MSER agreement fusion vs its YOLOv7 file alone"),
     ("mser", "deeplabv3-ort", "edge trunk model vs DeepLabV3-R50, both ORT"),
 )
@@ -195,9 +198,9 @@ def _model_specs(cache: Path, kind: str, detector: str, engine: str,
 
 
 def _precision(detector: str) -> str:
-    """yolov7 -> fp32, yolov7-int8 -> int8, yolov7-p3 -> p3."""
+    """yolov7 -> fp32, yolov7-int8 -> int8, yolov7-p3 -> p3, yolov7-p3-int8 -> p3-int8."""
     rest = detector.removeprefix("yolov7").removeprefix("-")
-    return rest if rest in ("int8", "p3") else "fp32"
+    return rest if rest in ("int8", "p3", "p3-int8") else "fp32"
 
 
 def run_bench(s: Settings) -> dict:

@@ -122,7 +122,7 @@ class StepRecorder:
         return holes
 
 
-YOLO_ORT = ("yolov7", "yolov7-int8", "yolov7-p3")  # bench detectors run by the runtime's YOLOv7
+YOLO_ORT = ("yolov7", "yolov7-int8", "yolov7-p3", "yolov7-p3-int8")  # bench detectors run by the runtime's YOLOv7
 
 
 def calibration_for(cfg, detector: str) -> str | None:

@@ -14,7 +14,8 @@ import pytest
 
 from tests.bench.conftest import ROOT, run_bench
 
-CONFIGS = ("mser", "yolov7-fp32", "yolov7-int8", "yolov7-p3", "fusion", "deeplabv3-ort", "thesis-torch",
+CONFIGS = ("mser", "yolov7-fp32", "yolov7-int8", "yolov7-p3", "yolov7-p3-int8", "fusion", "deeplabv3-ort",
+           "thesis-torch",
            "mser-torch", "yolov7-torch")
 STAGES = ("debayer", "segmentation", "hole_detection", "area_gates", "classification", "store")
 
@@ -39,10 +40,15 @@ def test_tiny_run_writes_json_with_every_configuration(tiny):
     def cut(cal: str) -> float:
         return load_classifier(ClassifierConfig(calibration=ROOT / cal), "yolov7").min_hole_score
 
-    cuts = {n: res["configs"][n].get("counting_cut") for n in ("yolov7-fp32", "yolov7-int8", "yolov7-p3")}
+    names = ("yolov7-fp32", "yolov7-int8", "yolov7-p3", "yolov7-p3-int8")
+    cuts = {n: res["configs"][n].get("counting_cut") for n in names}
     assert cuts == {"yolov7-fp32": cut("calib/tiny/classifier.yaml"), "yolov7-int8": cut("calib/int8/classifier.yaml"),
-                    "yolov7-p3": cut("calib/classifier.yaml")}, cuts
-    assert len(set(cuts.values())) == 3  # three different fits, so this tells them apart
+                    "yolov7-p3": cut("calib/classifier.yaml"),
+                    "yolov7-p3-int8": cut("calib/p3-int8/classifier.yaml")}, cuts
+    assert len(set(cuts.values())) == 3  # three different cuts (the P3 file and its int8 copy share 0.55): and
+    own = {n: [x for x in res["configs"][n]["notes"] if x.startswith("classifier fit for")] for n in names}
+    assert [Path(x.rsplit(": ", 1)[1]).parent.name for x in own["yolov7-p3-int8"]] == ["p3-int8"], own
+    assert own["yolov7-p3"] == [], own  # the default calibration's own fit
     assert res["limits_applied"]["cores_requested"] == 2
     assert res["gemm"]["median_gflops"] > 0
     for name, cfg in res["configs"].items():

@@ -12,7 +12,8 @@ from runtime.records import Holes, TrunkMask
 from runtime.stages.holes.geometry import expected_hole_radius_px
 from runtime.stages.holes.yolo import YoloConfig, YoloHoleDetector
 
-MODELS = ("holes-yolov7-tiny.onnx", "holes-yolov7-tiny-int8.onnx", "holes-yolov7-tiny-p3.onnx")
+MODELS = ("holes-yolov7-tiny.onnx", "holes-yolov7-tiny-int8.onnx", "holes-yolov7-tiny-p3.onnx",
+          "holes-yolov7-tiny-p3-int8.onnx")
 
 
 @pytest.mark.parametrize("name", MODELS)
@@ -48,6 +49,9 @@ def test_the_default_is_the_p3_file_and_the_fusion_keeps_the_three_head_file(pro
     for detector in ("yolov7", "fusion"):
         assert fitted_hole_model(tiny, detector) == "holes-yolov7-tiny.onnx"
     assert load_classifier(tiny, "yolov7").min_hole_score == pytest.approx(0.65)
+    p3_int8 = ClassifierConfig(calibration=project_root / "calib" / "p3-int8" / "classifier.yaml")
+    assert fitted_hole_model(p3_int8, "yolov7") == "holes-yolov7-tiny-p3-int8.onnx"
+    assert fitted_hole_model(p3_int8, "fusion") == "holes-yolov7-tiny.onnx"  # the default's fusion block
 
 
 def _band(f) -> tuple[TrunkMask, Holes]:
