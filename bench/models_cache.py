@@ -24,10 +24,11 @@ log = logging.getLogger(__name__)
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
 SHIPPED_SEG = ("models/trunk-lraspp-mnv3.onnx",)
 # the runtime's default hole model (holes.yolov7.model of runtime/default.yml, which equals the code's
-# default; tests/bench/test_models_cache.py keeps them in step): the P3-only file; the three-head file
-# (the fusion's holes.fusion.yolov7_model, the default hole model until 2026-12-25) and its int8 copy
-SHIPPED_YOLO = "models/holes-yolov7-tiny-p3.onnx"
-SHIPPED_YOLO_P3_INT8 = "models/holes-yolov7-tiny-p3-int8.onnx"  # its int8 copy (fits: calib/p3-int8/)
+# default; tests/bench/test_models_cache.py keeps them in step): the P3-only file's int8 copy; the P3 file
+# in fp32 (fits: calib/p3/); the three-head file (the fusion's holes.fusion.yolov7_model, the default hole
+# model until 2026-12-25; calib/tiny/) and its int8 copy (calib/int8/)
+SHIPPED_YOLO = "models/holes-yolov7-tiny-p3-int8.onnx"
+SHIPPED_YOLO_P3 = "models/holes-yolov7-tiny-p3.onnx"
 SHIPPED_YOLO_TINY = "models/holes-yolov7-tiny.onnx"
 SHIPPED_YOLO_INT8 = ("models/holes-yolov7-tiny-int8.onnx", "models/holes-yolov7-tiny.int8.onnx")
 EDGE_INPUT_HW = (256, 208)  # export.segmentation default training size (H x W, portrait)
@@ -144,11 +145,11 @@ def segmenter_file(cache: Path, kind: str, tiny: bool = False) -> ModelFile:
 
 
 def yolo_file(cache: Path, precision: str) -> ModelFile:
-    """The hole model of a bench configuration: p3 / p3-int8 (the P3-only file, the runtime's default,
-    and its int8 copy; fits in calib/, calib/p3-int8/), fp32 / int8 (the three-head file, which the
-    fusion runs, and its int8 copy; fits in calib/tiny/, calib/int8/)."""
+    """The hole model of a bench configuration: p3-int8 / p3 (the P3-only file's int8 copy, the
+    runtime's default, and the file in fp32; fits in calib/, calib/p3/), fp32 / int8 (the three-head
+    file, which the fusion runs, and its int8 copy; fits in calib/tiny/, calib/int8/)."""
     if precision in ("int8", "p3", "p3-int8"):
-        files = {"int8": SHIPPED_YOLO_INT8, "p3": (SHIPPED_YOLO,), "p3-int8": (SHIPPED_YOLO_P3_INT8,)}[precision]
+        files = {"int8": SHIPPED_YOLO_INT8, "p3": (SHIPPED_YOLO_P3,), "p3-int8": (SHIPPED_YOLO,)}[precision]
         shipped = _shipped(files)
         return ModelFile(str(shipped), "shipped") if shipped else ModelFile(None, "", "not shipped")
     shipped = _shipped((SHIPPED_YOLO_TINY,))

@@ -44,7 +44,7 @@ THREAD_ENV = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUM
               "VECLIB_MAXIMUM_THREADS")
 TARGETS = {"mser_e2e_ms": 100.0, "yolov7_e2e_ms": 300.0, "speedup_vs_thesis": 10.0, "peak_rss_mib": 400.0,
            "startup_s": 2.0}
-DEFAULT_YOLO = "yolov7-p3"  # the configuration that runs holes.yolov7.model of runtime/default.yml
+DEFAULT_YOLO = "yolov7-p3-int8"  # the configuration that runs holes.yolov7.model of runtime/default.yml
 # (name, what, engine, detector, segmenter kind, thesis-style?)
 CONFIGS = (
     ("mser", "ours: edge trunk model (ORT) + MSER at working scale", "ort", "mser", "edge"),
@@ -52,10 +52,10 @@ CONFIGS = (
      "tiled", "ort", "yolov7", "edge"),
     ("yolov7-int8", "ours: edge trunk model (ORT) + YOLOv7-tiny three-head int8 (ORT; calib/int8/), tiled", "ort",
      "yolov7-int8", "edge"),
-    ("yolov7-p3", "DEFAULT ours: edge trunk model (ORT) + YOLOv7-tiny P3-only fp32 (ORT, 4.5 px holes), tiled",
+    ("yolov7-p3", "ours: edge trunk model (ORT) + YOLOv7-tiny P3-only fp32 (ORT, 4.5 px holes; calib/p3/), tiled",
      "ort", "yolov7-p3", "edge"),
-    ("yolov7-p3-int8", "ours: edge trunk model (ORT) + YOLOv7-tiny P3-only int8 (ORT; calib/p3-int8/), tiled", "ort",
-     "yolov7-p3-int8", "edge"),
+    ("yolov7-p3-int8", "DEFAULT ours: edge trunk model (ORT) + YOLOv7-tiny P3-only int8 (ORT, 4.5 px holes), tiled",
+     "ort", "yolov7-p3-int8", "edge"),
     ("fusion", "ours: edge trunk model + YOLOv7-tiny three-head fp32 + MSER only where YOLOv7 saw a candidate "
      "(agreement; holes.fusion.yolov7_model)", "ort", "fusion", "edge"),
     ("deeplabv3-ort", "thesis' DeepLabV3-ResNet50 @520 as segmenter (ORT) + our MSER", "ort", "mser", "thesis"),
@@ -68,14 +68,15 @@ CONFIGS = (
 # (ours, baseline, what the ratio says)
 PAIRS = (
     ("mser", "thesis-torch", "MSER path vs the thesis-style pipeline"),
-    ("yolov7-p3", "thesis-torch", "default YOLOv7 path (P3 file) vs the thesis-style pipeline"),
+    ("yolov7-p3-int8", "thesis-torch", "default YOLOv7 path (P3 file, int8) vs the thesis-style pipeline"),
     ("yolov7-fp32", "thesis-torch", "three-head YOLOv7 file vs the thesis-style pipeline"),
     ("deeplabv3-ort", "thesis-torch", "DeepLabV3-R50 in ORT vs torch eager (and our MSER vs full-res MSER)"),
     ("mser", "mser-torch", "our edge trunk model: ONNX Runtime vs PyTorch eager"),
     ("yolov7-fp32", "yolov7-torch", "our models (edge trunk + YOLOv7-tiny): ONNX Runtime vs PyTorch eager"),
     ("yolov7-int8", "yolov7-fp32", "YOLOv7-tiny three-head int8 vs fp32"),
-    ("yolov7-p3", "yolov7-fp32", "P3-only YOLOv7-tiny (4.5 px holes, the default) vs the three-head file"),
-    ("yolov7-p3-int8", "yolov7-p3", "P3-only YOLOv7-tiny int8 vs fp32 (the default)"),
+    ("yolov7-p3", "yolov7-fp32", "P3-only YOLOv7-tiny (4.5 px holes) vs the three-head file, both fp32"),
+    ("yolov7-p3-int8", "yolov7-p3", "P3-only YOLOv7-tiny int8 (the default) vs fp32"),
+    ("yolov7-p3-int8", "yolov7-fp32", "the default YOLOv7 path vs the three-head fp32 file (default until 2026-12-25)"),
     ("fusion", "yolov7-fp32", "YOLOv7+MSER agreement fusion vs its YOLOv7 file alone"),
     ("mser", "deeplabv3-ort", "edge trunk model vs DeepLabV3-R50, both ORT"),
 )
@@ -494,7 +495,7 @@ def checks(res: dict) -> list[dict]:
                 TARGETS["speedup_vs_thesis"], ok_if_le=False)
             add(f"{r['ours']} speed-up vs thesis-style (CPU time)", (r.get("cpu_speedup") or {}).get("e2e"),
                 TARGETS["speedup_vs_thesis"], ok_if_le=False)
-    for name in ("mser", DEFAULT_YOLO, "yolov7-fp32", "yolov7-int8"):
+    for name in ("mser", DEFAULT_YOLO, "yolov7-p3", "yolov7-fp32", "yolov7-int8"):
         cfg = c.get(name, {})
         if cfg.get("status") == "ok":
             add(f"{name} peak RSS MiB", cfg["peak_rss_mib"], TARGETS["peak_rss_mib"])

@@ -79,7 +79,7 @@ holes:
     view_cos_min: 0.25
     threads: 2
   yolov7:
-    model: models/holes-yolov7-tiny-p3.onnx  # P3 head only, 4.5 px holes (the three-head file: calib/tiny/)
+    model: models/holes-yolov7-tiny-p3-int8.onnx  # P3 head only, 4.5 px holes, int8 (fp32: calib/p3/; three heads: calib/tiny/)
     threads: 2
     conf_threshold: 0.4
     iou_threshold: 0.45

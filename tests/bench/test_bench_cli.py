@@ -43,12 +43,12 @@ def test_tiny_run_writes_json_with_every_configuration(tiny):
     names = ("yolov7-fp32", "yolov7-int8", "yolov7-p3", "yolov7-p3-int8")
     cuts = {n: res["configs"][n].get("counting_cut") for n in names}
     assert cuts == {"yolov7-fp32": cut("calib/tiny/classifier.yaml"), "yolov7-int8": cut("calib/int8/classifier.yaml"),
-                    "yolov7-p3": cut("calib/classifier.yaml"),
-                    "yolov7-p3-int8": cut("calib/p3-int8/classifier.yaml")}, cuts
+                    "yolov7-p3": cut("calib/p3/classifier.yaml"),
+                    "yolov7-p3-int8": cut("calib/classifier.yaml")}, cuts
     assert len(set(cuts.values())) == 3  # three different cuts (the P3 file and its int8 copy share 0.55): and
     own = {n: [x for x in res["configs"][n]["notes"] if x.startswith("classifier fit for")] for n in names}
-    assert [Path(x.rsplit(": ", 1)[1]).parent.name for x in own["yolov7-p3-int8"]] == ["p3-int8"], own
-    assert own["yolov7-p3"] == [], own  # the default calibration's own fit
+    assert [Path(x.rsplit(": ", 1)[1]).parent.name for x in own["yolov7-p3"]] == ["p3"], own
+    assert own["yolov7-p3-int8"] == [], own  # the default calibration's own fit
     assert res["limits_applied"]["cores_requested"] == 2
     assert res["gemm"]["median_gflops"] > 0
     for name, cfg in res["configs"].items():

@@ -35,10 +35,12 @@ def test_a_model_no_calibration_names_keeps_the_configured_one(tmp_path):
     assert calibration_for(cfg, "yolov7") is None
 
 
-def test_the_three_head_file_gets_calib_tiny_for_yolov7_and_the_default_for_the_fusion():
+def test_the_three_head_and_p3_files_get_their_own_fits():
     three = "models/holes-yolov7-tiny.onnx"
     cfg = load_config(None, overrides=_running("yolov7", three))
     assert calibration_for(cfg, "yolov7") == str(PROJECT_ROOT / "calib" / "tiny" / "classifier.yaml")
     assert calibration_for(load_config(None, overrides=_running("fusion", three)), "fusion") is None
+    p3 = load_config(None, overrides=_running("yolov7", "models/holes-yolov7-tiny-p3.onnx"))
+    assert calibration_for(p3, "yolov7") == str(PROJECT_ROOT / "calib" / "p3" / "classifier.yaml")
     p3 = load_config(None, overrides=_running("fusion", "models/holes-yolov7-tiny-p3.onnx"))
     assert calibration_for(p3, "fusion") is None  # no shipped fusion fit was made with the P3 file: keep the default

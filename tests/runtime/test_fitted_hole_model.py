@@ -67,7 +67,7 @@ def test_the_shipped_fits_name_the_shipped_hole_model(project_root):
     from runtime.config import load_config
 
     cfg = load_config(None)
-    assert fitted_hole_model(cfg.classifier, "yolov7") == "holes-yolov7-tiny-p3.onnx"
+    assert fitted_hole_model(cfg.classifier, "yolov7") == "holes-yolov7-tiny-p3-int8.onnx"
     assert fitted_hole_model(cfg.classifier, "fusion") == "holes-yolov7-tiny.onnx"  # holes.fusion.yolov7_model
     assert fitted_hole_model(cfg.classifier, "mser") is None
 

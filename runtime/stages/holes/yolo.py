@@ -60,7 +60,7 @@ TRT_MESSAGE = ("is a TensorRT-plugin export (EfficientNMS_TRT; outputs num_dets/
 class YoloConfig:
     """YOLOv7 hole detector settings (section ``holes.yolov7``)."""
 
-    model: Path = Path("models/holes-yolov7-tiny-p3.onnx")  # P3 head only, 4.5 px holes (model card)
+    model: Path = Path("models/holes-yolov7-tiny-p3-int8.onnx")  # P3 head only, 4.5 px holes, int8 (model card)
     threads: int = field(default=2, metadata={"min": 1, "max": 16})
     # chosen for the shipped model on its validation tiles (model card; detect.py's default is 0.25)
     conf_threshold: float = field(default=0.4, metadata={"min": 0.0, "max": 1.0})

@@ -26,22 +26,24 @@ def test_shipped_model_carries_its_contract(project_root, name):
     assert "SYNTHETIC" in c.training_data
 
 
-def test_the_default_is_the_p3_file_and_the_fusion_keeps_the_three_head_file(project_root):
-    """holes.yolov7.model is the P3-only file (stride 8 alone, 4.5 px holes); the default
+def test_the_default_is_the_p3_files_int8_copy_and_the_fusion_keeps_the_three_head_file(project_root):
+    """holes.yolov7.model is the P3-only file's int8 copy (stride 8 alone, 4.5 px holes); the default
     calibration holds the fit made with it, and the fusion runs (and is fitted with) the three-head
-    file; calib/tiny/ holds every fit for the three-head file. No fit warns of another model."""
+    file; calib/p3/ holds the fit for the P3 file in fp32, calib/tiny/ every fit for the three-head
+    file. No fit warns of another model."""
     from pathlib import Path
 
     from runtime.config import load_config
     from runtime.stages.diagnosis import ClassifierConfig, fitted_hole_model, load_classifier
 
     cfg = load_config(None)
-    assert Path(cfg.holes.yolo_model("yolov7")).name == "holes-yolov7-tiny-p3.onnx"
+    assert Path(cfg.holes.yolo_model("yolov7")).name == "holes-yolov7-tiny-p3-int8.onnx"
     assert Path(cfg.holes.yolo_model("fusion")).name == "holes-yolov7-tiny.onnx"
     det = YoloHoleDetector(cfg.holes.yolov7)
     c = det.model.contract
     assert c.architecture == "yolov7-tiny-p3" and json.loads(c.extra["strides"]) == [8]
     assert det.layout.hole_px == pytest.approx(4.5) and det.layout.dynamic_hw
+    assert c.extra["quantization"].startswith("int8")
     for detector in ("yolov7", "fusion"):
         assert fitted_hole_model(cfg.classifier, detector) == Path(cfg.holes.yolo_model(detector)).name
     assert load_classifier(cfg.classifier, "yolov7").min_hole_score == pytest.approx(0.55)
@@ -49,9 +51,9 @@ def test_the_default_is_the_p3_file_and_the_fusion_keeps_the_three_head_file(pro
     for detector in ("yolov7", "fusion"):
         assert fitted_hole_model(tiny, detector) == "holes-yolov7-tiny.onnx"
     assert load_classifier(tiny, "yolov7").min_hole_score == pytest.approx(0.65)
-    p3_int8 = ClassifierConfig(calibration=project_root / "calib" / "p3-int8" / "classifier.yaml")
-    assert fitted_hole_model(p3_int8, "yolov7") == "holes-yolov7-tiny-p3-int8.onnx"
-    assert fitted_hole_model(p3_int8, "fusion") == "holes-yolov7-tiny.onnx"  # the default's fusion block
+    p3 = ClassifierConfig(calibration=project_root / "calib" / "p3" / "classifier.yaml")
+    assert fitted_hole_model(p3, "yolov7") == "holes-yolov7-tiny-p3.onnx"
+    assert fitted_hole_model(p3, "fusion") == "holes-yolov7-tiny.onnx"  # the default's fusion block
 
 
 def _band(f) -> tuple[TrunkMask, Holes]:

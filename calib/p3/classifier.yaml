@@ -5,10 +5,11 @@
 # loads them at boot; density = the detector's recall and false holes per light class, from which
 # the runtime estimates a tree's true hole density with a 90 % interval (calib/fit_density.py). The
 # training and held-out trees and scores they came from are in the evidence file named below.
-# This file: the yolov7 fit for holes.yolov7.model: models/holes-yolov7-tiny-p3-int8.onnx (fitted 2026-12-25, campaigns 121-130,
-# held out 221-228, the file exported as p3-int8.onnx and shipped under that name; its metadata text only
-# differs); select it with classifier.calibration: calib/p3-int8/classifier.yaml. The MSER and fusion blocks
-# are calib/classifier.yaml's (the fusion keeps holes.fusion.yolov7_model: models/holes-yolov7-tiny.onnx).
+# This file: the yolov7 fit for holes.yolov7.model: models/holes-yolov7-tiny-p3.onnx (the P3-only file in fp32;
+# fitted 2026-12-25, campaigns 121-130, held out 221-228; the default from ccb69cb until a0b773a's int8 copy
+# replaced it); select it with classifier.calibration: calib/p3/classifier.yaml and that holes.yolov7.model.
+# The MSER and fusion blocks are calib/classifier.yaml's (the fusion keeps holes.fusion.yolov7_model:
+# models/holes-yolov7-tiny.onnx).
 format: barkscan-classifier
 version: 4
 evidence: classifier_evidence.json
@@ -116,48 +117,48 @@ detectors:
     min_hole_score: 0.55
     folded-normal:
       healthy:
-        c: 0.0013665934598048363
-        loc: -1.9325254314985835e-10
-        scale: 0.7890554792906668
+        c: 0.07946975313656812
+        loc: -3.6987906481415675e-10
+        scale: 0.7889708005965325
       infested:
-        c: 0.3915993949447225
-        loc: 2.0178999999726717
-        scale: 67.71750131913856
+        c: 0.39176325372060894
+        loc: 2.0178999995487166
+        scale: 67.80089282083011
     poisson-gamma:
       healthy:
-        shape: 4.400748777173631
-        rate_m2: 237.19269527862804
-        mean_per_m2: 0.018553475148145322
+        shape: 2.6302321171723273
+        rate_m2: 53.87499388379816
+        mean_per_m2: 0.04882101931826516
       infested:
-        shape: 1.0487860664649415
-        rate_m2: 0.019028949881427577
-        mean_per_m2: 55.11528870484682
-      sun_gain: 8.0
+        shape: 1.0587580129505563
+        rate_m2: 0.019197914637284583
+        mean_per_m2: 55.149636455530704
+      sun_gain: 6.0
       sun_cap_pct: 0.5
-      healthy_floor_per_m2: 0.003959932121112394
+      healthy_floor_per_m2: 0.0038492099630051406
     density:
       hard_light_pct: 0.45
       soft:
-        recall: 0.6717168475869036
-        false_per_m2: 0.09181875985142254
-        shape: 2.322341837123392
+        recall: 0.6689152662142293
+        false_per_m2: 0.12520739979739437
+        shape: 2.33298379242189
         healthy_trees: 30
         infested_trees: 36
-        trees_shape: 2.3906
-        recall_log_se: 0.1109
+        trees_shape: 2.4018
+        recall_log_se: 0.1108
       sun:
-        recall: 0.45570727188962695
-        false_per_m2: 0.8482724479186164
-        shape: 3.328029000735038
+        recall: 0.46278372952471275
+        false_per_m2: 0.8708930465297796
+        shape: 3.4283609216584674
         healthy_trees: 20
         infested_trees: 14
-        trees_shape: 3.6021
-        recall_log_se: 0.1512
+        trees_shape: 3.7116
+        recall_log_se: 0.1492
     fitted:
       date: '2026-12-25'
       detector: yolov7
       segmentation_model: trunk-lraspp-mnv3.onnx
-      hole_model: holes-yolov7-tiny-p3-int8.onnx
+      hole_model: holes-yolov7-tiny-p3.onnx
       train_campaigns:
       - train_121
       - train_122
@@ -179,18 +180,18 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.12054
-        '0.3': 0.12054
-        '0.35': 0.12054
-        '0.4': 0.12054
-        '0.45': 0.10616
-        '0.5': 0.08857
-        '0.55': 0.05754
-        '0.6': 0.06029
-        '0.65': 0.06135
-        '0.7': 0.07202
-        '0.75': 0.12169
-        '0.8': 0.34471
+        '0.0': 0.12382
+        '0.3': 0.12382
+        '0.35': 0.12382
+        '0.4': 0.12382
+        '0.45': 0.09856
+        '0.5': 0.10882
+        '0.55': 0.05534
+        '0.6': 0.05836
+        '0.65': 0.07695
+        '0.7': 0.07196
+        '0.75': 0.1378
+        '0.8': 0.35728
         '0.85': .inf
         '0.9': .inf
       train_trees:
@@ -207,8 +208,8 @@ detectors:
         lighting=underexposed: 4/4
         truth_below_interval: 1
         truth_above_interval: 3
-        median_hi_over_lo: 10.83
-        median_estimate_over_truth: 1.042
+        median_hi_over_lo: 10.77
+        median_estimate_over_truth: 1.027
   fusion:
     min_hole_score: 0.85
     folded-normal:
