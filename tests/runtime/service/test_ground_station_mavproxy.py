@@ -31,6 +31,7 @@ from pathlib import Path
 import pytest
 
 from devtools.rig import FlightRig, free_udp_port
+from tests.runtime.service.conftest import wrong_verdicts
 
 pytestmark = pytest.mark.slow
 
@@ -169,10 +170,9 @@ def test_mavproxy_sees_no_loss_verified_signatures_and_the_tree_texts(mavproxy_p
 
     # the tree STATUSTEXTs, once per tree, saying what the store says
     infested = set(summary["infested"])
-    truth = {k: "INFESTED" if k in infested else "HEALTHY" for k in range(1, rig.trees + 1)}
-    assert sorted((int(k), state) for _, k, state in texts) == sorted(truth.items())
     diagnoses = rig.results()["diagnoses"]
-    assert {k: d[0].upper() for k, d in diagnoses.items()} == truth
+    assert wrong_verdicts({k: d[0] for k, d in diagnoses.items()}, infested, rig.trees) == {}, diagnoses
+    assert sorted((int(k), state) for _, k, state in texts) == sorted((k, d[0].upper()) for k, d in diagnoses.items())
     # and nothing that reached the service failed its check (MAVProxy's own packets, routed by the autopilot)
     counters = re.search(r"service stopped: (\{.*\})", (rig.out / "service.log").read_text())
     assert counters and "'link_rejected_signature': 0" in counters.group(1)

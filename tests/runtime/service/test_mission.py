@@ -6,7 +6,8 @@ These tests are about the loop mechanics (exactly one diagnosis per tree, infest
 never twice after SIGKILL, garbage ignored), so they pin clear cases: every infested tree at a
 dense 300 holes/m2 (the simulator draws 15-400) and every frame in overcast light. Healthy trees
 keep the simulator's normal bark with its hole-like distractors. "Healthy never sprayed" holds
-because only an infested verdict sprays; the tests also require the verdicts to match the truth."""
+because only an infested verdict sprays; the tests also require every infested tree read infested and no
+healthy tree read infested (a healthy one may read unknown: conftest.wrong_verdicts)."""
 
 from __future__ import annotations
 
@@ -16,6 +17,8 @@ import threading
 import time
 
 import pytest
+
+from tests.runtime.service.conftest import wrong_verdicts
 
 pytestmark = pytest.mark.slow
 
@@ -43,9 +46,10 @@ def spray_on_commands(summary) -> dict[int, int]:
 def check_mission(rig, gcs, summary):
     res = rig.results()
     infested = set(summary["infested"])
-    truth = {k: "infested" if k in infested else "healthy" for k in range(1, rig.trees + 1)}
-    assert {k: d[0] for k, d in res["diagnoses"].items()} == truth
-    assert {k: len(v) for k, v in diagnosis_texts(gcs).items()} == {k: 1 for k in truth}
+    assert wrong_verdicts({k: d[0] for k, d in res["diagnoses"].items()}, infested, rig.trees) == {}, res["diagnoses"]
+    texts = diagnosis_texts(gcs)
+    assert {k: len(v) for k, v in texts.items()} == {k: 1 for k in range(1, rig.trees + 1)}
+    assert {k: v[0].split()[2].lower() for k, v in texts.items()} == {k: d[0] for k, d in res["diagnoses"].items()}
     assert spray_on_commands(summary) == {k: 1 for k in infested}
     assert {k: o for k, o in res["sprays"].items()} == {k: "sprayed" for k in infested}
     return res

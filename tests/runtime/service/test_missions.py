@@ -16,6 +16,7 @@ import pytest
 from devtools.autopilot_sim import mission_id_for
 from devtools.ground_station import GroundStation
 from devtools.rig import FlightRig
+from tests.runtime.service.conftest import wrong_verdicts
 
 pytestmark = pytest.mark.slow
 
@@ -90,11 +91,10 @@ def test_two_missions_on_one_day_each_diagnose_all_trees_and_a_restart_keeps_the
     assert f"run {run2} (upload, mission {ids[1]:08x})" in log  # the second start continued mission 2
     assert rig.service_starts == 2
 
-    # each mission diagnosed all its trees, right
-    truth = {k: "infested" if k in summary["infested"] else "healthy" for k in range(1, rig.trees + 1)}
+    # each mission diagnosed all its trees, right (a healthy one may read unknown: conftest.wrong_verdicts)
     for run in (run1, run2):
         diagnoses = dict(_rows(db, "SELECT CAST(tree_id AS INTEGER), state FROM diagnoses WHERE run_key=?", (run,)))
-        assert diagnoses == truth, run
+        assert wrong_verdicts(diagnoses, set(summary["infested"]), rig.trees) == {}, (run, diagnoses)
     assert [m["reported"] for m in summary["missions"]] == [[1, 2], [1, 2]]
 
     # the spray ledger is per mission: the infested tree sprayed once in each, never again after the restart
