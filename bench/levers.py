@@ -16,7 +16,8 @@ NAME=ONNX[:CUT]`` adds a variant ``NAME`` that runs another hole model (trunk-ma
 its own counting cut ``CUT`` (its calibration's ``min_hole_score``; default the shipped one's); a
 NAME with ``+area`` shrinks its tiles by the box average (``holes.yolov7.downscale: area``), with
 ``+fit`` its tiles are fitted to the trunk (``holes.yolov7.fit_tiles``, files of dynamic input size),
-with ``+ovN`` its tiles overlap by N model px (``holes.yolov7.overlap_px``, default 32):
+with ``+ovN`` its tiles overlap by N model px (``holes.yolov7.overlap_px``, default 32), with ``+whPX``
+holes are scaled to PX px instead of the model's trained size (``holes.yolov7.working_hole_px``):
 
     python -m bench.levers --frames 16 --variants mask,p3,p3+area --model p3=out/holes/p3.onnx:0.6 \
         --model p3+area=out/holes/p3.onnx:0.6
@@ -96,9 +97,17 @@ def parse_model(text: str) -> tuple[str, str, float | None]:
     return name, path, cut
 
 
+def _positive_float(text: str) -> bool:
+    try:
+        return float(text) > 0
+    except ValueError:
+        return False
+
+
 def model_changes(name: str) -> dict:
     """The YoloConfig changes a ``--model`` name asks for after its ``+``: ``area`` (downscale),
-    ``fit`` (fit_tiles), ``ovN`` (overlap_px N), e.g. ``p3+area+ov16``."""
+    ``fit`` (fit_tiles), ``ovN`` (overlap_px N), ``whPX`` (working_hole_px PX: holes scaled to PX
+    instead of the model's trained size), e.g. ``p3+area+ov16``, ``p3+fit+wh4.0``."""
     changes: dict = {}
     for part in name.split("+")[1:]:
         if part == "area":
@@ -107,8 +116,10 @@ def model_changes(name: str) -> dict:
             changes["fit_tiles"] = True
         elif part.startswith("ov") and part[2:].isdigit():
             changes["overlap_px"] = int(part[2:])
+        elif part.startswith("wh") and _positive_float(part[2:]):
+            changes["working_hole_px"] = float(part[2:])
         else:
-            raise ValueError(f"--model {name!r}: unknown option +{part} (known: +area, +fit, +ovN)")
+            raise ValueError(f"--model {name!r}: unknown option +{part} (known: +area, +fit, +ovN, +whPX)")
     return changes
 
 

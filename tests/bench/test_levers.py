@@ -51,6 +51,8 @@ def test_a_model_variant_runs_its_own_file_with_trunk_mask_tiles(tmp_path):
     assert (area.config.overlap_px, det.config.overlap_px) == (24, 16)
     fit = make_detector(cfg, "other+fit", 2, {"other+fit": (str(other), 0.6)})
     assert fit.config.fit_tiles  # +fit asks for it (the default has it too; a fixed-size file ignores it)
+    wh = make_detector(cfg, "other+wh4.0", 2, {"other+wh4.0": (str(other), 0.6)})
+    assert wh.config.working_hole_px == 4.0 and det.config.working_hole_px == cfg.working_hole_px
     with pytest.raises(ValueError, match=r"\+fast"):
         parse_model("x+fast=m.onnx")
 
@@ -66,7 +68,8 @@ def test_model_variant_argument_is_parsed(text, want):
 
 @pytest.mark.parametrize("text, why", [("p3", "expected NAME=ONNX"), ("=x.onnx", "expected NAME=ONNX"),
                                        ("p3=x.onnx:1.5", "must be within 0-1"), ("mask=x.onnx", "built-in variant"),
-                                       ("p3+fast=x.onnx", "unknown option")])
+                                       ("p3+fast=x.onnx", "unknown option"), ("p3+wh0=x.onnx", "unknown option"),
+                                       ("p3+whx=x.onnx", "unknown option")])
 def test_bad_model_variant_argument_says_why(text, why):
     from bench.levers import parse_model
 
