@@ -54,6 +54,7 @@ VARIANTS: dict[str, tuple[dict, dict]] = {
     "mask-extended": ({"mask_tiles": True}, {"graph_optimization_level": "ORT_ENABLE_EXTENDED"}),
     "mask-1thread": ({"mask_tiles": True}, {"intra_op_num_threads": 1}),
     "mask-area": ({"mask_tiles": True, "downscale": "area"}, {}),
+    "mask-par2": ({"mask_tiles": True, "tile_workers": 2}, {}),  # two tiles at once, one ORT thread each
 }
 
 

@@ -91,6 +91,7 @@ holes:
     tile_px: 320
     overlap_px: 32
     batch: 1  # tiles per ONNX Runtime run (dynamic-batch files); 1 measured fastest on 2 cores
+    tile_workers: 2  # tiles run at once, each on threads / tile_workers ORT threads (same detections; 0.83x wall)
     mask_tiles: true  # only the tiles that own a trunk-mask pixel (false: the trunk's whole bounding box)
     downscale: linear  # how tiles shrink where scale < 1: linear (detect.py) or area (box average, as training shrinks)
     fit_tiles: true  # files of dynamic input size (export --dynamic-size): rectangular tiles fitted to the trunk

@@ -274,7 +274,9 @@ class ExposureStats:
 class DetectorSteps:
     """What one hole-detector call did, step by step, for the bench's breakdown: the tiles it ran
     at ``scale`` (frame resize factor) and the milliseconds of each step. ``mser_ms`` / ``pair_ms``
-    are the fusion's own steps (None for a single detector); ``total_ms`` covers all of them."""
+    are the fusion's own steps (None for a single detector); ``total_ms`` covers all of them. Where
+    tiles ran at once (``holes.yolov7.tile_workers``), preprocess and inference are their shares of
+    the wall time those runs took, so the steps still add up within ``total_ms``."""
 
     n_tiles: int = 0
     scale: float = 1.0

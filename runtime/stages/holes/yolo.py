@@ -24,6 +24,7 @@ import logging
 import math
 import time
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
@@ -80,6 +81,11 @@ class YoloConfig:
     overlap_px: int = field(default=32, metadata={"min": 0, "max": 1024})  # in model-input px, >= hole size
     # tiles per run where the batch is dynamic; 1 measured fastest on 2 cores (docs/bench-2026-12-18-envelope.md)
     batch: int = field(default=1, metadata={"min": 1, "max": 64})
+    # tiles run at once (at most ``threads``), each on threads // tile_workers ONNX Runtime threads:
+    # small tiles keep 2 threads of one run waiting on each other (2 on 2 cores: 0.83x the detector's
+    # wall time, 0.93x its CPU, `python -m bench.levers --variants mask,mask-par2`); 1 = one run at a
+    # time on every thread. The detections are the same (tile order is kept)
+    tile_workers: int = field(default=2, metadata={"min": 1, "max": 16})
     # run only the tiles that own a trunk-mask pixel (the others cannot add a kept detection);
     # false: every tile of the trunk's bounding box
     mask_tiles: bool = True
@@ -272,8 +278,10 @@ class YoloHoleDetector:
         if not path.is_file():
             raise ModelError(f"model file not found: {path}")
         _refuse_trt(path)
-        self.model = open_session(path, config.threads)
+        self.workers = max(1, min(config.tile_workers, config.threads))  # never more threads than asked
+        self.model = open_session(path, max(1, config.threads // self.workers))
         self.layout = recognise_layout(self.model, config)
+        self._pool: ThreadPoolExecutor | None = None
         log.info("%s: %s layout, input %s, batch %s, trained hole size %.1f px (0 = unknown)", path, self.layout.kind,
                  self.layout.input_hw, self.layout.batch or "dynamic", self.layout.hole_px)
         if not self.layout.hole_px and not config.working_hole_px:
@@ -334,34 +342,50 @@ class YoloHoleDetector:
         scale, tiles = self.plan((rgb.shape[1], rgb.shape[0]), trunk.bbox_xyxy, hole_radius_px)
         if self.config.mask_tiles:  # a centre may fall half a stride (<= the overlap) outside its tile
             tiles = tiles_on_mask(tiles, trunk.mask, int(np.ceil(self.config.overlap_px / scale)))
-        lay = self.layout
-        step = 1 if self.fits_tiles else (lay.batch or self.config.batch)
-        preprocess_ms = infer_ms = 0.0
-        found = []
-        for k in range(0, len(tiles), step):
-            chunk = tiles[k:k + step]
-            t1 = time.perf_counter()
-            hw = self.input_hw(chunk[0], scale)
-            batch, boxes = self._prepare(rgb, chunk, scale, step if lay.batch else len(chunk), hw)
-            t2 = time.perf_counter()
-            outputs = self.model.session.run(list(lay.outputs), {lay.input_name: batch})
-            t3 = time.perf_counter()
-            preprocess_ms += (t2 - t1) * 1e3
-            infer_ms += (t3 - t2) * 1e3
-            for j, (rows, sc) in enumerate(self._detections(outputs, len(chunk), hw)):
-                tile, g = chunk[j], boxes[j]
-                x0, y0 = tile.xyxy[:2]
-                xyxy = undo_letterbox(rows, g, None) + [x0, y0, x0, y0]  # frame px, clipped to the frame
-                xyxy[:, [0, 2]] = xyxy[:, [0, 2]].clip(0, rgb.shape[1])
-                xyxy[:, [1, 3]] = xyxy[:, [1, 3]].clip(0, rgb.shape[0])
-                centre = np.column_stack(((xyxy[:, 0] + xyxy[:, 2]) / 2, (xyxy[:, 1] + xyxy[:, 3]) / 2))
-                own = tile.owns(centre)
-                found.append((xyxy[own], sc[own], np.full(int(own.sum()), k + j)))
+        step = 1 if self.fits_tiles else (self.layout.batch or self.config.batch)
+        starts = range(0, len(tiles), step)
+        t_runs = time.perf_counter()
+        if self.workers > 1 and len(starts) > 1:
+            if self._pool is None:
+                self._pool = ThreadPoolExecutor(self.workers, thread_name_prefix="yolo-tile")
+            runs = list(self._pool.map(lambda k: self._run_chunk(rgb, tiles, k, step, scale), starts))
+        else:
+            runs = [self._run_chunk(rgb, tiles, k, step, scale) for k in starts]
+        found = [f for chunk_found, _, _ in runs for f in chunk_found]  # in tile order, whoever ran them
+        preprocess_ms, infer_ms = sum(r[1] for r in runs), sum(r[2] for r in runs)
+        if self.workers > 1 and preprocess_ms + infer_ms > 0:  # runs overlapped: their share of the wall time
+            share = (time.perf_counter() - t_runs) * 1e3 / (preprocess_ms + infer_ms)
+            preprocess_ms, infer_ms = preprocess_ms * share, infer_ms * share
         t4 = time.perf_counter()
         holes = self._merge(found, trunk)
         t5 = time.perf_counter()
         return holes, DetectorSteps(n_tiles=len(tiles), scale=scale, preprocess_ms=preprocess_ms, infer_ms=infer_ms,
                                     postprocess_ms=(t5 - t4) * 1e3, total_ms=(t5 - t0) * 1e3)
+
+    def _run_chunk(self, rgb: np.ndarray, tiles: list[Tile], k: int, step: int,
+                   scale: float) -> tuple[list[tuple[np.ndarray, np.ndarray, np.ndarray]], float, float]:
+        """The tiles ``k:k+step`` through the model: their detections (frame px, scores, tile index)
+        that each tile owns, and the preprocess and inference ms. Safe to call from several threads
+        (an ONNX Runtime session runs concurrently)."""
+        lay = self.layout
+        chunk = tiles[k:k + step]
+        t1 = time.perf_counter()
+        hw = self.input_hw(chunk[0], scale)
+        batch, boxes = self._prepare(rgb, chunk, scale, step if lay.batch else len(chunk), hw)
+        t2 = time.perf_counter()
+        outputs = self.model.session.run(list(lay.outputs), {lay.input_name: batch})
+        t3 = time.perf_counter()
+        found = []
+        for j, (rows, sc) in enumerate(self._detections(outputs, len(chunk), hw)):
+            tile, g = chunk[j], boxes[j]
+            x0, y0 = tile.xyxy[:2]
+            xyxy = undo_letterbox(rows, g, None) + [x0, y0, x0, y0]  # frame px, clipped to the frame
+            xyxy[:, [0, 2]] = xyxy[:, [0, 2]].clip(0, rgb.shape[1])
+            xyxy[:, [1, 3]] = xyxy[:, [1, 3]].clip(0, rgb.shape[0])
+            centre = np.column_stack(((xyxy[:, 0] + xyxy[:, 2]) / 2, (xyxy[:, 1] + xyxy[:, 3]) / 2))
+            own = tile.owns(centre)
+            found.append((xyxy[own], sc[own], np.full(int(own.sum()), k + j)))
+        return found, (t2 - t1) * 1e3, (t3 - t2) * 1e3
 
     def _prepare(self, rgb: np.ndarray, tiles: list[Tile], scale: float, n: int,
                  hw: tuple[int, int]) -> tuple[np.ndarray, list[Letterbox]]:

@@ -104,6 +104,31 @@ def test_holes_across_a_frame_are_each_found_once_and_outside_the_mask_dropped(s
     np.testing.assert_allclose(np.array(got), np.array(want), atol=1.0)
 
 
+@pytest.mark.parametrize("workers, threads", [(2, 2), (3, 3), (2, 4)])
+def test_tiles_run_at_once_give_the_same_holes_as_one_after_another(squares_model, workers, threads):
+    """holes.yolov7.tile_workers: several tiles in flight on one session (ORT runs concurrently),
+    the detections bit for bit those of the sequential run, whatever finishes first."""
+    h, w = 300, 400
+    rng = np.random.default_rng(4)
+    squares = [(int(x), int(y)) for x, y in zip(rng.integers(5, w - 20, 30), rng.integers(5, h - 20, 30))]
+    img, trunk = _frame(h, w, squares), _trunk(np.ones((h, w), bool))
+    one, steps_one = _detector(squares_model, tile_workers=1).run(img, trunk)
+    det = _detector(squares_model, tile_workers=workers, threads=threads)
+    assert det.workers == workers
+    assert det.model.session.get_session_options().intra_op_num_threads == threads // workers
+    for _ in range(3):
+        many, steps = det.run(img, trunk)
+        assert steps.n_tiles == steps_one.n_tiles > workers
+        for field_ in ("xy_px", "radius_px", "score"):
+            assert np.array_equal(getattr(many, field_), getattr(one, field_)), field_
+    assert len(one) > 10
+
+
+def test_tile_workers_never_use_more_threads_than_asked(squares_model):
+    one = _detector(squares_model, tile_workers=2, threads=1)  # e.g. a calibration run pinned to one core
+    assert one.workers == 1 and one.model.session.get_session_options().intra_op_num_threads == 1
+
+
 def test_scale_follows_the_expected_hole_size(squares_model):
     det = _detector(squares_model)
     h, w = 200, 300
