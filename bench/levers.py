@@ -55,6 +55,7 @@ VARIANTS: dict[str, tuple[dict, dict]] = {
     "mask-1thread": ({"mask_tiles": True}, {"intra_op_num_threads": 1}),
     "mask-area": ({"mask_tiles": True, "downscale": "area"}, {}),
     "mask-par2": ({"mask_tiles": True, "tile_workers": 2}, {}),  # two tiles at once, one ORT thread each
+    "mask-seq": ({"mask_tiles": True, "tile_workers": 1}, {}),  # one tile at a time on both ORT threads
 }
 
 
