@@ -83,8 +83,8 @@ class YoloConfig:
     batch: int = field(default=1, metadata={"min": 1, "max": 64})
     # tiles run at once (at most ``threads``), each on threads // tile_workers ONNX Runtime threads:
     # small tiles keep 2 threads of one run waiting on each other (2 on 2 cores: 0.83x the detector's
-    # wall time, 0.93x its CPU, `python -m bench.levers --variants mask,mask-par2`); 1 = one run at a
-    # time on every thread. The detections are the same (tile order is kept)
+    # wall time, 0.95x its CPU, `python -m bench.levers --frames 32 --variants mask-seq,mask-par2`); 1 =
+    # one run at a time on every thread. The detections are the same (tile order is kept)
     tile_workers: int = field(default=2, metadata={"min": 1, "max": 16})
     # run only the tiles that own a trunk-mask pixel (the others cannot add a kept detection);
     # false: every tile of the trunk's bounding box
