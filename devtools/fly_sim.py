@@ -30,8 +30,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--images", type=int, default=3,
                         help="images per tree (a hover yields one frame per frame time: docs/frames-per-hover.md)")
     parser.add_argument("--hold", type=float, default=20.0,
-                        help="max s the drone hovers at a tree for its images (default 20: 3 images of the default "
-                             "path at the sim's 1.5 m took 2.4-4.5 s on 2 cores, docs/frames-per-hover.md)")
+                        help="max s the drone hovers at a tree for its images (default 20, a ceiling: 3 images of "
+                             "the default path at the sim's 1.5 m take about 0.5 s of processing on 2 cores since "
+                             "2026-12-25, 2.4-4.5 s before; docs/frames-per-hover.md)")
     parser.add_argument("--out", type=Path, default=Path("out/flight"))
     parser.add_argument("--lighting", default="drawn",
                         choices=("drawn", "overcast", "direct_sun", "dappled", "underexposed", "overexposed"),
