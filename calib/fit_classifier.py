@@ -476,7 +476,7 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
             overrides=None) -> dict:
     from runtime.config import load_config
     from runtime.edges.store import Store
-    from runtime.pipeline import YOLO_DETECTORS, Pipeline
+    from runtime.pipeline import Pipeline
 
     cfg = load_config(config, overrides)  # overrides: config keys over the file (e.g. a candidate model)
     pipe = Pipeline.from_config(cfg, detector, classifier=_Undecided())
@@ -487,8 +487,8 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
     fits, evaluation, train, test, losses = fit_and_evaluate(train, test, cfg.classifier)
     meta = {"date": dt.date.today().isoformat(), "detector": pipe.detector_name,
             "segmentation_model": Path(cfg.segmentation.model).name,
-            **({"hole_model": Path(model).name} if pipe.detector_name in YOLO_DETECTORS
-               and (model := cfg.holes.yolo_model(pipe.detector_name)) is not None else {}),
+            **({"hole_model": Path(model).name}
+               if (model := cfg.holes.yolo_model(pipe.detector_name)) is not None else {}),
             "train_campaigns": [Path(c).name for c in campaigns],
             "heldout_campaigns": [Path(c).name for c in heldout or []],
             "min_hole_score_loo_log_loss": {str(k): v for k, v in losses.items()},

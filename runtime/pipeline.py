@@ -45,9 +45,6 @@ HoleDetector = Callable[[np.ndarray, TrunkMask, float | None], Holes]
 Segmenter = Callable[..., TrunkMask]
 
 
-YOLO_DETECTORS = ("yolov7", "fusion")  # the detectors that run a YOLOv7 file (cfg.holes.yolo_model)
-
-
 def _check_fitted_hole_model(cfg: Config, detector: str) -> None:
     """Warn (once per calibration file) when the fit for ``detector`` was made with another hole
     model than the one it runs (``holes.yolov7.model``; the fusion's ``holes.fusion.yolov7_model``
