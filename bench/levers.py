@@ -248,6 +248,7 @@ def measure(args, names: list[str]) -> dict:
         rw = [statistics.median(wall[n][i]) / statistics.median(wall[ref][i]) for i in used]
         rc = [statistics.median(cpu[n][i]) / statistics.median(cpu[ref][i]) for i in used]
         same = all(_same(holes[n][i], holes[ref][i]) for i in used)
+        diff = _difference([holes[n][i] for i in used], [holes[ref][i] for i in used], cuts[n], cuts[ref])
         counts = MatchCounts()
         for i in used:
             h = holes[n][i]
@@ -259,7 +260,7 @@ def measure(args, names: list[str]) -> dict:
                               "wall_ratio_median": round(statistics.median(rw), 3),
                               "cpu_ratio_median": round(statistics.median(rc), 3),
                               "tiles_mean": round(float(np.mean([tiles[n][i] for i in used])), 2),
-                              "identical_to_ref": same, "tp": counts.tp, "fp": counts.fp, "fn": counts.fn,
+                              "identical_to_ref": same, "vs_ref": diff, "tp": counts.tp, "fp": counts.fp, "fn": counts.fn,
                               "counting_cut": cuts[n], "model": models[n][0] if n in models else None,
                               "f1": round(counts.f1, 4), "precision": round(counts.precision, 4),
                               "recall": round(counts.recall, 4)}
@@ -267,9 +268,48 @@ def measure(args, names: list[str]) -> dict:
     return out
 
 
+def _difference(mine: list, refs: list, cut: float, ref_cut: float, within_px: float = 1.0) -> dict:
+    """How a variant's detections differ from the reference's, over all frames: detections paired one
+    to one (greedy by distance) where their centres lie within ``within_px``; the unpaired ones on
+    each side, the largest score difference of a pair, and the pairs (or unpaired detections) on
+    different sides of the counting cut, so a "no" in the equality column can be read."""
+    paired = only_here = only_ref = flips = 0
+    worst = 0.0
+    for a, b in zip(mine, refs):
+        d = (np.hypot(a.xy_px[:, None, 0] - b.xy_px[None, :, 0], a.xy_px[:, None, 1] - b.xy_px[None, :, 1])
+             if len(a) and len(b) else np.zeros((len(a), len(b))))
+        used_a, used_b = set(), set()
+        for k in np.argsort(d, axis=None, kind="stable"):
+            i, j = divmod(int(k), len(b))
+            if d[i, j] > within_px:
+                break
+            if i in used_a or j in used_b:
+                continue
+            used_a.add(i), used_b.add(j)
+            worst = max(worst, abs(float(a.score[i]) - float(b.score[j])))
+            flips += (a.score[i] >= cut) != (b.score[j] >= ref_cut)
+        rest_a = [i for i in range(len(a)) if i not in used_a]
+        rest_b = [j for j in range(len(b)) if j not in used_b]
+        paired += len(used_a)
+        only_here, only_ref = only_here + len(rest_a), only_ref + len(rest_b)
+        flips += int(sum(a.score[i] >= cut for i in rest_a) + sum(b.score[j] >= ref_cut for j in rest_b))
+    return {"paired": paired, "only_here": only_here, "only_ref": only_ref, "max_score_diff": round(worst, 4),
+            "cut_flips": int(flips)}
+
+
 def _same(a, b) -> bool:
     return (len(a) == len(b) and np.array_equal(a.xy_px, b.xy_px) and np.array_equal(a.radius_px, b.radius_px)
             and np.array_equal(a.score, b.score))
+
+
+def _equality(v: dict) -> str:
+    if v["identical_to_ref"]:
+        return "yes"
+    d = v.get("vs_ref")
+    if not d:
+        return "no"
+    return (f"no: {d['paired']} paired (max score diff {d['max_score_diff']:g}), {d['only_here']} / {d['only_ref']} "
+            f"unpaired here / in ref, {d['cut_flips']} across the cut")
 
 
 def table(res: dict) -> str:
@@ -282,7 +322,7 @@ def table(res: dict) -> str:
         v = res["variants"][n]
         own = v.get("counting_cut", res["counting_cut"])
         lines.append(f"| {n} | {v['wall_ms_median']} | {v['cpu_ms_median']} | {v['wall_ratio_median']} | "
-                     f"{v['cpu_ratio_median']} | {v['tiles_mean']} | {'yes' if v['identical_to_ref'] else 'no'} | "
+                     f"{v['cpu_ratio_median']} | {v['tiles_mean']} | {_equality(v)} | "
                      f"{v['precision']:.3f} / {v['recall']:.3f} / {v['f1']:.3f}"
                      + (f" (cut {own})" if own != res["counting_cut"] else "") + " |")
     return "\n".join(lines)

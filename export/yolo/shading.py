@@ -12,6 +12,12 @@ Measured reason (issue 13): the hole models found 0-4 % of the holes on under-ex
 frames and 14 % where the local grey level is below 25, with the holes' own contrast to their
 surroundings as large as on bright bark. The mean is a normalised convolution (the blur of the luma
 over the blur of ones) so the frame's and tile's edges and the letterbox pad do not darken it.
+
+Speed: the separable zero-padded blur is two products with banded (Toeplitz) matrices built from the
+input's own size, ``K_H @ y @ K_W``, and the blur of ones is their row sums' outer product. Exported
+as a ``Conv`` with a 1x49 kernel on one channel it took 43 % of the int8 P3 model's time on a 320 px
+tile (4 convs, 29 of 67 ms, ONNX Runtime, one thread; im2col of 49 taps of a single channel); as two
+``MatMul`` it is a few ms. The sums are the same products, only added in another order.
 """
 
 from __future__ import annotations
@@ -20,7 +26,6 @@ import math
 from dataclasses import asdict, dataclass
 
 import torch
-import torch.nn.functional as F
 from torch import nn
 
 LUMA = (0.299, 0.587, 0.114)  # ITU-R BT.601, as cv2's RGB2GRAY
@@ -65,8 +70,6 @@ def _kernel(sigma: float) -> torch.Tensor:
 class LocalGain(nn.Module):
     """x [B, 3, H, W] in [0, 1] -> the same with the local shading divided out (see the module)."""
 
-    kx: torch.Tensor
-    ky: torch.Tensor
     luma: torch.Tensor
 
     def __init__(self, settings: ShadingGain):
@@ -74,18 +77,26 @@ class LocalGain(nn.Module):
         self.settings = settings
         k = _kernel(settings.sigma_px)
         self.radius = (k.numel() - 1) // 2
+        self.norm = float(k[self.radius])  # the centre tap: 1 / the unnormalised kernel's sum
         # not in the state_dict: the weights of a model without the gain load into one with it
-        self.register_buffer("kx", k.view(1, 1, 1, -1), persistent=False)
-        self.register_buffer("ky", k.view(1, 1, -1, 1), persistent=False)
         self.register_buffer("luma", torch.tensor(LUMA, dtype=torch.float32).view(1, 3, 1, 1), persistent=False)
 
-    def _blur(self, t: torch.Tensor) -> torch.Tensor:
-        r = self.radius
-        return F.conv2d(F.conv2d(t, self.kx, padding=(0, r)), self.ky, padding=(r, 0))
+    def band(self, n: torch.Tensor | int) -> torch.Tensor:
+        """[n, n] matrix B with B[i, j] = the kernel's tap at i - j within its radius, else 0: ``B @ v``
+        is the zero-padded convolution of v with the (symmetric) kernel. Built from ``n``, the
+        input's size, so an exported graph makes it for any tile; elementwise ops only (a gather
+        of the taps exported slower than the exp)."""
+        i = torch.arange(n, device=self.luma.device, dtype=self.luma.dtype)
+        d = i.view(-1, 1) - i.view(1, -1)
+        s = self.settings.sigma_px
+        w = torch.exp(d * d * (-0.5 / (s * s))) * self.norm
+        return torch.where(d.abs() <= self.radius + 0.5, w, torch.zeros((), dtype=w.dtype))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         s = self.settings
         y = (x * self.luma).sum(1, keepdim=True)
-        mean = self._blur(y) / self._blur(torch.ones_like(y))
-        gain = torch.clamp(s.target / (mean + s.eps), s.gain_min, s.gain_max)
+        ky, kx = self.band(x.shape[-2]), self.band(x.shape[-1])
+        blurred = torch.matmul(torch.matmul(ky, y), kx)  # [H, H] @ [B, 1, H, W] @ [W, W]
+        ones = ky.sum(1).view(-1, 1) * kx.sum(0).view(1, -1)  # the blur of ones, separable
+        gain = torch.clamp(s.target / (blurred / ones + s.eps), s.gain_min, s.gain_max)
         return torch.clamp(x * gain, 0.0, 1.0)

@@ -18,6 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 torch = pytest.importorskip("torch")
+F = torch.nn.functional
 
 from export.yolo.model import build  # noqa: E402
 from export.yolo.shading import LocalGain, ShadingGain  # noqa: E402
@@ -99,6 +100,34 @@ def test_a_shadow_edge_is_flattened_and_the_hole_in_it_kept():
     assert _contrast(out, 100, 48, 2.5) > 0.15
 
 
+def _conv_blur(t: torch.Tensor, sigma: float) -> torch.Tensor:
+    """The blur as the gain first computed it: a separable zero-padded convolution."""
+    from export.yolo.shading import _kernel
+
+    k = _kernel(sigma)
+    r = (k.numel() - 1) // 2
+    return F.conv2d(F.conv2d(t, k.view(1, 1, 1, -1), padding=(0, r)), k.view(1, 1, -1, 1), padding=(r, 0))
+
+
+@settings(max_examples=30, deadline=None)
+@given(h=st.integers(1, 90), w=st.integers(1, 90), sigma=st.floats(0.5, 12.0), seed=st.integers(0, 1000))
+def test_the_banded_blur_is_the_zero_padded_convolution(h, w, sigma, seed):
+    """The banded products (the fast graph) compute the convolution's sums, at any tile size (also
+    one smaller than the kernel) and any sigma; the gain then matches the convolution form."""
+    g = LocalGain(ShadingGain(sigma_px=sigma))
+    x = torch.from_numpy(np.random.default_rng(seed).random((2, 3, h, w), dtype=np.float32))
+    y = (x * g.luma).sum(1, keepdim=True)
+    ky, kx = g.band(h), g.band(w)
+    assert torch.allclose(ky @ y @ kx, _conv_blur(y, sigma), atol=1e-6)
+    assert torch.allclose(ky.sum(1).view(-1, 1) * kx.sum(0).view(1, -1), _conv_blur(torch.ones_like(y), sigma)[0, 0],
+                          atol=1e-6)
+    s = g.settings
+    want = torch.clamp(x * torch.clamp(s.target / (_conv_blur(y, sigma) / _conv_blur(torch.ones_like(y), sigma) + s.eps),
+                                       s.gain_min, s.gain_max), 0.0, 1.0)
+    with torch.no_grad():
+        assert torch.allclose(g(x), want, atol=1e-5)
+
+
 def test_the_gain_is_bounded_and_the_output_stays_in_range():
     s = ShadingGain()
     black = np.zeros((3, 40, 40), np.float32)
@@ -143,7 +172,8 @@ def test_onnx_export_runs_the_gain_in_the_graph_and_rebuild_puts_it_back(tmp_pat
     from export.yolo.onnx_export import _shading_gain
 
     gain_nodes = _shading_gain(onnx.load(str(path)))  # what int8 quantisation keeps float
-    assert {"Conv", "Div", "Clip"} <= {n.op_type for n in onnx.load(str(path)).graph.node if n.name in gain_nodes}
+    ops = {n.op_type for n in onnx.load(str(path)).graph.node if n.name in gain_nodes}
+    assert {"MatMul", "Div", "Clip"} <= ops and "Conv" not in ops  # the blur as banded products, not 1x49 convs
     sess = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"])
     x = (np.stack([_bark(i, (320, 320)) for i in range(2)]) * np.float32(0.15)).astype(np.float32)
     got = sess.run(None, {"images": x})[0]
