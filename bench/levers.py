@@ -260,7 +260,8 @@ def measure(args, names: list[str]) -> dict:
                               "wall_ratio_median": round(statistics.median(rw), 3),
                               "cpu_ratio_median": round(statistics.median(rc), 3),
                               "tiles_mean": round(float(np.mean([tiles[n][i] for i in used])), 2),
-                              "identical_to_ref": same, "vs_ref": diff, "tp": counts.tp, "fp": counts.fp, "fn": counts.fn,
+                              "identical_to_ref": same, "vs_ref": diff,
+                              "tp": counts.tp, "fp": counts.fp, "fn": counts.fn,
                               "counting_cut": cuts[n], "model": models[n][0] if n in models else None,
                               "f1": round(counts.f1, 4), "precision": round(counts.precision, 4),
                               "recall": round(counts.recall, 4)}

@@ -122,8 +122,8 @@ def test_the_banded_blur_is_the_zero_padded_convolution(h, w, sigma, seed):
     assert torch.allclose(ky.sum(1).view(-1, 1) * kx.sum(0).view(1, -1), _conv_blur(torch.ones_like(y), sigma)[0, 0],
                           atol=1e-6)
     s = g.settings
-    want = torch.clamp(x * torch.clamp(s.target / (_conv_blur(y, sigma) / _conv_blur(torch.ones_like(y), sigma) + s.eps),
-                                       s.gain_min, s.gain_max), 0.0, 1.0)
+    mean = _conv_blur(y, sigma) / _conv_blur(torch.ones_like(y), sigma)
+    want = torch.clamp(x * torch.clamp(s.target / (mean + s.eps), s.gain_min, s.gain_max), 0.0, 1.0)
     with torch.no_grad():
         assert torch.allclose(g(x), want, atol=1e-5)
 
