@@ -286,7 +286,8 @@ def _difference(mine: list, refs: list, cut: float, ref_cut: float, within_px: f
                 break
             if i in used_a or j in used_b:
                 continue
-            used_a.add(i), used_b.add(j)
+            used_a.add(i)
+            used_b.add(j)
             worst = max(worst, abs(float(a.score[i]) - float(b.score[j])))
             flips += (a.score[i] >= cut) != (b.score[j] >= ref_cut)
         rest_a = [i for i in range(len(a)) if i not in used_a]

@@ -81,11 +81,11 @@ class LocalGain(nn.Module):
         # not in the state_dict: the weights of a model without the gain load into one with it
         self.register_buffer("luma", torch.tensor(LUMA, dtype=torch.float32).view(1, 3, 1, 1), persistent=False)
 
-    def band(self, n: torch.Tensor | int) -> torch.Tensor:
+    def band(self, n: int) -> torch.Tensor:
         """[n, n] matrix B with B[i, j] = the kernel's tap at i - j within its radius, else 0: ``B @ v``
         is the zero-padded convolution of v with the (symmetric) kernel. Built from ``n``, the
         input's size, so an exported graph makes it for any tile; elementwise ops only (a gather
-        of the taps exported slower than the exp)."""
+        of the taps exported slower than the exp). Under ONNX tracing ``n`` is the traced size."""
         i = torch.arange(n, device=self.luma.device, dtype=self.luma.dtype)
         d = i.view(-1, 1) - i.view(1, -1)
         s = self.settings.sigma_px
