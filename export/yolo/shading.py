@@ -15,9 +15,10 @@ over the blur of ones) so the frame's and tile's edges and the letterbox pad do 
 
 Speed: the separable zero-padded blur is two products with banded (Toeplitz) matrices built from the
 input's own size, ``K_H @ y @ K_W``, and the blur of ones is their row sums' outer product. Exported
-as a ``Conv`` with a 1x49 kernel on one channel it took 43 % of the int8 P3 model's time on a 320 px
-tile (4 convs, 29 of 67 ms, ONNX Runtime, one thread; im2col of 49 taps of a single channel); as two
-``MatMul`` it is a few ms. The sums are the same products, only added in another order.
+as four ``Conv`` with a 1x49 kernel on one channel (im2col of 49 taps of a single channel) the gain
+took 9.1 of the int8 P3 model's 29.6 ms of kernel time on a 320 px tile (ONNX Runtime profile, one
+thread, quiet machine); as banded ``MatMul`` 4.6 ms, and the whole tile 25.5 -> 20.4 ms (interleaved,
+320x288). The sums are the same products, only added in another order.
 """
 
 from __future__ import annotations

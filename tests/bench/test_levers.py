@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 pytest.importorskip("onnx")
-from bench.levers import VARIANTS, _same, make_detector, parse_model  # noqa: E402
+from bench.levers import VARIANTS, _difference, _same, make_detector, parse_model  # noqa: E402
+from runtime.records import Holes  # noqa: E402
 from runtime.stages.holes.yolo import YoloConfig  # noqa: E402
 from tests.runtime.stages.holes.test_yolo_detector import HOLE, _frame, _trunk, dark_square_detector  # noqa: E402
 
@@ -75,3 +76,16 @@ def test_bad_model_variant_argument_says_why(text, why):
 
     with pytest.raises(ValueError, match=why):
         parse_model(text)
+
+
+def test_the_difference_to_the_reference_pairs_counts_and_flags_the_cut():
+    """Two frames: the variant moves one detection by 0.5 px (score 0.60 -> 0.50: across the cut 0.55),
+    drops one the reference found above the cut, and adds one below it; the second frame is empty on
+    both sides."""
+    ref = Holes.from_circles(np.array([[10, 10, 2], [40, 40, 2], [70, 70, 2]]), "ref", np.array([0.6, 0.9, 0.8]))
+    mine = Holes.from_circles(np.array([[10.5, 10, 2], [40, 40, 2], [100, 5, 2]]), "v", np.array([0.5, 0.9, 0.3]))
+    empty = Holes.from_circles(np.zeros((0, 3)), "v")
+    d = _difference([mine, empty], [ref, empty], 0.55, 0.55)
+    assert d == {"paired": 2, "only_here": 1, "only_ref": 1, "max_score_diff": 0.1, "cut_flips": 2}
+    assert _difference([ref], [ref], 0.55, 0.55) == {"paired": 3, "only_here": 0, "only_ref": 0,
+                                                     "max_score_diff": 0.0, "cut_flips": 0}
