@@ -4,7 +4,7 @@
                           [--families MIX]
     barkscan sim dataset --kind segmentation|holes --count N --out DIR [--seed S]
                          [--lightings direct_sun,dappled] [--healthy-fraction F] [--tiles-per-render N]
-                         [--families MIX] [--hole-px X] [--label-min-contrast C]
+                         [--families MIX] [--hole-px X] [--label-min-contrast C] [--distance-m LO,HI]
 
 MIX is a ``sim.families.FamilyMix`` in text form, e.g. ``all``, ``classic`` (the default: today's
 look) or ``bark=plates,flakes;background=all;lighting=-dappled`` (``-x``: all but x).
@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import os
 import sys
 import time
@@ -78,6 +79,18 @@ def _families(text: str):
 _FAMILIES_HELP = ("appearance families to draw from: classic (default, today's look), all, or e.g. "
                   "'bark=plates,flakes;background=all;lighting=-dappled;jitter=on;textures=train'")
 _scale = _float_within(0.05, 1.0)
+
+
+def _distance_range(text: str) -> tuple[float, float]:
+    """``LO,HI`` in metres, 0.3 <= LO < HI <= 20."""
+    parts = text.split(",")
+    try:
+        lo, hi = (float(p) for p in parts) if len(parts) == 2 else (math.nan, math.nan)
+    except ValueError:
+        lo = hi = math.nan
+    if not (0.3 <= lo < hi <= 20.0):
+        raise argparse.ArgumentTypeError(f"expected LO,HI in metres with 0.3 <= LO < HI <= 20, got {text!r}")
+    return lo, hi
 _fraction = _float_within(0.0, 1.0)
 
 
@@ -114,6 +127,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     d.add_argument("--label-min-contrast", type=_float_within(0.01, 20.0), default=None, metavar="C",
                    help="holes: label only holes at least C visible (pit below the bark around it in units "
                         "of its variation, sim/visibility.py; 1 = visible): hidden pits are bark to a detector")
+    d.add_argument("--distance-m", type=_distance_range, default=None, metavar="LO,HI",
+                   help="holes: camera-to-bark distances of the renders in m (default 1.1,2.9; with --hole-px "
+                        "1,4, the runtime's envelope)")
 
 
 def _error(message: str) -> int:
@@ -179,7 +195,8 @@ def run(args: argparse.Namespace) -> int:
             log.info("campaign of %d trees x %d frames in %s (%.1f s)", args.trees, args.frames, args.out,
                      time.perf_counter() - t0)
         elif args.kind == "segmentation":
-            for flag, value in (("--hole-px", args.hole_px), ("--label-min-contrast", args.label_min_contrast)):
+            for flag, value in (("--hole-px", args.hole_px), ("--label-min-contrast", args.label_min_contrast),
+                                ("--distance-m", args.distance_m)):
                 if value is not None:
                     return _error(f"{flag} is for --kind holes only")
             sim.write_segmentation_dataset(args.out, args.count, args.seed, scale=args.scale, families=args.families)
@@ -189,7 +206,7 @@ def run(args: argparse.Namespace) -> int:
                                    lightings=args.lightings or sim.LIGHTINGS,
                                    healthy_fraction=args.healthy_fraction, tiles_per_render=args.tiles_per_render,
                                    families=args.families, hole_px=args.hole_px,
-                                   label_min_contrast=args.label_min_contrast)
+                                   label_min_contrast=args.label_min_contrast, distance_m=args.distance_m)
             log.info("hole dataset of %d tiles in %s (%.1f s)", args.count, args.out, time.perf_counter() - t0)
     except ValueError as err:
         return _error(str(err))

@@ -174,14 +174,34 @@ def _check_hole_args(count: int, tile_px: int, lightings: tuple[str, ...], healt
         raise ValueError(f"hole_px must be within 1..64 (px across a hole), got {hole_px}")
 
 
+# camera-to-bark distances of hole renders at full resolution: holes 2-3 mm come out 5-20 px across
+FULL_RES_DISTANCE_M = (1.1, 2.9)
+# at a working hole size (``hole_px``): the runtime's whole envelope, because the resize to that size
+# averages the sensor's noise, blur and JPEG blocks away by the factor it shrinks: a near frame ends
+# up clean, a frame at 4 m (factor ~1) keeps all of it, and the runtime sees both
+WORKING_SIZE_DISTANCE_M = (1.0, 4.0)
+
+
+def hole_distance_range(hole_px: float | None, distance_m: tuple[float, float] | None) -> tuple[float, float]:
+    """The distances hole renders are drawn over: ``distance_m`` if given, else the default for the
+    dataset's kind (``FULL_RES_DISTANCE_M`` / ``WORKING_SIZE_DISTANCE_M``). ValueError when outside
+    0.3-20 m or not increasing."""
+    lo, hi = distance_m if distance_m is not None else (
+        FULL_RES_DISTANCE_M if hole_px is None else WORKING_SIZE_DISTANCE_M)
+    if not (0.3 <= lo < hi <= 20.0):
+        raise ValueError(f"distance range must be two increasing distances within 0.3-20 m, got {lo}-{hi}")
+    return float(lo), float(hi)
+
+
 def _hole_render(rng: np.random.Generator, frame_no: int, healthy_fraction: float, lightings: tuple[str, ...],
-                 cam: SimCamera, families: FamilyMix | None = None) -> SimFrame:
-    """Render ``frame_no`` of a hole dataset: a fresh tree, the lightings in turn, close enough for holes to show."""
+                 cam: SimCamera, families: FamilyMix | None = None,
+                 distance_m: tuple[float, float] = FULL_RES_DISTANCE_M) -> SimFrame:
+    """Render ``frame_no`` of a hole dataset: a fresh tree, the lightings in turn, the frame's
+    distance (drawn over the 1-4 m envelope) mapped linearly onto ``distance_m``."""
     state = "healthy" if rng.random() < healthy_fraction else "infested"
     tree = sample_tree(rng, f"holes_{frame_no:05d}", state, families=families)
     frame = sample_frame(rng, tree, lightings[frame_no % len(lightings)], families=families)
-    # 1.1-2.9 m: holes 2-3 mm come out 5-20 px across at full resolution
-    frame = dataclasses.replace(frame, distance_m=round(float(np.interp(frame.distance_m, [1.0, 4.0], [1.1, 2.9])), 4))
+    frame = dataclasses.replace(frame, distance_m=round(float(np.interp(frame.distance_m, [1.0, 4.0], distance_m)), 4))
     return render_frame(tree, frame, cam, scale=1.0)
 
 
@@ -260,7 +280,8 @@ def _crop(rgb: np.ndarray, x0: int, y0: int, tile_px: int) -> np.ndarray:
 def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
                        lightings: tuple[str, ...] = LIGHTINGS, healthy_fraction: float = 0.3,
                        tiles_per_render: int = 16, families: FamilyMix | None = None,
-                       hole_px: float | None = None, label_min_contrast: float | None = None) -> Path:
+                       hole_px: float | None = None, label_min_contrast: float | None = None,
+                       distance_m: tuple[float, float] | None = None) -> Path:
     """``count`` tiles of ``tile_px`` from full-resolution renders, with YOLO hole labels.
 
     ``lightings`` cycles over the renders (all five by default; e.g. only ``direct_sun`` and
@@ -274,12 +295,16 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
     (``sim.visibility.hole_contrast``: pit below its surroundings in units of their variation; a hole
     whose surroundings leave the render keeps its label): a pit the light and the noise hide is bark
     to any detector, and a label there teaches the model to fire on bark. Each tile's truth entry
-    counts the holes left unlabelled (``faint``).
+    counts the holes left unlabelled (``faint``). ``distance_m`` (lo, hi): the camera-to-bark
+    distances of the renders; by default 1.1-2.9 m at full resolution (holes 5-20 px across) and,
+    with ``hole_px``, the runtime's 1-4 m (``WORKING_SIZE_DISTANCE_M``: what the resize leaves of
+    the sensor's noise and blur depends on the distance, and the model must see all of it).
     """
     out = Path(out)
     cam = SimCamera()
     lightings = tuple(lightings)
     _check_hole_args(count, tile_px, lightings, healthy_fraction, tiles_per_render, hole_px)
+    distances = hole_distance_range(hole_px, distance_m)
     if label_min_contrast is not None and not (0.0 < label_min_contrast <= 20.0):
         raise ValueError(f"label_min_contrast must be within (0, 20] (contrast to the bark around), "
                          f"got {label_min_contrast}")
@@ -300,7 +325,7 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
     frame_no = 0
     bar = tqdm(total=count, desc="hole tiles", unit="tile", disable=None)  # quiet when not on a terminal
     while i < count:
-        f = _hole_render(rng, frame_no, healthy_fraction, lightings, cam, families)
+        f = _hole_render(rng, frame_no, healthy_fraction, lightings, cam, families, distances)
         frame_no += 1
         factor = 1.0
         if hole_px is not None:
@@ -338,7 +363,7 @@ def write_hole_dataset(out: Path, count: int, seed: int, tile_px: int = 640,
                              t["families"]["lighting"]])
     (out / "truth.json").write_text(json.dumps({"seed": seed, "tile_px": tile_px, "lightings": list(lightings),
                                                 "healthy_fraction": healthy_fraction, "families": _mix_text(families),
-                                                "hole_px": hole_px,
+                                                "hole_px": hole_px, "distance_m": list(distances),
                                                 **({"label_min_contrast": label_min_contrast}
                                                    if label_min_contrast is not None else {}),
                                                 "tiles": truth}, indent=1))

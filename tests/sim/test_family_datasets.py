@@ -174,3 +174,42 @@ def test_hole_labels_can_leave_out_the_pits_no_one_can_see(tmp_path):
     assert faint > 0 and sum(t["holes"] for t in t_seen["tiles"]) > 0
     with pytest.raises(ValueError, match="label_min_contrast"):
         write_hole_dataset(tmp_path / "x", count=1, seed=0, label_min_contrast=0.0)
+
+
+def test_hole_renders_at_a_working_size_span_the_runtimes_distances(tmp_path):
+    """At full resolution the renders stay within 1.1-2.9 m (holes 5-20 px across); at a working hole
+    size (--hole-px) they span the runtime's 1-4 m: the resize averages noise and blur away by its
+    factor, so a far frame (factor ~1) keeps all of both and the model must have seen it (issue 13:
+    the first P3 model's recall fell from 0.44 at 1.75-2.5 m to 0.17 at 3.25-4 m)."""
+    from sim.datasets import FULL_RES_DISTANCE_M, WORKING_SIZE_DISTANCE_M, hole_distance_range
+
+    args = dict(count=12, seed=9, tile_px=96, tiles_per_render=1)
+    full = json.loads((write_hole_dataset(tmp_path / "full", **args) / "truth.json").read_text())
+    work = json.loads((write_hole_dataset(tmp_path / "work", hole_px=4.5, **args) / "truth.json").read_text())
+    near = json.loads((write_hole_dataset(tmp_path / "near", hole_px=4.5, distance_m=(1.0, 1.5), **args)
+                       / "truth.json").read_text())
+    assert full["distance_m"] == list(FULL_RES_DISTANCE_M) and work["distance_m"] == list(WORKING_SIZE_DISTANCE_M)
+    d_full, d_work, d_near = ([t["distance_m"] for t in x["tiles"]] for x in (full, work, near))
+    assert all(1.1 <= d <= 2.9 for d in d_full) and all(1.0 <= d <= 1.5 for d in d_near)
+    assert all(1.0 <= d <= 4.0 for d in d_work) and max(d_work) > 2.9  # the far end is drawn
+    # the same draws mapped onto each range: the order of the distances is kept
+    assert np.argsort(d_full, kind="stable").tolist() == np.argsort(d_work, kind="stable").tolist()
+    for far in (t for t in work["tiles"] if t["distance_m"] > 3.5):  # resized by ~1: the sensor's own noise
+        assert 0.8 < far["resize"] <= 1.0
+    for bad in ((2.0, 2.0), (0.1, 2.0), (3.0, 25.0)):
+        with pytest.raises(ValueError, match="distance range"):
+            hole_distance_range(4.5, bad)
+
+
+@pytest.mark.slow
+def test_cli_distance_option(tmp_path):
+    bad = _barkscan("dataset", "--kind", "holes", "--count", "1", "--out", str(tmp_path), "--distance-m", "3,2")
+    assert bad.returncode == 2 and "LO,HI" in bad.stderr
+    wrong = _barkscan("dataset", "--kind", "segmentation", "--count", "1", "--out", str(tmp_path),
+                      "--distance-m", "1,2")
+    assert wrong.returncode == 2 and "--distance-m is for --kind holes only" in wrong.stderr
+    ok = _barkscan("dataset", "--kind", "holes", "--count", "2", "--tile-px", "96", "--tiles-per-render", "1",
+                   "--out", str(tmp_path / "h"), "--hole-px", "4.5", "--distance-m", "3.5,4")
+    assert ok.returncode == 0, ok.stderr
+    truth = json.loads((tmp_path / "h" / "truth.json").read_text())
+    assert truth["distance_m"] == [3.5, 4.0] and all(3.5 <= t["distance_m"] <= 4.0 for t in truth["tiles"])
