@@ -10,6 +10,7 @@
 # models/holes-yolov7-tiny.onnx (fitted 2026-12-24: the fusion keeps that file; its fit with the P3 file called
 # 1 of 80 held-out trees wrongly); mser fitted 2026-12-18. Campaigns 121-130, held out 221-228 for every block.
 # The P3 file in fp32: calib/p3/. The three-head file (the default until 2026-12-25): calib/tiny/.
+# yolov7 refitted 2026-12-25 for the full-envelope P3 int8 copy (renders over 1-4 m; same campaigns).
 format: barkscan-classifier
 version: 4
 evidence: classifier_evidence.json
@@ -79,9 +80,8 @@ detectors:
       train_trees:
         healthy: 50
         infested: 50
-      refit: from classifier_evidence.json (no detector run); training trees counted
-        at min_hole_score 0.5, the cut of the fit before (its min_hole_score_loo_log_loss,
-        if any, is of that fit's model)
+      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.5, the cut of the
+        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
       density_heldout_coverage_90:
         all: 38/40
         light=soft: 22/24
@@ -114,46 +114,46 @@ detectors:
         trees_shape: 2.8752
         recall_log_se: 0.1935
   yolov7:
-    min_hole_score: 0.55
+    min_hole_score: 0.65
     folded-normal:
       healthy:
-        c: 0.0013665934598048363
-        loc: -1.9325254314985835e-10
-        scale: 0.7890554792906668
+        c: 0.0
+        loc: 0.0
+        scale: 0.05
       infested:
-        c: 0.3915993949447225
-        loc: 2.0178999999726717
-        scale: 67.71750131913856
+        c: 0.15639271029975976
+        loc: 0.5764999996725724
+        scale: 47.31845782035703
     poisson-gamma:
       healthy:
-        shape: 4.400748777173631
-        rate_m2: 237.19269527862804
-        mean_per_m2: 0.018553475148145322
+        shape: 4.999999999999999
+        rate_m2: 725.634115357105
+        mean_per_m2: 0.006890524982469104
       infested:
-        shape: 1.0487860664649415
-        rate_m2: 0.019028949881427577
-        mean_per_m2: 55.11528870484682
-      sun_gain: 8.0
+        shape: 1.0040846298019523
+        rate_m2: 0.02794663742716692
+        mean_per_m2: 35.928638370850365
+      sun_gain: 0.0
       sun_cap_pct: 0.5
-      healthy_floor_per_m2: 0.003959932121112394
+      healthy_floor_per_m2: 0.006890518091951011
     density:
       hard_light_pct: 0.45
       soft:
-        recall: 0.6717168475869036
-        false_per_m2: 0.09181875985142254
-        shape: 2.322341837123392
+        recall: 0.4547404472160393
+        false_per_m2: 0.008347159986492958
+        shape: 1.953096394862139
         healthy_trees: 30
         infested_trees: 36
-        trees_shape: 2.3906
-        recall_log_se: 0.1109
+        trees_shape: 2.0109
+        recall_log_se: 0.1214
       sun:
-        recall: 0.45570727188962695
-        false_per_m2: 0.8482724479186164
-        shape: 3.328029000735038
+        recall: 0.2751059996322694
+        false_per_m2: 0.011310299305581552
+        shape: 2.675376701759775
         healthy_trees: 20
         infested_trees: 14
-        trees_shape: 3.6021
-        recall_log_se: 0.1512
+        trees_shape: 2.8885
+        recall_log_se: 0.1661
     fitted:
       date: '2026-12-25'
       detector: yolov7
@@ -180,36 +180,36 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.12054
-        '0.3': 0.12054
-        '0.35': 0.12054
-        '0.4': 0.12054
-        '0.45': 0.10616
-        '0.5': 0.08857
-        '0.55': 0.05754
-        '0.6': 0.06029
-        '0.65': 0.06135
-        '0.7': 0.07202
-        '0.75': 0.12169
-        '0.8': 0.34471
+        '0.0': 0.16059
+        '0.3': 0.16059
+        '0.35': 0.16059
+        '0.4': 0.16059
+        '0.45': 0.1111
+        '0.5': 0.05554
+        '0.55': 0.0623
+        '0.6': 0.03694
+        '0.65': 0.01173
+        '0.7': 0.09464
+        '0.75': 0.172
+        '0.8': 0.40086
         '0.85': .inf
         '0.9': .inf
       train_trees:
         healthy: 50
         infested: 50
       density_heldout_coverage_90:
-        all: 36/40
-        light=soft: 20/24
+        all: 35/40
+        light=soft: 19/24
         light=sun: 16/16
         lighting=dappled: 4/5
         lighting=direct_sun: 16/16
-        lighting=overcast: 9/11
+        lighting=overcast: 8/11
         lighting=overexposed: 3/4
         lighting=underexposed: 4/4
-        truth_below_interval: 1
+        truth_below_interval: 2
         truth_above_interval: 3
-        median_hi_over_lo: 10.83
-        median_estimate_over_truth: 1.042
+        median_hi_over_lo: 14.03
+        median_estimate_over_truth: 1.071
   fusion:
     min_hole_score: 0.85
     folded-normal:

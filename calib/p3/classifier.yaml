@@ -10,6 +10,7 @@
 # replaced it); select it with classifier.calibration: calib/p3/classifier.yaml and that holes.yolov7.model.
 # The MSER and fusion blocks are calib/classifier.yaml's (the fusion keeps holes.fusion.yolov7_model:
 # models/holes-yolov7-tiny.onnx).
+# yolov7 refitted 2026-12-25 for the full-envelope P3 file (renders over 1-4 m; same campaigns).
 format: barkscan-classifier
 version: 4
 evidence: classifier_evidence.json
@@ -79,9 +80,8 @@ detectors:
       train_trees:
         healthy: 50
         infested: 50
-      refit: from classifier_evidence.json (no detector run); training trees counted
-        at min_hole_score 0.5, the cut of the fit before (its min_hole_score_loo_log_loss,
-        if any, is of that fit's model)
+      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.5, the cut of the
+        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
       density_heldout_coverage_90:
         all: 38/40
         light=soft: 22/24
@@ -114,46 +114,46 @@ detectors:
         trees_shape: 2.8752
         recall_log_se: 0.1935
   yolov7:
-    min_hole_score: 0.55
+    min_hole_score: 0.65
     folded-normal:
       healthy:
-        c: 0.07946975313656812
-        loc: -3.6987906481415675e-10
-        scale: 0.7889708005965325
+        c: 0.00047608021698043507
+        loc: -1.888838109059661e-13
+        scale: 0.08058170232149817
       infested:
-        c: 0.39176325372060894
-        loc: 2.0178999995487166
-        scale: 67.80089282083011
+        c: 0.032108512078122126
+        loc: 0.576499999992462
+        scale: 46.46823687948867
     poisson-gamma:
       healthy:
-        shape: 2.6302321171723273
-        rate_m2: 53.87499388379816
-        mean_per_m2: 0.04882101931826516
+        shape: 4.999999999999999
+        rate_m2: 677.902145185486
+        mean_per_m2: 0.0073756957925423155
       infested:
-        shape: 1.0587580129505563
-        rate_m2: 0.019197914637284583
-        mean_per_m2: 55.149636455530704
-      sun_gain: 6.0
+        shape: 1.0081350919219676
+        rate_m2: 0.028881904744250037
+        mean_per_m2: 34.90542264608336
+      sun_gain: 0.0
       sun_cap_pct: 0.5
-      healthy_floor_per_m2: 0.0038492099630051406
+      healthy_floor_per_m2: 0.007025576580346219
     density:
       hard_light_pct: 0.45
       soft:
-        recall: 0.6689152662142293
-        false_per_m2: 0.12520739979739437
-        shape: 2.33298379242189
+        recall: 0.44230906790759017
+        false_per_m2: 0.025041479959478877
+        shape: 1.9214622261597392
         healthy_trees: 30
         infested_trees: 36
-        trees_shape: 2.4018
-        recall_log_se: 0.1108
+        trees_shape: 1.9785
+        recall_log_se: 0.1225
       sun:
-        recall: 0.46278372952471275
-        false_per_m2: 0.8708930465297796
-        shape: 3.4283609216584674
+        recall: 0.27098604313923036
+        false_per_m2: 0.011310299305581552
+        shape: 2.6606185018901334
         healthy_trees: 20
         infested_trees: 14
-        trees_shape: 3.7116
-        recall_log_se: 0.1492
+        trees_shape: 2.8729
+        recall_log_se: 0.1667
     fitted:
       date: '2026-12-25'
       detector: yolov7
@@ -180,36 +180,36 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.12382
-        '0.3': 0.12382
-        '0.35': 0.12382
-        '0.4': 0.12382
-        '0.45': 0.09856
-        '0.5': 0.10882
-        '0.55': 0.05534
-        '0.6': 0.05836
-        '0.65': 0.07695
-        '0.7': 0.07196
-        '0.75': 0.1378
-        '0.8': 0.35728
+        '0.0': 0.13083
+        '0.3': 0.13083
+        '0.35': 0.13083
+        '0.4': 0.13083
+        '0.45': 0.09895
+        '0.5': 0.05879
+        '0.55': 0.03299
+        '0.6': 0.028
+        '0.65': 0.02015
+        '0.7': 0.09442
+        '0.75': 0.17119
+        '0.8': 0.42866
         '0.85': .inf
         '0.9': .inf
       train_trees:
         healthy: 50
         infested: 50
       density_heldout_coverage_90:
-        all: 36/40
-        light=soft: 20/24
+        all: 35/40
+        light=soft: 19/24
         light=sun: 16/16
         lighting=dappled: 4/5
         lighting=direct_sun: 16/16
-        lighting=overcast: 9/11
+        lighting=overcast: 8/11
         lighting=overexposed: 3/4
         lighting=underexposed: 4/4
-        truth_below_interval: 1
+        truth_below_interval: 2
         truth_above_interval: 3
-        median_hi_over_lo: 10.77
-        median_estimate_over_truth: 1.027
+        median_hi_over_lo: 14.41
+        median_estimate_over_truth: 1.07
   fusion:
     min_hole_score: 0.85
     folded-normal:

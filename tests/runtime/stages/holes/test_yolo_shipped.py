@@ -46,7 +46,7 @@ def test_the_default_is_the_p3_files_int8_copy_and_the_fusion_keeps_the_three_he
     assert c.extra["quantization"].startswith("int8")
     for detector in ("yolov7", "fusion"):
         assert fitted_hole_model(cfg.classifier, detector) == Path(cfg.holes.yolo_model(detector)).name
-    assert load_classifier(cfg.classifier, "yolov7").min_hole_score == pytest.approx(0.55)
+    assert load_classifier(cfg.classifier, "yolov7").min_hole_score == pytest.approx(0.65)
     tiny = ClassifierConfig(calibration=project_root / "calib" / "tiny" / "classifier.yaml")
     for detector in ("yolov7", "fusion"):
         assert fitted_hole_model(tiny, detector) == "holes-yolov7-tiny.onnx"
