@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import logging
-import math
 import os
 import sys
 import time
@@ -79,19 +78,20 @@ def _families(text: str):
 _FAMILIES_HELP = ("appearance families to draw from: classic (default, today's look), all, or e.g. "
                   "'bark=plates,flakes;background=all;lighting=-dappled;jitter=on;textures=train'")
 _scale = _float_within(0.05, 1.0)
+_fraction = _float_within(0.0, 1.0)
 
 
 def _distance_range(text: str) -> tuple[float, float]:
-    """``LO,HI`` in metres, 0.3 <= LO < HI <= 20."""
+    """``LO,HI`` in metres, checked by ``sim.datasets.hole_distance_range`` (0.3 <= LO < HI <= 20)."""
+    from sim.datasets import hole_distance_range
+
     parts = text.split(",")
     try:
-        lo, hi = (float(p) for p in parts) if len(parts) == 2 else (math.nan, math.nan)
+        if len(parts) != 2:
+            raise ValueError(text)
+        return hole_distance_range(None, (float(parts[0]), float(parts[1])))
     except ValueError:
-        lo = hi = math.nan
-    if not (0.3 <= lo < hi <= 20.0):
-        raise argparse.ArgumentTypeError(f"expected LO,HI in metres with 0.3 <= LO < HI <= 20, got {text!r}")
-    return lo, hi
-_fraction = _float_within(0.0, 1.0)
+        raise argparse.ArgumentTypeError(f"expected LO,HI in metres with 0.3 <= LO < HI <= 20, got {text!r}") from None
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
