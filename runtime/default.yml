@@ -114,7 +114,7 @@ quality:
   clip_level: 250
   max_clipped_fraction: 0.25
   min_mean_level: 20.0
-  min_sharpness: 0.45
+  min_sharpness: 0.0  # blur gate off: the measure cannot see blur under sensor noise (docs/quality-2026-12-25-sharpness-gate.md)
   sample_width_px: 512
 
 # tree classifier (runtime/stages/diagnosis.py): poisson-gamma (area-aware, default) or folded-normal (thesis); calibration from calib/fit_classifier.py

@@ -34,7 +34,9 @@ class QualityConfig:
     clip_level: int = field(default=250, metadata={"min": 1, "max": 255})
     max_clipped_fraction: float = field(default=0.25, metadata={"min": 0.0, "max": 1.0})
     min_mean_level: float = field(default=20.0, metadata={"min": 0.0, "max": 255.0})
-    min_sharpness: float = field(default=0.45, metadata={"min": 0.0, "max": 10.0})  # 0 disables; sharp sim bark 0.7-1.5
+    # 0 (default) disables the blur gate: the measure cannot see blur under sensor noise, and at 0.45 it refused
+    # sharp frames of coarse bark (docs/quality-2026-12-25-sharpness-gate.md); the measure is recorded either way
+    min_sharpness: float = field(default=0.0, metadata={"min": 0.0, "max": 10.0})
     sample_width_px: int = field(default=512, metadata={"min": 32, "max": 16384})  # exposure/blur measured here
 
     def __post_init__(self) -> None:
@@ -73,8 +75,12 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
 
     Sharpness is contrast-normalised: the mean |second derivative| along x and along y (the
     smaller of the two: motion blur smears one direction) over mean |image - its 4-px Gaussian
-    blur|; motion or focus blur removes the finest texture first and lowers it, a darker or
-    flatter exposure of the same sharp bark does not."""
+    blur|; a smear of a low-noise image removes the finest texture first and lowers it, a darker
+    or flatter exposure of the same sharp bark does not. Measured on the simulator's families
+    (blur drawn before the sensor noise, as in a camera): the noise keeps the finest detail, so
+    motion blur of two hole diameters leaves it at 0.86-0.89 of its sharp value and strong defocus
+    does not lower it, while coarse bark (furrowed, the photo scans) reads 0.3-0.5 when sharp. It
+    is recorded with every frame; ``min_sharpness`` (off by default) gates on it."""
     h, w = mask.shape
     scale = min(1.0, cfg.sample_width_px / w)
     if scale < 1.0:
