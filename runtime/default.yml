@@ -124,7 +124,7 @@ classifier:
   cm_infested: 0.8
   cm_healthy: 0.2
   prior_infested: 0.5
-  min_images: 1
+  min_images: 2  # usable frames a healthy call needs (one frame's failure must not clear an infested tree)
   min_area_m2: 0.1
   min_hole_score: null
 

@@ -105,7 +105,9 @@ class ClassifierConfig:
     cm_infested: float = field(default=0.8, metadata={"min": 0.5, "max": 1.0})
     cm_healthy: float = field(default=0.2, metadata={"min": 0.0, "max": 0.5})
     prior_infested: float = field(default=0.5, metadata={"min": 1e-6, "max": 1 - 1e-6})
-    min_images: int = field(default=1, metadata={"min": 0, "max": 10000})  # usable frames needed to call a tree healthy
+    # usable frames needed to call a tree healthy: two, so that one frame's failure (exposure, a wrong trunk, a
+    # smear no image measure sees) cannot clear an infested tree; a tree with fewer stays unknown (take more frames)
+    min_images: int = field(default=2, metadata={"min": 0, "max": 10000})
     min_area_m2: float = field(default=0.1, metadata={"min": 0.0, "max": 1000.0})  # bark needed to call a tree healthy
     # holes count as evidence from this detector score on; None = the calibration's fitted value
     min_hole_score: float | None = field(default=None, metadata={"min": 0.0, "max": 1.0})

@@ -54,6 +54,13 @@ def test_folded_normal_cannot_tell_little_from_much_bark():
 
 def test_healthy_needs_usable_images_and_area():
     assert diagnose(ev(0, 2.0, images=0), PG, CFG).state == "unknown"
+    # one usable frame (the others refused) does not clear a tree by default: a single frame's failure
+    # (over-exposure, a smear) would read an infested tree healthy; the evidence is the same, only the call waits
+    one, two = diagnose(ev(0, 2.0, images=1), PG, CFG), diagnose(ev(0, 2.0, images=2), PG, CFG)
+    assert one.state == "unknown" and two.state == "healthy"
+    assert one.confidence == pytest.approx(two.confidence) and one.confidence <= CFG.cm_healthy
+    assert diagnose(ev(0, 2.0, images=1), PG, ClassifierConfig(min_images=1)).state == "healthy"
+    assert diagnose(ev(40, 1.0, images=1), PG, CFG).state == "infested"  # an infested call needs no second frame
     assert diagnose(TreeEvidence("t", 0, 3, 0, 0.0, None, (), "mser", None), FN, CFG).state == "unknown"
     assert diagnose(ev(0, 2.0), PG, ClassifierConfig(min_area_m2=3.0)).state == "unknown"
 
