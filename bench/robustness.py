@@ -21,6 +21,10 @@ Scores, each per family value:
   so this is the hole detector alone; matching as ``offline.evaluate``.
 * **hard negatives**: false holes per m2 of bark on the held-out real bark scans
   (``sim.families`` textures marked heldout), rendered hole-free at their physical scale.
+* **frame gates**: what the runtime's exposure gates (``runtime.stages.quality``: clipped, too
+  dark, blurred; the defaults, ``--min-sharpness`` to try a blur gate) refuse per family on the
+  true trunk mask, with the sharpness measure's median: a gate that refuses one bark's sharp,
+  well-exposed frames is a robustness bug (``docs/quality-2026-12-25-sharpness-gate.md``).
 
 ``--seg-heldout AXIS:FAMILY=MODEL`` names a model trained without that family (leave one family
 out); the held-out table then puts its score on that family beside the in-family score of the
@@ -307,6 +311,54 @@ def output_path(out: Path, suffix: str) -> Path:
     return out.with_name(name + suffix)
 
 
+GATE_KINDS = ("clipped highlights", "too dark", "blurred")
+
+
+@dataclass
+class GateCounts:
+    """Frames of one family and how many each exposure gate refused (first failing gate)."""
+
+    frames: int = 0
+    refused: dict[str, int] = field(default_factory=lambda: dict.fromkeys(GATE_KINDS, 0))
+    sharpness: list[float] = field(default_factory=list)
+
+    def as_dict(self) -> dict[str, Any]:
+        med = statistics.median(self.sharpness) if self.sharpness else math.nan
+        return {"frames": self.frames, **self.refused, "sharpness_median": med}
+
+
+def score_gates(frames: list[TestFrame], min_sharpness: float | None = None) -> dict[str, GateCounts]:
+    """The runtime's exposure gates on each frame's true trunk mask, per family key (``_keys``);
+    ``min_sharpness`` replaces the default blur gate (None: the runtime default)."""
+    from runtime.stages.quality import QualityConfig, check_exposure, measure_exposure
+
+    cfg = QualityConfig() if min_sharpness is None else QualityConfig(min_sharpness=min_sharpness)
+    out: dict[str, GateCounts] = defaultdict(GateCounts)
+    for f in frames:
+        stats = measure_exposure(f.rgb, f.mask, cfg)
+        reason = check_exposure(stats, cfg)
+        kind = next((k for k in GATE_KINDS if reason is not None and reason.startswith(k)), None)
+        if reason is not None and kind is None:
+            raise ValueError(f"frame {f.plan.seed}: exposure gate reason {reason!r} is none of {GATE_KINDS}")
+        for key in _keys(f.plan):
+            g = out[key]
+            g.frames += 1
+            g.sharpness.append(stats.sharpness)
+            if kind is not None:
+                g.refused[kind] += 1
+    return dict(out)
+
+
+def gate_table(gates: dict[str, GateCounts], keys: list[str]) -> list[str]:
+    out = ["| family | frames | " + " | ".join(f"refused: {k}" for k in GATE_KINDS) + " | sharpness median |",
+           "| --- | ---: |" + " ---: |" * (len(GATE_KINDS) + 1)]
+    for k in ["all"] + keys:
+        g = gates.get(k, GateCounts())
+        med = statistics.median(g.sharpness) if g.sharpness else math.nan
+        out.append(f"| {k} | {g.frames} | " + " | ".join(str(g.refused[n]) for n in GATE_KINDS) + f" | {med:.2f} |")
+    return out
+
+
 def _bbox(mask: np.ndarray) -> tuple[int, int, int, int]:
     ys, xs = np.nonzero(mask.any(axis=1))[0], np.nonzero(mask.any(axis=0))[0]
     if len(xs) == 0:
@@ -426,6 +478,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--hard-negatives", type=int, default=0, metavar="N",
                    help="also render N hole-free frames per held-out real bark scan (default 0 = skip)")
     p.add_argument("--calibration", type=Path, default=CALIBRATION, help="where the counting cuts come from")
+    p.add_argument("--min-sharpness", type=float, metavar="X",
+                   help="blur gate for the frame-gate table (default: the runtime's, quality.min_sharpness)")
     p.add_argument("--tolerance-px", type=float, default=DEFAULT_TOLERANCE_PX)
     p.add_argument("--cache", type=Path, help="keep rendered frames here (.npz) for the next run")
     p.add_argument("--downscale", choices=("linear", "area"), default="linear",
@@ -435,6 +489,8 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.frames < 1 or args.threads < 1:
         p.error("--frames and --threads must be >= 1")
+    if args.min_sharpness is not None and not 0.0 <= args.min_sharpness <= 10.0:
+        p.error(f"--min-sharpness must be within 0..10, got {args.min_sharpness:g}")
     logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
     cv2.setNumThreads(args.threads)
     segs, yolos = _named(args.seg, "--seg"), _named(args.yolo, "--yolo")
@@ -512,6 +568,12 @@ def main(argv: list[str] | None = None) -> int:
         md += [f"| {t} | " + " | ".join(f"{r.get(t, math.nan):.2f}" for r in rates.values()) + " |" for t in textures]
         md.append("")
         js["hard_negatives_per_m2"] = rates
+
+    gates = score_gates(frames, args.min_sharpness)
+    blur = "the runtime default" if args.min_sharpness is None else f"min_sharpness {args.min_sharpness:g}"
+    md += [f"## Frame gates on the true trunk mask (runtime exposure gates, blur gate: {blur})", ""]
+    md += gate_table(gates, keys) + [""]
+    js["gates"] = {k: g.as_dict() for k, g in gates.items()}
 
     args.out.parent.mkdir(parents=True, exist_ok=True)
     output_path(args.out, ".md").write_text("\n".join(md) + "\n")

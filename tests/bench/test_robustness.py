@@ -48,6 +48,32 @@ def test_output_paths_keep_dots_in_the_name(out, md, js):
     assert robustness.output_path(Path(out), ".json") == Path(js)
 
 
+def _flat_frame(bark: str, level: int, seed: int = 1) -> robustness.TestFrame:
+    import numpy as np
+
+    from runtime.records import Holes
+
+    rng = np.random.default_rng(seed)
+    grey = np.clip(level + rng.normal(0, 12, (96, 96)), 0, 255).astype(np.uint8)
+    plan = robustness.PlannedFrame(seed, bark, "forest", "overcast", "healthy")
+    return robustness.TestFrame(plan, np.dstack([grey] * 3), np.ones((96, 96), bool),
+                                Holes.from_circles(np.zeros((0, 3)), "truth"), 2.0, 7000.0, 7000.0)
+
+
+def test_gate_table_counts_each_refusal_once_per_family_key():
+    frames = [_flat_frame("plates", 255), _flat_frame("flakes", 5), _flat_frame("smooth", 120)]
+    gates = robustness.score_gates(frames)
+    assert gates["all"].frames == 3
+    assert gates["bark:plates"].refused["clipped highlights"] == 1
+    assert gates["bark:flakes"].refused["too dark"] == 1
+    assert sum(gates["bark:smooth"].refused.values()) == 0  # noise on grey passes every default gate
+    assert sum(gates["all"].refused.values()) == 2 and gates["background:forest"].frames == 3
+    strict = robustness.score_gates(frames, min_sharpness=10.0)  # no frame is that sharp
+    assert strict["bark:smooth"].refused["blurred"] == 1
+    table = "\n".join(robustness.gate_table(gates, ["bark:plates", "bark:flakes", "bark:smooth"]))
+    assert "| bark:plates | 1 | 1 | 0 | 0 |" in table
+
+
 @pytest.mark.slow
 def test_small_run_scores_against_truth(tmp_path):
     out = tmp_path / "r"
@@ -74,3 +100,6 @@ def test_small_run_scores_against_truth(tmp_path):
     assert 0 < vis["visible"] <= holes["all"]["tp"] + holes["all"]["fn"]
     assert vis["found_at_cut"] <= min(vis["found_uncut"], holes["all"]["tp"]) and vis["found_uncut"] <= vis["visible"]
     assert "Visible holes" in out.with_suffix(".md").read_text()
+    # the frame gates saw every frame once per key
+    assert js["gates"]["all"]["frames"] == 3
+    assert sum(js["gates"][k]["frames"] for k in js["gates"] if k.startswith("bark:")) == 3
