@@ -22,9 +22,10 @@ Scores, each per family value:
 * **hard negatives**: false holes per m2 of bark on the held-out real bark scans
   (``sim.families`` textures marked heldout), rendered hole-free at their physical scale.
 * **frame gates**: what the runtime's exposure gates (``runtime.stages.quality``: clipped, too
-  dark, blurred; the defaults, ``--min-sharpness`` to try a blur gate) refuse per family on the
-  true trunk mask, with the sharpness measure's median: a gate that refuses one bark's sharp,
-  well-exposed frames is a robustness bug (``docs/quality-2026-12-25-sharpness-gate.md``).
+  dark, holes vs noise, blurred; the defaults, ``--min-sharpness`` / ``--min-hole-cnr`` to try a
+  gate) refuse per family on the true trunk mask, with the medians of the two measures: a gate
+  that refuses one bark's sharp, well-exposed frames is a robustness bug
+  (``docs/quality-2026-12-25-sharpness-gate.md``).
 
 ``--seg-heldout AXIS:FAMILY=MODEL`` names a model trained without that family (leave one family
 out); the held-out table then puts its score on that family beside the in-family score of the
@@ -311,7 +312,7 @@ def output_path(out: Path, suffix: str) -> Path:
     return out.with_name(name + suffix)
 
 
-GATE_KINDS = ("clipped highlights", "too dark", "blurred")
+GATE_KINDS = ("clipped highlights", "too dark", "holes not resolvable", "blurred")
 
 
 @dataclass
@@ -321,21 +322,32 @@ class GateCounts:
     frames: int = 0
     refused: dict[str, int] = field(default_factory=lambda: dict.fromkeys(GATE_KINDS, 0))
     sharpness: list[float] = field(default_factory=list)
+    hole_cnr: list[float] = field(default_factory=list)
 
     def as_dict(self) -> dict[str, Any]:
-        med = statistics.median(self.sharpness) if self.sharpness else math.nan
-        return {"frames": self.frames, **self.refused, "sharpness_median": med}
+        return {"frames": self.frames, **self.refused, "sharpness_median": _median(self.sharpness),
+                "hole_cnr_median": _median(self.hole_cnr)}
 
 
-def score_gates(frames: list[TestFrame], min_sharpness: float | None = None) -> dict[str, GateCounts]:
-    """The runtime's exposure gates on each frame's true trunk mask, per family key (``_keys``);
-    ``min_sharpness`` replaces the default blur gate (None: the runtime default)."""
+def _median(values: list[float]) -> float:
+    return statistics.median(values) if values else math.nan
+
+
+def score_gates(frames: list[TestFrame], min_sharpness: float | None = None,
+                min_hole_cnr: float | None = None) -> dict[str, GateCounts]:
+    """The runtime's exposure gates on each frame's true trunk mask (with its expected hole radius),
+    per family key (``_keys``); ``min_sharpness`` / ``min_hole_cnr`` replace the default blur and
+    noise gates (None: the runtime defaults)."""
     from runtime.stages.quality import QualityConfig, check_exposure, measure_exposure
 
-    cfg = QualityConfig() if min_sharpness is None else QualityConfig(min_sharpness=min_sharpness)
+    cfg = QualityConfig()
+    if min_sharpness is not None:
+        cfg = dataclasses.replace(cfg, min_sharpness=min_sharpness)
+    if min_hole_cnr is not None:
+        cfg = dataclasses.replace(cfg, min_hole_cnr=min_hole_cnr)
     out: dict[str, GateCounts] = defaultdict(GateCounts)
     for f in frames:
-        stats = measure_exposure(f.rgb, f.mask, cfg)
+        stats = measure_exposure(f.rgb, f.mask, cfg, f.hole_radius_px)
         reason = check_exposure(stats, cfg)
         kind = next((k for k in GATE_KINDS if reason is not None and reason.startswith(k)), None)
         if reason is not None and kind is None:
@@ -344,18 +356,19 @@ def score_gates(frames: list[TestFrame], min_sharpness: float | None = None) -> 
             g = out[key]
             g.frames += 1
             g.sharpness.append(stats.sharpness)
+            g.hole_cnr.append(stats.hole_cnr)
             if kind is not None:
                 g.refused[kind] += 1
     return dict(out)
 
 
 def gate_table(gates: dict[str, GateCounts], keys: list[str]) -> list[str]:
-    out = ["| family | frames | " + " | ".join(f"refused: {k}" for k in GATE_KINDS) + " | sharpness median |",
-           "| --- | ---: |" + " ---: |" * (len(GATE_KINDS) + 1)]
+    out = ["| family | frames | " + " | ".join(f"refused: {k}" for k in GATE_KINDS)
+           + " | sharpness median | hole CNR median |", "| --- | ---: |" + " ---: |" * (len(GATE_KINDS) + 2)]
     for k in ["all"] + keys:
         g = gates.get(k, GateCounts())
-        med = statistics.median(g.sharpness) if g.sharpness else math.nan
-        out.append(f"| {k} | {g.frames} | " + " | ".join(str(g.refused[n]) for n in GATE_KINDS) + f" | {med:.2f} |")
+        out.append(f"| {k} | {g.frames} | " + " | ".join(str(g.refused[n]) for n in GATE_KINDS)
+                   + f" | {_median(g.sharpness):.2f} | {_median(g.hole_cnr):.0f} |")
     return out
 
 
@@ -480,6 +493,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--calibration", type=Path, default=CALIBRATION, help="where the counting cuts come from")
     p.add_argument("--min-sharpness", type=float, metavar="X",
                    help="blur gate for the frame-gate table (default: the runtime's, quality.min_sharpness)")
+    p.add_argument("--min-hole-cnr", type=float, metavar="X",
+                   help="noise gate for the frame-gate table (default: the runtime's, quality.min_hole_cnr)")
     p.add_argument("--tolerance-px", type=float, default=DEFAULT_TOLERANCE_PX)
     p.add_argument("--cache", type=Path, help="keep rendered frames here (.npz) for the next run")
     p.add_argument("--downscale", choices=("linear", "area"), default="linear",
@@ -491,6 +506,8 @@ def main(argv: list[str] | None = None) -> int:
         p.error("--frames and --threads must be >= 1")
     if args.min_sharpness is not None and not 0.0 <= args.min_sharpness <= 10.0:
         p.error(f"--min-sharpness must be within 0..10, got {args.min_sharpness:g}")
+    if args.min_hole_cnr is not None and not 0.0 <= args.min_hole_cnr <= 1000.0:
+        p.error(f"--min-hole-cnr must be within 0..1000, got {args.min_hole_cnr:g}")
     logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
     cv2.setNumThreads(args.threads)
     segs, yolos = _named(args.seg, "--seg"), _named(args.yolo, "--yolo")
@@ -569,9 +586,10 @@ def main(argv: list[str] | None = None) -> int:
         md.append("")
         js["hard_negatives_per_m2"] = rates
 
-    gates = score_gates(frames, args.min_sharpness)
-    blur = "the runtime default" if args.min_sharpness is None else f"min_sharpness {args.min_sharpness:g}"
-    md += [f"## Frame gates on the true trunk mask (runtime exposure gates, blur gate: {blur})", ""]
+    gates = score_gates(frames, args.min_sharpness, args.min_hole_cnr)
+    tried = [f"{n} {v:g}" for n, v in (("min_sharpness", args.min_sharpness), ("min_hole_cnr", args.min_hole_cnr))
+             if v is not None]
+    md += [f"## Frame gates on the true trunk mask (runtime exposure gates; {', '.join(tried) or 'defaults'})", ""]
     md += gate_table(gates, keys) + [""]
     js["gates"] = {k: g.as_dict() for k, g in gates.items()}
 

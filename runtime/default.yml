@@ -116,6 +116,8 @@ quality:
   min_mean_level: 20.0
   min_sharpness: 0.0  # blur gate off: the measure cannot see blur under sensor noise (docs/quality-2026-12-25-sharpness-gate.md)
   sample_width_px: 512
+  min_hole_cnr: 0.0  # holes vs the sensor noise (half the bark level / noise of a hole-sized mean); 0 = off
+  cnr_window_px: 384  # full-resolution window around the trunk centre where it is measured
 
 # tree classifier (runtime/stages/diagnosis.py): poisson-gamma (area-aware, default) or folded-normal (thesis); calibration from calib/fit_classifier.py
 classifier:

@@ -212,7 +212,8 @@ class Pipeline:
         if reason:
             return _Gates(reason)
         area = bark_area_m2(distance_m, trunk.width_px, trunk.height_px, intr)
-        stats = measure_exposure(rgb, trunk.mask, self.cfg.quality)
+        radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
+        stats = measure_exposure(rgb, trunk.mask, self.cfg.quality, radius)
         return _Gates(check_exposure(stats, self.cfg.quality), area, stats.rounded())
 
     def _result(self, frame: Frame, got: _SoFar, t_start: float, reason: str | None,

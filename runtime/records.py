@@ -246,19 +246,21 @@ class StageTimings:
 @dataclass(frozen=True)
 class ExposureStats:
     """The quality stage's measures on the trunk pixels: the share of clipped highlights, the mean
-    gray level (0-255), the contrast-normalised sharpness, and the share of hard shadow pixels
-    (direct sun: what the tree classifier's sun term reads)."""
+    gray level (0-255), the contrast-normalised sharpness, the share of hard shadow pixels
+    (direct sun: what the tree classifier's sun term reads), and the holes' contrast to the noise
+    (``runtime.stages.quality.hole_contrast_to_noise``; 0 = not measured)."""
 
     clipped_fraction: float
     mean_level: float
     sharpness: float
     shadow_fraction: float = 0.0  # trunk pixels darker than half their neighbourhood: hard (direct) light
+    hole_cnr: float = 0.0
 
     def rounded(self) -> "ExposureStats":
         """At the precision the store keeps, so that a frame result read back from the store
         diagnoses exactly like the live one."""
         return ExposureStats(round(self.clipped_fraction, 5), round(self.mean_level, 2), round(self.sharpness, 4),
-                             round(self.shadow_fraction, 5))
+                             round(self.shadow_fraction, 5), round(self.hole_cnr, 2))
 
     def as_dict(self) -> dict[str, float]:
         """Rounded, keyed by field name (the store's ``extra_json["exposure"]``)."""

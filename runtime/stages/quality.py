@@ -38,6 +38,10 @@ class QualityConfig:
     # sharp frames of coarse bark (docs/quality-2026-12-25-sharpness-gate.md); the measure is recorded either way
     min_sharpness: float = field(default=0.0, metadata={"min": 0.0, "max": 10.0})
     sample_width_px: int = field(default=512, metadata={"min": 32, "max": 16384})  # exposure/blur measured here
+    # holes resolvable against the noise: half the bark level over the noise of a hole-sized mean (below 30 the
+    # visible-hole recall at the counting cut was 0.04 on the simulator's families); 0 disables
+    min_hole_cnr: float = field(default=0.0, metadata={"min": 0.0, "max": 1000.0})
+    cnr_window_px: int = field(default=384, metadata={"min": 64, "max": 4096})  # full-resolution window it uses
 
     def __post_init__(self) -> None:
         if self.min_distance_m >= self.max_distance_m:
@@ -70,7 +74,31 @@ def check_trunk(trunk: TrunkMask, cfg: QualityConfig) -> str | None:
     return None
 
 
-def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> ExposureStats:
+def hole_contrast_to_noise(rgb: np.ndarray, mask: np.ndarray, center_xy: tuple[int, int], hole_radius_px: float,
+                           window_px: int = 384) -> float:
+    """How well a hole stands out of the sensor noise, at full resolution in a ``window_px`` square
+    around ``center_xy`` on the (eroded) trunk: half the mean grey level (a hole's contrast, taken
+    as half the bark's level) over the noise of a hole-sized mean, robust sigma of the grey image
+    minus its 1-px Gaussian blur / max(1, ``hole_radius_px``). 0.0 when the window holds too little
+    trunk to tell. Dark, noisy and far frames read low; on the simulator's families it ordered the
+    frames by their visible-hole recall (docs/quality-2026-12-25-sharpness-gate.md)."""
+    h, w = mask.shape
+    half = window_px // 2
+    x0 = int(min(max(center_xy[0] - half, 0), max(w - window_px, 0)))
+    y0 = int(min(max(center_xy[1] - half, 0), max(h - window_px, 0)))
+    win = rgb[y0:y0 + window_px, x0:x0 + window_px]
+    inner = cv2.erode(mask[y0:y0 + window_px, x0:x0 + window_px].astype(np.uint8), np.ones((15, 15), np.uint8))
+    sel = inner.astype(bool)
+    if int(sel.sum()) < 1024:
+        return 0.0
+    gray = cv2.cvtColor(np.ascontiguousarray(win), cv2.COLOR_RGB2GRAY).astype(np.float32)
+    fine = (gray - cv2.GaussianBlur(gray, (0, 0), 1.0))[sel]
+    sigma = max(0.5, 1.4826 * float(np.median(np.abs(fine - np.median(fine)))))
+    return 0.5 * float(gray[sel].mean()) * max(1.0, hole_radius_px) / sigma
+
+
+def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig,
+                     hole_radius_px: float | None = None) -> ExposureStats:
     """Clipped fraction, mean level and sharpness on the trunk, at ``sample_width_px`` width.
 
     Sharpness is contrast-normalised: the mean |second derivative| along x and along y (the
@@ -80,7 +108,10 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
     (blur drawn before the sensor noise, as in a camera): the noise keeps the finest detail, so
     motion blur of two hole diameters leaves it at 0.86-0.89 of its sharp value and strong defocus
     does not lower it, while coarse bark (furrowed, the photo scans) reads 0.3-0.5 when sharp. It
-    is recorded with every frame; ``min_sharpness`` (off by default) gates on it."""
+    is recorded with every frame; ``min_sharpness`` (off by default) gates on it. With
+    ``hole_radius_px`` (the expected hole radius at the frame's distance) it also measures
+    ``hole_contrast_to_noise`` around the trunk's centre (else ``hole_cnr`` is 0)."""
+    full_rgb, full_mask = rgb, mask
     h, w = mask.shape
     scale = min(1.0, cfg.sample_width_px / w)
     if scale < 1.0:
@@ -109,7 +140,12 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig) -> E
     # its false positives): the share of pixels below half their 6-px neighbourhood mean
     dark = (gray < 0.5 * cv2.GaussianBlur(gray, (0, 0), 6.0)).view(np.uint8)
     shadow = cv2.countNonZero(cv2.bitwise_and(dark, inner)) / cv2.countNonZero(inner)
-    return ExposureStats(clipped, mean_level, sharp, shadow)
+    cnr = 0.0
+    if hole_radius_px is not None:
+        mom = cv2.moments(m8, binaryImage=True)
+        center = (round(mom["m10"] / mom["m00"] / scale), round(mom["m01"] / mom["m00"] / scale))
+        cnr = hole_contrast_to_noise(full_rgb, full_mask, center, hole_radius_px, cfg.cnr_window_px)
+    return ExposureStats(clipped, mean_level, sharp, shadow, cnr)
 
 
 def check_exposure(stats: ExposureStats, cfg: QualityConfig) -> str | None:
@@ -118,6 +154,9 @@ def check_exposure(stats: ExposureStats, cfg: QualityConfig) -> str | None:
                 f"(max {cfg.max_clipped_fraction:.0%})")
     if stats.mean_level < cfg.min_mean_level:
         return f"too dark: trunk mean level {stats.mean_level:.0f} < {cfg.min_mean_level:g}"
+    if cfg.min_hole_cnr > 0 and 0 < stats.hole_cnr < cfg.min_hole_cnr:
+        return (f"holes not resolvable against the noise: contrast-to-noise {stats.hole_cnr:.0f} < "
+                f"{cfg.min_hole_cnr:g}")
     if cfg.min_sharpness > 0 and stats.sharpness < cfg.min_sharpness:
         return f"blurred (motion or focus): sharpness {stats.sharpness:.2f} < {cfg.min_sharpness:g}"
     return None

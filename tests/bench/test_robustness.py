@@ -70,8 +70,10 @@ def test_gate_table_counts_each_refusal_once_per_family_key():
     assert sum(gates["all"].refused.values()) == 2 and gates["background:forest"].frames == 3
     strict = robustness.score_gates(frames, min_sharpness=10.0)  # no frame is that sharp
     assert strict["bark:smooth"].refused["blurred"] == 1
+    noisy = robustness.score_gates(frames, min_hole_cnr=1000.0)  # no frame's holes stand out that far
+    assert noisy["bark:smooth"].refused["holes not resolvable"] == 1 and gates["all"].hole_cnr[2] > 0
     table = "\n".join(robustness.gate_table(gates, ["bark:plates", "bark:flakes", "bark:smooth"]))
-    assert "| bark:plates | 1 | 1 | 0 | 0 |" in table
+    assert "| bark:plates | 1 | 1 | 0 | 0 | 0 |" in table
 
 
 @pytest.mark.slow

@@ -61,7 +61,7 @@ def test_typed_records_roundtrip_under_the_same_json_keys(tmp_path):
         (back,) = s.frames()
     assert json.loads(t_json) == {"debayer": 1.25, "segment": 30.5, "quality": 2.0, "holes": 41.125, "total": 75.0}
     assert json.loads(extra)["exposure"] == {"clipped_fraction": 0.01235, "mean_level": 101.24, "sharpness": 0.7346,
-                                             "shadow_fraction": 0.02346}
+                                             "shadow_fraction": 0.02346, "hole_cnr": 0.0}
     assert back.timings == timings and back.exposure == exposure.rounded()
     assert back.exposure.rounded() == back.exposure  # what the pipeline carries is already at that precision
 
