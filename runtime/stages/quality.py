@@ -106,7 +106,7 @@ def measure_exposure(rgb: np.ndarray, mask: np.ndarray, cfg: QualityConfig,
     blur|; a smear of a low-noise image removes the finest texture first and lowers it, a darker
     or flatter exposure of the same sharp bark does not. Measured on the simulator's families
     (blur drawn before the sensor noise, as in a camera): the noise keeps the finest detail, so
-    motion blur of two hole diameters leaves it at 0.86-0.89 of its sharp value and strong defocus
+    motion blur of two hole diameters leaves it at a median 0.96 of its sharp value and strong defocus
     does not lower it, while coarse bark (furrowed, the photo scans) reads 0.3-0.5 when sharp. It
     is recorded with every frame; ``min_sharpness`` (off by default) gates on it. With
     ``hole_radius_px`` (the expected hole radius at the frame's distance) it also measures
