@@ -55,6 +55,7 @@ import yaml
 from offline.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, match_holes
 from runtime.records import Holes, TrunkMask
 from runtime.stages.holes.geometry import expected_hole_radius_px
+from runtime.stages.quality import EXPOSURE_GATES
 from sim.visibility import VISIBLE, visible
 
 log = logging.getLogger(__name__)
@@ -312,7 +313,7 @@ def output_path(out: Path, suffix: str) -> Path:
     return out.with_name(name + suffix)
 
 
-GATE_KINDS = ("clipped highlights", "too dark", "holes not resolvable", "blurred")
+GATE_KINDS = EXPOSURE_GATES  # the reasons check_exposure gives, in its order
 
 
 @dataclass

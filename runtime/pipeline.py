@@ -191,12 +191,12 @@ class Pipeline:
             trunk, ms = _timed(self.segmenter, *seg_args)
             got = dataclasses.replace(got.timed(segment_ms=ms), trunk=trunk)
             stage = "quality"
-            gates, ms = _timed(self._gates, rgb, trunk, distance_m, intr)
+            radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
+            gates, ms = _timed(self._gates, rgb, trunk, distance_m, intr, radius)
             got = dataclasses.replace(got.timed(quality_ms=ms), area_m2=gates.area_m2, exposure=gates.exposure)
             if gates.reason:
                 return self._result(frame, got, t_start, gates.reason)
             stage = "holes"
-            radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
             holes, ms = _timed(self.detector, rgb, trunk, radius)
             return self._result(frame, got.timed(holes_ms=ms), t_start, None, holes)
         except BarkscanError as err:
@@ -205,15 +205,15 @@ class Pipeline:
             log.warning("frame %s/%s: %s stage failed", frame.tree_id, frame.frame_id, stage, exc_info=True)
             return self._result(frame, got, t_start, f"{stage} stage failed: {type(err).__name__}: {err}")
 
-    def _gates(self, rgb: np.ndarray, trunk: TrunkMask, distance_m: float, intr: Intrinsics) -> _Gates:
+    def _gates(self, rgb: np.ndarray, trunk: TrunkMask, distance_m: float, intr: Intrinsics,
+               hole_radius_px: float) -> _Gates:
         """The quality stage after segmentation: trunk present and large enough, then its bark area
-        and its exposure (clipped, level, blur) measured and gated."""
+        and its exposure (clipped, level, holes vs noise, blur) measured and gated."""
         reason = trunk.unusable_reason or check_trunk(trunk, self.cfg.quality)
         if reason:
             return _Gates(reason)
         area = bark_area_m2(distance_m, trunk.width_px, trunk.height_px, intr)
-        radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
-        stats = measure_exposure(rgb, trunk.mask, self.cfg.quality, radius)
+        stats = measure_exposure(rgb, trunk.mask, self.cfg.quality, hole_radius_px)
         return _Gates(check_exposure(stats, self.cfg.quality), area, stats.rounded())
 
     def _result(self, frame: Frame, got: _SoFar, t_start: float, reason: str | None,

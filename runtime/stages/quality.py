@@ -19,6 +19,9 @@ from runtime.records import ExposureStats, Frame, Intrinsics, TrunkMask
 from runtime.stages.area import expected_hole_radius_px
 from runtime.stages.resample import area_downscale
 
+# what each exposure gate's reason starts with (check_exposure), in the order they are tried
+EXPOSURE_GATES: tuple[str, ...] = ("clipped highlights", "too dark", "holes not resolvable", "blurred")
+
 
 @dataclass(frozen=True)
 class QualityConfig:
