@@ -39,6 +39,9 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--input-gain", action="store_true",
                    help="divide out the local shading in the model's first step (export/yolo/shading.py): "
                         "exposure, backlight, shadows and dark bark look alike to the layers after it")
+    p.add_argument("--obj-iou-ratio", type=float, default=1.0, metavar="R",
+                   help="objectness target (1 - R) + R x IoU of the assigned box (official: 1.0, the IoU): "
+                        "a lower R keeps a found hole's score from saturating at its box's IoU (export/yolo/loss.py)")
     p.add_argument("--init", default=None, metavar="CKPT|ONNX|NAME",
                    help="fine-tune from a checkpoint (best.pt / last.pt), a shipped ONNX file (rebuilt in memory, as "
                         "`barkscan export rebuild` does) or its models/ name, e.g. holes-yolov7-tiny: its "
@@ -52,12 +55,14 @@ def run_train(args) -> int:
 
     if args.img % 32:
         raise InputError(f"--img {args.img} must be a multiple of 32")
+    if not 0.0 <= args.obj_iou_ratio <= 1.0:
+        raise InputError(f"--obj-iou-ratio {args.obj_iou_ratio} must be within [0, 1]")
     s = TrainSettings(data=args.data, out=args.out, arch=args.arch, image_px=args.img, batch=args.batch,
                       epochs=args.epochs, iters_per_epoch=args.iters_per_epoch, lr0=args.lr0, threads=args.threads,
                       optimizer=args.optimizer, warmup_iters=args.warmup_iters,
                       seed=args.seed, anchors=args.anchors, max_minutes=args.max_minutes, val_limit=args.val_limit,
                       augment=Augment(mosaic=args.mosaic), exclude=tuple(args.exclude_family),
-                      input_gain=args.input_gain)
+                      input_gain=args.input_gain, obj_iou_ratio=args.obj_iou_ratio)
     result = train(s, resume=args.resume, init=args.init)
     print(json.dumps({"out": result["out"], "best_map50": round(result["best_map50"], 4),
                       "epochs": len(result["history"]), "stopped_early": result["stopped_early"]}))

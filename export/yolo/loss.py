@@ -2,9 +2,18 @@
 
 Assignment: a target is given to every anchor whose width/height ratio to it is below
 ``anchor_t`` (4.0) on every scale, and to the grid cell holding its centre plus the two nearest
-neighbouring cells (offset 0.5). Box loss 1 - CIoU; objectness BCE against the (detached) IoU;
+neighbouring cells (offset 0.5). Box loss 1 - CIoU; objectness BCE against
+``(1 - obj_iou_ratio) + obj_iou_ratio * IoU`` (detached; the official ``model.gr``, 1.0 = the IoU itself);
 class BCE on the assigned anchors (also with one class, so that end2end ``obj * cls`` scores
-stay meaningful). Targets are ``[n, 6]``: image index, class, cx, cy, w, h in input pixels.
+stay meaningful).
+
+Why the ratio is a setting: with the IoU as the target, a 4.5 px hole found one pixel off has an IoU
+near 0.6, so the score of a plainly found hole saturates at 0.6-0.8 and a counting cut there throws
+half of them away (the 2026-12-25 P3 file: median true-hole score 0.645, 99th percentile 0.81). For
+entrance holes only the centre matters (matched within a tolerance), so a lower ratio lets the score say
+"a hole is here" instead of "a hole is here and its box is exact".
+
+Targets are ``[n, 6]``: image index, class, cx, cy, w, h in input pixels.
 """
 
 from __future__ import annotations
@@ -27,6 +36,11 @@ class LossGains:
     cls: float = 0.5
     anchor_t: float = 4.0
     balance: tuple[float, float, float] = (4.0, 1.0, 0.4)
+    obj_iou_ratio: float = 1.0  # objectness target (1 - r) + r * IoU; 1.0 = the official default
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.obj_iou_ratio <= 1.0:
+            raise ValueError(f"obj_iou_ratio must be within [0, 1], got {self.obj_iou_ratio}")
 
 
 def bbox_ciou(a: torch.Tensor, b: torch.Tensor, eps: float = 1e-7) -> torch.Tensor:
@@ -72,7 +86,8 @@ class YoloLoss:
                 pwh = (ps[:, 2:4].sigmoid() * 2) ** 2 * anch
                 iou = bbox_ciou(torch.cat((pxy, pwh), 1), tbox)
                 lbox = lbox + (1.0 - iou).mean()
-                tobj[b, a, gj, gi] = iou.detach().clamp(0).to(tobj.dtype)
+                r = self.g.obj_iou_ratio
+                tobj[b, a, gj, gi] = ((1.0 - r) + r * iou.detach().clamp(0)).to(tobj.dtype)
                 t = torch.zeros_like(ps[:, 5:])
                 t[torch.arange(len(tcls)), tcls] = 1.0
                 lcls = lcls + self.bce(ps[:, 5:], t)

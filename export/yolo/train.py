@@ -21,7 +21,7 @@ from runtime.errors import InputError
 from .anchors import anchor_fitness, as_rows, kmeans_anchors
 from .dataset import Augment, DataSpec, TrainView, all_box_wh, load_data_yaml, load_split, pad_to_stride
 from .decode import decode_maps
-from .loss import YoloLoss
+from .loss import LossGains, YoloLoss
 from .metrics import Evaluator, cxcywh_to_xyxy, nms
 from .model import OFFICIAL_ANCHORS, PARENTS, YoloModel, build, levels, transfer
 from .shading import ShadingGain
@@ -54,6 +54,7 @@ class TrainSettings:
     augment: Augment = field(default_factory=Augment)
     exclude: tuple[str, ...] = ()  # AXIS:FAMILY of tiles never trained or validated on (leave one family out)
     input_gain: bool = False  # the local shading gain (export/yolo/shading.py) before the first layer
+    obj_iou_ratio: float = 1.0  # objectness target (1 - r) + r * IoU (export/yolo/loss.py); 1.0 = official
 
 
 class Ema:
@@ -354,7 +355,8 @@ def train(s: TrainSettings, resume: str | None = None, init: str | None = None) 
     if ckpt:
         ema, start_epoch, best, history, elapsed0 = _restore(s, ckpt, model, opt, resume)
     ipe = s.iters_per_epoch or max(1, math.ceil(len(data.train_imgs) / s.batch))
-    run = _Run(model, ema, opt, YoloLoss(model, s.image_px), ipe, s.epochs * ipe, _Clock(elapsed0, time.time()))
+    loss = YoloLoss(model, s.image_px, LossGains(obj_iou_ratio=s.obj_iou_ratio))
+    run = _Run(model, ema, opt, loss, ipe, s.epochs * ipe, _Clock(elapsed0, time.time()))
     stopped_early = False
     for epoch in range(start_epoch, s.epochs):
         view = TrainView(data.train_imgs, data.train_labs, s.image_px, s.augment, seed=s.seed * 1000 + epoch)

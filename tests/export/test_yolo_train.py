@@ -13,7 +13,7 @@ torch = pytest.importorskip("torch")
 
 from export.yolo.anchors import anchor_fitness, kmeans_anchors  # noqa: E402
 from export.yolo.dataset import Augment, TrainView, load_data_yaml, load_split, read_labels  # noqa: E402
-from export.yolo.loss import YoloLoss  # noqa: E402
+from export.yolo.loss import LossGains, YoloLoss, bbox_ciou  # noqa: E402
 from export.yolo.metrics import Evaluator  # noqa: E402
 from export.yolo.model import build  # noqa: E402
 from export.yolo.train import TrainSettings, load_checkpoint, train  # noqa: E402
@@ -151,3 +151,43 @@ def test_evaluator_scores_against_truth():
     r = ev.result(0.25)
     assert (r.tp, r.fp, r.fn) == (2, 1, 0)
     assert r.ap50 == pytest.approx(0.5 * 1.0 + 0.5 * (2 / 3))
+
+
+def _obj_grad_at_targets(ratio: float, box_logit: float) -> tuple[float, float]:
+    """d(loss) / d(objectness logit), summed over the cells assigned to one hole, with every objectness
+    logit at 0 (score 0.5) and every box offset logit at ``box_logit`` (0 = centred on its cell); and the mean
+    CIoU of those cells' boxes."""
+    model = build("yolov7-tiny-p3", anchors=((5, 5, 6, 6, 7, 7),), image_px=64).train()
+    with torch.no_grad():
+        maps = model(torch.zeros(1, 3, 64, 64))
+    preds = [torch.zeros_like(p) for p in maps]
+    for p in preds:
+        p[..., 0:2] = box_logit
+    preds = [p.requires_grad_(True) for p in preds]
+    targets = torch.tensor([[0, 0, 28.0, 28.0, 6.0, 6.0]])  # one 6 px hole; cells of stride 8
+    loss_fn = YoloLoss(model, 64, LossGains(obj_iou_ratio=ratio))
+    loss, _ = loss_fn(preds, targets)
+    loss.backward()
+    b, a, gj, gi, tbox, _, anch = loss_fn._assign(0, preds[0], targets)
+    g = preds[0].grad[b, a, gj, gi, 4]
+    ps = preds[0].detach()[b, a, gj, gi]
+    iou = bbox_ciou(torch.cat((ps[:, :2].sigmoid() * 2 - 0.5, (ps[:, 2:4].sigmoid() * 2) ** 2 * anch), 1), tbox)
+    return float(g.sum()), float(iou.mean())
+
+
+def test_objectness_target_follows_the_iou_ratio():
+    # official (ratio 1): a box far off its hole (CIoU < 0.5) is taught a score below 0.5, whatever is there
+    g1, iou = _obj_grad_at_targets(1.0, box_logit=3.0)
+    assert iou < 0.5 and g1 > 0
+    # ratio 0: the cells that hold the hole are taught "a hole is here" (score up), however off the box
+    g0, _ = _obj_grad_at_targets(0.0, box_logit=3.0)
+    assert g0 < 0
+    # a partial ratio sits between the two
+    gh, _ = _obj_grad_at_targets(0.5, box_logit=3.0)
+    assert g0 < gh < g1
+
+
+@pytest.mark.parametrize("ratio", [-0.1, 1.5, float("nan")])
+def test_objectness_iou_ratio_outside_0_1_is_refused(ratio):
+    with pytest.raises(ValueError, match="obj_iou_ratio"):
+        LossGains(obj_iou_ratio=ratio)
