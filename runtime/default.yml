@@ -118,6 +118,7 @@ quality:
   sample_width_px: 512
   min_hole_cnr: 0.0  # holes vs the sensor noise (half the bark level / noise of a hole-sized mean); 0 = off
   cnr_window_px: 384  # full-resolution window around the trunk centre where it is measured
+  max_smear_hole_diameters: 0.5  # drone motion x exposure time across the line of sight; 0 = off; unknown passes
 
 # tree classifier (runtime/stages/diagnosis.py): poisson-gamma (area-aware, default) or folded-normal (thesis); calibration from calib/fit_classifier.py
 classifier:

@@ -1,6 +1,6 @@
 """The frame pipeline: Frame -> FrameResult, and a tree's FrameResults -> TreeDiagnosis.
 
-    debayer -> size vs intrinsics -> distance gate -> trunk segmentation -> trunk/exposure/blur
+    debayer -> size vs intrinsics -> distance gate -> motion smear gate -> trunk segmentation -> trunk/exposure/blur
     gates -> hole detection (expected hole radius from distance and fx) -> bark area, hpa
 
 ``Pipeline.process`` never raises for a bad frame: any stage that cannot use the frame ends it
@@ -34,7 +34,7 @@ from runtime.records import ExposureStats, Frame, FrameResult, Holes, Intrinsics
 from runtime.stages.area import bark_area_m2, expected_hole_radius_px, holes_per_area
 from runtime.stages.debayer import to_rgb
 from runtime.stages.diagnosis import Classifier, diagnose, load_classifier
-from runtime.stages.quality import check_distance, check_exposure, check_trunk, measure_exposure
+from runtime.stages.quality import check_distance, check_exposure, check_motion, check_trunk, measure_exposure
 from runtime.stages.tree import pool
 
 log = logging.getLogger(__name__)
@@ -186,12 +186,15 @@ class Pipeline:
             reason = check_distance(frame, self.cfg.quality, intr)
             if reason or distance_m is None:  # check_distance names a missing distance
                 return self._result(frame, got, t_start, reason or "no distance for this frame")
+            radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
+            reason = check_motion(frame, distance_m, intr, self.cfg.quality, radius)
+            if reason:
+                return self._result(frame, got, t_start, reason)
             stage = "segment"
             seg_args = (rgb, distance_m, intr) if getattr(self.segmenter, "uses_distance", False) else (rgb,)
             trunk, ms = _timed(self.segmenter, *seg_args)
             got = dataclasses.replace(got.timed(segment_ms=ms), trunk=trunk)
             stage = "quality"
-            radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
             gates, ms = _timed(self._gates, rgb, trunk, distance_m, intr, radius)
             got = dataclasses.replace(got.timed(quality_ms=ms), area_m2=gates.area_m2, exposure=gates.exposure)
             if gates.reason:

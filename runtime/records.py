@@ -14,6 +14,7 @@ messages that say expected vs actual. Stages never mutate a record; they return 
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -58,7 +59,11 @@ class Pose:
     """Vehicle pose at capture: local NED position (m) and attitude (rad); global position optional
     (WGS84 latitude/longitude in degrees, ``alt_m`` metres above mean sea level, as MAVLink's
     GLOBAL_POSITION_INT gives it). For a tree's position (``TreeDiagnosis.position``) these are the
-    tree's point on the trunk: north/east/down and lat/lon/alt of the point the camera saw."""
+    tree's point on the trunk: north/east/down and lat/lon/alt of the point the camera saw.
+
+    ``velocity_ned_mps`` (north, east, down in m/s, MAVLink LOCAL_POSITION_NED vx, vy, vz) and
+    ``yaw_rate_rps`` (ATTITUDE yawspeed) are the vehicle's motion at capture, None where unknown: with
+    the exposure time they give the motion smear of the frame (``runtime.stages.quality.motion_smear_px``)."""
 
     north_m: float = 0.0
     east_m: float = 0.0
@@ -69,6 +74,8 @@ class Pose:
     lat_deg: float | None = None
     lon_deg: float | None = None
     alt_m: float | None = None
+    velocity_ned_mps: tuple[float, float, float] | None = None
+    yaw_rate_rps: float | None = None
 
 
 @dataclass(frozen=True)
@@ -78,6 +85,8 @@ class Frame:
     ``pixels`` is HxWx3 uint8 RGB for ``RGB8`` or HxW uint8 for Bayer/Mono formats.
     ``distance_m`` is the camera-trunk distance (LiDAR) valid at capture time, or None when
     unknown; ``distance_age_s`` how old that reading was when the frame was captured.
+    ``exposure_s`` is the sensor's exposure time for this frame (the camera's ExposureTime), None when
+    unknown.
     """
 
     frame_id: str
@@ -90,8 +99,12 @@ class Frame:
     pose: Pose | None = None
     source: str = ""
     camera_frame_id: int | None = None
+    exposure_s: float | None = None
 
     def __post_init__(self) -> None:
+        if self.exposure_s is not None and not (math.isfinite(self.exposure_s) and self.exposure_s > 0):
+            raise ValueError(f"frame {self.frame_id}: exposure_s must be a positive number of seconds, "
+                             f"got {self.exposure_s!r}")
         if self.pixel_format not in PIXEL_FORMATS:
             raise ValueError(f"frame {self.frame_id}: pixel_format {self.pixel_format!r} not in {PIXEL_FORMATS}")
         if self.pixels.dtype != np.uint8:

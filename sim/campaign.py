@@ -3,7 +3,7 @@
     OUT/campaign.json                 format, version, seed, pixel_format, camera, trees
     OUT/tree_00/frame_000.png ...     BayerRG8 (1-channel mosaic) or RGB8 frames
     OUT/tree_00/frames.csv            file,timestamp_s,distance_m,north_m,east_m,down_m,roll_rad,pitch_rad,
-                                      yaw_rad,lat_deg,lon_deg
+                                      yaw_rad,lat_deg,lon_deg,exposure_s,vn_mps,ve_mps,vd_mps,yaw_rate_rps
     OUT/truth/trees.json              per tree: state, density, diameter, lighting per frame, bark family,
                                       scan texture, hole looks, background per frame; the family mix
     OUT/truth/tree_00/frame_000.json  holes [[x, y, r]], distance_m, lighting, trunk_width_px, trunk_height_px,
@@ -36,7 +36,9 @@ log = logging.getLogger(__name__)
 
 PIXEL_FORMATS = ("BayerRG8", "RGB8")
 SIDECAR_FIELDS = ("file", "timestamp_s", "distance_m", "north_m", "east_m", "down_m",
-                  "roll_rad", "pitch_rad", "yaw_rad", "lat_deg", "lon_deg")
+                  "roll_rad", "pitch_rad", "yaw_rad", "lat_deg", "lon_deg",
+                  "exposure_s", "vn_mps", "ve_mps", "vd_mps", "yaw_rate_rps")
+EXPOSURE_S = 0.002  # the camera's exposure time in every campaign frame (CameraConfig.exposure_us default)
 ORIGIN_LAT_DEG, ORIGIN_LON_DEG = 49.05, 13.78  # Sumava, near Vimperk
 PNG_FAST = [cv2.IMWRITE_PNG_COMPRESSION, 1]
 # per-tree lighting mix (the frames of a tree mostly share its light; auto exposure sometimes misses)
@@ -224,12 +226,31 @@ def _sidecar_row(name: str, clock: float, frame: FrameSpec, visit: _TreeVisit, b
     yaw = math.atan2(-math.sin(bearing_rad), -math.cos(bearing_rad))
     lat = ORIGIN_LAT_DEG + north / 111_320.0
     lon = ORIGIN_LON_DEG + east / (111_320.0 * math.cos(math.radians(ORIGIN_LAT_DEG)))
+    vn, ve, vd = smear_velocity_ned(frame, yaw)
     return {
         "file": name, "timestamp_s": f"{clock:.3f}", "distance_m": f"{frame.distance_m:.4f}",
         "north_m": f"{north:.3f}", "east_m": f"{east:.3f}", "down_m": f"{-frame.height_m:.3f}",
         "roll_rad": f"{frame.roll_rad:.5f}", "pitch_rad": f"{frame.pitch_rad:.5f}", "yaw_rad": f"{yaw:.5f}",
-        "lat_deg": f"{lat:.8f}", "lon_deg": f"{lon:.8f}",
+        "lat_deg": f"{lat:.8f}", "lon_deg": f"{lon:.8f}", "exposure_s": f"{EXPOSURE_S:g}",
+        "vn_mps": f"{vn:.5f}", "ve_mps": f"{ve:.5f}", "vd_mps": f"{vd:.5f}", "yaw_rate_rps": "0",
     }
+
+
+def smear_velocity_ned(frame: FrameSpec, yaw_rad: float, camera: SimCamera | None = None,
+                       exposure_s: float = EXPOSURE_S) -> tuple[float, float, float]:
+    """The drone's velocity (north, east, down, m/s) that explains the frame's rendered motion smear
+    (``camera_look.motion_blur_px`` full-resolution pixels at ``motion_blur_angle_rad`` in the image)
+    in ``exposure_s``: sideways and vertical to the level line of sight at bearing ``yaw_rad``, as the
+    runtime's ``motion_smear_px`` reads it back; 0 for a sharp frame."""
+    camera = camera or SimCamera()
+    look = frame.camera_look
+    length = look.motion_blur_px
+    if length <= 0.0:
+        return 0.0, 0.0, 0.0
+    a = look.motion_blur_angle_rad
+    v_right = length * math.cos(a) * frame.distance_m / (camera.fx_px * exposure_s)
+    v_down = length * math.sin(a) * frame.distance_m / (camera.fy_px * exposure_s)
+    return -math.sin(yaw_rad) * v_right, math.cos(yaw_rad) * v_right, v_down
 
 
 def _tree_truth(tree: TreeSpec, lightings: list[str], tree_lighting: str, backgrounds: list[str]) -> dict:

@@ -12,6 +12,7 @@ the Camera with exponential backoff. Camera timestamps are mapped to ``time.mono
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable
@@ -137,6 +138,7 @@ class AravisCamera:
         self._backoff_s = config.reconnect_min_s
         self._next_trigger_s = 0.0
         self._seq = 0
+        self._exposure_s: float | None = None  # read back after configuring (manual exposure)
 
     # --- opening and configuring -------------------------------------------------------------
     def open(self) -> None:
@@ -167,6 +169,7 @@ class AravisCamera:
         except GLib.Error as err:
             raise CameraError(f"camera {cfg.device_id or '(first found)'}: cannot start ({err.message})") from err
         self._cam, self._stream = cam, stream
+        self._exposure_s = self._read_exposure_s(cam)
         self._lost.clear()
         self._clock.reset()
         self._last_buffer_s = time.monotonic()
@@ -212,6 +215,14 @@ class AravisCamera:
         if cfg.throughput_limit_bytes_s > 0 and self._feature(cam, "DeviceLinkThroughputLimit"):
             cam.set_integer("DeviceLinkThroughputLimit", cfg.throughput_limit_bytes_s)
 
+    def _read_exposure_s(self, cam: Any) -> float | None:
+        """The exposure time the camera reports (ExposureTime / ExposureTimeAbs, microseconds) in seconds;
+        None when it has no such feature or reports no positive finite value."""
+        if not (self._feature(cam, "ExposureTime") or self._feature(cam, "ExposureTimeAbs")):
+            return None
+        us = _safe(lambda: float(cam.get_exposure_time()), None)
+        return us / 1e6 if us is not None and math.isfinite(us) and us > 0 else None
+
     def _on_control_lost(self, *_args: object) -> None:  # may run on an Aravis thread
         log.warning("camera %s: control lost", self.config.device_id or "(first)")
         self._lost.set()
@@ -255,6 +266,8 @@ class AravisCamera:
         self.counters.frames += 1
         self._seq += 1
         cam_id = buf.get_frame_id()
+        # what the motion-smear gate needs: under auto exposure the camera's value of now, else the one set
+        exposure_s = self._read_exposure_s(self._cam) if self.config.exposure_auto else self._exposure_s
         return Frame(
             frame_id=f"cam-{self._seq:06d}",
             tree_id="",
@@ -263,6 +276,7 @@ class AravisCamera:
             capture_time_s=self._clock.to_monotonic(buf.get_timestamp(), buf.get_system_timestamp()),
             source=self.name,
             camera_frame_id=int(cam_id),
+            exposure_s=exposure_s,
         )
 
     def _reconnect(self) -> None:

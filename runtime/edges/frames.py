@@ -5,7 +5,9 @@
   ``pixel_format``, else the calibration file's ``bayer_pattern``, else Mono8. Distance and pose
   per frame come from a sidecar ``frames.csv`` (columns ``file,timestamp_s,distance_m,north_m,
   east_m,down_m,roll_rad,pitch_rad,yaw_rad,lat_deg,lon_deg``; optional ``distance_age_s``,
-  ``alt_m``; an empty cell is unknown) or from ``frames.fixed_distance_m``.
+  ``alt_m``; an empty cell is unknown) or from ``frames.fixed_distance_m``. Optional motion columns
+  for the smear gate (``runtime.stages.quality.check_motion``): ``exposure_s`` (the frame's exposure
+  time), ``vn_mps, ve_mps, vd_mps`` (the vehicle's NED velocity; all three or none) and ``yaw_rate_rps``.
 * A **campaign** folder holds ``campaign.json`` (``{"format": "barkscan-campaign", ...}``) and one
   sub-folder per tree; the simulator's ground truth in ``truth/`` is never read.
 * A folder without ``campaign.json`` whose sub-folders hold images is a campaign of those trees.
@@ -39,8 +41,10 @@ SIDECAR = "frames.csv"
 CAMPAIGN_FILE = "campaign.json"
 IGNORED_NAMES = frozenset({SIDECAR, CAMPAIGN_FILE, "truth"})
 FLOAT_COLUMNS = ("timestamp_s", "distance_m", "distance_age_s", "north_m", "east_m", "down_m",
-                 "roll_rad", "pitch_rad", "yaw_rad", "lat_deg", "lon_deg", "alt_m")
+                 "roll_rad", "pitch_rad", "yaw_rad", "lat_deg", "lon_deg", "alt_m",
+                 "exposure_s", "vn_mps", "ve_mps", "vd_mps", "yaw_rate_rps")
 POSE_COLUMNS = ("north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad")
+VELOCITY_COLUMNS = ("vn_mps", "ve_mps", "vd_mps")
 
 
 @dataclass(frozen=True)
@@ -84,8 +88,11 @@ class SidecarRow:
         if all(self.values.get(c) is None for c in POSE_COLUMNS):
             return None
         kw = {c: (self.values.get(c) or 0.0) for c in POSE_COLUMNS}
+        v = tuple(self.values.get(c) for c in VELOCITY_COLUMNS)
         return Pose(**kw, lat_deg=self.values.get("lat_deg"), lon_deg=self.values.get("lon_deg"),
-                    alt_m=self.values.get("alt_m"))
+                    alt_m=self.values.get("alt_m"),
+                    velocity_ned_mps=None if any(c is None for c in v) else v,  # type: ignore[arg-type]
+                    yaw_rate_rps=self.values.get("yaw_rate_rps"))
 
 
 @dataclass(frozen=True)
@@ -136,12 +143,27 @@ def parse_sidecar(text: str, where: str) -> Sidecar:
         except ValueError:
             problems[name] = f"{where} line {line_no}: {col}: {rec[col].strip()!r} is not a number"
             continue
+        bad = _motion_problem(values)
+        if bad:
+            problems[name] = f"{where} line {line_no}: {bad}"
+            continue
         if name in rows or name in problems:
             problems[name] = f"{where} line {line_no}: file {name!r} listed twice"
             rows.pop(name, None)
             continue
         rows[name] = SidecarRow(name, line_no, values)
     return Sidecar(rows, problems)
+
+
+def _motion_problem(values: dict[str, float | None]) -> str | None:
+    """Why a row's motion columns cannot be used (exposure not positive, part of a velocity), or None."""
+    exposure = values.get("exposure_s")
+    if exposure is not None and exposure <= 0:
+        return f"exposure_s: {exposure:g} is not a positive exposure time in seconds"
+    given = [c for c in VELOCITY_COLUMNS if values.get(c) is not None]
+    if given and len(given) < len(VELOCITY_COLUMNS):
+        return f"velocity needs all of {', '.join(VELOCITY_COLUMNS)}; only {', '.join(given)} given"
+    return None
 
 
 def read_image(path: Path) -> np.ndarray:
@@ -249,6 +271,7 @@ class FolderSource:
             distance_age_s=age,
             pose=row.pose if row else None,
             source=str(path),
+            exposure_s=row.get("exposure_s") if row else None,
         )
 
 

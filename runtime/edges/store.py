@@ -110,7 +110,12 @@ def _pose_json(p: Pose | None) -> str | None:
 
 
 def _pose(text: str | None) -> Pose | None:
-    return None if not text else Pose(**json.loads(text))
+    if not text:
+        return None
+    d = json.loads(text)
+    if d.get("velocity_ned_mps") is not None:  # JSON has no tuples
+        d["velocity_ned_mps"] = tuple(d["velocity_ned_mps"])
+    return Pose(**d)
 
 
 def _bbox(v: list[int]) -> tuple[int, int, int, int]:

@@ -1,5 +1,5 @@
-"""Frame quality gates: distance (present, fresh, in range, holes resolvable), trunk present,
-exposure (clipped highlights, too dark) and motion blur.
+"""Frame quality gates: distance (present, fresh, in range, holes resolvable), motion smear (the
+drone's motion during the exposure), trunk present, exposure (clipped highlights, too dark) and blur.
 
 A frame that fails a gate is kept with the reason and not counted in its tree's holes per
 area; a failed gate is never an exception. The measures are computed on the trunk pixels only
@@ -45,6 +45,10 @@ class QualityConfig:
     # visible-hole recall at the counting cut was 0.04 on the simulator's families); 0 disables
     min_hole_cnr: float = field(default=0.0, metadata={"min": 0.0, "max": 1000.0})
     cnr_window_px: int = field(default=384, metadata={"min": 64, "max": 4096})  # full-resolution window it uses
+    # the drone's motion during the exposure, in hole diameters (motion_smear_px); a smear of 0.5 / 1 diameter cut
+    # the visible-hole recall at the counting cut from 0.18 to 0.08 / 0.02 on the simulator's families
+    # (docs/quality-2026-12-25-sharpness-gate.md); 0 disables. Frames without exposure time or velocity pass
+    max_smear_hole_diameters: float = field(default=0.5, metadata={"min": 0.0, "max": 100.0})
 
     def __post_init__(self) -> None:
         if self.min_distance_m >= self.max_distance_m:
@@ -65,6 +69,53 @@ def check_distance(frame: Frame, cfg: QualityConfig, intr: Intrinsics) -> str | 
     if r < cfg.min_hole_radius_px:
         return f"holes unresolvable: expected radius {r:.2f} px < {cfg.min_hole_radius_px:g} px at {d:.2f} m"
     return None
+
+
+def motion_smear_px(frame: Frame, distance_m: float, intr: Intrinsics, mount_yaw_rad: float = 0.0,
+                    mount_pitch_rad: float = 0.0) -> float | None:
+    """How far the bark moves across the image during the frame's exposure, in pixels, from what the
+    drone knows (not from the image: under sensor noise no image measure sees it, see the module's
+    sharpness notes); None without an exposure time or a velocity.
+
+    The camera looks along the bearing yaw + ``mount_yaw_rad`` at the elevation ``mount_pitch_rad``, kept
+    level by its gimbal (as ``runtime.stages.geo``). The vehicle's velocity across that line of sight moves
+    the bark at distance ``distance_m`` by v x fx / d pixels per second (along it: no smear); its yaw rate
+    turns the line of sight by yaw rate x cos(elevation) radians per second, fx pixels per radian. Both
+    add in the image's horizontal; smear = exposure x |image velocity|. An unknown yaw rate counts as 0.
+    Lens distortion and the roll of the image about its centre are left out (a hover's yaw is slow)."""
+    pose = frame.pose
+    if frame.exposure_s is None or pose is None or pose.velocity_ned_mps is None:
+        return None
+    if not (math.isfinite(distance_m) and distance_m > 0):
+        raise ValueError(f"distance_m must be a positive number, got {distance_m!r}")
+    az, el = pose.yaw_rad + mount_yaw_rad, mount_pitch_rad
+    right = (-math.sin(az), math.cos(az), 0.0)  # the image's +x in NED
+    down = (math.sin(el) * math.cos(az), math.sin(el) * math.sin(az), math.cos(el))  # the image's +y
+    v = pose.velocity_ned_mps
+    vx = sum(a * b for a, b in zip(v, right))
+    vy = sum(a * b for a, b in zip(v, down))
+    yaw_rate = pose.yaw_rate_rps or 0.0
+    # the scene moves against the camera: -v/d for translation, -yaw rate for turning right
+    ux = -(vx / distance_m + yaw_rate * math.cos(el)) * intr.fx_px
+    uy = -(vy / distance_m) * intr.fy_px
+    return float(frame.exposure_s * math.hypot(ux, uy))
+
+
+def check_motion(frame: Frame, distance_m: float, intr: Intrinsics, cfg: QualityConfig,
+                 hole_radius_px: float) -> str | None:
+    """The reason the frame is too smeared by the drone's motion to count (``motion_smear_px`` over
+    ``max_smear_hole_diameters`` hole diameters), or None (also when the smear is unknown)."""
+    if cfg.max_smear_hole_diameters <= 0 or hole_radius_px <= 0:
+        return None
+    smear = motion_smear_px(frame, distance_m, intr)
+    if smear is None:
+        return None
+    diameters = smear / (2.0 * hole_radius_px)
+    if diameters <= cfg.max_smear_hole_diameters:
+        return None
+    assert frame.exposure_s is not None  # motion_smear_px is None without it
+    return (f"motion smear: {smear:.1f} px in the {frame.exposure_s * 1e3:.2f} ms exposure = {diameters:.2f} "
+            f"hole diameters (max {cfg.max_smear_hole_diameters:g})")
 
 
 def check_trunk(trunk: TrunkMask, cfg: QualityConfig) -> str | None:

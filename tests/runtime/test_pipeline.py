@@ -8,7 +8,7 @@ import pytest
 from runtime.edges.frames import SkippedFrame
 from runtime.errors import ModelError
 from runtime.pipeline import Pipeline
-from runtime.records import Frame, StageTimings
+from runtime.records import Frame, Pose, StageTimings
 from runtime.stages.debayer import mosaic
 from runtime.stages.tree import pool
 from tests.support.pipeline import FX, H, W, test_config, trunk_frame
@@ -83,6 +83,20 @@ def test_timings_and_exposure_say_which_stages_ran(pipe):
     assert dark.timings.holes_ms is None and dark.area_m2 > 0
     s = pipe.skipped(SkippedFrame("notes.txt", "t0", "/x/notes.txt", "not an image file (notes.txt)"))
     assert (s.timings, s.exposure) == (StageTimings(), None)
+
+
+def test_a_frame_smeared_by_the_drone_is_refused_before_segmentation(pipe):
+    """Exposure time x velocity across the line of sight over half a hole diameter: kept with the reason,
+    no segmentation or detection run; the same frame hovering counts its holes."""
+    rgb, _ = trunk_frame(6, seed=7, distance_m=0.6)
+    hole_px = 2 * 2.5e-3 / 2 * FX / 0.6
+    fast = 1.0 * hole_px * 0.6 / (FX * 0.004)  # m/s sideways for one hole diameter in 4 ms at 0.6 m
+    moving = dataclasses.replace(frame(rgb), exposure_s=0.004, pose=Pose(velocity_ned_mps=(0.0, fast, 0.0)))
+    r = pipe.process(moving)
+    assert not r.usable and r.reason.startswith("motion smear:") and "= 1.00 hole diameters (max 0.5)" in r.reason
+    assert (r.timings.segment_ms, r.timings.holes_ms) == (None, None) and r.pose.velocity_ned_mps[1] == fast
+    hover = dataclasses.replace(moving, pose=Pose(velocity_ned_mps=(0.0, fast / 10, 0.0)))
+    assert pipe.process(hover).usable and pipe.process(hover).n_holes == 6
 
 
 def test_a_stage_that_raises_ends_the_frame_with_what_ran_before(pipe):

@@ -134,6 +134,28 @@ def test_campaign_truth_records_families(tmp_path):
         assert set(frame["camera_look"]) >= {"wb_gains", "gamma", "lens_k1", "jpeg_quality"}
 
 
+def test_campaign_sidecar_carries_the_motion_that_explains_each_frames_smear(tmp_path):
+    """The runtime's motion-smear estimate (exposure x velocity from frames.csv) reads back the smear the
+    simulator drew: the same pixels in the frame, for blurred and sharp frames alike."""
+    from runtime.edges.frames import FramesConfig, open_campaign
+    from runtime.intrinsics import for_frame
+    from runtime.stages.quality import motion_smear_px
+
+    mix = FamilyMix.parse("all")
+    out = write_campaign(tmp_path / "c", trees=4, frames=3, seed=5, scale=0.1, families=mix)
+    camp = open_campaign(out, FramesConfig())
+    seen = []
+    for tree in camp.trees:
+        for f in tree:
+            truth = json.loads((out / "truth" / tree.tree_id / f"{f.frame_id}.json").read_text())
+            intr = for_frame(camp.calibration.intrinsics, f.width_px, f.height_px)
+            want = truth["camera_look"]["motion_blur_px"] * 0.1  # full-resolution px drawn, at scale 0.1
+            assert f.exposure_s == 0.002
+            assert motion_smear_px(f, f.distance_m, intr) == pytest.approx(want, rel=2e-3, abs=1e-3)
+            seen.append(want > 0)
+    assert any(seen) and not all(seen)  # blurred and sharp frames both checked
+
+
 def _barkscan(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "barkscan", "sim", *args], cwd=ROOT, capture_output=True,
                           text=True, timeout=120)

@@ -1,7 +1,8 @@
 """Telemetry from the autopilot, kept with receive times, looked up nearest in time per frame.
 
-DISTANCE_SENSOR (forward-facing only, cm -> m), LOCAL_POSITION_NED, GLOBAL_POSITION_INT,
-ATTITUDE and MISSION_CURRENT are kept in short time-ordered histories. ``at(t)`` gives the
+DISTANCE_SENSOR (forward-facing only, cm -> m), LOCAL_POSITION_NED (position and velocity),
+GLOBAL_POSITION_INT, ATTITUDE (angles and yaw rate) and MISSION_CURRENT are kept in short
+time-ordered histories. ``at(t)`` gives the
 sample of each kind nearest to ``t`` (a frame's capture time, ``time.monotonic()``) with its age;
 a sample older than the configured limit is *stale*: reported as such and not used (None).
 
@@ -33,6 +34,8 @@ LOCAL_VERTICAL_MAX_M = 10_000.0  # |down|
 ALTITUDE_MM = (-1_000_000, 20_000_000)  # GLOBAL_POSITION_INT.alt (AMSL): -1 km .. 20 km
 LATITUDE_MAX_DEGE7 = 900_000_000
 LONGITUDE_MAX_DEGE7 = 1_800_000_000
+SPEED_MAX_MPS = 60.0  # |vx|, |vy|, |vz| of LOCAL_POSITION_NED: beyond any multicopter under a canopy
+RATE_MAX_RPS = 35.0  # |rollspeed|, |pitchspeed|, |yawspeed| of ATTITUDE: a 2000 deg/s gyro's full scale
 ANGLE_MAX_RAD = math.tau + 1e-3  # yaw comes in [-pi, pi] or [0, 2 pi); the margin covers float32 rounding
 MISSION_SEQ_MAX = 65_535
 KINDS = ("distance", "local", "global", "attitude", "mission")
@@ -128,7 +131,10 @@ class Telemetry:
         if not (finite(x, y, z) and abs(x) <= LOCAL_HORIZONTAL_MAX_M and abs(y) <= LOCAL_HORIZONTAL_MAX_M
                 and abs(z) <= LOCAL_VERTICAL_MAX_M):
             self._bad("local", f"LOCAL_POSITION_NED x, y, z = {x}, {y}, {z} m: not finite or implausible")
-        self._add("local", t, (float(x), float(y), float(z)))
+        v = (msg.vx, msg.vy, msg.vz)
+        if not (finite(*v) and all(abs(c) <= SPEED_MAX_MPS for c in v)):
+            self._bad("local", f"LOCAL_POSITION_NED vx, vy, vz = {v} m/s: not finite or beyond {SPEED_MAX_MPS:g}")
+        self._add("local", t, (float(x), float(y), float(z), tuple(float(c) for c in v)))
 
     def on_global(self, msg: MavMessage, t: float) -> None:
         lat, lon, alt = msg.lat, msg.lon, msg.alt
@@ -141,7 +147,11 @@ class Telemetry:
         angles = (msg.roll, msg.pitch, msg.yaw)
         if not (finite(*angles) and all(abs(a) <= ANGLE_MAX_RAD for a in angles)):
             self._bad("attitude", f"ATTITUDE roll, pitch, yaw = {angles} rad: not finite or beyond 2 pi")
-        self._add("attitude", t, tuple(float(a) for a in angles))
+        rates = (msg.rollspeed, msg.pitchspeed, msg.yawspeed)
+        if not (finite(*rates) and all(abs(r) <= RATE_MAX_RPS for r in rates)):
+            self._bad("attitude", f"ATTITUDE roll, pitch, yaw rates = {rates} rad/s: not finite or beyond "
+                      f"{RATE_MAX_RPS:g}")
+        self._add("attitude", t, tuple(float(a) for a in angles) + (float(msg.yawspeed),))
 
     def on_mission(self, msg: MavMessage, t: float) -> None:
         if not (_integers(msg.seq) and 0 <= msg.seq <= MISSION_SEQ_MAX):
@@ -164,7 +174,7 @@ class Telemetry:
             pose = Pose(north_m=local[0], east_m=local[1], down_m=local[2],
                         roll_rad=att[0], pitch_rad=att[1], yaw_rad=att[2],
                         lat_deg=glob[0] if g_ok else None, lon_deg=glob[1] if g_ok else None,
-                        alt_m=glob[2] if g_ok else None)
+                        alt_m=glob[2] if g_ok else None, velocity_ned_mps=local[3], yaw_rate_rps=att[3])
         return TelemetrySnapshot(
             distance_m=None if d_stale else dist,
             distance_age_s=dist_age,

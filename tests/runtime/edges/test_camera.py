@@ -50,6 +50,19 @@ def test_frames_arrive_with_provenance(fake_camera):
     assert abs(f.capture_time_s - time.monotonic()) < 2.0
     assert all(b.capture_time_s > a.capture_time_s for a, b in zip(frames, frames[1:]))
     assert cam.counters.frames == len(frames) and cam.counters.dropped == 0
+    # auto exposure (the default): each frame carries the camera's exposure time of now, for the smear gate
+    assert all(fr.exposure_s is not None and 0 < fr.exposure_s < 1 for fr in frames)
+
+
+def test_manual_exposure_is_read_back_onto_every_frame(fake_camera):
+    fc = fake_camera()
+    cam = AravisCamera(CameraConfig(device_id=fc.device_id, frame_rate_hz=20, exposure_auto=False, exposure_us=3000))
+    cam.open()
+    try:
+        frames = grab_for(cam, 0.8)
+    finally:
+        cam.close()
+    assert frames and all(f.exposure_s == pytest.approx(0.003) for f in frames)
 
 
 @pytest.mark.slow

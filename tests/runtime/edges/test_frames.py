@@ -121,6 +121,21 @@ def test_folder_frames_and_reasons(folder):
     assert "frames" not in items  # the sidecar itself is not a frame
 
 
+def test_sidecar_motion_columns_reach_the_frame(folder):
+    (folder / "frames.csv").write_text(
+        "file,distance_m,yaw_rad,exposure_s,vn_mps,ve_mps,vd_mps,yaw_rate_rps\n"
+        "f0.png,1.5,0.5,0.004,0.1,-0.6,0.0,0.05\n"
+        "f1.png,1.5,0.5,0,0,0,0,\n"  # no exposure time
+        "f2.tif,1.5,0.5,0.004,0.1,,0.0,\n")  # part of a velocity
+    items = {i.frame_id: i for i in FolderSource(folder, "tree_a", FramesConfig(), "BayerRG8")}
+    f0 = items["f0"]
+    assert f0.exposure_s == 0.004 and f0.pose.velocity_ned_mps == (0.1, -0.6, 0.0) and f0.pose.yaw_rate_rps == 0.05
+    assert isinstance(items["f1"], SkippedFrame)
+    assert items["f1"].reason.endswith("frames.csv line 3: exposure_s: 0 is not a positive exposure time in seconds")
+    assert isinstance(items["f2"], SkippedFrame)
+    assert items["f2"].reason.endswith("velocity needs all of vn_mps, ve_mps, vd_mps; only vn_mps, vd_mps given")
+
+
 def test_bayer_pattern_from_config_and_fixed_distance(folder):
     (folder / "frames.csv").unlink()
     cfg = FramesConfig(pixel_format="BayerGR8", fixed_distance_m=2.0)

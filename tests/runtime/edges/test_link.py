@@ -114,12 +114,13 @@ def test_telemetry_in_and_garbage_counted(pair):
     while time.monotonic() < end and not settled():
         # a stream, as from an autopilot: garbage may swallow a packet, the next ones get through
         peer.mav.distance_sensor_send(0, 10, 4000, 153, 0, 0, 0, 255)
-        peer.mav.local_position_ned_send(0, 12.0, 1.0, -1.5, 0, 0, 0)
-        peer.mav.attitude_send(0, 0.0, 0.0, 1.57, 0, 0, 0)
+        peer.mav.local_position_ned_send(0, 12.0, 1.0, -1.5, 0.25, -0.5, 0.0)
+        peer.mav.attitude_send(0, 0.0, 0.0, 1.57, 0, 0, 0.125)
         peer.mav.local_position_ned_send(0, float("nan"), 0, 0, 0, 0, 0)
         time.sleep(0.05)
     s = tel.at(time.monotonic())
     assert s.distance_m == pytest.approx(1.53) and s.pose.north_m == 12.0
+    assert s.pose.velocity_ned_mps == (0.25, -0.5, 0.0) and s.pose.yaw_rate_rps == 0.125  # for the smear gate
     assert link.counters.bad_data > 0 and link.counters.malformed >= 1
 
 

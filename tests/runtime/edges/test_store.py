@@ -20,7 +20,9 @@ def _result(tree="t0", frame="f0", n=3, usable=True, t=0.0):
     return FrameResult(frame, tree, t, usable, None if usable else "too dark", 1.2, 300.0, 600.0, 0.05,
                        n if usable else 0, n / 0.05 if usable else None, holes if usable else Holes.empty("mser"),
                        "mser", StageTimings(segment_ms=12.5, total_ms=20.0),
-                       Pose(1.0, 2.0, -1.5, 0, 0, 0.3, 49.0, 14.0), (10, 0, 310, 600),
+                       Pose(1.0, 2.0, -1.5, 0, 0, 0.3, 49.0, 14.0, velocity_ned_mps=(0.1, -0.2, 0.0),
+                            yaw_rate_rps=0.05),
+                       (10, 0, 310, 600),
                        ExposureStats(0.01, 120.5, 0.8, 0.021) if usable else None)
 
 
