@@ -98,7 +98,7 @@ def _frame_spec(rng: np.random.Generator, tree, p: PlannedFrame):
 def render_envelope(out: Path, plan: list[PlannedFrame], seed: int, scale: float = 1.0) -> Path:
     """The plan's frames written as a sim campaign (``sim.campaign``'s layout, BayerRG8)."""
     from sim import SimCamera, render_frame, sample_tree
-    from sim.campaign import SIDECAR_FIELDS, frame_truth, write_png
+    from sim.campaign import EXPOSURE_S, SIDECAR_FIELDS, frame_truth, smear_velocity_ned, write_png
 
     out = Path(out)
     (out / "truth").mkdir(parents=True, exist_ok=True)
@@ -118,14 +118,17 @@ def render_envelope(out: Path, plan: list[PlannedFrame], seed: int, scale: float
         tdir_truth.mkdir(exist_ok=True)
         rows = []
         for k, p in enumerate(frames):
-            sim = render_frame(tree, _frame_spec(rng, tree, p), SimCamera(), scale=scale)
+            spec = _frame_spec(rng, tree, p)
+            sim = render_frame(tree, spec, SimCamera(), scale=scale)
             name = f"frame_{k:03d}"
             write_png(tdir / f"{name}.png", sim.bayer, rgb=False)
             (tdir_truth / f"{name}.json").write_text(json.dumps(frame_truth(sim)) + "\n")
             write_png(tdir_truth / f"{name}_mask.png", sim.trunk_mask.astype(np.uint8) * 255, rgb=False)
             row = dict.fromkeys(SIDECAR_FIELDS, "0")
+            vn, ve, vd = smear_velocity_ned(spec, 0.0)  # the motion of the frame's drawn smear (yaw 0)
             row.update(file=f"{name}.png", timestamp_s=f"{clock:.3f}", distance_m=f"{p.distance_m:.4f}",
-                       down_m="-2.000", lat_deg="49.05", lon_deg="13.78")
+                       down_m="-2.000", lat_deg="49.05", lon_deg="13.78", exposure_s=f"{EXPOSURE_S:g}",
+                       vn_mps=f"{vn:.5f}", ve_mps=f"{ve:.5f}", vd_mps=f"{vd:.5f}")
             rows.append(row)
             clock += 0.5
         clock += 10.0
