@@ -34,7 +34,14 @@ from runtime.records import ExposureStats, Frame, FrameResult, Holes, Intrinsics
 from runtime.stages.area import bark_area_m2, expected_hole_radius_px, holes_per_area
 from runtime.stages.debayer import to_rgb
 from runtime.stages.diagnosis import Classifier, diagnose, load_classifier
-from runtime.stages.quality import check_distance, check_exposure, check_motion, check_trunk, measure_exposure
+from runtime.stages.quality import (
+    check_distance,
+    check_exposure,
+    check_motion,
+    check_trunk,
+    measure_exposure,
+    motion_smear_px,
+)
 from runtime.stages.tree import pool
 
 log = logging.getLogger(__name__)
@@ -108,6 +115,7 @@ class _SoFar:
     trunk: TrunkMask | None = None
     area_m2: float = 0.0
     exposure: ExposureStats | None = None
+    motion_smear_px: float | None = None
 
     def timed(self, **stage_ms: float) -> _SoFar:
         """With the given ``StageTimings`` fields (e.g. ``segment_ms=...``) set."""
@@ -187,7 +195,9 @@ class Pipeline:
             if reason or distance_m is None:  # check_distance names a missing distance
                 return self._result(frame, got, t_start, reason or "no distance for this frame")
             radius = expected_hole_radius_px(distance_m, intr, self.cfg.quality.hole_diameter_m)
-            reason = check_motion(frame, distance_m, intr, self.cfg.quality, radius)
+            smear = motion_smear_px(frame, distance_m, intr)
+            got = dataclasses.replace(got, motion_smear_px=None if smear is None else round(smear, 3))
+            reason = check_motion(smear, frame.exposure_s, self.cfg.quality, radius)
             if reason:
                 return self._result(frame, got, t_start, reason)
             stage = "segment"
@@ -240,7 +250,7 @@ class Pipeline:
             holes=holes, detector=self.detector_name,
             timings=dataclasses.replace(got.timings, total_ms=total_ms).rounded(), pose=frame.pose,
             trunk_bbox_xyxy=_bbox(trunk.bbox_xyxy) if trunk is not None and not trunk.empty else None,
-            exposure=got.exposure,
+            exposure=got.exposure, exposure_s=frame.exposure_s, motion_smear_px=got.motion_smear_px,
         )
 
     def skipped(self, item: SkippedFrame) -> FrameResult:

@@ -330,6 +330,8 @@ class FrameResult:
     pose: Pose | None = None
     trunk_bbox_xyxy: tuple[int, int, int, int] | None = None  # the trunk's box in the frame (report crops)
     exposure: ExposureStats | None = None  # None: the frame ended before its exposure was measured
+    exposure_s: float | None = None  # the camera's exposure time (Frame.exposure_s); None: unknown
+    motion_smear_px: float | None = None  # the drone's motion during it (quality.motion_smear_px); None: unknown
 
 
 @dataclass(frozen=True)

@@ -217,7 +217,8 @@ class Store:
                r.distance_m, float(r.trunk_width_px), float(r.trunk_height_px), float(r.area_m2), int(r.n_holes),
                r.hpa_per_m2, r.detector, json.dumps({"source": r.holes.source, "xyrs": holes}),
                json.dumps(r.timings.as_dict()), _pose_json(r.pose),
-               json.dumps({"trunk_bbox_xyxy": list(bbox) if bbox else None, "exposure": exposure}))
+               json.dumps({"trunk_bbox_xyxy": list(bbox) if bbox else None, "exposure": exposure,
+                           "exposure_s": r.exposure_s, "motion_smear_px": r.motion_smear_px}))
         with self.transaction() as c:
             c.execute(_FRAME_SQL, row)
 
@@ -254,6 +255,7 @@ class Store:
             timings=StageTimings.from_dict(json.loads(d["timings_json"])), pose=_pose(d["pose_json"]),
             trunk_bbox_xyxy=_bbox(bbox) if bbox else None,
             exposure=ExposureStats.from_dict(exposure) if exposure else None,
+            exposure_s=extra.get("exposure_s"), motion_smear_px=extra.get("motion_smear_px"),  # absent: older store
         )
 
     def frame_keys(self, run_key: str) -> set[tuple[str, str]]:

@@ -101,21 +101,18 @@ def motion_smear_px(frame: Frame, distance_m: float, intr: Intrinsics, mount_yaw
     return float(frame.exposure_s * math.hypot(ux, uy))
 
 
-def check_motion(frame: Frame, distance_m: float, intr: Intrinsics, cfg: QualityConfig,
+def check_motion(smear_px: float | None, exposure_s: float | None, cfg: QualityConfig,
                  hole_radius_px: float) -> str | None:
-    """The reason the frame is too smeared by the drone's motion to count (``motion_smear_px`` over
+    """The reason the frame is too smeared by the drone's motion to count (``motion_smear_px``, over
     ``max_smear_hole_diameters`` hole diameters), or None (also when the smear is unknown)."""
-    if cfg.max_smear_hole_diameters <= 0 or hole_radius_px <= 0:
+    if smear_px is None or cfg.max_smear_hole_diameters <= 0 or hole_radius_px <= 0:
         return None
-    smear = motion_smear_px(frame, distance_m, intr)
-    if smear is None:
-        return None
-    diameters = smear / (2.0 * hole_radius_px)
+    diameters = smear_px / (2.0 * hole_radius_px)
     if diameters <= cfg.max_smear_hole_diameters:
         return None
-    assert frame.exposure_s is not None  # motion_smear_px is None without it
-    return (f"motion smear: {smear:.1f} px in the {frame.exposure_s * 1e3:.2f} ms exposure = {diameters:.2f} "
-            f"hole diameters (max {cfg.max_smear_hole_diameters:g})")
+    during = f" in the {exposure_s * 1e3:.2f} ms exposure" if exposure_s is not None else ""
+    return (f"motion smear: {smear_px:.1f} px{during} = {diameters:.2f} hole diameters "
+            f"(max {cfg.max_smear_hole_diameters:g})")
 
 
 def check_trunk(trunk: TrunkMask, cfg: QualityConfig) -> str | None:

@@ -95,8 +95,10 @@ def test_a_frame_smeared_by_the_drone_is_refused_before_segmentation(pipe):
     r = pipe.process(moving)
     assert not r.usable and r.reason.startswith("motion smear:") and "= 1.00 hole diameters (max 0.5)" in r.reason
     assert (r.timings.segment_ms, r.timings.holes_ms) == (None, None) and r.pose.velocity_ned_mps[1] == fast
-    hover = dataclasses.replace(moving, pose=Pose(velocity_ned_mps=(0.0, fast / 10, 0.0)))
-    assert pipe.process(hover).usable and pipe.process(hover).n_holes == 6
+    assert r.exposure_s == 0.004 and r.motion_smear_px == pytest.approx(hole_px, abs=1e-3)  # kept with the frame
+    hover = pipe.process(dataclasses.replace(moving, pose=Pose(velocity_ned_mps=(0.0, fast / 10, 0.0))))
+    assert hover.usable and hover.n_holes == 6 and hover.motion_smear_px == pytest.approx(hole_px / 10, abs=1e-3)
+    assert pipe.process(frame(rgb)).motion_smear_px is None  # no exposure time or velocity: unknown
 
 
 def test_a_stage_that_raises_ends_the_frame_with_what_ran_before(pipe):

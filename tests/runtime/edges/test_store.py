@@ -23,7 +23,7 @@ def _result(tree="t0", frame="f0", n=3, usable=True, t=0.0):
                        Pose(1.0, 2.0, -1.5, 0, 0, 0.3, 49.0, 14.0, velocity_ned_mps=(0.1, -0.2, 0.0),
                             yaw_rate_rps=0.05),
                        (10, 0, 310, 600),
-                       ExposureStats(0.01, 120.5, 0.8, 0.021) if usable else None)
+                       ExposureStats(0.01, 120.5, 0.8, 0.021) if usable else None, 0.002, 1.25 if usable else None)
 
 
 def _diag(tree="t0", cm=0.9, state="infested"):
@@ -45,6 +45,7 @@ def test_roundtrip_wal_and_persistence(tmp_path):
         assert (f0.n_holes, f0.area_m2, f0.pose, f0.trunk_bbox_xyxy) == (3, 0.05, _result().pose, (10, 0, 310, 600))
         assert (f0.timings, f0.hpa_per_m2, f0.distance_m) == (_result().timings, 60.0, 1.2)
         assert (f0.exposure, frames[1].exposure) == (_result().exposure, None)
+        assert (f0.exposure_s, f0.motion_smear_px, frames[1].motion_smear_px) == (0.002, 1.25, None)
         np.testing.assert_allclose(f0.holes.circles, _result().holes.circles)
         assert frames[1].reason == "too dark" and not frames[1].usable
         assert s.diagnoses() == [_diag()]

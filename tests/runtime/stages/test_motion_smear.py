@@ -53,11 +53,15 @@ def test_sliding_right_while_turning_left_keeps_the_trunk_still():
     assert motion_smear_px(frame(v=(0.0, 0.5, 0.0), yaw_rate=-0.25), 2.0, INTR) == pytest.approx(0.0, abs=1e-9)
 
 
+def gate(f: Frame, cfg: QualityConfig, hole_radius_px: float, d: float = 2.0) -> str | None:
+    return check_motion(motion_smear_px(f, d, INTR), f.exposure_s, cfg, hole_radius_px)
+
+
 def test_unknown_exposure_velocity_or_pose_is_unknown_smear_and_passes():
     cfg = QualityConfig()
     for f in (frame(exposure_s=None, v=(0.0, 3.0, 0.0)), frame(v=None), frame(pose=False)):
         assert motion_smear_px(f, 2.0, INTR) is None
-        assert check_motion(f, 2.0, INTR, cfg, 4.5) is None
+        assert gate(f, cfg, 4.5) is None
     with pytest.raises(ValueError, match="distance_m"):
         motion_smear_px(frame(), 0.0, INTR)
 
@@ -66,13 +70,15 @@ def test_the_gate_refuses_a_smear_beyond_half_a_hole_and_says_by_how_much():
     cfg = QualityConfig()
     r = 2.5e-3 / 2 * INTR.fx_px / 2.0  # a 2.5 mm hole at 2 m: radius 4.5 px
     hover = frame(v=(0.0, 0.2, 0.0))  # 0.2 m/s drift, 2 ms: 1.4 px = 0.16 hole diameters
-    assert check_motion(hover, 2.0, INTR, cfg, r) is None
+    assert gate(hover, cfg, r) is None
     passing = frame(v=(0.0, 0.6, 0.0))  # 0.6 m/s sideways: 4.3 px, 0.48 diameters
-    assert check_motion(passing, 2.0, INTR, cfg, r) is None
+    assert gate(passing, cfg, r) is None
     fast = frame(v=(0.0, 1.5, 0.0))  # 10.9 px = 1.20 diameters
-    reason = check_motion(fast, 2.0, INTR, cfg, r)
+    reason = gate(fast, cfg, r)
     assert reason == "motion smear: 10.9 px in the 2.00 ms exposure = 1.20 hole diameters (max 0.5)"
-    assert check_motion(fast, 2.0, INTR, QualityConfig(max_smear_hole_diameters=0.0), r) is None  # off
+    assert gate(fast, QualityConfig(max_smear_hole_diameters=0.0), r) is None  # off
+    # a smear known without its exposure time (a caller's own estimate) still says how large it is
+    assert check_motion(10.9, None, cfg, r) == "motion smear: 10.9 px = 1.20 hole diameters (max 0.5)"
 
 
 def test_a_bad_exposure_time_is_refused_where_the_frame_is_made():
