@@ -311,7 +311,7 @@ class Service:
         insp.last_t = t
         self.processed += 1
         self.camera.image_captured(snap.pose, ok=True, url=f"barkscan://{self.run_key}/{frame.frame_id}")
-        self.reporter.frame(result.n_holes)
+        self.reporter.frame(result.n_holes, result.motion_smear_px)
         cap = insp.total or self.cfg.service.max_images_per_tree
         if cap and len(insp.results) >= cap:
             self._close()

@@ -2,8 +2,10 @@
 
 STATUSTEXT (text <= 50 characters, checked here because pymavlink truncates silently), e.g.
 ``tree 7 INFESTED cm=0.92 hpa=18/m2 6img``, and NAMED_VALUE_FLOAT values (names <= 10
-characters) that QGroundControl and MAVProxy plot and log: ``CM``, ``HPA``, ``TREE``, and
-``HOLES`` per frame.
+characters) that QGroundControl and MAVProxy plot and log: ``CM``, ``HPA``, ``TREE``, and per
+frame ``HOLES`` and, where the frame's exposure time and the drone's velocity are known, ``SMEAR_PX``
+(the motion smear in pixels that the quality gate judges, ``runtime.stages.quality.motion_smear_px``:
+the pilot sees how still the hover is).
 """
 
 from __future__ import annotations
@@ -74,5 +76,7 @@ class Reporter:
             self.value("HPA", diag.hpa_per_m2)
         return text
 
-    def frame(self, n_holes: int) -> None:
+    def frame(self, n_holes: int, motion_smear_px: float | None = None) -> None:
         self.value("HOLES", n_holes)
+        if motion_smear_px is not None:
+            self.value("SMEAR_PX", motion_smear_px)

@@ -43,6 +43,7 @@ class Autopilot(threading.Thread):
         self.stop = threading.Event()
         self.images = 0
         self.texts: list[str] = []
+        self.smear_px: list[float] = []  # the service's per-frame NAMED_VALUE_FLOAT SMEAR_PX
         self.camera_up = threading.Event()
 
     def run(self) -> None:
@@ -50,7 +51,7 @@ class Autopilot(threading.Thread):
         while not self.stop.is_set():
             if time.monotonic() >= next_tel and self.camera_up.is_set():
                 m.distance_sensor_send(0, 10, 4000, 150, 0, 0, 0, 255)
-                m.local_position_ned_send(0, 12.0, 0.0, -1.5, 0, 0, 0)
+                m.local_position_ned_send(0, 12.0, 0.0, -1.5, 0.1, 0, 0)  # drifting 0.1 m/s north
                 m.attitude_send(0, 0.0, 0.0, 1.57, 0, 0, 0)
                 m.mission_current_send(5, 9)
                 next_tel = time.monotonic() + 0.05
@@ -64,6 +65,8 @@ class Autopilot(threading.Thread):
                 self.images += 1
             elif t == "STATUSTEXT":
                 self.texts.append(msg.text)
+            elif t == "NAMED_VALUE_FLOAT" and msg.name == "SMEAR_PX":
+                self.smear_px.append(msg.value)
 
     def command(self, cmd: int, *p: float) -> None:
         self.conn.mav.command_long_send(1, 100, cmd, 0, *(list(p) + [0.0] * (7 - len(p))))
@@ -87,7 +90,8 @@ def test_service_processes_camera_frames_and_rides_out_a_camera_restart(fake_cam
                    "reconnect_min_s": 0.2, "reconnect_max_s": 1.0},
         "link": {"url": f"udpout:127.0.0.1:{port}", "heartbeat_hz": 5.0},
         "store": {"path": str(tmp_path / "s.sqlite")},
-        "service": {"run_key": "cam", "notify": False, "status_interval_s": 0.5}})
+        "service": {"run_key": "cam", "notify": False, "status_interval_s": 0.5},
+        "quality": {"min_hole_radius_px": 0.5}})  # fx 1000 px: 0.83 px holes at 1.5 m, past the distance gate
     pipe = Pipeline(cfg, load_calibration(calib), whole_frame_trunk, make_detector(cfg, "mser"), "mser",
                     load_classifier(cfg.classifier, "mser"))  # the shipped calib/classifier.yaml
     ap = Autopilot(port)
@@ -141,3 +145,8 @@ def test_service_processes_camera_frames_and_rides_out_a_camera_restart(fake_cam
     assert all(f.distance_m == pytest.approx(1.5) and f.pose is not None and f.pose.north_m == 12.0 for f in frames)
     assert all(f.timings.segment_ms is not None or f.reason for f in frames)  # went through the pipeline
     assert [d.tree_id for d in diags] == ["5"] and diags[0].frames_total == len(frames)
+    # looking east (yaw 1.57), drifting north: the bark moves exposure x 0.1 m/s x fx / 1.5 m across the image;
+    # the camera's exposure time and the velocity reached every frame, its smear the store and the pilot
+    assert all(f.exposure_s is not None and f.pose.velocity_ned_mps == pytest.approx((0.1, 0.0, 0.0)) for f in frames)
+    assert all(f.motion_smear_px == pytest.approx(f.exposure_s * 0.1 * 1000.0 / 1.5, rel=1e-2) for f in frames)
+    assert ap.smear_px and all(v == pytest.approx(frames[0].motion_smear_px, rel=0.05) for v in ap.smear_px)

@@ -110,7 +110,7 @@ def test_extreme_values_in_every_field_never_end_the_link_or_its_senders(autopil
         snap = tel.at(time.monotonic())
         cam.image_captured(snap.pose, url="barkscan://fuzz")  # as the service loop does, per frame
         cam.image_captured(_extreme_pose(rng))
-        rep.frame(rng.choice([0, 2**31, 2**40]))
+        rep.frame(rng.choice([0, 2**31, 2**40]), rng.choice([None, 0.0, NAN, INF, 1e300]))
         rep.value("CM", rng.choice([NAN, INF, 1e300, -1e39, 0.5]))
         rep.diagnosis(str(snap.mission_seq), snap.mission_seq or 0,
                       diag(rng.choice([NAN, 1.0, INF]), rng.choice([None, NAN, 1e300]), rng.choice([0, 2**40])))
