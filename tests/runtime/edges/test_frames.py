@@ -213,3 +213,16 @@ def test_oversized_or_corrupt_image_is_a_frame_reason_and_the_folder_goes_on(tmp
     huge, cut = items[0], items[1]
     assert "a_huge.png: the image header claims more pixels than an image may have" in huge.reason
     assert "b_cut.png" in cut.reason and "\n" not in huge.reason + cut.reason
+
+
+MOTION = ["exposure_s", "vn_mps", "ve_mps", "vd_mps", "yaw_rate_rps"]
+
+
+@given(st.lists(st.fixed_dictionaries({c: values for c in MOTION}), min_size=1, max_size=6))
+def test_a_motion_row_is_used_exactly_when_its_exposure_is_positive_and_its_velocity_whole(motions):
+    rows = [{"file": f"f{i}.png", **m} for i, m in enumerate(motions)]
+    parsed = parse_sidecar(_csv(["file", *MOTION], rows), "frames.csv")
+    for r in rows:
+        v = [r[c] for c in ("vn_mps", "ve_mps", "vd_mps")]
+        ok = (r["exposure_s"] is None or r["exposure_s"] > 0) and (all(c is None for c in v) or None not in v)
+        assert (r["file"] in parsed.rows) == ok and (r["file"] in parsed.problems) == (not ok)
