@@ -47,7 +47,7 @@ class QualityConfig:
     cnr_window_px: int = field(default=384, metadata={"min": 64, "max": 4096})  # full-resolution window it uses
     # the drone's motion during the exposure, in hole diameters (motion_smear_px); a smear of 0.5 / 1 diameter cut
     # the visible-hole recall at the counting cut from 0.18 to 0.08 / 0.02 on the simulator's families
-    # (docs/quality-2026-12-25-sharpness-gate.md); 0 disables. Frames without exposure time or velocity pass
+    # (docs/quality-2026-12-25-motion-smear.md); 0 disables. Frames without exposure time or velocity pass
     max_smear_hole_diameters: float = field(default=0.5, metadata={"min": 0.0, "max": 100.0})
 
     def __post_init__(self) -> None:
