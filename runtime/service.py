@@ -588,6 +588,7 @@ class Service:
         out["params_unknown"] = params.unknown if params is not None else None
         if telemetry is not None:
             out.update({f"telemetry_rejected_{kind}": n for kind, n in telemetry.rejected.items()})
+            out["telemetry_motion_withheld"] = telemetry.motion_withheld
         return out
 
     # ------------------------------------------------------------------ shutdown

@@ -2,14 +2,18 @@
 
 DISTANCE_SENSOR (forward-facing only, cm -> m), LOCAL_POSITION_NED (position and velocity),
 GLOBAL_POSITION_INT, ATTITUDE (angles and yaw rate) and MISSION_CURRENT are kept in short
-time-ordered histories. ``at(t)`` gives the
-sample of each kind nearest to ``t`` (a frame's capture time, ``time.monotonic()``) with its age;
-a sample older than the configured limit is *stale*: reported as such and not used (None).
+time-ordered histories. ``at(t)`` gives the sample of each kind nearest to ``t`` (a frame's
+capture time, ``time.monotonic()``) with its age; a sample older than the configured limit is
+*stale*: reported as such and not used (None).
 
 Every number from the autopilot is checked before it is kept: finite, and physically plausible
 for a drone under the canopy (the limits below). A message that fails is dropped and counted per
 kind (``rejected``) and raises ValueError, which the link counts as malformed and logs
-rate-limited: one bad packet is never kept, and never reaches a message we send.
+rate-limited: one bad packet is never kept, and never reaches a message we send. The motion a
+message carries besides (LOCAL_POSITION_NED's velocity, ATTITUDE's rates) is only what the smear
+gate reads: when it is not finite or not plausible the position or angles are kept with the motion
+unknown (None), counted in ``motion_withheld``; an autopilot without a velocity estimate still
+gives poses.
 """
 
 from __future__ import annotations
@@ -96,6 +100,7 @@ class Telemetry:
         self._h = {k: _History() for k in KINDS}
         self.malformed = 0
         self.rejected = dict.fromkeys(KINDS, 0)  # messages dropped as implausible, per kind
+        self.motion_withheld = 0  # messages kept without their implausible velocity / rates
         self._forward = mavutil().mavlink.MAV_SENSOR_ROTATION_NONE  # the orientation of the forward LiDAR
 
     def attach(self, link: Link) -> None:
@@ -132,9 +137,10 @@ class Telemetry:
                 and abs(z) <= LOCAL_VERTICAL_MAX_M):
             self._bad("local", f"LOCAL_POSITION_NED x, y, z = {x}, {y}, {z} m: not finite or implausible")
         v = (msg.vx, msg.vy, msg.vz)
-        if not (finite(*v) and all(abs(c) <= SPEED_MAX_MPS for c in v)):
-            self._bad("local", f"LOCAL_POSITION_NED vx, vy, vz = {v} m/s: not finite or beyond {SPEED_MAX_MPS:g}")
-        self._add("local", t, (float(x), float(y), float(z), tuple(float(c) for c in v)))
+        velocity = tuple(float(c) for c in v) if finite(*v) and all(abs(c) <= SPEED_MAX_MPS for c in v) else None
+        if velocity is None:
+            self.motion_withheld += 1
+        self._add("local", t, (float(x), float(y), float(z), velocity))
 
     def on_global(self, msg: MavMessage, t: float) -> None:
         lat, lon, alt = msg.lat, msg.lon, msg.alt
@@ -148,10 +154,10 @@ class Telemetry:
         if not (finite(*angles) and all(abs(a) <= ANGLE_MAX_RAD for a in angles)):
             self._bad("attitude", f"ATTITUDE roll, pitch, yaw = {angles} rad: not finite or beyond 2 pi")
         rates = (msg.rollspeed, msg.pitchspeed, msg.yawspeed)
-        if not (finite(*rates) and all(abs(r) <= RATE_MAX_RPS for r in rates)):
-            self._bad("attitude", f"ATTITUDE roll, pitch, yaw rates = {rates} rad/s: not finite or beyond "
-                      f"{RATE_MAX_RPS:g}")
-        self._add("attitude", t, tuple(float(a) for a in angles) + (float(msg.yawspeed),))
+        plausible = finite(*rates) and all(abs(r) <= RATE_MAX_RPS for r in rates)
+        if not plausible:
+            self.motion_withheld += 1
+        self._add("attitude", t, tuple(float(a) for a in angles) + (float(msg.yawspeed) if plausible else None,))
 
     def on_mission(self, msg: MavMessage, t: float) -> None:
         if not (_integers(msg.seq) and 0 <= msg.seq <= MISSION_SEQ_MAX):

@@ -141,11 +141,12 @@ def _assert_kept_values_plausible(tel: Telemetry) -> None:
     assert all(0 <= d <= tl.DISTANCE_MAX_CM / 100 for d in h["distance"].values)
     for x, y, z, v in h["local"].values:
         assert max(abs(x), abs(y)) <= tl.LOCAL_HORIZONTAL_MAX_M and abs(z) <= tl.LOCAL_VERTICAL_MAX_M
-        assert all(math.isfinite(c) and abs(c) <= tl.SPEED_MAX_MPS for c in v)
+        assert v is None or all(math.isfinite(c) and abs(c) <= tl.SPEED_MAX_MPS for c in v)
     for lat, lon, alt in h["global"].values:
         assert abs(lat) <= 90 and abs(lon) <= 180 and -1000 <= alt <= 20000
     assert all(math.isfinite(a) and abs(a) <= tl.ANGLE_MAX_RAD for att in h["attitude"].values for a in att[:3])
-    assert all(math.isfinite(att[3]) and abs(att[3]) <= tl.RATE_MAX_RPS for att in h["attitude"].values)
+    assert all(att[3] is None or (math.isfinite(att[3]) and abs(att[3]) <= tl.RATE_MAX_RPS)
+               for att in h["attitude"].values)
 
 
 def test_a_position_that_does_not_fit_is_withheld_not_raised(autopilot_and_link):

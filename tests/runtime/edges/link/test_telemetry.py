@@ -67,8 +67,6 @@ NAN, INF = float("nan"), float("inf")
     ("on_local", _local(y=-INF), "local"),
     ("on_local", _local(z=3e6), "local"),  # finite, 3000 km down: crashed CAMERA_IMAGE_CAPTURED once
     ("on_local", _local(x=1.5e5), "local"),
-    ("on_local", _local(vx=NAN), "local"),
-    ("on_local", _local(vz=-61.0), "local"),  # a velocity no drone under a canopy flies
     ("on_global", _global(lat=900_000_001), "global"),
     ("on_global", _global(lon=-1_800_000_001), "global"),
     ("on_global", _global(alt=-2_000_000), "global"),  # 2 km below sea level
@@ -76,8 +74,6 @@ NAN, INF = float("nan"), float("inf")
     ("on_attitude", _attitude(roll=NAN), "attitude"),
     ("on_attitude", _attitude(yaw=INF), "attitude"),
     ("on_attitude", _attitude(pitch=7.0), "attitude"),
-    ("on_attitude", _attitude(yawspeed=INF), "attitude"),
-    ("on_attitude", _attitude(rollspeed=40.0), "attitude"),  # beyond a 2000 deg/s gyro
     ("on_mission", _Msg(seq=-1), "mission"),
     ("on_mission", _Msg(seq=70_000), "mission"),
     ("on_mission", _Msg(seq=2.5), "mission"),
@@ -107,3 +103,20 @@ def test_extreme_but_plausible_values_are_kept(handler, msg):
     tel = Telemetry()
     getattr(tel, handler)(msg, 1.0)
     assert sum(tel.rejected.values()) == 0 and sum(len(h.times) for h in tel._h.values()) == 1
+
+
+@pytest.mark.parametrize("local, attitude, velocity_known, rate_known", [
+    (_local(vx=NAN), _attitude(), False, True),
+    (_local(vz=-61.0), _attitude(), False, True),  # a velocity no drone under a canopy flies
+    (_local(), _attitude(yawspeed=INF), True, False),
+    (_local(), _attitude(rollspeed=40.0), True, False),  # beyond a 2000 deg/s gyro
+])
+def test_implausible_motion_keeps_the_pose_with_its_motion_unknown(local, attitude, velocity_known, rate_known):
+    """An autopilot without a velocity estimate (NaN) still gives poses; only the smear gate loses its input."""
+    tel = Telemetry()
+    tel.on_local(local, 1.0)
+    tel.on_attitude(attitude, 1.0)
+    pose = tel.at(1.0).pose
+    assert pose is not None and pose.north_m == 5.0 and pose.yaw_rad == pytest.approx(1.57)
+    assert (pose.velocity_ned_mps is not None, pose.yaw_rate_rps is not None) == (velocity_known, rate_known)
+    assert tel.motion_withheld == 1 and tel.malformed == 0 and sum(tel.rejected.values()) == 0
