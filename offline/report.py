@@ -37,8 +37,9 @@ FRAME_COLUMNS = ("tree_id", "frame_id", "capture_time_s", "usable", "reason", "d
                  "trunk_height_px", "area_m2", "n_holes", "hpa_per_m2", "detector", "debayer_ms", "segment_ms",
                  "quality_ms", "holes_ms", "total_ms")
 # after the required ones: every detection of the frame, whatever its score (n_holes counts those
-# from the classifier's min_hole_score on, as the tree does: a tree's frames add up to its holes_total)
-FRAME_EXTRA_COLUMNS = ("n_detections",)
+# from the classifier's min_hole_score on, as the tree does: a tree's frames add up to its holes_total);
+# the exposure time and the drone's motion smear during it (quality.motion_smear_px; empty: unknown)
+FRAME_EXTRA_COLUMNS = ("n_detections", "exposure_s", "motion_smear_px")
 STATE_BGR = {"infested": (40, 40, 220), "healthy": (60, 170, 40), "unknown": (0, 160, 230)}
 
 
@@ -116,7 +117,7 @@ def write_frames_csv(path: Path, results: Sequence[FrameResult]) -> None:
                         _num(r.distance_m), _num(r.trunk_width_px), _num(r.trunk_height_px), _num(r.area_m2),
                         r.n_holes, _num(r.hpa_per_m2), r.detector]
                        + [_num(v) for v in (t.debayer_ms, t.segment_ms, t.quality_ms, t.holes_ms, t.total_ms)]
-                       + [len(r.holes)])
+                       + [len(r.holes), _num(r.exposure_s), _num(r.motion_smear_px)])
 
 
 def _finite(v: float | None) -> float | None:

@@ -19,7 +19,7 @@ from offline.report import (
 )
 from runtime.pipeline import Pipeline
 from runtime.records import Frame, Pose, TreeDiagnosis
-from tests.support.pipeline import test_config, trunk_frame
+from tests.support.pipeline import FX, test_config, trunk_frame
 
 
 def _rows(path):
@@ -66,16 +66,22 @@ def test_frames_count_holes_from_the_trees_cut_and_add_up(tmp_path):
     results = []
     for i, seed in enumerate((3, 4, 5)):
         rgb, _ = trunk_frame(12, seed=seed)
-        results.append(pipe.process(Frame(f"f{i}", "t0", rgb, "RGB8", float(i), distance_m=0.6, distance_age_s=0.0)))
+        results.append(pipe.process(Frame(f"f{i}", "t0", rgb, "RGB8", float(i), distance_m=0.6, distance_age_s=0.0,
+                                          exposure_s=0.002 if i else None,
+                                          pose=Pose(velocity_ned_mps=(0.0, 0.01, 0.0)) if i else None)))
     d = pipe.diagnose("t0", results)
     write_frames_csv(tmp_path / "f.csv", results)
     head, *rows = _rows(tmp_path / "f.csv")
-    assert tuple(head[:len(FRAME_COLUMNS)]) == FRAME_COLUMNS and head[len(FRAME_COLUMNS):] == ["n_detections"]
+    assert tuple(head[:len(FRAME_COLUMNS)]) == FRAME_COLUMNS
+    assert head[len(FRAME_COLUMNS):] == ["n_detections", "exposure_s", "motion_smear_px"]
     frames = [dict(zip(head, r)) for r in rows]
     assert sum(int(f["n_holes"]) for f in frames) == d.holes_total
     assert sum(int(f["n_detections"]) for f in frames) > d.holes_total > 0  # the cut dropped some
     for f, r in zip(frames, results):
         assert float(f["hpa_per_m2"]) == pytest.approx(int(f["n_holes"]) / r.area_m2, rel=1e-5)
+    # the first frame knows no motion (empty cells); the others drift 1 cm/s sideways in a 2 ms exposure at 0.6 m
+    assert (frames[0]["exposure_s"], frames[0]["motion_smear_px"]) == ("", "")
+    assert float(frames[1]["motion_smear_px"]) == pytest.approx(0.002 * 0.01 * FX / 0.6, abs=1e-3)
 
 
 def test_geojson_is_rfc7946_points_with_altitude(tmp_path):
