@@ -139,6 +139,7 @@ class AravisCamera:
         self._next_trigger_s = 0.0
         self._seq = 0
         self._exposure_s: float | None = None  # read back after configuring (manual exposure)
+        self._has_exposure = False  # the camera has ExposureTime or ExposureTimeAbs (looked up once per open)
 
     # --- opening and configuring -------------------------------------------------------------
     def open(self) -> None:
@@ -169,6 +170,8 @@ class AravisCamera:
         except GLib.Error as err:
             raise CameraError(f"camera {cfg.device_id or '(first found)'}: cannot start ({err.message})") from err
         self._cam, self._stream = cam, stream
+        self._has_exposure = bool(_safe(lambda: cam.is_feature_available("ExposureTime"), False)
+                                  or _safe(lambda: cam.is_feature_available("ExposureTimeAbs"), False))
         self._exposure_s = self._read_exposure_s(cam)
         self._lost.clear()
         self._clock.reset()
@@ -218,7 +221,7 @@ class AravisCamera:
     def _read_exposure_s(self, cam: Any) -> float | None:
         """The exposure time the camera reports (ExposureTime / ExposureTimeAbs, microseconds) in seconds;
         None when it has no such feature or reports no positive finite value."""
-        if not (self._feature(cam, "ExposureTime") or self._feature(cam, "ExposureTimeAbs")):
+        if not self._has_exposure:
             return None
         us = _safe(lambda: float(cam.get_exposure_time()), None)
         return us / 1e6 if us is not None and math.isfinite(us) and us > 0 else None

@@ -7,7 +7,8 @@
   east_m,down_m,roll_rad,pitch_rad,yaw_rad,lat_deg,lon_deg``; optional ``distance_age_s``,
   ``alt_m``; an empty cell is unknown) or from ``frames.fixed_distance_m``. Optional motion columns
   for the smear gate (``runtime.stages.quality.check_motion``): ``exposure_s`` (the frame's exposure
-  time), ``vn_mps, ve_mps, vd_mps`` (the vehicle's NED velocity; all three or none) and ``yaw_rate_rps``.
+  time), ``vn_mps, ve_mps, vd_mps`` (the vehicle's NED velocity; all three or none) and ``yaw_rate_rps``;
+  the velocity is read with a pose (the smear needs the camera's bearing, ``yaw_rad``).
 * A **campaign** folder holds ``campaign.json`` (``{"format": "barkscan-campaign", ...}``) and one
   sub-folder per tree; the simulator's ground truth in ``truth/`` is never read.
 * A folder without ``campaign.json`` whose sub-folders hold images is a campaign of those trees.
@@ -88,10 +89,10 @@ class SidecarRow:
         if all(self.values.get(c) is None for c in POSE_COLUMNS):
             return None
         kw = {c: (self.values.get(c) or 0.0) for c in POSE_COLUMNS}
-        v = tuple(self.values.get(c) for c in VELOCITY_COLUMNS)
+        vn, ve, vd = (self.values.get(c) for c in VELOCITY_COLUMNS)
         return Pose(**kw, lat_deg=self.values.get("lat_deg"), lon_deg=self.values.get("lon_deg"),
                     alt_m=self.values.get("alt_m"),
-                    velocity_ned_mps=None if any(c is None for c in v) else v,  # type: ignore[arg-type]
+                    velocity_ned_mps=None if vn is None or ve is None or vd is None else (vn, ve, vd),
                     yaw_rate_rps=self.values.get("yaw_rate_rps"))
 
 
