@@ -21,7 +21,8 @@ look above, byte for byte): bark ``plates`` (the classic), ``flakes``, ``furrowe
 and ``scan`` (CC0 photo-scanned bark at its physical scale, ``sim/assets/bark/SOURCES.md``);
 backgrounds ``forest`` (the classic), ``open_sky`` (backlit), ``bark_trunks`` (bark-textured
 trunks behind, each at its own defocus), ``foliage_front`` (twigs and needles in front, out of
-the mask) and ``photo`` (a CC0 forest panorama); the five lightings; hole looks from a mix
+the mask) and ``photo`` (real CC0 outdoor panoramas: two drawn into training, two held out); the
+five lightings; hole looks from a mix
 (plain discs, rimmed pits, boring dust, pits in cracks, half-hidden; on dark and bright bark;
 2-3.5 mm) with dark and bright hole-free bark spots as decoys; and a jittered camera (white
 balance, gamma, exposure, noise, motion blur, vignetting, radial lens distortion with the

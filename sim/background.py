@@ -7,6 +7,7 @@ Rendered as linear RGB radiance on a coarse grid (1/8 of the image or less) and 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
 import cv2
 import numpy as np
@@ -76,7 +77,7 @@ def render_background_family(family: str, rng: np.random.Generator, shape: tuple
     if family == "open_sky":
         return _open_sky(rng, shape, light, blur_px)
     if family == "photo":
-        return _photo(rng, shape, light, blur_px)
+        return _photo(rng, shape, light, blur_px, ctx.get("photo_backgrounds"))
     if family == "bark_trunks":
         return _bark_trunks(rng, shape, light, blur_px, ctx)
     raise ValueError(f"no background renderer for family {family!r}")
@@ -107,26 +108,63 @@ def _open_sky(rng: np.random.Generator, shape: tuple[int, int], light: Light, bl
     return cv2.GaussianBlur(img.astype(np.float32), (0, 0), max(0.5, blur_px))
 
 
-def _photo(rng: np.random.Generator, shape: tuple[int, int], light: Light, blur_px: float) -> np.ndarray:
-    """A crop of a real (CC0) forest panorama, out of focus: 20-70 degrees of it across the frame,
-    about the horizon, sometimes mirrored; its radiance follows the frame's light."""
+def _checked_photo_names(names: Iterable[str]) -> tuple[str, ...]:
+    from .scans import PHOTO_BACKGROUNDS, photo_background_entry
+
+    if isinstance(names, str):
+        raise ValueError(f"photo backgrounds: expected a tuple of names, got the string {names!r}")
+    names = tuple(names)
+    for n in names:
+        photo_background_entry(n)  # a ValueError naming an unknown one
+    if not names:
+        raise ValueError(f"photo backgrounds: needs at least one of {', '.join(PHOTO_BACKGROUNDS)}")
+    return names
+
+
+def choose_photo_background(rng: np.random.Generator, names: Iterable[str]) -> str:
+    """The panorama a ``photo`` frame shows: one of ``names`` (catalogue names, ``sim.scans``), drawn
+    from ``rng`` (one integer draw, also when there is a single name)."""
+    names = _checked_photo_names(names)
+    return names[int(rng.integers(len(names)))]
+
+
+def photo_background_choices(names: Iterable[str] | None = None) -> tuple[str, ...]:
+    """The panoramas a ``photo`` frame draws from: ``names`` when given (a frame's
+    ``FrameSpec.photo_backgrounds``, from its mix's ``FamilyMix.photos``), else the train-role ones."""
+    from .scans import photo_background_names
+
+    return _checked_photo_names(photo_background_names("train") if names is None else names)
+
+
+def _photo(rng: np.random.Generator, shape: tuple[int, int], light: Light, blur_px: float,
+           names: Iterable[str] | None = None) -> np.ndarray:
+    """A crop of a real (CC0) outdoor panorama, out of focus: 20-70 degrees of it across the frame,
+    about the horizon, sometimes mirrored; its radiance follows the frame's light. The panorama is
+    one of ``photo_background_choices(names)``, drawn last so that every other draw is the same
+    whichever it is (frames that draw forest_slope look as before there were several)."""
     from .scans import photo_background
 
-    pano = photo_background()
-    ph, pw = pano.shape[:2]
+    choices = photo_background_choices(names)
     h, w = shape
-    crop_w = float(rng.uniform(0.055, 0.2)) * pw
+    crop_frac = float(rng.uniform(0.055, 0.2))  # of the panorama's width
+    x_frac = float(rng.uniform(0.0, 1.0))  # pw * this == rng.uniform(0, pw), bit for bit
+    up = float(rng.uniform(0.25, 0.85))
+    mirror = rng.random() < 0.5
+    gain = float(rng.uniform(0.5, 1.4))
+    pano = photo_background(choose_photo_background(rng, choices))
+    ph, pw = pano.shape[:2]
+    crop_w = crop_frac * pw
     crop_h = crop_w * h / w
-    x0 = float(rng.uniform(0, pw))
-    y0 = float(np.clip(ph * 0.5 - crop_h * rng.uniform(0.25, 0.85), 0.0, ph - crop_h - 1))
+    x0 = x_frac * pw
+    y0 = float(np.clip(ph * 0.5 - crop_h * up, 0.0, ph - crop_h - 1))
     mx = (x0 + (np.arange(w, dtype=np.float32) + 0.5) * crop_w / w) % pw
-    if rng.random() < 0.5:
+    if mirror:
         mx = mx[::-1].copy()
     my = y0 + (np.arange(h, dtype=np.float32) + 0.5) * crop_h / h
     map_x = np.broadcast_to(mx[None, :], (h, w)).astype(np.float32)
     map_y = np.broadcast_to(my[:, None], (h, w)).astype(np.float32)
     img = cv2.remap(pano, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_WRAP)
-    level = (light.ambient + 0.35 * light.sun) * float(rng.uniform(0.5, 1.4))
+    level = (light.ambient + 0.35 * light.sun) * gain
     return cv2.GaussianBlur((img * level).astype(np.float32), (0, 0), max(0.5, 0.6 * blur_px))
 
 

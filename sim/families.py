@@ -9,13 +9,14 @@ Three family axes, each a tuple of names:
 - background (``BACKGROUND_FAMILIES``): ``forest`` (the classic out-of-focus forest),
   ``open_sky`` (bright sky behind, the trunk backlit), ``bark_trunks`` (other trunks of bark colour
   and texture at other distances, some close and fairly sharp), ``foliage_front`` (branches and
-  needles in front of the trunk: they occlude it in the mask), ``photo`` (crops of a CC0 forest
-  panorama);
+  needles in front of the trunk: they occlude it in the mask), ``photo`` (crops of real CC0
+  outdoor panoramas, ``sim.scans.PHOTO_BACKGROUNDS``);
 - lighting: ``sim.camera.LIGHTINGS``.
 
 A ``FamilyMix`` names a subset of each axis, whether the camera look is jittered (white balance,
-gamma, exposure, noise, motion blur, vignetting, lens distortion, JPEG) and which scan textures a
-``scan`` tree may draw (by default the ``train`` ones only). ``FamilyMix.classic()`` is today's
+gamma, exposure, noise, motion blur, vignetting, lens distortion, JPEG), which scan textures a
+``scan`` tree may draw and which panoramas a ``photo`` frame may show (by default the ``train``
+ones only of both). ``FamilyMix.classic()`` is today's
 single look: with it (or with no mix at all) every sampler and writer produces exactly what it
 did before families existed. Any other mix also varies the holes (``hole_looks="varied"``: plain
 discs, pits with a lighter rim, boring dust, pits in cracks, half-hidden pits, on dark and on
@@ -24,13 +25,13 @@ bright bark, 2-3.5 mm across).
 Text form (``FamilyMix.parse`` / ``str``), for command lines::
 
     classic | all | [classic;|all;]KEY=VALUE[;KEY=VALUE...]
-    KEY    bark | background | lighting | jitter | textures
+    KEY    bark | background | lighting | jitter | textures | photos
     VALUE  all | NAME[,NAME...] | -NAME[,-NAME...]   ("-x" = all but x)
-    jitter on | off;  textures: train | heldout | all | NAMES | -NAMES
+    jitter on | off;  textures, photos: train | heldout | all | NAMES | -NAMES
 
 Keys left out take the base's value (``all`` unless the text starts with ``classic;``), e.g.
 ``bark=plates,flakes;background=all;lighting=-dappled`` is every background, every lighting but
-dappled, two bark families, camera jitter on, the train textures.
+dappled, two bark families, camera jitter on, the train textures and panoramas.
 
 New draws for a mix come from generators derived from the tree's and the frame's seed, never from
 the sampler's generator: a mix changes how a tree looks, not which trees and frames are drawn.
@@ -45,7 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .camera import LIGHTINGS, CameraLook
-from .scans import BARK_SCANS, scan_names
+from .scans import BARK_SCANS, PHOTO_BACKGROUNDS, photo_background_names, scan_names
 
 BARK_FAMILIES: tuple[str, ...] = ("plates", "flakes", "furrowed", "smooth", "scan")
 BACKGROUND_FAMILIES: tuple[str, ...] = ("forest", "open_sky", "bark_trunks", "foliage_front", "photo")
@@ -54,7 +55,7 @@ HOLE_LOOKS: tuple[str, ...] = ("classic", "varied")
 TEXTURE_SETS: tuple[str, ...] = ("train", "heldout", "all")
 AXES: dict[str, tuple[str, ...]] = {"bark": BARK_FAMILIES, "background": BACKGROUND_FAMILIES,
                                     "lighting": LIGHTING_FAMILIES}
-_KEYS = ("bark", "background", "lighting", "jitter", "textures")
+_KEYS = ("bark", "background", "lighting", "jitter", "textures", "photos")
 _TRUE, _FALSE = ("on", "true", "yes", "1"), ("off", "false", "no", "0")
 _TREE_SALT, _FRAME_SALT = 0xFA_B1, 0xFA_F2  # derived generators: [seed, salt]
 
@@ -67,6 +68,16 @@ def train_textures() -> tuple[str, ...]:
 def heldout_textures() -> tuple[str, ...]:
     """Scan textures kept out of training: evaluation's real hole-free bark."""
     return scan_names("heldout")
+
+
+def train_photos() -> tuple[str, ...]:
+    """Outdoor panoramas that training scenes may show behind the trunk."""
+    return photo_background_names("train")
+
+
+def heldout_photos() -> tuple[str, ...]:
+    """Panoramas kept out of training: evaluation's real backgrounds no model has seen."""
+    return photo_background_names("heldout")
 
 
 def _canonical(names, universe: tuple[str, ...], what: str) -> tuple[str, ...]:
@@ -84,18 +95,21 @@ def _canonical(names, universe: tuple[str, ...], what: str) -> tuple[str, ...]:
 @dataclass(frozen=True)
 class FamilyMix:
     """Which families a sampler draws from (each axis: a non-empty subset, stored in canonical
-    order), whether the camera look is jittered, and the scan textures ``scan`` trees may use."""
+    order), whether the camera look is jittered, the scan textures ``scan`` trees may use and the
+    panoramas ``photo`` frames may show."""
 
     bark: tuple[str, ...]
     background: tuple[str, ...]
     lighting: tuple[str, ...]
     camera_jitter: bool
     textures: tuple[str, ...] = dataclasses.field(default_factory=train_textures)
+    photos: tuple[str, ...] = dataclasses.field(default_factory=train_photos)
 
     def __post_init__(self) -> None:
         for axis, universe in AXES.items():
             object.__setattr__(self, axis, _canonical(getattr(self, axis), universe, f"FamilyMix.{axis}"))
         object.__setattr__(self, "textures", _canonical(self.textures, tuple(BARK_SCANS), "FamilyMix.textures"))
+        object.__setattr__(self, "photos", _canonical(self.photos, tuple(PHOTO_BACKGROUNDS), "FamilyMix.photos"))
         if not isinstance(self.camera_jitter, bool):
             raise ValueError(f"FamilyMix.camera_jitter must be True or False, got {self.camera_jitter!r}")
 
@@ -106,7 +120,7 @@ class FamilyMix:
 
     @classmethod
     def all(cls) -> "FamilyMix":
-        """Every family of every axis, camera jitter on, the train textures."""
+        """Every family of every axis, camera jitter on, the train textures and panoramas."""
         return cls(bark=BARK_FAMILIES, background=BACKGROUND_FAMILIES, lighting=LIGHTINGS, camera_jitter=True)
 
     @property
@@ -157,6 +171,8 @@ class FamilyMix:
                 values["camera_jitter"] = value.lower() in _TRUE
             elif key == "textures":
                 values["textures"] = _parse_textures(value, text)
+            elif key == "photos":
+                values["photos"] = _parse_photos(value, text)
             else:
                 values[key] = _parse_names(value, AXES[key], f"family mix {text!r}: {key}")
         return dataclasses.replace(base, **values)  # type: ignore[arg-type]
@@ -166,11 +182,15 @@ class FamilyMix:
         parts.append(f"jitter={'on' if self.camera_jitter else 'off'}")
         tex = {scan_names("train"): "train", scan_names("heldout"): "heldout", tuple(BARK_SCANS): "all"}
         parts.append(f"textures={tex.get(self.textures, ','.join(self.textures))}")
+        pho = {photo_background_names("train"): "train", photo_background_names("heldout"): "heldout",
+               tuple(PHOTO_BACKGROUNDS): "all"}
+        parts.append(f"photos={pho.get(self.photos, ','.join(self.photos))}")
         return ";".join(parts)
 
     def as_dict(self) -> dict:
         return {"bark": list(self.bark), "background": list(self.background), "lighting": list(self.lighting),
-                "camera_jitter": self.camera_jitter, "textures": list(self.textures), "text": str(self)}
+                "camera_jitter": self.camera_jitter, "textures": list(self.textures), "photos": list(self.photos),
+                "text": str(self)}
 
 
 def _names_text(names: tuple[str, ...], universe: tuple[str, ...]) -> str:
@@ -202,6 +222,12 @@ def _parse_textures(value: str, text: str) -> tuple[str, ...]:
     if value in ("train", "heldout"):
         return scan_names(value)
     return _parse_names(value, tuple(BARK_SCANS), f"family mix {text!r}: textures")
+
+
+def _parse_photos(value: str, text: str) -> tuple[str, ...]:
+    if value in ("train", "heldout"):
+        return photo_background_names(value)
+    return _parse_names(value, tuple(PHOTO_BACKGROUNDS), f"family mix {text!r}: photos")
 
 
 def parse_mix(text: str) -> FamilyMix:
@@ -257,6 +283,8 @@ def frame_look(frame_seed: int, mix: FamilyMix, lighting_given: bool, lighting: 
         p = np.array([LIGHTING_WEIGHTS[n] for n in names])
         out["lighting"] = names[int(rng.choice(len(names), p=p / p.sum()))]
     out["camera_look"] = draw_camera_look(rng) if mix.camera_jitter else CameraLook()
+    if out["background"] == "photo":  # which panoramas it may show (drawn at render time, last)
+        out["photo_backgrounds"] = mix.photos
     if out["background"] == "open_sky":  # backlit: the sun behind the trunk, exposure set by the sky
         out["sun_azimuth_rad"] = float(rng.choice([-1.0, 1.0]) * rng.uniform(2.2, 3.0))
         out["exposure_scale"] = float(rng.uniform(0.45, 0.9))

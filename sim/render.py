@@ -365,14 +365,15 @@ _BG_FAMILY_COARSE = {"open_sky": 16, "photo": 8, "bark_trunks": 4}
 
 def _bg_context(sc: _Scene) -> dict:
     """What a background family needs of the scene: the camera, the distance, the trunk's image
-    column and width, and the tree's bark (texture and colour) for trunks that look like it."""
+    column and width, the tree's bark (texture and colour) for trunks that look like it, and the
+    panoramas a photo background may show (None: the train ones)."""
     rows = sc.maps.edge_px > 0
     cols = np.nonzero(rows.any(axis=0))[0]
     scale = sc.cam.width_px / sc.coarse_shape[1]
     centre = float(cols.mean() * scale) if len(cols) else sc.cam.width_px / 2
     width = float((cols[-1] - cols[0] + 1) * scale) if len(cols) else 0.0
     return {"camera": sc.cam, "distance_m": sc.frame.distance_m, "trunk_x_px": centre, "trunk_w_px": width,
-            "bark": sc.bark, "seed": sc.tree.seed}
+            "bark": sc.bark, "seed": sc.tree.seed, "photo_backgrounds": sc.frame.photo_backgrounds or None}
 
 
 def _relief_lut(bump: float) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""Photo-scanned bark (CC0) and the forest photo behind the trunk: the catalogue and the loaders.
+"""Photo-scanned bark (CC0) and the outdoor photos behind the trunk: the catalogues and the loaders.
 
 The files live in ``sim/assets/bark/`` and ``sim/assets/background/``; ``SOURCES.md`` beside them
 says where each came from (repository, commit, path, licence, sha256) and how the committed file
@@ -6,6 +6,11 @@ was derived. ``BARK_SCANS`` is the catalogue: each texture's physical width (met
 width, from the asset page) and its role: ``train`` textures may be drawn into training scenes,
 ``heldout`` ones never are unless a mix asks for them (evaluation uses them as real hole-free bark
 at their true scale: ``sim.families.hard_negative_frames``).
+
+``PHOTO_BACKGROUNDS`` is the catalogue of the real outdoor panoramas behind the trunk (the ``photo``
+background family), with roles like the scans': ``train`` panoramas may be drawn into training
+scenes, ``heldout`` ones never are unless a mix asks for them (``FamilyMix.photos``), so a
+trunk model can be scored on a real background it has never seen.
 
 A scan becomes a bark tile like the procedural ones (``sim.textures``): HxWx4 uint8, linear albedo
 R, G, B relative to the texture's mean colour (255 = ``TILE_ALBEDO_SCALE`` x the mean) and height,
@@ -53,7 +58,35 @@ BARK_SCANS: dict[str, BarkScan] = {s.name: s for s in (
              "Poly Haven bark_willow_02: grey-brown interlaced ridges and flakes"),
 )}
 
-PHOTO_BACKGROUNDS: dict[str, str] = {"forest_slope": "forest_slope_ldr.jpg"}
+
+
+@dataclass(frozen=True)
+class PhotoBackground:
+    """One real outdoor panorama (8-bit sRGB JPEG, equirectangular, 360 degrees across, horizon at
+    mid-height) in ``sim/assets/background/``, its role and what it shows."""
+
+    name: str
+    file: str
+    role: str
+    what: str
+
+    def __post_init__(self) -> None:
+        if self.role not in ROLES:
+            raise ValueError(f"photo background {self.name}: role must be one of {ROLES}, got {self.role!r}")
+        if not self.file.endswith(".jpg"):
+            raise ValueError(f"photo background {self.name}: file must be a .jpg, got {self.file!r}")
+
+
+PHOTO_BACKGROUNDS: dict[str, PhotoBackground] = {b.name: b for b in (
+    PhotoBackground("forest_slope", "forest_slope_ldr.jpg", "train",
+                    "Poly Haven forest_slope: sunlit spruce-pine forest on a slope"),
+    PhotoBackground("rooitou_park", "rooitou_park_ldr.jpg", "train",
+                    "Poly Haven rooitou_park: sunny park meadow, a line of broadleaf trees, bright sky"),
+    PhotoBackground("immenstadter_horn", "immenstadter_horn_ldr.jpg", "heldout",
+                    "Poly Haven immenstadter_horn: alpine pasture with spruce groups and a fence, cloudy sky"),
+    PhotoBackground("dikhololo_night", "dikhololo_night_ldr.jpg", "heldout",
+                    "Poly Haven dikhololo_night: bushveld at night (long exposure), dry grass, acacias, tracks"),
+)}
 
 
 def scan_names(role: str | None = None) -> tuple[str, ...]:
@@ -61,6 +94,20 @@ def scan_names(role: str | None = None) -> tuple[str, ...]:
     if role is not None and role not in ROLES:
         raise ValueError(f"role must be one of {ROLES}, got {role!r}")
     return tuple(n for n, s in BARK_SCANS.items() if role is None or s.role == role)
+
+
+def photo_background_names(role: str | None = None) -> tuple[str, ...]:
+    """The photo backgrounds' names, all or those of one role, in catalogue order."""
+    if role is not None and role not in ROLES:
+        raise ValueError(f"role must be one of {ROLES}, got {role!r}")
+    return tuple(n for n, b in PHOTO_BACKGROUNDS.items() if role is None or b.role == role)
+
+
+def photo_background_entry(name: str) -> PhotoBackground:
+    try:
+        return PHOTO_BACKGROUNDS[name]
+    except KeyError:
+        raise ValueError(f"unknown photo background {name!r}; known: {', '.join(PHOTO_BACKGROUNDS)}") from None
 
 
 def bark_scan(name: str) -> BarkScan:
@@ -103,13 +150,10 @@ def scan_tile_levels(name: str) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
     return _mip_levels(level0, 4), ref.astype(np.float32)
 
 
-@lru_cache(maxsize=2)
+@lru_cache(maxsize=len(PHOTO_BACKGROUNDS))
 def photo_background(name: str = "forest_slope") -> np.ndarray:
-    """A forest panorama as linear RGB float32 (equirectangular, 360 degrees across), read-only."""
-    try:
-        file = PHOTO_BACKGROUNDS[name]
-    except KeyError:
-        raise ValueError(f"unknown photo background {name!r}; known: {', '.join(PHOTO_BACKGROUNDS)}") from None
-    lin = srgb_to_linear(_read(ASSETS / "background" / file, cv2.IMREAD_COLOR)[..., ::-1])
+    """An outdoor panorama as linear RGB float32 (equirectangular, 360 degrees across), read-only."""
+    entry = photo_background_entry(name)
+    lin = srgb_to_linear(_read(ASSETS / "background" / entry.file, cv2.IMREAD_COLOR)[..., ::-1])
     lin.setflags(write=False)
     return lin

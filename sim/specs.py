@@ -14,7 +14,7 @@ import numpy as np
 
 from .camera import IDEAL_LOOK, LIGHTINGS, CameraLook
 from .families import BACKGROUND_FAMILIES, BARK_FAMILIES, HOLE_LOOKS, FamilyMix, frame_look, tree_look
-from .scans import BARK_SCANS
+from .scans import BARK_SCANS, PHOTO_BACKGROUNDS
 
 STATES: tuple[str, ...] = ("healthy", "infested")
 
@@ -112,10 +112,15 @@ class FrameSpec:
     yaw_rad: float = 0.0
     background: str = "forest"  # background family (sim.families.BACKGROUND_FAMILIES)
     camera_look: CameraLook = IDEAL_LOOK  # white balance, gamma, noise, blur, distortion, JPEG
+    # the panoramas a "photo" background may show (sim.scans.PHOTO_BACKGROUNDS); () = the train ones
+    photo_backgrounds: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.background not in BACKGROUND_FAMILIES:
             raise ValueError(f"background must be one of {BACKGROUND_FAMILIES}, got {self.background!r}")
+        if isinstance(self.photo_backgrounds, str) or any(n not in PHOTO_BACKGROUNDS for n in self.photo_backgrounds):
+            raise ValueError(f"photo_backgrounds must be a tuple of {tuple(PHOTO_BACKGROUNDS)}, "
+                             f"got {self.photo_backgrounds!r}")
         if not isinstance(self.camera_look, CameraLook):
             raise ValueError(f"camera_look must be a CameraLook, got {type(self.camera_look).__name__}")
         if self.lighting not in LIGHTINGS:
