@@ -27,6 +27,11 @@ Scores, each per family value:
   that refuses one bark's sharp, well-exposed frames is a robustness bug
   (``docs/quality-2026-12-25-sharpness-gate.md``).
 
+``--heldout-photo-frames N`` adds N frames before the real panoramas of role ``heldout``
+(``sim.scans.PHOTO_BACKGROUNDS``: never drawn into training data), a row of their own
+(``background:photo (heldout panoramas)``) beside ``background:photo`` (the train panoramas): the
+nearest the project comes to a real background no model has seen.
+
 ``--seg-heldout AXIS:FAMILY=MODEL`` names a model trained without that family (leave one family
 out); the held-out table then puts its score on that family beside the in-family score of the
 first ``--seg`` model (trained on all families) and the gap. ``--yolo-heldout`` likewise.
@@ -56,7 +61,7 @@ from offline.evaluate import DEFAULT_TOLERANCE_PX, MatchCounts, match_holes
 from runtime.records import Holes, TrunkMask
 from runtime.stages.holes.geometry import expected_hole_radius_px
 from runtime.stages.quality import EXPOSURE_GATES
-from sim.visibility import VISIBLE, visible
+from sim.visibility import VISIBLE, hole_contrast
 
 log = logging.getLogger(__name__)
 
@@ -74,6 +79,7 @@ class PlannedFrame:
     background: str
     lighting: str
     state: str
+    photos: str = "train"  # the panoramas a photo background draws from: the train or the heldout ones
 
     def family(self, axis: str) -> str:
         return str(getattr(self, axis))
@@ -112,9 +118,15 @@ class TestFrame:
         return expected_hole_radius_px(self.fx_px, self.distance_m)
 
     @functools.cached_property
+    def contrast(self) -> np.ndarray:
+        """Per true hole: its contrast to the bark around it (``sim.visibility.hole_contrast``; NaN where
+        it cannot be measured), once per frame for every detector."""
+        return hole_contrast(self.rgb, np.asarray(self.truth.xy_px, float), np.asarray(self.truth.radius_px, float))
+
+    @property
     def visible(self) -> np.ndarray:
-        """Per true hole: visible in the frame (sim/visibility.py), once per frame for every detector."""
-        return visible(self.rgb, self.truth.xy_px, self.truth.radius_px)
+        """Per true hole: visible in the frame (contrast >= ``VISIBLE``, as ``sim.visibility.visible``)."""
+        return np.nan_to_num(self.contrast, nan=-np.inf) >= VISIBLE
 
 
 def classic_plan(seed: int, count: int) -> list[PlannedFrame]:
@@ -126,14 +138,29 @@ def classic_plan(seed: int, count: int) -> list[PlannedFrame]:
                          "healthy" if i % 3 == 2 else "infested") for i in range(count)]
 
 
+HELDOUT_PHOTOS = "background:photo (heldout panoramas)"  # the key of the --heldout-photo-frames frames
+
+
+def heldout_photo_plan(seed: int, count: int) -> list[PlannedFrame]:
+    """Frames before the real panoramas that no model was trained with (``sim.scans`` role heldout):
+    photo background, bark and lighting balanced as ``frame_plan``, every third tree healthy."""
+    from sim.camera import LIGHTINGS
+    from sim.families import BARK_FAMILIES
+
+    nb = len(BARK_FAMILIES)
+    return [PlannedFrame(seed + i, BARK_FAMILIES[i % nb], "photo", LIGHTINGS[(i + i // nb) % len(LIGHTINGS)],
+                         "healthy" if i % 3 == 2 else "infested", photos="heldout") for i in range(count)]
+
+
 def render(p: PlannedFrame) -> TestFrame:
     from sim import random_frame
-    from sim.families import FamilyMix
+    from sim.families import FamilyMix, heldout_photos, train_photos
 
     if p.bark == "classic":
         mix = None
     else:
-        mix = FamilyMix(bark=(p.bark,), background=(p.background,), lighting=(p.lighting,), camera_jitter=True)
+        mix = FamilyMix(bark=(p.bark,), background=(p.background,), lighting=(p.lighting,), camera_jitter=True,
+                        photos=heldout_photos() if p.photos == "heldout" else train_photos())
     f = random_frame(p.seed, state=p.state, lighting=p.lighting, families=mix)
     return TestFrame(p, f.rgb, f.trunk_mask.astype(bool), Holes.from_circles(f.holes, "truth"), f.distance_m,
                      f.camera.fx_px, f.camera.fy_px)
@@ -142,7 +169,8 @@ def render(p: PlannedFrame) -> TestFrame:
 def load_frames(plan: list[PlannedFrame], cache: Path | None) -> list[TestFrame]:
     frames = []
     for p in plan:
-        path = cache / f"{p.seed}_{p.bark}_{p.background}_{p.lighting}_{p.state}.npz" if cache else None
+        tag = "" if p.photos == "train" else f"_photos-{p.photos}"
+        path = cache / f"{p.seed}_{p.bark}_{p.background}_{p.lighting}_{p.state}{tag}.npz" if cache else None
         if path is not None and path.exists():
             z = np.load(path)
             frames.append(TestFrame(p, z["rgb"], z["mask"], Holes.from_circles(z["holes"], "truth"),
@@ -180,6 +208,8 @@ class SegScores:
 def _keys(p: PlannedFrame) -> list[str]:
     if p.bark == "classic":
         return ["classic", f"classic:{p.lighting}"]
+    if p.photos == "heldout":  # not part of the balanced design's rows
+        return [HELDOUT_PHOTOS]
     return ["all"] + [f"{axis}:{p.family(axis)}" for axis in AXES]
 
 
@@ -246,6 +276,8 @@ class HoleScores:
     ms: list[float] = field(default_factory=list)
     # visible holes (sim/visibility.py): [found at the cut, found by any detection, how many]
     vis: dict[str, list[int]] = field(default_factory=lambda: defaultdict(lambda: [0, 0, 0]))
+    # the same per contrast band (CONTRAST_BANDS), keyed "families" / "classic" then the band's label
+    by_contrast: dict[str, list[int]] = field(default_factory=lambda: defaultdict(lambda: [0, 0, 0]))
 
     def add(self, keys: list[str], c: MatchCounts, uncut: MatchCounts | None = None,
             vis: tuple[int, int, int] = (0, 0, 0)) -> None:
@@ -258,6 +290,25 @@ class HoleScores:
     def visible_recall(self, key: str, uncut: bool = False) -> float:
         found_cut, found_any, n = self.vis.get(key, [0, 0, 0])
         return (found_any if uncut else found_cut) / n if n else float("nan")
+
+    def band_recall(self, key: str, uncut: bool = False) -> float:
+        found_cut, found_any, n = self.by_contrast.get(key, [0, 0, 0])
+        return (found_any if uncut else found_cut) / n if n else float("nan")
+
+
+# contrast bands of the visible holes (label, lower bound inclusive, upper bound exclusive): where the misses are
+CONTRAST_BANDS: tuple[tuple[str, float, float], ...] = (
+    ("1-2", 1.0, 2.0), ("2-3", 2.0, 3.0), ("3-5", 3.0, 5.0), (">=5", 5.0, math.inf))
+
+
+def band_counts(contrast: np.ndarray, hit_cut: np.ndarray, hit_any: np.ndarray) -> dict[str, tuple[int, int, int]]:
+    """Per contrast band: (found at the cut, found by any detection, holes in the band); NaN contrast is in none."""
+    c = np.nan_to_num(contrast, nan=-np.inf)
+    out = {}
+    for label, lo, hi in CONTRAST_BANDS:
+        sel = (c >= lo) & (c < hi)
+        out[label] = (int((hit_cut & sel).sum()), int((hit_any & sel).sum()), int(sel.sum()))
+    return out
 
 
 def score_detector(detector, frames: list[TestFrame], cut: float, tolerance_px: float) -> HoleScores:
@@ -274,6 +325,11 @@ def score_detector(detector, frames: list[TestFrame], cut: float, tolerance_px: 
         hit_any[every.pairs[:, 1]] = True
         out.add(_keys(f.plan), at_cut.counts, every.counts,
                 (int((hit_cut & seen).sum()), int((hit_any & seen).sum()), int(seen.sum())))
+        group = ("classic" if f.plan.bark == "classic" else
+                 "heldout photos" if f.plan.photos == "heldout" else "families")
+        for label, counts in band_counts(f.contrast, hit_cut, hit_any).items():
+            key = f"{group} {label}"
+            out.by_contrast[key] = [a + b for a, b in zip(out.by_contrast[key], counts)]
     return out
 
 
@@ -397,10 +453,12 @@ def _named(values: list[str], what: str) -> list[tuple[str, Path]]:
 
 def _family_keys(frames: list[TestFrame]) -> list[str]:
     keys = []
-    fam = [f for f in frames if f.plan.bark != "classic"]
+    fam = [f for f in frames if f.plan.bark != "classic" and f.plan.photos == "train"]
     for axis in AXES:
         keys += sorted({f"{axis}:{f.plan.family(axis)}" for f in fam})
-    if len(fam) < len(frames):
+    if any(f.plan.photos == "heldout" for f in frames):
+        keys.append(HELDOUT_PHOTOS)
+    if any(f.plan.bark == "classic" for f in frames):
         keys += ["classic"] + sorted({f"classic:{f.plan.lighting}" for f in frames if f.plan.bark == "classic"})
     return keys
 
@@ -467,6 +525,25 @@ def visible_table(results: dict[str, HoleScores], keys: list[str]) -> list[str]:
     return out
 
 
+def contrast_table(results: dict[str, HoleScores]) -> list[str]:
+    """Recall of the visible holes per contrast band, the families' frames and the first look's apart:
+    whether a detector misses faint holes or clear ones too."""
+    names = list(results)
+    first = next(iter(results.values()))
+    out = ["| frames | contrast | visible holes (share) | " + " | ".join(f"{n} R at the cut / uncut" for n in names)
+           + " |", "| --- | --- | --- |" + " --- |" * len(names)]
+    for group in ("families", "heldout photos", "classic"):
+        total = sum(first.by_contrast.get(f"{group} {label}", [0, 0, 0])[2] for label, _, _ in CONTRAST_BANDS)
+        if not total:
+            continue
+        for label, _, _ in CONTRAST_BANDS:
+            key = f"{group} {label}"
+            n = first.by_contrast.get(key, [0, 0, 0])[2]
+            cells = [f"{r.band_recall(key):.2f} / {r.band_recall(key, uncut=True):.2f}" for r in results.values()]
+            out.append(f"| {group} | {label} | {n} ({n / total:.0%}) | " + " | ".join(cells) + " |")
+    return out
+
+
 def _heldout_arg(values: list[str], what: str) -> list[tuple[str, Path]]:
     out = []
     for key, path in _named(values, what):
@@ -489,6 +566,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--mser", action="store_true", help="also score MSER and the fusion (with the first --yolo)")
     p.add_argument("--classic-frames", type=int, default=0, metavar="N",
                    help="also score N frames of today's look (no families, no jitter; seeds from --seed + 100000)")
+    p.add_argument("--heldout-photo-frames", type=int, default=0, metavar="N",
+                   help="also score N frames before the held-out real panoramas (no model saw them; seeds from "
+                        "--seed + 200000), a row of their own")
     p.add_argument("--hard-negatives", type=int, default=0, metavar="N",
                    help="also render N hole-free frames per held-out real bark scan (default 0 = skip)")
     p.add_argument("--calibration", type=Path, default=CALIBRATION, help="where the counting cuts come from")
@@ -505,6 +585,8 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if args.frames < 1 or args.threads < 1:
         p.error("--frames and --threads must be >= 1")
+    if args.classic_frames < 0 or args.heldout_photo_frames < 0 or args.hard_negatives < 0:
+        p.error("--classic-frames, --heldout-photo-frames and --hard-negatives must be >= 0")
     if args.min_sharpness is not None and not 0.0 <= args.min_sharpness <= 10.0:
         p.error(f"--min-sharpness must be within 0..10, got {args.min_sharpness:g}")
     if args.min_hole_cnr is not None and not 0.0 <= args.min_hole_cnr <= 1000.0:
@@ -514,8 +596,8 @@ def main(argv: list[str] | None = None) -> int:
     segs, yolos = _named(args.seg, "--seg"), _named(args.yolo, "--yolo")
     seg_ho, yolo_ho = _heldout_arg(args.seg_heldout, "--seg-heldout"), _heldout_arg(args.yolo_heldout, "--yolo-heldout")
 
-    frames = load_frames(frame_plan(args.seed, args.frames) + classic_plan(args.seed + 100000, args.classic_frames),
-                         args.cache)
+    frames = load_frames(frame_plan(args.seed, args.frames) + classic_plan(args.seed + 100000, args.classic_frames)
+                         + heldout_photo_plan(args.seed + 200000, args.heldout_photo_frames), args.cache)
     keys = _family_keys(frames)
     md = [f"# Robustness per family ({args.frames} sim frames, seeds {args.seed}..{args.seed + args.frames - 1}, "
           f"camera jitter on; {args.classic_frames} frames of today's look; "
@@ -557,12 +639,17 @@ def main(argv: list[str] | None = None) -> int:
         md += ["The truth lists every hole on the visible side of the trunk, also those the light and the noise "
                "hide; here only the holes a person sees in the frame.", ""]
         md += visible_table(hole_res, keys) + [""]
+        md += ["#### Visible holes by contrast (the bark ring's median minus the pit's mean, over the ring's spread "
+               "+ 2 grey levels, `sim/visibility.py`; first look: `classic`)", ""]
+        md += contrast_table(hole_res) + [""]
         md += ["Median ms per frame (detector call): "
                + ", ".join(f"{n} {statistics.median(r.ms):.0f}" for n, r in hole_res.items()), ""]
         js["holes"] = {n: {k: vars(c) for k, c in r.counts.items()} for n, r in hole_res.items()}
         js["holes_uncut"] = {n: {k: vars(c) for k, c in r.uncut.items()} for n, r in hole_res.items()}
         js["holes_visible"] = {n: {k: dict(zip(("found_at_cut", "found_uncut", "visible"), v))
                                    for k, v in r.vis.items()} for n, r in hole_res.items()}
+        js["holes_by_contrast"] = {n: {k: dict(zip(("found_at_cut", "found_uncut", "visible"), v))
+                                       for k, v in r.by_contrast.items()} for n, r in hole_res.items()}
     if yolo_ho_res and yolos:
         md += ["### Held-out families (leave one family out)", ""]
         md += [f"At the counting cut (score >= {cut_y}):", ""]

@@ -8,6 +8,7 @@ import itertools
 import json
 from collections import Counter
 
+import numpy as np
 import pytest
 
 from bench import robustness
@@ -24,6 +25,13 @@ def test_plan_is_balanced_over_bark_x_lighting_and_bark_x_background():
         itertools.product(BARK_FAMILIES, BACKGROUND_FAMILIES))
     assert [p.seed for p in plan] == list(range(700000, 700025))
     assert {p.state for p in plan} == {"healthy", "infested"}
+
+
+def test_heldout_photo_frames_are_photo_frames_of_every_bark_in_a_row_of_their_own():
+    plan = robustness.heldout_photo_plan(900000, 10)
+    assert {p.background for p in plan} == {"photo"} and {p.photos for p in plan} == {"heldout"}
+    assert Counter(p.bark for p in plan) == Counter({b: 2 for b in BARK_FAMILIES})
+    assert all(robustness._keys(p) == [robustness.HELDOUT_PHOTOS] for p in plan)  # not in "all" or the axes
 
 
 @pytest.mark.parametrize("arg, message", [
@@ -81,13 +89,14 @@ def test_small_run_scores_against_truth(tmp_path):
     out = tmp_path / "r"
     seg = ROOT / "models" / "trunk-lraspp-mnv3.onnx"
     yolo = ROOT / "models" / "holes-yolov7-tiny.onnx"
-    rc = robustness.main(["--frames", "3", "--threads", "2", "--seg", f"shipped={seg}",
+    rc = robustness.main(["--frames", "3", "--heldout-photo-frames", "1", "--threads", "2", "--seg", f"shipped={seg}",
                           "--seg-heldout", f"bark:plates={seg}", "--yolo", f"shipped={yolo}",
                           "--cache", str(tmp_path / "cache"), "--out", str(out)])
     assert rc == 0
     js = json.loads(out.with_suffix(".json").read_text())
     frames = robustness.load_frames(robustness.frame_plan(robustness.DEFAULT_SEED, 3), tmp_path / "cache")
-    assert js["frames"] == 3
+    assert js["frames"] == 4  # 3 of the design + 1 before a held-out panorama, a row of its own
+    assert 0.0 <= js["seg"]["shipped"][robustness.HELDOUT_PHOTOS] <= 1.0
     assert 0.5 < js["seg"]["shipped"]["all"] <= 1.0
     # every true hole is a TP or a FN of the YOLOv7 table; per-family rows add up to "all"
     holes = js["holes"]["YOLOv7 shipped"]
@@ -102,6 +111,23 @@ def test_small_run_scores_against_truth(tmp_path):
     assert 0 < vis["visible"] <= holes["all"]["tp"] + holes["all"]["fn"]
     assert vis["found_at_cut"] <= min(vis["found_uncut"], holes["all"]["tp"]) and vis["found_uncut"] <= vis["visible"]
     assert "Visible holes" in out.with_suffix(".md").read_text()
-    # the frame gates saw every frame once per key
+    # the contrast bands split the families' visible holes (no first-look frames here)
+    bands = js["holes_by_contrast"]["YOLOv7 shipped"]
+    assert sum(v["visible"] for k, v in bands.items() if k.startswith("families ")) == vis["visible"]
+    assert all(v["found_at_cut"] <= v["found_uncut"] <= v["visible"] for v in bands.values())
+    assert "by contrast" in out.with_suffix(".md").read_text()
+    # the frame gates saw every frame of the design once per key
     assert js["gates"]["all"]["frames"] == 3
     assert sum(js["gates"][k]["frames"] for k in js["gates"] if k.startswith("bark:")) == 3
+
+
+def test_band_counts_split_the_visible_holes_without_overlap():
+    contrast = np.array([0.5, 1.0, 1.99, 2.0, 4.0, 5.0, 80.0, np.nan])
+    hit_cut = np.array([1, 1, 0, 0, 1, 0, 1, 1], bool)
+    hit_any = np.array([1, 1, 1, 0, 1, 1, 1, 1], bool)
+    bands = robustness.band_counts(contrast, hit_cut, hit_any)
+    assert robustness.CONTRAST_BANDS[0][1] == robustness.VISIBLE  # the first band starts where "visible" does
+    assert list(bands) == [label for label, _, _ in robustness.CONTRAST_BANDS]
+    assert bands == {"1-2": (1, 2, 2), "2-3": (0, 0, 1), "3-5": (1, 1, 1), ">=5": (1, 2, 2)}
+    # every visible hole (contrast >= VISIBLE) is in exactly one band; faint and unmeasurable ones in none
+    assert sum(n for _, _, n in bands.values()) == int((np.nan_to_num(contrast, nan=-1) >= robustness.VISIBLE).sum())
