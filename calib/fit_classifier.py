@@ -476,6 +476,7 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
             overrides=None) -> dict:
     from runtime.config import load_config
     from runtime.edges.store import Store
+    from runtime.inference.contract import file_sha256
     from runtime.pipeline import Pipeline
 
     cfg = load_config(config, overrides)  # overrides: config keys over the file (e.g. a candidate model)
@@ -487,7 +488,8 @@ def run_fit(campaigns, heldout, out, config=None, detector=None, store_path=None
     fits, evaluation, train, test, losses = fit_and_evaluate(train, test, cfg.classifier)
     meta = {"date": dt.date.today().isoformat(), "detector": pipe.detector_name,
             "segmentation_model": Path(cfg.segmentation.model).name,
-            **({"hole_model": Path(model).name}
+            "segmentation_model_sha256": file_sha256(cfg.segmentation.model),
+            **({"hole_model": Path(model).name, "hole_model_sha256": file_sha256(model)}
                if (model := cfg.holes.yolo_model(pipe.detector_name)) is not None else {}),
             "train_campaigns": [Path(c).name for c in campaigns],
             "heldout_campaigns": [Path(c).name for c in heldout or []],

@@ -52,28 +52,45 @@ HoleDetector = Callable[[np.ndarray, TrunkMask, float | None], Holes]
 Segmenter = Callable[..., TrunkMask]
 
 
-def _check_fitted_hole_model(cfg: Config, detector: str) -> None:
-    """Warn (once per calibration file) when the fit for ``detector`` was made with another hole
-    model than the one it runs (``holes.yolov7.model``; the fusion's ``holes.fusion.yolov7_model``
-    where set): its counting cut and false-hole rates belong to that model, and another model's
-    counts read against them can call trees wrongly. Refit it: barkscan calib classifier."""
+def _check_fitted_models(cfg: Config, detector: str) -> None:
+    """Warn (once per calibration file) when the fit for ``detector`` was made with other models
+    than the ones it runs: another hole model by name (``holes.yolov7.model``; the fusion's
+    ``holes.fusion.yolov7_model`` where set), or other weights under the same name (the fit's
+    ``*_sha256``, of the hole model and of the trunk model ``segmentation.model``: a retrained trunk
+    changes every tree's bark area and where the hole tiles fall). The fit's counting cut and
+    false-hole rates belong to the models it was made with, and other models' counts read against
+    them can call trees wrongly. Refit it: barkscan calib classifier."""
     from pathlib import Path
 
-    from runtime.inference.contract import warn_once
-    from runtime.stages.diagnosis import fitted_hole_model
+    from runtime.inference.contract import file_sha256, warn_once
+    from runtime.stages.diagnosis import fitted_record
 
+    fitted = fitted_record(cfg.classifier, detector)
+    refit = f"refit it (barkscan calib classifier --detector {detector}) before trusting the diagnoses"
     model = cfg.holes.yolo_model(detector)
-    if model is None:
-        return
-    fitted = fitted_hole_model(cfg.classifier, detector)
-    running = Path(model).name
-    own = detector == "fusion" and cfg.holes.fusion.yolov7_model is not None
-    key = "holes.fusion.yolov7_model" if own else "holes.yolov7.model"
-    if fitted and fitted != running:
-        warn_once(cfg.classifier.calibration, f"fitted-hole-model:{detector}:{running}",
-                  f"detectors.{detector} was fitted with the hole model {fitted}, but {key} is "
-                  f"{running}: its counting cut and false-hole rates belong to {fitted}; refit it "
-                  f"(barkscan calib classifier --detector {detector}) before trusting the diagnoses")
+    if model is not None:
+        running = Path(model).name
+        own = detector == "fusion" and cfg.holes.fusion.yolov7_model is not None
+        key = "holes.fusion.yolov7_model" if own else "holes.yolov7.model"
+        name = fitted.get("hole_model")
+        if name and name != running:
+            warn_once(cfg.classifier.calibration, f"fitted-hole-model:{detector}:{running}",
+                      f"detectors.{detector} was fitted with the hole model {name}, but {key} is "
+                      f"{running}: its counting cut and false-hole rates belong to {name}; {refit}")
+        elif fitted.get("hole_model_sha256") and Path(model).is_file() \
+                and fitted["hole_model_sha256"] != file_sha256(model):
+            warn_once(cfg.classifier.calibration, f"fitted-hole-sha:{detector}:{running}",
+                      f"detectors.{detector} was fitted with other weights than {key} {model} (sha256 "
+                      f"{str(fitted['hole_model_sha256'])[:12]}..., the file is {file_sha256(model)[:12]}...): "
+                      f"its counting cut and false-hole rates belong to those; {refit}")
+    seg = Path(cfg.segmentation.model)
+    if fitted.get("segmentation_model_sha256") and seg.is_file() \
+            and fitted["segmentation_model_sha256"] != file_sha256(seg):
+        warn_once(cfg.classifier.calibration, f"fitted-seg-sha:{detector}:{seg}",
+                  f"detectors.{detector} was fitted with another trunk model than segmentation.model {seg} "
+                  f"(sha256 {str(fitted['segmentation_model_sha256'])[:12]}..., the file is "
+                  f"{file_sha256(seg)[:12]}...): bark areas and hole counts differ from those it was fitted on; "
+                  f"{refit}")
 
 
 def make_detector(cfg: Config, name: str) -> HoleDetector:
@@ -158,7 +175,7 @@ class Pipeline:
         calibration = load_calibration(cfg.intrinsics)
         if classifier is None:
             classifier = load_classifier(cfg.classifier, name)
-            _check_fitted_hole_model(cfg, name)
+            _check_fitted_models(cfg, name)
         seg_cfg = cfg.segmentation
         if not isinstance(seg_cfg, SegmentationConfig):  # the config still assembles a placeholder section
             seg_cfg = SegmentationConfig(**{f.name: getattr(seg_cfg, f.name) for f in dataclasses.fields(seg_cfg)})

@@ -10,6 +10,8 @@ such files hold.
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import json
 import logging
 import os
@@ -103,6 +105,23 @@ class ModelContract:
 
     def as_dict(self) -> dict:
         return asdict(self)
+
+
+def file_sha256(path: str | os.PathLike) -> str:
+    """The file's SHA-256 (hex): which weights a calibration was fitted with, whatever the file is
+    called. Remembered per (real path, size, mtime), so a process hashes each model once."""
+    real = os.path.realpath(os.fspath(path))
+    st = os.stat(real)
+    return _sha256(real, st.st_size, st.st_mtime_ns)
+
+
+@functools.lru_cache(maxsize=32)
+def _sha256(real: str, size: int, mtime_ns: int) -> str:
+    h = hashlib.sha256()
+    with open(real, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def warn_once(path: str | os.PathLike, key: str, message: str) -> bool:

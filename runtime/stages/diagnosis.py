@@ -652,13 +652,20 @@ def _read_calibration(path: str) -> Any:
         raise ConfigError(f"{path}: classifier calibration unreadable ({' '.join(str(err).split())})") from err
 
 
-def fitted_hole_model(cfg: ClassifierConfig, detector: str) -> str | None:
-    """The hole model file name the calibration's fit for ``detector`` was made with
-    (``fitted.hole_model``, written by ``barkscan calib classifier`` since 2026-12-18), or None."""
+def fitted_record(cfg: ClassifierConfig, detector: str) -> dict[str, Any]:
+    """What the calibration's fit for ``detector`` says it was made with (its ``fitted`` block:
+    ``hole_model`` / ``segmentation_model`` file names, and since 2026-12-25 their
+    ``*_sha256`` digests), or {} when the file has none."""
     data = _read_calibration(os.fspath(cfg.calibration))
     fits = (data.get("detectors") or {}).get(detector) if isinstance(data, dict) else None
     fitted = fits.get("fitted") if isinstance(fits, dict) else None
-    name = fitted.get("hole_model") if isinstance(fitted, dict) else None
+    return dict(fitted) if isinstance(fitted, dict) else {}
+
+
+def fitted_hole_model(cfg: ClassifierConfig, detector: str) -> str | None:
+    """The hole model file name the calibration's fit for ``detector`` was made with
+    (``fitted.hole_model``, written by ``barkscan calib classifier`` since 2026-12-18), or None."""
+    name = fitted_record(cfg, detector).get("hole_model")
     return str(name) if name else None
 
 
