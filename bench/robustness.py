@@ -29,8 +29,10 @@ Scores, each per family value:
 
 ``--heldout-photo-frames N`` adds N frames before the real panoramas of role ``heldout``
 (``sim.scans.PHOTO_BACKGROUNDS``: never drawn into training data), a row of their own
-(``background:photo (heldout panoramas)``) beside ``background:photo`` (the train panoramas): the
-nearest the project comes to a real background no model has seen.
+(``background:photo (heldout panoramas)``) beside ``background:photo`` (the train panoramas); their
+``scan`` trees wear the held-out bark scans, so the row ``real and unseen: ...`` is a frame made of
+real material only (photo-scanned bark before a photographed background), none of it seen in
+training: the nearest the project comes to a real photo.
 
 ``--seg-heldout AXIS:FAMILY=MODEL`` names a model trained without that family (leave one family
 out); the held-out table then puts its score on that family beside the in-family score of the
@@ -139,11 +141,13 @@ def classic_plan(seed: int, count: int) -> list[PlannedFrame]:
 
 
 HELDOUT_PHOTOS = "background:photo (heldout panoramas)"  # the key of the --heldout-photo-frames frames
+ALL_REAL = "real and unseen: heldout scan bark before a heldout panorama"  # their scan trees
 
 
 def heldout_photo_plan(seed: int, count: int) -> list[PlannedFrame]:
     """Frames before the real panoramas that no model was trained with (``sim.scans`` role heldout):
-    photo background, bark and lighting balanced as ``frame_plan``, every third tree healthy."""
+    photo background, bark and lighting balanced as ``frame_plan``, every third tree healthy; their
+    scan trees wear the held-out bark scans."""
     from sim.camera import LIGHTINGS
     from sim.families import BARK_FAMILIES
 
@@ -154,13 +158,14 @@ def heldout_photo_plan(seed: int, count: int) -> list[PlannedFrame]:
 
 def render(p: PlannedFrame) -> TestFrame:
     from sim import random_frame
-    from sim.families import FamilyMix, heldout_photos, train_photos
+    from sim.families import FamilyMix, heldout_photos, heldout_textures, train_photos, train_textures
 
     if p.bark == "classic":
         mix = None
     else:
         mix = FamilyMix(bark=(p.bark,), background=(p.background,), lighting=(p.lighting,), camera_jitter=True,
-                        photos=heldout_photos() if p.photos == "heldout" else train_photos())
+                        photos=heldout_photos() if p.photos == "heldout" else train_photos(),
+                        textures=heldout_textures() if p.photos == "heldout" else train_textures())
     f = random_frame(p.seed, state=p.state, lighting=p.lighting, families=mix)
     return TestFrame(p, f.rgb, f.trunk_mask.astype(bool), Holes.from_circles(f.holes, "truth"), f.distance_m,
                      f.camera.fx_px, f.camera.fy_px)
@@ -169,7 +174,7 @@ def render(p: PlannedFrame) -> TestFrame:
 def load_frames(plan: list[PlannedFrame], cache: Path | None) -> list[TestFrame]:
     frames = []
     for p in plan:
-        tag = "" if p.photos == "train" else f"_photos-{p.photos}"
+        tag = "" if p.photos == "train" else "_heldout-photos-and-scans"
         path = cache / f"{p.seed}_{p.bark}_{p.background}_{p.lighting}_{p.state}{tag}.npz" if cache else None
         if path is not None and path.exists():
             z = np.load(path)
@@ -209,7 +214,7 @@ def _keys(p: PlannedFrame) -> list[str]:
     if p.bark == "classic":
         return ["classic", f"classic:{p.lighting}"]
     if p.photos == "heldout":  # not part of the balanced design's rows
-        return [HELDOUT_PHOTOS]
+        return [HELDOUT_PHOTOS] + ([ALL_REAL] if p.bark == "scan" else [])
     return ["all"] + [f"{axis}:{p.family(axis)}" for axis in AXES]
 
 
@@ -458,6 +463,8 @@ def _family_keys(frames: list[TestFrame]) -> list[str]:
         keys += sorted({f"{axis}:{f.plan.family(axis)}" for f in fam})
     if any(f.plan.photos == "heldout" for f in frames):
         keys.append(HELDOUT_PHOTOS)
+    if any(f.plan.photos == "heldout" and f.plan.bark == "scan" for f in frames):
+        keys.append(ALL_REAL)
     if any(f.plan.bark == "classic" for f in frames):
         keys += ["classic"] + sorted({f"classic:{f.plan.lighting}" for f in frames if f.plan.bark == "classic"})
     return keys

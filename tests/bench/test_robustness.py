@@ -31,7 +31,9 @@ def test_heldout_photo_frames_are_photo_frames_of_every_bark_in_a_row_of_their_o
     plan = robustness.heldout_photo_plan(900000, 10)
     assert {p.background for p in plan} == {"photo"} and {p.photos for p in plan} == {"heldout"}
     assert Counter(p.bark for p in plan) == Counter({b: 2 for b in BARK_FAMILIES})
-    assert all(robustness._keys(p) == [robustness.HELDOUT_PHOTOS] for p in plan)  # not in "all" or the axes
+    # not in "all" or the axes; the scan trees (held-out bark scans) also in the all-real row
+    assert all(robustness._keys(p) == [robustness.HELDOUT_PHOTOS] + ([robustness.ALL_REAL] if p.bark == "scan" else [])
+               for p in plan)
 
 
 @pytest.mark.parametrize("arg, message", [
