@@ -5,12 +5,11 @@
 # loads them at boot; density = the detector's recall and false holes per light class, from which
 # the runtime estimates a tree's true hole density with a 90 % interval (calib/fit_density.py). The
 # training and held-out trees and scores they came from are in the evidence file named below.
-# This file: the yolov7 fit for holes.yolov7.model: models/holes-yolov7-tiny-p3.onnx (the P3-only file in fp32;
-# fitted 2026-12-25, campaigns 121-130, held out 221-228; the default from ccb69cb until a0b773a's int8 copy
-# replaced it); select it with classifier.calibration: calib/p3/classifier.yaml and that holes.yolov7.model.
-# The MSER and fusion blocks are calib/classifier.yaml's (the fusion keeps holes.fusion.yolov7_model:
-# models/holes-yolov7-tiny.onnx).
-# yolov7 refitted 2026-12-25 for the full-envelope P3 file (renders over 1-4 m; same campaigns).
+# This file: the yolov7 fit for holes.yolov7.model: models/holes-yolov7-tiny-p3.onnx (the P3-only file in fp32);
+# select it with classifier.calibration: calib/p3/classifier.yaml and that holes.yolov7.model. The MSER and fusion
+# blocks are calib/classifier.yaml's (the fusion keeps holes.fusion.yolov7_model: models/holes-yolov7-tiny.onnx).
+# Every block refitted 2026-12-25 with the trunk model of 2026-12-25 (models/trunk-lraspp-mnv3.onnx, sha256 in each
+# fitted block with the hole model's), campaigns 121-130, held out 221-228.
 format: barkscan-classifier
 version: 4
 evidence: classifier_evidence.json
@@ -19,29 +18,48 @@ detectors:
     min_hole_score: 0.5
     folded-normal:
       healthy:
-        c: 0.0072397892367013755
-        loc: -1.670658286687368e-11
-        scale: 2.488893111691741
+        c: 0.01111784886080983
+        loc: -1.6659644382330353e-10
+        scale: 2.669916629576165
       infested:
-        c: 0.011484137020670918
-        loc: 0.6065999998273689
-        scale: 49.82782858005008
+        c: 0.0009837991236149725
+        loc: 0.6087999999204619
+        scale: 49.58089816550734
     poisson-gamma:
       healthy:
         shape: 4.999999999999999
-        rate_m2: 136.30891991390632
-        mean_per_m2: 0.03668138521791556
+        rate_m2: 135.71209884887557
+        mean_per_m2: 0.036842698937018366
       infested:
-        shape: 0.9003321275799328
-        rate_m2: 0.025018894848702383
-        mean_per_m2: 35.98608703639957
+        shape: 0.9345798481902252
+        rate_m2: 0.026193721048363677
+        mean_per_m2: 35.67953733891537
       sun_gain: 3.0
       sun_cap_pct: 2.0
-      healthy_floor_per_m2: 0.00883065344825591
+      healthy_floor_per_m2: 0.008195665125708075
+    density:
+      hard_light_pct: 0.45
+      soft:
+        recall: 0.43777005700287835
+        false_per_m2: 0.02505720978614339
+        shape: 1.8260093493653464
+        healthy_trees: 30
+        infested_trees: 37
+        trees_shape: 1.8787
+        recall_log_se: 0.124
+      sun:
+        recall: 0.32060981581917
+        false_per_m2: 3.013989312868007
+        shape: 2.267571158547989
+        healthy_trees: 20
+        infested_trees: 13
+        trees_shape: 2.5126
+        recall_log_se: 0.2074
     fitted:
-      date: '2026-12-18'
+      date: '2026-12-25'
       detector: mser
       segmentation_model: trunk-lraspp-mnv3.onnx
+      segmentation_model_sha256: 6326d1320eae6c08e7415a915642f4dab81a43cf611b9fc97dadfe25d6b971a2
       train_campaigns:
       - train_121
       - train_122
@@ -63,97 +81,77 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.19332
-        '0.3': 0.19332
-        '0.35': 0.19332
-        '0.4': 0.19332
-        '0.45': 0.17898
-        '0.5': 0.13215
-        '0.55': 0.16757
-        '0.6': 0.23063
-        '0.65': 0.40207
-        '0.7': 0.43557
-        '0.75': 0.61396
-        '0.8': 0.68405
-        '0.85': 0.6932
-        '0.9': 0.6932
+        '0.0': 0.20382
+        '0.3': 0.20382
+        '0.35': 0.20382
+        '0.4': 0.20382
+        '0.45': 0.17488
+        '0.5': 0.14097
+        '0.55': 0.16348
+        '0.6': 0.23557
+        '0.65': 0.37824
+        '0.7': 0.51025
+        '0.75': .inf
+        '0.8': .inf
+        '0.85': .inf
+        '0.9': .inf
       train_trees:
         healthy: 50
         infested: 50
-      refit: from classifier_evidence.json (no detector run); training trees counted at min_hole_score 0.5, the cut of the
-        fit before (its min_hole_score_loo_log_loss, if any, is of that fit's model)
       density_heldout_coverage_90:
-        all: 38/40
-        light=soft: 22/24
+        all: 37/40
+        light=soft: 21/24
         light=sun: 16/16
         lighting=dappled: 5/5
         lighting=direct_sun: 16/16
-        lighting=overcast: 10/11
+        lighting=overcast: 9/11
         lighting=overexposed: 3/4
         lighting=underexposed: 4/4
         truth_below_interval: 0
-        truth_above_interval: 2
-        median_hi_over_lo: 17.21
-        median_estimate_over_truth: 0.92
-    density:
-      hard_light_pct: 0.45
-      soft:
-        recall: 0.4380250694960385
-        false_per_m2: 0.041982054753902626
-        shape: 1.7471631341240377
-        healthy_trees: 30
-        infested_trees: 37
-        trees_shape: 1.7976
-        recall_log_se: 0.1267
-      sun:
-        recall: 0.32241133628328633
-        false_per_m2: 2.916659309327868
-        shape: 2.5956667120287453
-        healthy_trees: 20
-        infested_trees: 13
-        trees_shape: 2.8752
-        recall_log_se: 0.1935
+        truth_above_interval: 3
+        median_hi_over_lo: 16.13
+        median_estimate_over_truth: 0.913
   yolov7:
-    min_hole_score: 0.65
+    min_hole_score: 0.6
     folded-normal:
       healthy:
-        c: 0.00047608021698043507
-        loc: -1.888838109059661e-13
-        scale: 0.08058170232149817
+        c: 0.007707824489504158
+        loc: -2.9592595357745774e-09
+        scale: 0.1610078317043756
       infested:
-        c: 0.032108512078122126
-        loc: 0.576499999992462
-        scale: 46.46823687948867
+        c: 0.04228250719779866
+        loc: 0.860899999987396
+        scale: 60.64820281130398
     poisson-gamma:
       healthy:
-        shape: 4.999999999999999
-        rate_m2: 677.902145185486
-        mean_per_m2: 0.0073756957925423155
+        shape: 1.0
+        rate_m2: 42.438659771726925
+        mean_per_m2: 0.02356342083795517
       infested:
-        shape: 1.0081350919219676
-        rate_m2: 0.028881904744250037
-        mean_per_m2: 34.90542264608336
+        shape: 1.0286121527929495
+        rate_m2: 0.02250899911738129
+        mean_per_m2: 45.69781834495975
       sun_gain: 0.0
       sun_cap_pct: 0.5
-      healthy_floor_per_m2: 0.007025576580346219
+      healthy_floor_per_m2: 0.005076800572295439
     density:
       hard_light_pct: 0.45
       soft:
-        recall: 0.44230906790759017
-        false_per_m2: 0.025041479959478877
-        shape: 1.9214622261597392
+        recall: 0.5620725775376506
+        false_per_m2: 0.04176201631023898
+        shape: 2.3180498775152687
         healthy_trees: 30
-        infested_trees: 36
-        trees_shape: 1.9785
-        recall_log_se: 0.1225
+        infested_trees: 37
+        trees_shape: 2.3847
+        recall_log_se: 0.1098
       sun:
-        recall: 0.27098604313923036
-        false_per_m2: 0.011310299305581552
-        shape: 2.6606185018901334
+        recall: 0.34607300830856036
+        false_per_m2: 0.03386504845919109
+        shape: 2.2792197634736127
         healthy_trees: 20
-        infested_trees: 14
-        trees_shape: 2.8729
-        recall_log_se: 0.1667
+        infested_trees: 13
+        trees_shape: 2.4695
+        recall_log_se: 0.1839
     fitted:
       date: '2026-12-25'
       detector: yolov7
@@ -180,18 +178,18 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.13083
-        '0.3': 0.13083
-        '0.35': 0.13083
-        '0.4': 0.13083
-        '0.45': 0.09895
-        '0.5': 0.05879
-        '0.55': 0.03299
-        '0.6': 0.028
-        '0.65': 0.02015
-        '0.7': 0.09442
-        '0.75': 0.17119
-        '0.8': 0.42866
+        '0.0': 0.10242
+        '0.3': 0.10242
+        '0.35': 0.10242
+        '0.4': 0.10242
+        '0.45': 0.0982
+        '0.5': 0.0709
+        '0.55': 0.04566
+        '0.6': 0.03177
+        '0.65': 0.03486
+        '0.7': 0.07916
+        '0.75': 0.11066
+        '0.8': 0.40011
         '0.85': .inf
         '0.9': .inf
       train_trees:
@@ -208,51 +206,53 @@ detectors:
         lighting=underexposed: 4/4
         truth_below_interval: 2
         truth_above_interval: 3
-        median_hi_over_lo: 14.41
-        median_estimate_over_truth: 1.07
+        median_hi_over_lo: 11.33
+        median_estimate_over_truth: 1.071
+      segmentation_model_sha256: 6326d1320eae6c08e7415a915642f4dab81a43cf611b9fc97dadfe25d6b971a2
+      hole_model_sha256: 6e975a244be970289053aea68afa2af38b2d0cd6123bba5fe85700242dcac527
   fusion:
-    min_hole_score: 0.85
+    min_hole_score: 0.8
     folded-normal:
       healthy:
-        c: 0.008773952715237055
-        loc: -3.0097341647567456e-11
-        scale: 0.17019968197827479
+        c: 0.00020622503449735022
+        loc: -5.713358906352467e-13
+        scale: 0.24802073280389153
       infested:
-        c: 0.00042471742583735823
-        loc: 0.6208999999998709
-        scale: 51.52717146205973
+        c: 0.00892167893770229
+        loc: 1.2175999999806686
+        scale: 62.7712729437691
     poisson-gamma:
       healthy:
         shape: 1.0
-        rate_m2: 117.10780953885875
-        mean_per_m2: 0.008539140164415591
+        rate_m2: 125.54652547800237
+        mean_per_m2: 0.007965174633010573
       infested:
-        shape: 0.9501626422174774
-        rate_m2: 0.024922802912402064
-        mean_per_m2: 38.12422886611434
-      sun_gain: 2.0
+        shape: 1.0184791742499393
+        rate_m2: 0.021681319390136927
+        mean_per_m2: 46.97496291269326
+      sun_gain: 3.0
       sun_cap_pct: 1.0
-      healthy_floor_per_m2: 0.007410610446903177
+      healthy_floor_per_m2: 0.005068742765481254
     density:
       hard_light_pct: 0.45
       soft:
-        recall: 0.48253344496834
-        false_per_m2: 0.008347159986492958
-        shape: 1.6787783984704128
+        recall: 0.5909570781441353
+        false_per_m2: 0.008352403262047796
+        shape: 2.036500314984062
         healthy_trees: 30
-        infested_trees: 36
-        trees_shape: 1.7279
-        recall_log_se: 0.1302
+        infested_trees: 37
+        trees_shape: 2.0944
+        recall_log_se: 0.1165
       sun:
-        recall: 0.3018536812355086
-        false_per_m2: 0.07917146653107686
-        shape: 2.2375933161055612
+        recall: 0.3523144773680784
+        false_per_m2: 0.1467485433231614
+        shape: 2.474659156880795
         healthy_trees: 20
-        infested_trees: 14
-        trees_shape: 2.4126
-        recall_log_se: 0.1801
+        infested_trees: 13
+        trees_shape: 2.6849
+        recall_log_se: 0.1779
     fitted:
-      date: '2026-12-24'
+      date: '2026-12-25'
       detector: fusion
       segmentation_model: trunk-lraspp-mnv3.onnx
       hole_model: holes-yolov7-tiny.onnx
@@ -277,33 +277,35 @@ detectors:
       - test_227
       - test_228
       min_hole_score_loo_log_loss:
-        '0.0': 0.11192
-        '0.3': 0.11192
-        '0.35': 0.11192
-        '0.4': 0.11192
-        '0.45': 0.11192
-        '0.5': 0.11192
-        '0.55': 0.11192
-        '0.6': 0.10639
-        '0.65': 0.09627
-        '0.7': 0.09294
-        '0.75': 0.09751
-        '0.8': 0.08479
-        '0.85': 0.05858
-        '0.9': 0.13891
+        '0.0': 0.09853
+        '0.3': 0.09853
+        '0.35': 0.09853
+        '0.4': 0.09853
+        '0.45': 0.09853
+        '0.5': 0.09853
+        '0.55': 0.09853
+        '0.6': 0.09518
+        '0.65': 0.08046
+        '0.7': 0.06278
+        '0.75': 0.05303
+        '0.8': 0.04677
+        '0.85': 0.07379
+        '0.9': 0.14307
       train_trees:
         healthy: 50
         infested: 50
       density_heldout_coverage_90:
-        all: 38/40
-        light=soft: 22/24
+        all: 37/40
+        light=soft: 21/24
         light=sun: 16/16
         lighting=dappled: 5/5
         lighting=direct_sun: 16/16
-        lighting=overcast: 10/11
+        lighting=overcast: 9/11
         lighting=overexposed: 3/4
         lighting=underexposed: 4/4
         truth_below_interval: 0
-        truth_above_interval: 2
-        median_hi_over_lo: 18.2
-        median_estimate_over_truth: 1.021
+        truth_above_interval: 3
+        median_hi_over_lo: 13.14
+        median_estimate_over_truth: 1.056
+      segmentation_model_sha256: 6326d1320eae6c08e7415a915642f4dab81a43cf611b9fc97dadfe25d6b971a2
+      hole_model_sha256: 438681f130b9a724fb45802b535f1475cc1be1c42906a70519cffcc42b6b01f4

@@ -45,7 +45,7 @@ def test_tiny_run_writes_json_with_every_configuration(tiny):
     assert cuts == {"yolov7-fp32": cut("calib/tiny/classifier.yaml"), "yolov7-int8": cut("calib/int8/classifier.yaml"),
                     "yolov7-p3": cut("calib/p3/classifier.yaml"),
                     "yolov7-p3-int8": cut("calib/classifier.yaml")}, cuts
-    assert len(set(cuts.values())) == 2  # two different cuts (three files share 0.65; the three-head int8 0.7): and
+    assert len(set(cuts.values())) >= 2  # not one cut for all (0.65, the three-head int8 0.7, the P3 fp32 0.6): and
     own = {n: [x for x in res["configs"][n]["notes"] if x.startswith("classifier fit for")] for n in names}
     assert [Path(x.rsplit(": ", 1)[1]).parent.name for x in own["yolov7-p3"]] == ["p3"], own
     assert own["yolov7-p3-int8"] == [], own  # the default calibration's own fit

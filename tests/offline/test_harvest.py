@@ -269,4 +269,7 @@ def test_harvest_of_a_diagnose_store_finds_where_the_detectors_disagree(tmp_path
     # the image files as diagnose recorded them (table frame_files)
     assert all(r["pixels_from"] == str((camp / r["tree_id"] / f"{r['frame_id']}.png").resolve()) for r in rows)
     coco = json.loads((out / "annotations" / "instances_default.json").read_text())
-    assert {a["attributes"]["detector"] for a in coco["annotations"]} == {"yolov7", "mser"}
+    # each pre-annotation names the detector that found it: MSER's (the store's) and those only the re-run
+    # YOLOv7 found, when it found any on the re-checked frame
+    yolo_only = any("found by YOLOv7 only" in r["reasons"] for r in rows)
+    assert {a["attributes"]["detector"] for a in coco["annotations"]} == {"mser"} | ({"yolov7"} if yolo_only else set())

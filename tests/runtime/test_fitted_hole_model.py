@@ -144,3 +144,20 @@ def test_file_sha256_is_the_files_digest_and_follows_a_rewrite(tmp_path):
     f.write_bytes(b"weights two, longer")
     os.utime(f, ns=(1, 2))  # a new mtime (and size): not the remembered digest
     assert contract.file_sha256(f) == hashlib.sha256(b"weights two, longer").hexdigest()
+
+
+@pytest.mark.parametrize("calibration", ["classifier.yaml", "p3/classifier.yaml", "tiny/classifier.yaml",
+                                         "int8/classifier.yaml"])
+def test_every_shipped_fit_was_made_with_the_shipped_files_byte_for_byte(project_root, calibration):
+    """A model retrained under its old name without refitting every calibration fails here."""
+    from runtime.stages.diagnosis import ClassifierConfig
+
+    cfg = ClassifierConfig(calibration=project_root / "calib" / calibration)
+    trunk = contract.file_sha256(project_root / "models" / "trunk-lraspp-mnv3.onnx")
+    for detector in ("mser", "yolov7", "fusion"):
+        fitted = fitted_record(cfg, detector)
+        assert fitted.get("segmentation_model") == "trunk-lraspp-mnv3.onnx", detector
+        assert fitted.get("segmentation_model_sha256") == trunk, f"{calibration} {detector}: refit with the trunk"
+        if detector != "mser":
+            hole = project_root / "models" / fitted["hole_model"]
+            assert fitted.get("hole_model_sha256") == contract.file_sha256(hole), f"{calibration} {detector}"

@@ -334,9 +334,20 @@ def test_a_good_calibration_and_a_json_one_still_load(tmp_path):
 
 
 def test_the_shipped_calibration_loads_for_every_detector_and_kind(project_root):
-    for kind in ("poisson-gamma", "folded-normal"):
-        for det in ("mser", "yolov7", "fusion"):
-            load_classifier(ClassifierConfig(kind=kind, calibration=project_root / "calib" / "classifier.yaml"), det)
+    """Every detector's poisson-gamma fit (the default) loads; a folded-normal fit loads or was refused
+    when fitted, and asking for a refused one is one ConfigError naming why and what to use (the
+    default YOLOv7 block's, since the 2026-12-25 refit: one stray hole on 2 m2 would flip a healthy tree)."""
+    cal = project_root / "calib" / "classifier.yaml"
+    for det in ("mser", "yolov7", "fusion"):
+        load_classifier(ClassifierConfig(kind="poisson-gamma", calibration=cal), det)
+        fitted = yaml.safe_load(cal.read_text())["detectors"][det]["folded-normal"]
+        if "refused" in fitted:
+            with pytest.raises(ConfigError, match=f"detectors.{det}.folded-normal: refused when fitted.*poisson-gamma"):
+                load_classifier(ClassifierConfig(kind="folded-normal", calibration=cal), det)
+        else:
+            load_classifier(ClassifierConfig(kind="folded-normal", calibration=cal), det)
+    for det in ("mser", "fusion"):  # the thesis model stays available with these
+        assert "refused" not in yaml.safe_load(cal.read_text())["detectors"][det]["folded-normal"], det
 
 
 # --- the model: false holes (with their hard light) in both classes, the floor, the fits ---
