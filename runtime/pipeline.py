@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import logging
+import os
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -65,6 +66,12 @@ def _check_fitted_models(cfg: Config, detector: str) -> None:
     from runtime.inference.contract import file_sha256, warn_once
     from runtime.stages.diagnosis import fitted_record
 
+    def digest(path: str | os.PathLike) -> str | None:  # an unreadable file: its loader says what is wrong with it
+        try:
+            return file_sha256(path) if Path(path).is_file() else None
+        except OSError:
+            return None
+
     fitted = fitted_record(cfg.classifier, detector)
     refit = f"refit it (barkscan calib classifier --detector {detector}) before trusting the diagnoses"
     model = cfg.holes.yolo_model(detector)
@@ -77,20 +84,18 @@ def _check_fitted_models(cfg: Config, detector: str) -> None:
             warn_once(cfg.classifier.calibration, f"fitted-hole-model:{detector}:{running}",
                       f"detectors.{detector} was fitted with the hole model {name}, but {key} is "
                       f"{running}: its counting cut and false-hole rates belong to {name}; {refit}")
-        elif fitted.get("hole_model_sha256") and Path(model).is_file() \
-                and fitted["hole_model_sha256"] != file_sha256(model):
+        elif fitted.get("hole_model_sha256") and (have := digest(model)) and fitted["hole_model_sha256"] != have:
             warn_once(cfg.classifier.calibration, f"fitted-hole-sha:{detector}:{running}",
                       f"detectors.{detector} was fitted with other weights than {key} {model} (sha256 "
-                      f"{str(fitted['hole_model_sha256'])[:12]}..., the file is {file_sha256(model)[:12]}...): "
+                      f"{str(fitted['hole_model_sha256'])[:12]}..., the file is {have[:12]}...): "
                       f"its counting cut and false-hole rates belong to those; {refit}")
     seg = Path(cfg.segmentation.model)
-    if fitted.get("segmentation_model_sha256") and seg.is_file() \
-            and fitted["segmentation_model_sha256"] != file_sha256(seg):
+    if fitted.get("segmentation_model_sha256") and (have := digest(seg)) \
+            and fitted["segmentation_model_sha256"] != have:
         warn_once(cfg.classifier.calibration, f"fitted-seg-sha:{detector}:{seg}",
                   f"detectors.{detector} was fitted with another trunk model than segmentation.model {seg} "
                   f"(sha256 {str(fitted['segmentation_model_sha256'])[:12]}..., the file is "
-                  f"{file_sha256(seg)[:12]}...): bark areas and hole counts differ from those it was fitted on; "
-                  f"{refit}")
+                  f"{have[:12]}...): bark areas and hole counts differ from those it was fitted on; {refit}")
 
 
 def make_detector(cfg: Config, name: str) -> HoleDetector:
