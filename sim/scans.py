@@ -30,6 +30,24 @@ ASSETS = Path(__file__).resolve().parent / "assets"
 ROLES = ("train", "heldout")
 
 
+def _check_role(role: str | None, what: str = "role") -> None:
+    if role is not None and role not in ROLES:
+        raise ValueError(f"{what} must be one of {ROLES}, got {role!r}")
+
+
+def _names(catalogue: dict, role: str | None) -> tuple[str, ...]:
+    """A catalogue's names, all or those of one role, in catalogue order."""
+    _check_role(role)
+    return tuple(n for n, entry in catalogue.items() if role is None or entry.role == role)
+
+
+def _entry(catalogue: dict, name: str, what: str):
+    try:
+        return catalogue[name]
+    except KeyError:
+        raise ValueError(f"unknown {what} {name!r}; known: {', '.join(catalogue)}") from None
+
+
 @dataclass(frozen=True)
 class BarkScan:
     """One photo-scanned bark texture: colour and height maps (seamless, square, power-of-two
@@ -43,8 +61,7 @@ class BarkScan:
     what: str
 
     def __post_init__(self) -> None:
-        if self.role not in ROLES:
-            raise ValueError(f"bark scan {self.name}: role must be one of {ROLES}, got {self.role!r}")
+        _check_role(self.role, f"bark scan {self.name}: role")
         if not 0.05 <= self.width_m <= 10.0:
             raise ValueError(f"bark scan {self.name}: width_m out of range 0.05..10: {self.width_m}")
 
@@ -59,7 +76,6 @@ BARK_SCANS: dict[str, BarkScan] = {s.name: s for s in (
 )}
 
 
-
 @dataclass(frozen=True)
 class PhotoBackground:
     """One real outdoor panorama (8-bit sRGB JPEG, equirectangular, 360 degrees across, horizon at
@@ -71,8 +87,7 @@ class PhotoBackground:
     what: str
 
     def __post_init__(self) -> None:
-        if self.role not in ROLES:
-            raise ValueError(f"photo background {self.name}: role must be one of {ROLES}, got {self.role!r}")
+        _check_role(self.role, f"photo background {self.name}: role")
         if not self.file.endswith(".jpg"):
             raise ValueError(f"photo background {self.name}: file must be a .jpg, got {self.file!r}")
 
@@ -91,30 +106,22 @@ PHOTO_BACKGROUNDS: dict[str, PhotoBackground] = {b.name: b for b in (
 
 def scan_names(role: str | None = None) -> tuple[str, ...]:
     """The catalogue's texture names, all or those of one role, in catalogue order."""
-    if role is not None and role not in ROLES:
-        raise ValueError(f"role must be one of {ROLES}, got {role!r}")
-    return tuple(n for n, s in BARK_SCANS.items() if role is None or s.role == role)
+    return _names(BARK_SCANS, role)
 
 
 def photo_background_names(role: str | None = None) -> tuple[str, ...]:
     """The photo backgrounds' names, all or those of one role, in catalogue order."""
-    if role is not None and role not in ROLES:
-        raise ValueError(f"role must be one of {ROLES}, got {role!r}")
-    return tuple(n for n, b in PHOTO_BACKGROUNDS.items() if role is None or b.role == role)
+    return _names(PHOTO_BACKGROUNDS, role)
 
 
 def photo_background_entry(name: str) -> PhotoBackground:
-    try:
-        return PHOTO_BACKGROUNDS[name]
-    except KeyError:
-        raise ValueError(f"unknown photo background {name!r}; known: {', '.join(PHOTO_BACKGROUNDS)}") from None
+    entry: PhotoBackground = _entry(PHOTO_BACKGROUNDS, name, "photo background")
+    return entry
 
 
 def bark_scan(name: str) -> BarkScan:
-    try:
-        return BARK_SCANS[name]
-    except KeyError:
-        raise ValueError(f"unknown bark scan {name!r}; known: {', '.join(BARK_SCANS)}") from None
+    entry: BarkScan = _entry(BARK_SCANS, name, "bark scan")
+    return entry
 
 
 def _read(path: Path, flags: int) -> np.ndarray:
